@@ -1,0 +1,2 @@
+add_library(VkLayer_pomegranate MODULE layer_placeholder.cpp)
+target_link_libraries(VkLayer_pomegranate PRIVATE pom_runtime Vulkan::Headers)

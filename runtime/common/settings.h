@@ -1,0 +1,59 @@
+// Settings of the layer (DESIGN.md section 7). They come from environment variables, or
+// from a `pomegranate.conf` file (lines `KEY = value`, '#' comments) in the directory of
+// the application's executable; the environment wins. They are parsed once per process;
+// an invalid value is rejected with a log line naming the variable, and the default is
+// used instead.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/log.h"
+
+namespace pom {
+
+enum class Mode {
+  pomegranate,  // render passes on the Pomegranate model (the end-to-end pipeline)
+  capture,      // capture every command buffer, replay it to the driver at submit
+  passthrough,  // forward every call untouched
+};
+
+enum class Visualisation { off, rasterizer, fragment, texture };
+
+// Paper Table 2: total FIFO entries of each kind, divided among the n sources.
+constexpr uint32_t kPrimitiveFifoEntries = 4096;
+constexpr uint32_t kTextureFifoEntries = 256;
+constexpr uint32_t kFragmentFifoEntries = 16384;
+constexpr uint32_t kMaxPipelines = 64;
+
+struct Settings {
+  uint32_t pipelines = 4;
+  Mode mode = Mode::capture;
+  std::string stats_path;  // empty: statistics off
+  LogLevel log_level = LogLevel::warn;
+  uint32_t fifo_primitive = kPrimitiveFifoEntries;
+  uint32_t fifo_texture = kTextureFifoEntries;
+  uint32_t fifo_fragment = kFragmentFifoEntries;
+  Visualisation vis = Visualisation::off;
+};
+
+// Returns the value of a setting, or nullptr when it is not set.
+using SettingLookup = std::function<const char*(const char* name)>;
+
+// Parses settings from `lookup`; every rejected value is appended to `errors` (a
+// message naming the variable, the value and the default taken) when non-null.
+Settings parse_settings(const SettingLookup& lookup, std::vector<std::string>* errors);
+
+// Parses `KEY = value` lines; malformed lines are reported in `errors`.
+std::vector<std::pair<std::string, std::string>> parse_conf_file(const std::string& text,
+                                                                 std::vector<std::string>* errors);
+
+// The process-wide settings: environment over pomegranate.conf, parsed on first use,
+// with errors logged once. Also sets the log level.
+const Settings& settings();
+
+const char* mode_name(Mode mode);
+
+}  // namespace pom

@@ -1,0 +1,1 @@
+# Sample applications (march, nurbs, tex3d) arrive with the measurements work.
