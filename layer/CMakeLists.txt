@@ -1,2 +1,39 @@
-add_library(VkLayer_pomegranate MODULE layer_placeholder.cpp)
+# libVkLayer_pomegranate.so: the layer. Thin: loader interface, dispatch, capture of
+# commands (generated from vk.xml) and replay at submit; the machine lives in runtime/.
+set(VK_REGISTRY "/usr/share/vulkan/registry/vk.xml" CACHE FILEPATH "Vulkan registry the capture code is generated from")
+set(GEN_DIR "${CMAKE_CURRENT_BINARY_DIR}/generated")
+add_custom_command(
+  OUTPUT "${GEN_DIR}/commands.gen.h" "${GEN_DIR}/commands.gen.cpp"
+  COMMAND ${CMAKE_COMMAND} -E make_directory "${GEN_DIR}"
+  COMMAND Python3::Interpreter "${CMAKE_CURRENT_SOURCE_DIR}/codegen/gen_commands.py"
+          --registry "${VK_REGISTRY}" --header "${GEN_DIR}/commands.gen.h"
+          --source "${GEN_DIR}/commands.gen.cpp" --report "${GEN_DIR}/capture-report.txt"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/codegen/gen_commands.py" "${VK_REGISTRY}"
+  COMMENT "Generating command capture from vk.xml"
+  VERBATIM)
+
+add_library(VkLayer_pomegranate MODULE
+  layer_main.cpp
+  layer_state.cpp
+  instance.cpp
+  device.cpp
+  command_buffers.cpp
+  queue_submit.cpp
+  dispatch/dispatch_tables.cpp
+  capture/command_arena.cpp
+  capture/replay.cpp
+  capture/special_commands.cpp
+  capture/submit_tracker.cpp
+  "${GEN_DIR}/commands.gen.cpp")
+target_include_directories(VkLayer_pomegranate PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
+target_compile_definitions(VkLayer_pomegranate PRIVATE VK_NO_PROTOTYPES)
 target_link_libraries(VkLayer_pomegranate PRIVATE pom_runtime Vulkan::Headers)
+set_target_properties(VkLayer_pomegranate PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON
+  LINK_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
+target_link_options(VkLayer_pomegranate PRIVATE
+  "-Wl,--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map" "-Wl,--no-undefined")
+
+include(GNUInstallDirs)
+install(TARGETS VkLayer_pomegranate LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}")

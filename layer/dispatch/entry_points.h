@@ -1,0 +1,56 @@
+// The one list of the layer's own (non-vkCmd) entry points. Each X-macro entry generates
+// a member of the dispatch table (the next layer's function), its initialisation, and the
+// vkGetInstanceProcAddr / vkGetDeviceProcAddr lookup of the layer's implementation.
+// vkCmd* entry points come from the generated list in commands.gen.h.
+//
+// X(Name, Intercept): Name without "vk"; Intercept is ALWAYS (every mode) or CAPTURE
+// (only when the layer captures command buffers, i.e. not in passthrough mode).
+#pragma once
+
+#define POM_INSTANCE_ENTRY_POINTS(X)           \
+  X(CreateInstance, ALWAYS)                    \
+  X(DestroyInstance, ALWAYS)                   \
+  X(GetInstanceProcAddr, ALWAYS)               \
+  X(CreateDevice, ALWAYS)                      \
+  X(EnumerateDeviceExtensionProperties, CAPTURE)
+
+#define POM_DEVICE_ENTRY_POINTS(X)       \
+  X(GetDeviceProcAddr, ALWAYS)           \
+  X(DestroyDevice, ALWAYS)               \
+  X(GetDeviceQueue, CAPTURE)             \
+  X(GetDeviceQueue2, CAPTURE)            \
+  X(DestroyCommandPool, CAPTURE)         \
+  X(ResetCommandPool, CAPTURE)           \
+  X(TrimCommandPool, CAPTURE)            \
+  X(AllocateCommandBuffers, CAPTURE)     \
+  X(FreeCommandBuffers, CAPTURE)         \
+  X(BeginCommandBuffer, CAPTURE)         \
+  X(EndCommandBuffer, CAPTURE)           \
+  X(ResetCommandBuffer, CAPTURE)         \
+  X(QueueSubmit, CAPTURE)                \
+  X(QueueSubmit2, CAPTURE)               \
+  X(QueueWaitIdle, CAPTURE)              \
+  X(DeviceWaitIdle, CAPTURE)             \
+  X(CreateDescriptorUpdateTemplate, CAPTURE) \
+  X(DestroyDescriptorUpdateTemplate, CAPTURE)
+
+// Extension names of the entry points above: X(Name, "vkAliasName").
+#define POM_DEVICE_ENTRY_POINT_ALIASES(X)                              \
+  X(TrimCommandPool, "vkTrimCommandPoolKHR")                           \
+  X(QueueSubmit2, "vkQueueSubmit2KHR")                                 \
+  X(CreateDescriptorUpdateTemplate, "vkCreateDescriptorUpdateTemplateKHR") \
+  X(DestroyDescriptorUpdateTemplate, "vkDestroyDescriptorUpdateTemplateKHR")
+
+// Device functions the layer calls but does not intercept.
+#define POM_DEVICE_CALLED_FUNCTIONS(X) \
+  X(CreateCommandPool)                 \
+  X(CreateFence)                       \
+  X(DestroyFence)                      \
+  X(ResetFences)                       \
+  X(GetFenceStatus)                    \
+  X(WaitForFences)
+
+// Instance functions the layer calls but does not intercept.
+#define POM_INSTANCE_CALLED_FUNCTIONS(X)  \
+  X(GetPhysicalDeviceProperties)          \
+  X(GetPhysicalDeviceQueueFamilyProperties)

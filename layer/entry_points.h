@@ -1,0 +1,19 @@
+// Declarations of the layer's implementations of the entry points listed in
+// dispatch/entry_points.h (layer_<Name>), defined across the layer's .cpp files.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include "dispatch/entry_points.h"
+
+namespace pom {
+
+#define POM_DECLARE(name, ...) extern PFN_vk##name const layer_##name;
+POM_INSTANCE_ENTRY_POINTS(POM_DECLARE)
+POM_DEVICE_ENTRY_POINTS(POM_DECLARE)
+#undef POM_DECLARE
+
+// True when the layer captures command buffers (capture or pomegranate mode).
+bool capturing();
+
+}  // namespace pom

@@ -1,0 +1,109 @@
+// The loader interface of VK_LAYER_POMEGRANATE_sort_everywhere: interface negotiation and
+// vkGetInstanceProcAddr / vkGetDeviceProcAddr. These three are the only exported symbols
+// (see exports.map).
+#include <vulkan/vk_layer.h>
+#include <vulkan/vulkan.h>
+
+#include <cstring>
+
+#include "commands.gen.h"
+#include "common/settings.h"
+#include "entry_points.h"
+#include "layer_state.h"
+
+namespace pom {
+namespace {
+
+enum Intercept { ALWAYS, CAPTURE };
+
+struct EntryPoint {
+  const char* name;
+  PFN_vkVoidFunction function;
+  Intercept intercept;
+};
+
+const EntryPoint kInstanceEntryPoints[] = {
+#define POM_ENTRY(name, intercept) {"vk" #name, reinterpret_cast<PFN_vkVoidFunction>(layer_##name), intercept},
+    POM_INSTANCE_ENTRY_POINTS(POM_ENTRY)
+#undef POM_ENTRY
+};
+
+const EntryPoint kDeviceEntryPoints[] = {
+#define POM_ENTRY(name, intercept) {"vk" #name, reinterpret_cast<PFN_vkVoidFunction>(layer_##name), intercept},
+    POM_DEVICE_ENTRY_POINTS(POM_ENTRY)
+#undef POM_ENTRY
+#define POM_ALIAS(name, alias) {alias, reinterpret_cast<PFN_vkVoidFunction>(layer_##name), CAPTURE},
+    POM_DEVICE_ENTRY_POINT_ALIASES(POM_ALIAS)
+#undef POM_ALIAS
+};
+
+template <size_t N>
+PFN_vkVoidFunction lookup(const EntryPoint (&table)[N], const char* name) {
+  for (const EntryPoint& e : table) {
+    if (std::strcmp(e.name, name) == 0) return (e.intercept == ALWAYS || capturing()) ? e.function : nullptr;
+  }
+  return nullptr;
+}
+
+// The layer's implementation of a device-level function, or nullptr.
+PFN_vkVoidFunction device_function(const char* name) {
+  if (PFN_vkVoidFunction f = lookup(kDeviceEntryPoints, name)) return f;
+  if (capturing() && std::strncmp(name, "vkCmd", 5) == 0) return captured_command_entry_point(name);
+  return nullptr;
+}
+
+}  // namespace
+
+bool capturing() { return settings().mode != Mode::passthrough; }
+
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddrImpl(VkDevice device, const char* name) {
+  DeviceState* state = device ? find_device(dispatch_key(device)) : nullptr;
+  if (!state) return nullptr;
+  PFN_vkVoidFunction next = state->dispatch.GetDeviceProcAddr(device, name);
+  // Only functions the device really has: an extension that is not enabled stays absent.
+  if (!next) return nullptr;
+  if (PFN_vkVoidFunction own = device_function(name)) return own;
+  if (capturing() && std::strncmp(name, "vkCmd", 5) == 0) {
+    log_once(LogLevel::warn, std::string("uncaptured:") + name,
+             "%s is not captured by the layer; it is forwarded to the driver and bypasses replay", name);
+  }
+  return next;
+}
+
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetInstanceProcAddrImpl(VkInstance instance, const char* name) {
+  if (PFN_vkVoidFunction own = lookup(kInstanceEntryPoints, name)) return own;
+  if (PFN_vkVoidFunction own = device_function(name)) return own;
+  InstanceState* state = instance ? find_instance(dispatch_key(instance)) : nullptr;
+  if (!state) return nullptr;
+  return state->dispatch.GetInstanceProcAddr(instance, name);
+}
+
+PFN_vkGetInstanceProcAddr const layer_GetInstanceProcAddr = &GetInstanceProcAddrImpl;
+PFN_vkGetDeviceProcAddr const layer_GetDeviceProcAddr = &GetDeviceProcAddrImpl;
+
+}  // namespace pom
+
+extern "C" {
+
+__attribute__((visibility("default"))) VKAPI_ATTR VkResult VKAPI_CALL
+vkNegotiateLoaderLayerInterfaceVersion(VkNegotiateLayerInterface* interface) {
+  if (!interface || interface->sType != LAYER_NEGOTIATE_INTERFACE_STRUCT) return VK_ERROR_INITIALIZATION_FAILED;
+  if (interface->loaderLayerInterfaceVersion < 2) return VK_ERROR_INITIALIZATION_FAILED;
+  interface->loaderLayerInterfaceVersion = 2;
+  interface->pfnGetInstanceProcAddr = pom::layer_GetInstanceProcAddr;
+  interface->pfnGetDeviceProcAddr = pom::layer_GetDeviceProcAddr;
+  interface->pfnGetPhysicalDeviceProcAddr = nullptr;
+  return VK_SUCCESS;
+}
+
+__attribute__((visibility("default"))) VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL
+vkGetInstanceProcAddr(VkInstance instance, const char* name) {
+  return pom::layer_GetInstanceProcAddr(instance, name);
+}
+
+__attribute__((visibility("default"))) VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL
+vkGetDeviceProcAddr(VkDevice device, const char* name) {
+  return pom::layer_GetDeviceProcAddr(device, name);
+}
+
+}  // extern "C"

@@ -1,0 +1,84 @@
+// Per-instance, per-device and per-command-buffer state of the layer, and the
+// thread-safe maps that find it: instances and devices by dispatch key (the loader's
+// dispatch table pointer stored in the first word of every dispatchable handle),
+// command buffers by handle.
+#pragma once
+
+#include <vulkan/vk_layer.h>
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <mutex>
+#include <shared_mutex>
+#include <unordered_map>
+#include <unordered_set>
+#include <vector>
+
+#include "capture/command_recorder.h"
+#include "capture/submit_tracker.h"
+#include "dispatch/dispatch_tables.h"
+
+namespace pom {
+
+using DispatchKey = void*;
+
+template <typename Handle>
+DispatchKey dispatch_key(Handle handle) {
+  return *reinterpret_cast<DispatchKey*>(handle);
+}
+
+struct InstanceState {
+  VkInstance handle = VK_NULL_HANDLE;
+  InstanceDispatch dispatch;
+};
+
+enum class RecordingState { initial, recording, executable, invalid };
+
+struct CommandBufferState {
+  VkCommandBuffer handle = VK_NULL_HANDLE;
+  VkCommandPool pool = VK_NULL_HANDLE;
+  VkCommandBufferLevel level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  VkCommandBufferUsageFlags usage = 0;
+  RecordingState state = RecordingState::initial;
+  CommandRecorder recorder;
+};
+
+// What vkCmdPushDescriptorSetWithTemplateKHR needs to know to copy its data.
+struct DescriptorTemplateState {
+  VkDescriptorUpdateTemplateType type = VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_DESCRIPTOR_SET;
+  std::vector<VkDescriptorUpdateTemplateEntry> entries;
+};
+
+struct DeviceState {
+  VkDevice handle = VK_NULL_HANDLE;
+  VkPhysicalDevice physical_device = VK_NULL_HANDLE;
+  InstanceState* instance = nullptr;
+  DeviceDispatch dispatch;
+  PFN_vkSetDeviceLoaderData set_loader_data = nullptr;
+
+  std::mutex queue_mutex;
+  std::unordered_map<VkQueue, uint32_t> queue_families;  // queue -> family index
+
+  std::mutex pool_mutex;
+  std::unordered_map<VkCommandPool, std::unordered_set<VkCommandBuffer>> pool_buffers;
+
+  std::shared_mutex template_mutex;
+  std::unordered_map<VkDescriptorUpdateTemplate, DescriptorTemplateState> templates;
+
+  SubmitTracker submits;
+};
+
+// Registries. Lookups return nullptr for unknown handles.
+void register_instance(std::unique_ptr<InstanceState> state);
+InstanceState* find_instance(DispatchKey key);
+std::unique_ptr<InstanceState> unregister_instance(DispatchKey key);
+
+void register_device(std::unique_ptr<DeviceState> state);
+DeviceState* find_device(DispatchKey key);
+std::unique_ptr<DeviceState> unregister_device(DispatchKey key);
+
+void register_command_buffer(std::unique_ptr<CommandBufferState> state);
+CommandBufferState* find_command_buffer(VkCommandBuffer cb);
+void unregister_command_buffer(VkCommandBuffer cb);
+
+}  // namespace pom

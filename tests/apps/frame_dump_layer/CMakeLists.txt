@@ -1,0 +1,20 @@
+# VK_LAYER_POMEGRANATE_TEST_frame_dump: a test-only layer that writes presented frames
+# to PNG files (vkcube has no screenshot option). Its manifest is generated into a
+# directory of its own in the build tree, so VK_ADD_LAYER_PATH can name exactly it.
+find_package(PNG REQUIRED)
+
+add_library(VkLayer_pomegranate_test_frame_dump MODULE frame_dump_layer.cpp)
+target_link_libraries(VkLayer_pomegranate_test_frame_dump PRIVATE Vulkan::Headers PNG::PNG Threads::Threads)
+# Only vkNegotiateLoaderLayerInterfaceVersion is exported; everything else is reached
+# through the pointers it hands the loader.
+set_target_properties(VkLayer_pomegranate_test_frame_dump PROPERTIES
+  CXX_VISIBILITY_PRESET hidden
+  VISIBILITY_INLINES_HIDDEN ON)
+target_link_options(VkLayer_pomegranate_test_frame_dump PRIVATE "LINKER:--no-undefined")
+
+set(POM_FRAME_DUMP_MANIFEST_DIR "${CMAKE_CURRENT_BINARY_DIR}/manifest" PARENT_SCOPE)
+set(POM_FRAME_DUMP_LIBRARY_PATH "$<TARGET_FILE:VkLayer_pomegranate_test_frame_dump>")
+configure_file(VkLayer_pomegranate_test_frame_dump.json.in
+               "${CMAKE_CURRENT_BINARY_DIR}/VkLayer_pomegranate_test_frame_dump.json.tmp" @ONLY)
+file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/manifest/VkLayer_pomegranate_test_frame_dump.json"
+     INPUT "${CMAKE_CURRENT_BINARY_DIR}/VkLayer_pomegranate_test_frame_dump.json.tmp")

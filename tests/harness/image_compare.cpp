@@ -1,0 +1,208 @@
+// Image comparison and PNG artifacts for native-vs-layer scene runs.
+#include "image_compare.h"
+
+#include "check.h"
+
+#include <png.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace pom::harness {
+
+namespace {
+
+bool is_bgra(VkFormat format) { return format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB; }
+
+// The image as RGBA bytes for a PNG (BGRA formats are swizzled).
+std::vector<uint8_t> to_png_rgba(const ColorImage& image) {
+  std::vector<uint8_t> rgba = image.texels;
+  if (is_bgra(image.format))
+    for (size_t i = 0; i + 3 < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
+  return rgba;
+}
+
+// Per-channel |native - layer| times 32, opaque, so one-LSB differences are visible; a
+// difference in alpha alone shows as magenta.
+std::vector<uint8_t> amplified_difference(const ColorImage& native, const ColorImage& layer) {
+  const std::vector<uint8_t> a = to_png_rgba(native);
+  const std::vector<uint8_t> b = to_png_rgba(layer);
+  std::vector<uint8_t> diff(a.size());
+  for (size_t i = 0; i + 3 < a.size(); i += 4) {
+    int channel[4];
+    for (int c = 0; c < 4; ++c) channel[c] = std::min(255, 32 * std::abs(int(a[i + c]) - int(b[i + c])));
+    const bool alpha_only = channel[0] == 0 && channel[1] == 0 && channel[2] == 0 && channel[3] != 0;
+    diff[i + 0] = uint8_t(alpha_only ? channel[3] : channel[0]);
+    diff[i + 1] = uint8_t(alpha_only ? 0 : channel[1]);
+    diff[i + 2] = uint8_t(alpha_only ? channel[3] : channel[2]);
+    diff[i + 3] = 255;
+  }
+  return diff;
+}
+
+std::vector<uint8_t> depth_picture(const DepthStencilImage& image) {
+  std::vector<uint8_t> rgba(size_t(image.width) * image.height * 4, 255);
+  for (size_t i = 0; i < size_t(image.width) * image.height; ++i) {
+    const float depth = image.depth.empty() ? 0.0f : image.depth[i];
+    const uint8_t grey = uint8_t(std::lround(std::clamp(depth, 0.0f, 1.0f) * 255.0f));
+    rgba[i * 4 + 0] = grey;
+    rgba[i * 4 + 1] = image.stencil.empty() ? grey : image.stencil[i];  // stencil shows in green
+    rgba[i * 4 + 2] = grey;
+  }
+  return rgba;
+}
+
+void write_artifacts(const std::string& directory, const SceneOutput& native, const SceneOutput& layer,
+                     const OutputComparison& comparison) {
+  std::filesystem::create_directories(directory);
+  const bool single = comparison.colors.size() == 1;
+  for (size_t i = 0; i < comparison.colors.size(); ++i) {
+    if (comparison.colors[i].identical() && !single) continue;
+    const ColorImage& a = native.colors[i];
+    const ColorImage& b = layer.colors[i];
+    const std::string suffix = single ? "" : "_" + a.label;
+    write_png_rgba(directory + "/native" + suffix + ".png", a.width, a.height, to_png_rgba(a));
+    write_png_rgba(directory + "/layer" + suffix + ".png", b.width, b.height, to_png_rgba(b));
+    if (!comparison.colors[i].shape_mismatch)
+      write_png_rgba(directory + "/diff" + suffix + ".png", a.width, a.height, amplified_difference(a, b));
+  }
+  if (comparison.depth_stencil && !comparison.depth_stencil->identical() && native.depth_stencil &&
+      layer.depth_stencil) {
+    const DepthStencilImage& a = *native.depth_stencil;
+    const DepthStencilImage& b = *layer.depth_stencil;
+    write_png_rgba(directory + "/native_depth.png", a.width, a.height, depth_picture(a));
+    write_png_rgba(directory + "/layer_depth.png", b.width, b.height, depth_picture(b));
+  }
+}
+
+}  // namespace
+
+std::string ColorDifference::describe() const {
+  std::ostringstream text;
+  text << "colour '" << label << "': ";
+  if (shape_mismatch) return text.str() + "images differ in size or format";
+  text << exact_pixels << "/" << pixel_count << " pixels exact (fraction " << exact_fraction << "), "
+       << pixels_over_one_lsb << " differ by more than 1/255, max channel difference (" << max_channel_difference[0]
+       << "," << max_channel_difference[1] << "," << max_channel_difference[2] << "," << max_channel_difference[3]
+       << ")";
+  return text.str();
+}
+
+ColorDifference compare_images(const ColorImage& native, const ColorImage& layer) {
+  ColorDifference result;
+  result.label = native.label;
+  if (native.width != layer.width || native.height != layer.height || native.format != layer.format ||
+      native.texels.size() != layer.texels.size()) {
+    result.shape_mismatch = true;
+    return result;
+  }
+  result.pixel_count = size_t(native.width) * native.height;
+  for (size_t p = 0; p < result.pixel_count; ++p) {
+    bool exact = true;
+    bool over_one = false;
+    for (int c = 0; c < 4; ++c) {
+      const int difference = std::abs(int(native.texels[p * 4 + c]) - int(layer.texels[p * 4 + c]));
+      exact = exact && difference == 0;
+      over_one = over_one || difference > 1;
+      result.max_channel_difference[c] = std::max(result.max_channel_difference[c], difference);
+    }
+    result.exact_pixels += exact ? 1 : 0;
+    result.pixels_over_one_lsb += over_one ? 1 : 0;
+  }
+  result.exact_fraction = result.pixel_count ? double(result.exact_pixels) / double(result.pixel_count) : 1.0;
+  return result;
+}
+
+std::string DepthStencilDifference::describe() const {
+  if (shape_mismatch) return "depth/stencil: images differ in size, format or aspects";
+  std::ostringstream text;
+  text << "depth/stencil: " << depth_differences << "/" << pixel_count << " depth values differ (max "
+       << max_depth_difference << "), " << stencil_differences << " stencil values differ";
+  return text.str();
+}
+
+DepthStencilDifference compare_depth_stencil(const DepthStencilImage& native, const DepthStencilImage& layer) {
+  DepthStencilDifference result;
+  if (native.width != layer.width || native.height != layer.height || native.format != layer.format ||
+      native.depth_bits.size() != layer.depth_bits.size() || native.stencil.size() != layer.stencil.size()) {
+    result.shape_mismatch = true;
+    return result;
+  }
+  result.pixel_count = size_t(native.width) * native.height;
+  for (size_t i = 0; i < native.depth_bits.size(); ++i) {
+    if (native.depth_bits[i] == layer.depth_bits[i]) continue;
+    ++result.depth_differences;
+    result.max_depth_difference =
+        std::max(result.max_depth_difference, std::fabs(double(native.depth[i]) - double(layer.depth[i])));
+  }
+  for (size_t i = 0; i < native.stencil.size(); ++i)
+    result.stencil_differences += native.stencil[i] != layer.stencil[i] ? 1 : 0;
+  return result;
+}
+
+bool OutputComparison::identical() const {
+  if (!structure_error.empty()) return false;
+  for (const ColorDifference& color : colors)
+    if (!color.identical()) return false;
+  return !depth_stencil || depth_stencil->identical();
+}
+
+std::string OutputComparison::report() const {
+  std::string text;
+  if (!structure_error.empty()) text += structure_error + "\n";
+  for (const ColorDifference& color : colors) text += color.describe() + "\n";
+  if (depth_stencil) text += depth_stencil->describe() + "\n";
+  if (!artifact_directory.empty()) text += "images written to " + artifact_directory + "\n";
+  return text;
+}
+
+OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& layer, const std::string& test_name) {
+  OutputComparison result;
+  if (native.colors.size() != layer.colors.size() ||
+      native.depth_stencil.has_value() != layer.depth_stencil.has_value()) {
+    result.structure_error = "the two runs returned different sets of images";
+    return result;
+  }
+  for (size_t i = 0; i < native.colors.size(); ++i) result.colors.push_back(compare_images(native.colors[i], layer.colors[i]));
+  if (native.depth_stencil) result.depth_stencil = compare_depth_stencil(*native.depth_stencil, *layer.depth_stencil);
+  if (!result.identical()) {
+    result.artifact_directory = artifact_directory_for(test_name);
+    write_artifacts(result.artifact_directory, native, layer, result);
+  }
+  return result;
+}
+
+std::string artifact_directory_for(const std::string& test_name) {
+  const char* root = std::getenv("POMEGRANATE_TEST_ARTIFACTS");
+  std::string name = test_name;
+  std::replace(name.begin(), name.end(), '/', '_');
+  return std::string(root != nullptr && root[0] != '\0' ? root : "build/test-artifacts") + "/" + name;
+}
+
+void write_png_rgba(const std::string& path, uint32_t width, uint32_t height, const std::vector<uint8_t>& rgba) {
+  POM_CHECK(rgba.size() == size_t(width) * height * 4, "PNG data size does not match its dimensions");
+  FILE* file = std::fopen(path.c_str(), "wb");
+  POM_CHECK(file != nullptr, "cannot open " + path + " for writing");
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_infop info = png ? png_create_info_struct(png) : nullptr;
+  if (png == nullptr || info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    std::fclose(file);
+    throw_harness_failure("libpng failed writing " + path, __FILE__, __LINE__);
+  }
+  png_init_io(png, file);
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  for (uint32_t y = 0; y < height; ++y)
+    png_write_row(png, const_cast<png_bytep>(&rgba[size_t(y) * width * 4]));
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  std::fclose(file);
+}
+
+}  // namespace pom::harness

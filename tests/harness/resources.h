@@ -1,0 +1,74 @@
+// Resource helpers for scenes: host-visible buffers with upload, 2D colour/depth images with
+// views, mipmapped textures uploaded from CPU data, samplers and shader modules. Every object
+// is registered with the GpuContext, which destroys it at teardown.
+#pragma once
+
+#include "gpu_context.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace pom::harness {
+
+struct Buffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;  // persistently mapped (host-visible, coherent)
+};
+
+// A buffer of `size` bytes in host-visible coherent memory, mapped and zero-filled.
+Buffer create_buffer(GpuContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage);
+// A buffer holding a copy of `bytes`.
+Buffer create_buffer_with_data(GpuContext& ctx, VkBufferUsageFlags usage, const void* bytes,
+                               VkDeviceSize size);
+template <typename T>
+Buffer create_buffer_from(GpuContext& ctx, VkBufferUsageFlags usage, const std::vector<T>& items) {
+  return create_buffer_with_data(ctx, usage, items.data(), sizeof(T) * items.size());
+}
+
+struct Image {
+  VkImage image = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;  // all mips, the aspects of `aspect` (depth+stencil views both)
+  VkFormat format = VK_FORMAT_UNDEFINED;
+  uint32_t width = 0;
+  uint32_t height = 0;
+  uint32_t mip_levels = 1;
+  VkImageAspectFlags aspect = 0;
+};
+
+bool is_depth_format(VkFormat format);
+bool has_stencil(VkFormat format);
+VkImageAspectFlags aspect_of(VkFormat format);
+
+// Generic 2D image; the view covers every mip level and the format's aspects.
+Image create_image(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
+                   uint32_t mip_levels, VkImageUsageFlags usage);
+// Colour target usable as attachment, sampled image, and copy source/destination.
+Image create_color_target(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height);
+// Depth (or depth/stencil) attachment that can also be copied out for comparison.
+Image create_depth_target(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height);
+
+// Sampled texture whose mip levels come from the CPU: levels[i] holds the tightly packed texels
+// of level i (width>>i by height>>i, at least 1). Left in SHADER_READ_ONLY_OPTIMAL.
+Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
+                     const std::vector<std::vector<uint8_t>>& levels);
+
+struct SamplerDesc {
+  VkFilter mag_filter = VK_FILTER_LINEAR;
+  VkFilter min_filter = VK_FILTER_LINEAR;
+  VkSamplerMipmapMode mipmap_mode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  VkSamplerAddressMode address_mode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
+  float max_lod = VK_LOD_CLAMP_NONE;
+};
+VkSampler create_sampler(GpuContext& ctx, const SamplerDesc& desc);
+
+// Shader module from a SPIR-V array produced by pomegranate_compile_shaders.
+VkShaderModule create_shader(GpuContext& ctx, const uint32_t* code, size_t size_bytes);
+template <size_t N>
+VkShaderModule create_shader(GpuContext& ctx, const uint32_t (&code)[N]) {
+  return create_shader(ctx, code, sizeof(code));
+}
+
+}  // namespace pom::harness
