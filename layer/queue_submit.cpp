@@ -50,6 +50,7 @@ VkResult record_replay(const QueueContext& q, VkCommandBuffer app_cb, VkCommandB
     return r;
   }
   if (s->usage & VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT) s->state = RecordingState::invalid;
+  POM_LOG_DEBUG("replayed %zu commands of command buffer %p", s->recorder.count(), static_cast<void*>(app_cb));
   return VK_SUCCESS;
 }
 
