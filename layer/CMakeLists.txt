@@ -12,8 +12,9 @@ add_custom_command(
   COMMENT "Generating command capture from vk.xml"
   VERBATIM)
 
-add_library(VkLayer_pomegranate MODULE
-  layer_main.cpp
+# Everything but the exported entry points, as a static library so that unit tests can
+# exercise capture, the arena and the registries without going through the loader.
+add_library(pom_layer_core STATIC
   layer_state.cpp
   instance.cpp
   device.cpp
@@ -25,9 +26,13 @@ add_library(VkLayer_pomegranate MODULE
   capture/special_commands.cpp
   capture/submit_tracker.cpp
   "${GEN_DIR}/commands.gen.cpp")
-target_include_directories(VkLayer_pomegranate PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
-target_compile_definitions(VkLayer_pomegranate PRIVATE VK_NO_PROTOTYPES)
-target_link_libraries(VkLayer_pomegranate PRIVATE pom_runtime Vulkan::Headers)
+target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
+target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(pom_layer_core PUBLIC pom_runtime Vulkan::Headers)
+set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+add_library(VkLayer_pomegranate MODULE layer_main.cpp)
+target_link_libraries(VkLayer_pomegranate PRIVATE pom_layer_core)
 set_target_properties(VkLayer_pomegranate PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON

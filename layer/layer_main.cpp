@@ -54,8 +54,6 @@ PFN_vkVoidFunction device_function(const char* name) {
 
 }  // namespace
 
-bool capturing() { return settings().mode != Mode::passthrough; }
-
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddrImpl(VkDevice device, const char* name) {
   DeviceState* state = device ? find_device(dispatch_key(device)) : nullptr;
   if (!state) return nullptr;

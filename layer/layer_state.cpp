@@ -1,6 +1,9 @@
 // The registries of layer_state.h.
 #include "layer_state.h"
 
+#include "common/settings.h"
+#include "entry_points.h"
+
 namespace pom {
 namespace {
 
@@ -45,6 +48,8 @@ Registry<VkCommandBuffer, CommandBufferState>& command_buffers() {
 }
 
 }  // namespace
+
+bool capturing() { return settings().mode != Mode::passthrough; }
 
 void register_instance(std::unique_ptr<InstanceState> state) {
   DispatchKey key = dispatch_key(state->handle);

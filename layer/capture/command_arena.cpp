@@ -10,7 +10,9 @@ void* CommandArena::allocate(size_t size, size_t align) {
   if (failed_) return nullptr;
   if (!blocks_.empty()) {
     Block& b = blocks_.back();
-    size_t start = (b.used + align - 1) & ~(align - 1);
+    // Align the address, not the offset: blocks themselves are only 16-byte aligned.
+    uintptr_t base = reinterpret_cast<uintptr_t>(b.data.get());
+    size_t start = ((base + b.used + align - 1) & ~uintptr_t(align - 1)) - base;
     if (start + size <= b.size) {
       b.used = start + size;
       return b.data.get() + start;
@@ -19,6 +21,14 @@ void* CommandArena::allocate(size_t size, size_t align) {
   // Blocks double so that a huge command buffer needs few of them.
   size_t want = blocks_.empty() ? kFirstBlockSize : blocks_.back().size * 2;
   want = std::max(want, size + align);
+  if (limit_ != 0) {
+    size_t held = 0;
+    for (const Block& b : blocks_) held += b.size;
+    if (held + want > limit_) {
+      failed_ = true;
+      return nullptr;
+    }
+  }
   Block block;
   block.data.reset(new (std::nothrow) uint8_t[want]);
   if (!block.data) {

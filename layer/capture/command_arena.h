@@ -51,6 +51,8 @@ class CommandArena {
   const char* copy_string(const char* src);
 
   void reset();
+  // Caps the bytes the arena may hold (0: no cap). Lets tests exercise allocation failure.
+  void set_limit(size_t max_bytes) { limit_ = max_bytes; }
   void release() {
     blocks_.clear();
     failed_ = false;
@@ -66,6 +68,7 @@ class CommandArena {
   };
   static constexpr size_t kFirstBlockSize = 16 * 1024;
   std::vector<Block> blocks_;
+  size_t limit_ = 0;
   bool failed_ = false;
 };
 

@@ -96,31 +96,34 @@ show_layer_messages() {
   grep '^pomegranate:' "$logfile" | head -20 | sed 's/^/    /'
 }
 
-# compare_frame IMAGE_TOOL NAME NATIVE_IMAGE LAYER_IMAGE WORK_DIR ARTIFACT_DIR: converts
-# both images to alpha-free PNGs and compares them exactly; on a difference, keeps the
-# native, layer and diff PNGs in ARTIFACT_DIR. Returns 0 identical, 1 otherwise.
+# compare_frame IMAGE_TOOL NAME IMAGE_A IMAGE_B WORK_DIR ARTIFACT_DIR [LABEL_A LABEL_B]:
+# converts both images to alpha-free PNGs and compares them exactly; on a difference,
+# keeps the two PNGs and a diff PNG in ARTIFACT_DIR. The labels (default native and
+# layer) name the runs in messages and file names. Returns 0 identical, 1 otherwise.
 compare_frame() {
-  local tool="$1" name="$2" native_image="$3" layer_image="$4" work_dir="$5" artifact_dir="$6"
-  local native_png="$work_dir/${name}_native.png" layer_png="$work_dir/${name}_layer.png"
+  local tool="$1" name="$2" image_a="$3" image_b="$4" work_dir="$5" artifact_dir="$6"
+  local label_a="${7:-native}" label_b="${8:-layer}"
+  local png_a="$work_dir/${name}_${label_a}.png" png_b="$work_dir/${name}_${label_b}.png"
   local diff_png="$work_dir/${name}_diff.png" missing=0 verdict status
-  [ -f "$native_image" ] || { log "$name: FAIL: native run produced no image $native_image"; missing=1; }
-  [ -f "$layer_image" ] || { log "$name: FAIL: layer run produced no image $layer_image"; missing=1; }
+  [ -f "$image_a" ] || { log "$name: FAIL: $label_a run produced no image $image_a"; missing=1; }
+  [ -f "$image_b" ] || { log "$name: FAIL: $label_b run produced no image $image_b"; missing=1; }
   [ "$missing" -eq 0 ] || return 1
-  "$tool" convert "$native_image" "$native_png" || { log "$name: FAIL: cannot convert $native_image"; return 1; }
-  "$tool" convert "$layer_image" "$layer_png" || { log "$name: FAIL: cannot convert $layer_image"; return 1; }
+  "$tool" convert "$image_a" "$png_a" || { log "$name: FAIL: cannot convert $image_a"; return 1; }
+  "$tool" convert "$image_b" "$png_b" || { log "$name: FAIL: cannot convert $image_b"; return 1; }
+  rm -f "$diff_png"
   set +e
-  verdict="$("$tool" compare "$native_png" "$layer_png" "$diff_png")"
+  verdict="$("$tool" compare "$png_a" "$png_b" "$diff_png")"
   status=$?
   set -e
   if [ "$status" -eq 0 ]; then
     log "$name: $verdict"
     return 0
   fi
-  log "$name: FAIL: $verdict"
+  log "$name: FAIL ($label_a vs $label_b): $verdict"
   mkdir -p "$artifact_dir"
-  cp "$native_png" "$layer_png" "$artifact_dir/"
+  cp "$png_a" "$png_b" "$artifact_dir/"
   [ -f "$diff_png" ] && cp "$diff_png" "$artifact_dir/"
-  log "$name: kept native/layer/diff PNGs in $artifact_dir"
+  log "$name: kept $label_a/$label_b/diff PNGs in $artifact_dir"
   return 1
 }
 

@@ -3,6 +3,7 @@
 // lets each scene file show only what its scenes test.
 #pragma once
 
+#include "check.h"
 #include "commands.h"
 #include "gpu_context.h"
 #include "pipeline.h"

@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# One gfxreconstruct trace test: replays the trace natively and through the layer under
+# test on the fixture's Xvfb, takes gfxrecon-replay screenshots of the chosen frames in
+# both, and requires every pair to be identical (RGB, alpha dropped). On a difference
+# or failure, the native/layer/diff PNGs and the logs are kept in --artifact-dir.
+#
+#   run_trace_test.sh --trace FILE --frames 1,10,20 --layers LAYER[:LAYER...]
+#                     --layer-path DIR[:DIR...] --image-tool PATH --xvfb-state DIR
+#                     --work-dir DIR --artifact-dir DIR --timeout SECONDS
+set -euo pipefail
+
+POM_LOG_TAG="trace_test"
+# shellcheck source=apps_common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/apps_common.sh"
+
+trace="" frames="" layers="" layer_path="" image_tool="" xvfb_state="" work_dir="" artifact_dir="" timeout_s=""
+while [ $# -gt 0 ]; do
+  [ $# -ge 2 ] || die "option $1 needs a value"
+  case "$1" in
+    --trace) trace="$2" ;;
+    --frames) frames="$2" ;;
+    --layers) layers="$2" ;;
+    --layer-path) layer_path="$2" ;;
+    --image-tool) image_tool="$2" ;;
+    --xvfb-state) xvfb_state="$2" ;;
+    --work-dir) work_dir="$2" ;;
+    --artifact-dir) artifact_dir="$2" ;;
+    --timeout) timeout_s="$2" ;;
+    *) die "unknown option $1" ;;
+  esac
+  shift 2
+done
+for required in trace frames layers layer_path image_tool xvfb_state work_dir artifact_dir timeout_s; do
+  [ -n "${!required}" ] || die "--${required//_/-} is required"
+done
+[[ "$frames" =~ ^[0-9]+(,[0-9]+)*$ ]] || die "--frames must be a comma-separated list of frame numbers, got '$frames'"
+[ -r "$trace" ] || die "trace $trace not found or unreadable (set POMEGRANATE_TRACES_DIR when configuring)"
+[ -x "$image_tool" ] || die "image tool $image_tool not built (build target pom_image_compare)"
+require_command gfxrecon-replay "Debian package gfxreconstruct"
+require_command timeout "Debian package coreutils"
+
+use_fixture_display "$xvfb_state"
+ensure_runtime_dir
+POM_LOG_TAG="trace_test[$(basename "$trace" .gfxr)]"
+
+rm -rf "$work_dir" "$artifact_dir"
+mkdir -p "$work_dir/native" "$work_dir/layer"
+native_log="$work_dir/native.log"
+layer_log="$work_dir/layer.log"
+log "trace $trace, frames $frames, display $DISPLAY, layers $layers"
+
+# replay DIR LOG: one gfxrecon-replay run with screenshots into DIR. The loader's info
+# messages go to the log so the layer checks below can read them.
+replay() {
+  local out_dir="$1" logfile="$2" label="$3"
+  run_timed "$label replay" "$timeout_s" "$logfile" \
+    env VK_LOADER_DEBUG=error,warn,info \
+    gfxrecon-replay --screenshots "$frames" --screenshot-dir "$out_dir" "$trace"
+}
+
+failed=0
+# Native: no explicit layers at all, whatever the caller's environment says.
+(
+  unset VK_INSTANCE_LAYERS VK_ADD_LAYER_PATH VK_LAYER_PATH VK_LOADER_LAYERS_ENABLE
+  replay "$work_dir/native" "$native_log" native
+  echo "$RUN_STATUS $RUN_SECONDS" >"$work_dir/native.status"
+)
+read -r native_status native_seconds <"$work_dir/native.status"
+(
+  export VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS="$layers"
+  replay "$work_dir/layer" "$layer_log" layer
+  echo "$RUN_STATUS $RUN_SECONDS" >"$work_dir/layer.status"
+)
+read -r layer_status layer_seconds <"$work_dir/layer.status"
+show_layer_messages "$layer_log"
+
+[ "$native_status" -eq 0 ] || { log "FAIL: native replay exited with $native_status"; failed=1; }
+[ "$layer_status" -eq 0 ] || { log "FAIL: layer replay exited with $layer_status"; failed=1; }
+check_no_layer_inserted "$native_log" "VK_LAYER_POMEGRANATE" || failed=1
+IFS=':' read -r -a layer_list <<<"$layers"
+check_layers_inserted "$layer_log" "${layer_list[@]}" || failed=1
+# gfxrecon-replay exits 0 even when replayed calls return errors the capture did not
+# have; those lines mean the replay diverged.
+for logfile in "$native_log" "$layer_log"; do
+  if grep -E '^\[gfxrecon\] (ERROR|FATAL)' "$logfile" >/dev/null; then
+    log "FAIL: gfxrecon-replay reported errors in $logfile:"
+    grep -E '^\[gfxrecon\] (ERROR|FATAL)' "$logfile" | head -5 | sed 's/^/    /'
+    failed=1
+  fi
+done
+
+IFS=',' read -r -a frame_list <<<"$frames"
+for frame in "${frame_list[@]}"; do
+  compare_frame "$image_tool" "frame_$frame" \
+    "$work_dir/native/screenshot_frame_$frame.bmp" "$work_dir/layer/screenshot_frame_$frame.bmp" \
+    "$work_dir" "$artifact_dir" || failed=1
+done
+
+log "timings: native ${native_seconds}s, layer ${layer_seconds}s"
+if [ "$failed" -ne 0 ]; then
+  keep_logs "$artifact_dir" "$native_log" "$layer_log"
+  log "FAILED"
+  exit 1
+fi
+rm -rf "$work_dir/native" "$work_dir/layer" "$work_dir"/*.png  # images are large; keep the logs
+log "PASSED: ${#frame_list[@]} frame(s) identical"
