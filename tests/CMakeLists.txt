@@ -12,6 +12,7 @@ set(POMEGRANATE_TEST_ENV
   "POMEGRANATE_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
 
 add_subdirectory(unit)
+add_subdirectory(layer)
 add_subdirectory(harness)
 add_subdirectory(scenes)
 add_subdirectory(apps)

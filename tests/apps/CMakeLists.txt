@@ -1,5 +1,141 @@
-# placeholder during development
+# Real-application tests: gfxreconstruct trace replays and vkcube, each run natively and
+# through VK_LAYER_POMEGRANATE_sort_everywhere on one shared Xvfb, with the chosen frames
+# required to be identical. All carry the CTest label `apps` (run them alone with
+# `ctest -L apps`); POMEGRANATE_APP_TESTS=OFF leaves them out.
+#
+# Also builds the two helpers these tests need: the test-only frame-dump layer (vkcube
+# has no screenshot option) and pom_image_compare (BMP/PNG to alpha-free PNG, exact
+# comparison, diff image).
+option(POMEGRANATE_APP_TESTS "Register the vkcube and gfxreconstruct trace tests (need Xvfb)" ON)
+set(POMEGRANATE_TRACES_DIR "${CMAKE_SOURCE_DIR}/../shared/traces" CACHE PATH
+    "Directory holding the gfxreconstruct traces (*.gfxr) replayed by the application tests")
+set(POMEGRANATE_APPS_RUN_TIMEOUT 120 CACHE STRING
+    "Seconds one application run (a replay or a vkcube run) may take before it counts as hung")
+
 find_package(PNG REQUIRED)
+
 add_subdirectory(frame_dump_layer)
+
 add_executable(pom_image_compare image_compare/pom_image_compare.cpp)
 target_link_libraries(pom_image_compare PRIVATE PNG::PNG)
+
+# Everything the application tests load or run, for `--target pom_apps_test_deps`.
+add_custom_target(pom_apps_test_deps)
+add_dependencies(pom_apps_test_deps VkLayer_pomegranate VkLayer_pomegranate_test_frame_dump pom_image_compare)
+
+if(NOT POMEGRANATE_APP_TESTS)
+  return()
+endif()
+
+find_program(POM_BASH bash REQUIRED)
+find_program(POM_XVFB Xvfb)
+find_program(POM_GFXRECON_REPLAY gfxrecon-replay)
+find_program(POM_VKCUBE vkcube)
+if(NOT POM_XVFB)
+  message(WARNING "Xvfb not found (Debian package xvfb): application tests not registered")
+  return()
+endif()
+
+set(POM_APPS_LAYER "VK_LAYER_POMEGRANATE_sort_everywhere")
+set(POM_APPS_LAYER_PATH "${CMAKE_BINARY_DIR}/icd_json")
+set(POM_APPS_IMAGE_TOOL "$<TARGET_FILE:pom_image_compare>")
+set(POM_APPS_XVFB_STATE "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
+set(POM_APPS_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
+set(POM_APPS_ARTIFACTS "${CMAKE_BINARY_DIR}/test-artifacts/apps")
+# A test runs two application runs plus conversions; CTest's limit is the backstop
+# behind each run's own `timeout`.
+math(EXPR POM_APPS_TEST_TIMEOUT "2 * ${POMEGRANATE_APPS_RUN_TIMEOUT} + 60")
+set(POM_APPS_ENV ${POMEGRANATE_TEST_ENV} "XDG_RUNTIME_DIR=${POM_APPS_XVFB_STATE}/xdg-runtime")
+
+# One Xvfb for all application tests.
+add_test(NAME apps.xvfb.start
+         COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_fixture.sh" start --state-dir "${POM_APPS_XVFB_STATE}")
+add_test(NAME apps.xvfb.stop
+         COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/xvfb_fixture.sh" stop --state-dir "${POM_APPS_XVFB_STATE}")
+set_tests_properties(apps.xvfb.start PROPERTIES FIXTURES_SETUP pom_apps_xvfb LABELS apps TIMEOUT 120)
+set_tests_properties(apps.xvfb.stop PROPERTIES FIXTURES_CLEANUP pom_apps_xvfb LABELS apps TIMEOUT 60)
+
+function(pom_set_app_test_properties test_name)
+  set_tests_properties(${test_name} PROPERTIES
+    FIXTURES_REQUIRED pom_apps_xvfb
+    LABELS apps
+    TIMEOUT ${POM_APPS_TEST_TIMEOUT}
+    ENVIRONMENT "${POM_APPS_ENV}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+endfunction()
+
+# --- gfxreconstruct traces --------------------------------------------------------------
+# Frames compared per trace (1-based): first, middle and last; vkmark gets one frame in
+# each of its scenes. Native replay times on the 2-core dev machine are 0.4 s to 4 s
+# per trace, so all fourteen fit comfortably.
+set(POM_TRACE_FRAMES
+  "vkcube_50f=1,25,50"
+  "vkd3d_gears_40f=1,20,40"
+  "vkmark_6scenes=1,60,100,125,150,162,200,248"
+  "sw_triangle_30f=1,15,30"
+  "sw_trianglevulkan13=1,10,20"
+  "sw_pipelines=1,10,20"
+  "sw_pushconstants=1,10,20"
+  "sw_texture=1,10,20"
+  "sw_stencilbuffer=1,10,20"
+  "sw_offscreen=1,10,20"
+  "sw_gears=1,10,20"
+  "sw_dynamicrendering=1,10,20"
+  "sw_multisampling=1,10,20"
+  "sw_computeparticles=1,4,8")
+
+cmake_path(ABSOLUTE_PATH POMEGRANATE_TRACES_DIR NORMALIZE OUTPUT_VARIABLE POM_TRACES_DIR)
+if(NOT POM_GFXRECON_REPLAY)
+  message(WARNING "gfxrecon-replay not found (Debian package gfxreconstruct): trace tests not registered")
+elseif(NOT IS_DIRECTORY "${POM_TRACES_DIR}")
+  message(WARNING "No trace directory ${POM_TRACES_DIR} (set POMEGRANATE_TRACES_DIR): trace tests not registered")
+else()
+  foreach(entry IN LISTS POM_TRACE_FRAMES)
+    string(REPLACE "=" ";" entry_parts "${entry}")
+    list(GET entry_parts 0 trace_name)
+    list(GET entry_parts 1 trace_frames)
+    set(test_name "apps.trace.${trace_name}")
+    # A trace missing from the directory still gets its test, which then fails saying
+    # so: an incomplete shared/ checkout should not pass quietly.
+    add_test(NAME ${test_name}
+             COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
+                     --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
+                     --frames "${trace_frames}"
+                     --layers "${POM_APPS_LAYER}"
+                     --layer-path "${POM_APPS_LAYER_PATH}"
+                     --image-tool "${POM_APPS_IMAGE_TOOL}"
+                     --xvfb-state "${POM_APPS_XVFB_STATE}"
+                     --work-dir "${POM_APPS_WORK}/trace.${trace_name}"
+                     --artifact-dir "${POM_APPS_ARTIFACTS}/trace.${trace_name}"
+                     --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}")
+    pom_set_app_test_properties(${test_name})
+  endforeach()
+endif()
+
+# --- vkcube -----------------------------------------------------------------------------
+# vkcube advances its rotation by a fixed step per frame (not by time), so frame N is the
+# same in every run; apps.vkcube.deterministic keeps that checked, and runs first.
+set(POM_VKCUBE_FRAME_COUNT 60)
+set(POM_VKCUBE_DUMP_FRAMES "1,30,60")
+if(NOT POM_VKCUBE)
+  message(WARNING "vkcube not found (Debian package vulkan-tools): vkcube tests not registered")
+else()
+  foreach(mode IN ITEMS deterministic layer)
+    set(test_name "apps.vkcube.${mode}")
+    add_test(NAME ${test_name}
+             COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_vkcube_test.sh"
+                     --mode ${mode}
+                     --frame-count ${POM_VKCUBE_FRAME_COUNT}
+                     --dump-frames "${POM_VKCUBE_DUMP_FRAMES}"
+                     --frame-dump-path "${POM_FRAME_DUMP_MANIFEST_DIR}"
+                     --layers "${POM_APPS_LAYER}"
+                     --layer-path "${POM_APPS_LAYER_PATH}"
+                     --image-tool "${POM_APPS_IMAGE_TOOL}"
+                     --xvfb-state "${POM_APPS_XVFB_STATE}"
+                     --work-dir "${POM_APPS_WORK}/vkcube.${mode}"
+                     --artifact-dir "${POM_APPS_ARTIFACTS}/vkcube.${mode}"
+                     --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}")
+    pom_set_app_test_properties(${test_name})
+  endforeach()
+  set_tests_properties(apps.vkcube.layer PROPERTIES DEPENDS apps.vkcube.deterministic)
+endif()

@@ -1,0 +1,20 @@
+# Behaviour of the layer through the Vulkan loader, in capture mode and in passthrough
+# mode, plus the settings error path seen from a real process.
+add_executable(pom_layer_tests vulkan_fixture.cpp layer_behaviour_test.cpp)
+target_link_libraries(pom_layer_tests PRIVATE Vulkan::Vulkan GTest::gtest_main Threads::Threads)
+add_dependencies(pom_layer_tests VkLayer_pomegranate)
+
+foreach(mode capture passthrough)
+  gtest_discover_tests(pom_layer_tests
+    TEST_PREFIX "${mode}/"
+    DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_MODE=${mode}" LABELS layer)
+endforeach()
+
+# An invalid setting is reported with the variable's name and the default taken.
+add_test(NAME settings/InvalidValueIsLogged
+  COMMAND pom_layer_tests --gtest_filter=LayerLoader.LayerIsListedAndInstancesChain)
+set_tests_properties(settings/InvalidValueIsLogged PROPERTIES
+  ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_PIPELINES=many"
+  PASS_REGULAR_EXPRESSION "pomegranate: error: POMEGRANATE_PIPELINES='many' is invalid \\(expected an integer from 1 to 64\\); using the default 4"
+  LABELS layer)

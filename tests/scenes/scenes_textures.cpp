@@ -1,0 +1,264 @@
+// Texture scenes: a mipmapped texture minified in perspective (trilinear and nearest-mip
+// samplers), a two-pass frame that renders to an image and samples it in the next pass, and
+// descriptors given with vkCmdPushDescriptorSetKHR.
+#include "all_scenes.h"
+#include "scene_common.h"
+
+#include "textured.frag.h"
+#include "tinted_texture.frag.h"
+
+#include <algorithm>
+
+namespace pom::scenes {
+
+namespace {
+
+// RGBA8 texels of one mip level: a checkerboard in the level's own colour, so the image shows
+// which levels were chosen and how they were blended.
+std::vector<uint8_t> checker_level(uint32_t width, uint32_t height, uint32_t level, uint32_t cell) {
+  static const uint8_t palette[8][3] = {{230, 60, 40},  {60, 200, 60},  {50, 90, 230}, {230, 210, 50},
+                                        {200, 60, 220}, {40, 210, 220}, {240, 240, 240}, {120, 120, 120}};
+  const uint8_t* color = palette[level % 8];
+  std::vector<uint8_t> texels(size_t(width) * height * 4);
+  for (uint32_t y = 0; y < height; ++y)
+    for (uint32_t x = 0; x < width; ++x) {
+      const bool dark = ((x / cell) + (y / cell)) % 2 == 1;
+      uint8_t* texel = &texels[(size_t(y) * width + x) * 4];
+      for (int c = 0; c < 3; ++c) texel[c] = uint8_t(dark ? color[c] / 3 : color[c]);
+      texel[3] = uint8_t(255 - 3 * x);
+    }
+  return texels;
+}
+
+Image mipmapped_checker_texture(GpuContext& ctx, uint32_t size) {
+  std::vector<std::vector<uint8_t>> levels;
+  for (uint32_t level = 0; (size >> level) >= 1; ++level) {
+    const uint32_t level_size = size >> level;
+    levels.push_back(checker_level(level_size, level_size, level, std::max(1u, 4u >> level)));
+  }
+  return create_texture(ctx, VK_FORMAT_R8G8B8A8_UNORM, size, size, levels);
+}
+
+VkDescriptorSetLayout single_sampler_layout(GpuContext& ctx, VkDescriptorSetLayoutCreateFlags flags = 0) {
+  return create_set_layout(
+      ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}, flags);
+}
+
+// A 64x64 texture with all 7 levels from the CPU on a floor in perspective (LOD varies across
+// it), sampled trilinearly, plus a flat quad sampled with nearest-mip, nearest filtering and
+// maxLod 2.
+SceneOutput render_mipmapped_texture(GpuContext& ctx) {
+  const uint32_t width = 129, height = 97;
+  RenderTarget target = create_render_target(ctx, width, height);
+  Image texture = mipmapped_checker_texture(ctx, 64);
+  VkSampler trilinear = create_sampler(ctx, {});
+  SamplerDesc nearest_desc;
+  nearest_desc.mag_filter = nearest_desc.min_filter = VK_FILTER_NEAREST;
+  nearest_desc.mipmap_mode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
+  nearest_desc.max_lod = 2.0f;
+  VkSampler nearest = create_sampler(ctx, nearest_desc);
+
+  const float far_w = 5.0f;
+  const std::vector<TexturedVertex> vertices = {
+      // Floor: near edge at the bottom (w = 1), far edge near the top (w = 5).
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {1.3f, 1.0f, 0.5f, 1.0f, 5.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 0.0f, 14.0f},
+      // Flat quad in the top-left corner, strongly minified.
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.98f, 0.5f, 1.0f, 7.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
+  };
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}, 2);
+  VkDescriptorSet trilinear_set = allocate_descriptor_set(ctx, pool, set_layout);
+  VkDescriptorSet nearest_set = allocate_descriptor_set(ctx, pool, set_layout);
+  write_image_descriptor(ctx, trilinear_set, 0, texture.view, trilinear);
+  write_image_descriptor(ctx, nearest_set, 0, texture.view, nearest);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &trilinear_set, 0, nullptr);
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &nearest_set, 0, nullptr);
+    vkCmdDraw(cmd, 6, 1, 6, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Pass 1 renders random triangles into a 61x53 image whose render pass leaves it in
+// SHADER_READ_ONLY_OPTIMAL; pass 2, in the same command buffer, draws it magnified on one quad
+// and rotated with mirrored-repeat coordinates on another. Both images are compared.
+SceneOutput render_multi_pass(GpuContext& ctx) {
+  const uint32_t width = 129, height = 97;
+  const uint32_t offscreen_width = 61, offscreen_height = 53;
+  RenderTarget target = create_render_target(ctx, width, height);
+
+  Image offscreen = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, offscreen_width, offscreen_height);
+  AttachmentDesc offscreen_desc;
+  offscreen_desc.final_layout = VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL;
+  VkRenderPass offscreen_pass = RenderPassBuilder().color(offscreen_desc).build(ctx);
+  VkFramebuffer offscreen_framebuffer =
+      create_framebuffer(ctx, offscreen_pass, {offscreen.view}, offscreen_width, offscreen_height);
+
+  std::vector<ColorVertex> triangles;
+  SceneRandom random(8);
+  for (int triangle = 0; triangle < 9; ++triangle) {
+    const float color[4] = {random.next(), random.next(), random.next(), 1.0f};
+    for (int corner = 0; corner < 3; ++corner)
+      triangles.push_back({random.next() * 2.2f - 1.1f, random.next() * 2.2f - 1.1f, 0.5f, color[0], color[1],
+                           color[2], color[3]});
+  }
+  const std::vector<TexturedVertex> quads = {
+      {-0.95f, -0.9f, 0.5f, 1, 0.1f, 0.1f}, {0.1f, -0.9f, 0.5f, 1, 0.6f, 0.1f}, {0.1f, 0.6f, 0.5f, 1, 0.6f, 0.7f},
+      {-0.95f, -0.9f, 0.5f, 1, 0.1f, 0.1f}, {0.1f, 0.6f, 0.5f, 1, 0.6f, 0.7f},  {-0.95f, 0.6f, 0.5f, 1, 0.1f, 0.7f},
+      {0.55f, -0.95f, 0.5f, 1, -0.5f, -0.5f}, {0.98f, -0.1f, 0.5f, 1, 1.5f, -0.5f}, {0.5f, 0.95f, 0.5f, 1, 1.5f, 1.5f},
+      {0.55f, -0.95f, 0.5f, 1, -0.5f, -0.5f}, {0.5f, 0.95f, 0.5f, 1, 1.5f, 1.5f},   {0.15f, 0.3f, 0.5f, 1, -0.5f, 1.5f},
+  };
+  Buffer triangle_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, triangles);
+  Buffer quad_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, quads);
+
+  SamplerDesc sampler_desc;
+  sampler_desc.address_mode = VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+  VkSampler sampler = create_sampler(ctx, sampler_desc);
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}, 1);
+  VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
+  write_image_descriptor(ctx, set, 0, offscreen.view, sampler);
+
+  VkPipelineLayout no_sets = create_pipeline_layout(ctx, {});
+  VkPipelineLayout with_texture = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline triangle_pipeline =
+      color_vertex_pipeline(ctx, no_sets, offscreen_width, offscreen_height).render_pass(offscreen_pass).build(ctx);
+  VkPipeline quad_pipeline = textured_pipeline(ctx, with_texture, create_shader(ctx, textured_frag_spv), width, height)
+                                 .render_pass(target.render_pass)
+                                 .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    const VkClearValue clear{{{0.9f, 0.9f, 0.85f, 1.0f}}};
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderPass = offscreen_pass;
+    begin.framebuffer = offscreen_framebuffer;
+    begin.renderArea = {{0, 0}, {offscreen_width, offscreen_height}};
+    begin.clearValueCount = 1;
+    begin.pClearValues = &clear;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    const VkDeviceSize zero = 0;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangle_pipeline);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &triangle_buffer.buffer, &zero);
+    vkCmdDraw(cmd, static_cast<uint32_t>(triangles.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+
+    // The offscreen pass's dependency to EXTERNAL makes its writes visible to fragment reads.
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, quad_pipeline);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &quad_buffer.buffer, &zero);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, with_texture, 0, 1, &set, 0, nullptr);
+    vkCmdDraw(cmd, static_cast<uint32_t>(quads.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  SceneOutput output = read_target(ctx, target);
+  output.colors.push_back(read_color(ctx, offscreen, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, "pass1"));
+  return output;
+}
+
+// A push-descriptor set (uniform buffer + combined image sampler) pushed three times with
+// vkCmdPushDescriptorSetKHR, with different UBO offsets, textures and samplers per draw.
+SceneOutput render_push_descriptor(GpuContext& ctx) {
+  const uint32_t width = 85, height = 65;
+  RenderTarget target = create_render_target(ctx, width, height);
+  Image textures[2] = {
+      create_texture(ctx, VK_FORMAT_R8G8B8A8_UNORM, 16, 12, {checker_level(16, 12, 0, 3)}),
+      create_texture(ctx, VK_FORMAT_R8G8B8A8_UNORM, 16, 12, {checker_level(16, 12, 4, 2)}),
+  };
+  SamplerDesc nearest_desc;
+  nearest_desc.mag_filter = nearest_desc.min_filter = VK_FILTER_NEAREST;
+  const VkSampler samplers[2] = {create_sampler(ctx, {}), create_sampler(ctx, nearest_desc)};
+
+  // Tints at 256-byte steps (a multiple of any minUniformBufferOffsetAlignment).
+  const VkDeviceSize tint_stride = 256;
+  POM_CHECK(ctx.properties().limits.minUniformBufferOffsetAlignment <= tint_stride, "UBO alignment above 256");
+  std::vector<float> tints(3 * tint_stride / sizeof(float), 0.0f);
+  const float tint_values[3][8] = {{1, 1, 1, 1, 0, 0, 0, 0},
+                                   {0.5f, 1, 0.5f, 1, 0.2f, 0, 0.3f, 0},
+                                   {1.2f, 0.6f, 0.3f, 0.8f, 0, 0.1f, 0, 0.1f}};
+  for (int i = 0; i < 3; ++i) std::copy(tint_values[i], tint_values[i] + 8, &tints[i * tint_stride / sizeof(float)]);
+  Buffer tint_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, tints);
+
+  std::vector<TexturedVertex> vertices;
+  const float rects[3][4] = {{-0.95f, -0.9f, -0.1f, 0.2f}, {0.0f, -0.95f, 0.9f, 0.1f}, {-0.6f, 0.25f, 0.7f, 0.95f}};
+  for (const auto& r : rects) {
+    const TexturedVertex corners[4] = {{r[0], r[1], 0.5f, 1, 0, 0}, {r[2], r[1], 0.5f, 1, 1.5f, 0},
+                                       {r[2], r[3], 0.5f, 1, 1.5f, 1.2f}, {r[0], r[3], 0.5f, 1, 0, 1.2f}};
+    for (int index : {0, 1, 2, 0, 2, 3}) vertices.push_back(corners[index]);
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkDescriptorSetLayout set_layout = create_set_layout(
+      ctx,
+      {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+       {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}},
+      VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, tinted_texture_frag_spv), width, height)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    for (uint32_t draw = 0; draw < 3; ++draw) {
+      const VkDescriptorBufferInfo tint{tint_buffer.buffer, draw * tint_stride, 8 * sizeof(float)};
+      const VkDescriptorImageInfo image{samplers[draw % 2], textures[draw == 2 ? 0 : draw].view,
+                                        VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+      VkWriteDescriptorSet writes[2]{};
+      writes[0].sType = writes[1].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
+      writes[0].dstBinding = 0;
+      writes[0].descriptorCount = 1;
+      writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+      writes[0].pBufferInfo = &tint;
+      writes[1].dstBinding = 1;
+      writes[1].descriptorCount = 1;
+      writes[1].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+      writes[1].pImageInfo = &image;
+      ctx.cmd_push_descriptor_set(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 2, writes);
+      vkCmdDraw(cmd, 6, 1, 6 * draw, 0);
+    }
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+}  // namespace
+
+std::vector<Scene> texture_scenes() {
+  return {
+      {"mipmapped_texture", "7-level texture from CPU data, minified in perspective, trilinear and nearest-mip samplers",
+       render_mipmapped_texture},
+      {"multi_pass", "render to an image in pass 1, sample it in pass 2 (same command buffer), mirrored repeat",
+       render_multi_pass},
+      {"push_descriptor", "vkCmdPushDescriptorSetKHR with a uniform buffer and a combined image sampler",
+       render_push_descriptor},
+  };
+}
+
+}  // namespace pom::scenes
