@@ -36,8 +36,15 @@ if(NOT POM_XVFB)
   return()
 endif()
 
-set(POM_APPS_LAYER "VK_LAYER_POMEGRANATE_sort_everywhere")
-set(POM_APPS_LAYER_PATH "${CMAKE_BINARY_DIR}/icd_json")
+# The layer under test. Overridable only to check the tests themselves against another
+# layer (e.g. VK_LAYER_KHRONOS_validation from /usr/share/vulkan/explicit_layer.d).
+set(POMEGRANATE_APPS_LAYER "VK_LAYER_POMEGRANATE_sort_everywhere" CACHE STRING
+    "Layer the application tests run through (normally VK_LAYER_POMEGRANATE_sort_everywhere)")
+set(POMEGRANATE_APPS_LAYER_PATH "${CMAKE_BINARY_DIR}/icd_json" CACHE PATH
+    "Directory with the manifest of POMEGRANATE_APPS_LAYER")
+mark_as_advanced(POMEGRANATE_APPS_LAYER POMEGRANATE_APPS_LAYER_PATH)
+set(POM_APPS_LAYER "${POMEGRANATE_APPS_LAYER}")
+set(POM_APPS_LAYER_PATH "${POMEGRANATE_APPS_LAYER_PATH}")
 set(POM_APPS_IMAGE_TOOL "$<TARGET_FILE:pom_image_compare>")
 set(POM_APPS_XVFB_STATE "${CMAKE_CURRENT_BINARY_DIR}/xvfb")
 set(POM_APPS_WORK "${CMAKE_CURRENT_BINARY_DIR}/work")
