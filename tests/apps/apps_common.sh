@@ -21,7 +21,7 @@ require_command() {
 # configured, before the display number is known.
 use_fixture_display() {
   local state_dir="$1"
-  [ -f "$state_dir/display" ] && [ -f "$state_dir/xvfb.pid" ] ||
+  { [ -f "$state_dir/display" ] && [ -f "$state_dir/xvfb.pid" ]; } ||
     die "no Xvfb fixture state in $state_dir (run the test through ctest, which starts apps.xvfb.start first, or run xvfb_fixture.sh start --state-dir $state_dir)"
   local pid
   pid="$(cat "$state_dir/xvfb.pid")"
@@ -41,13 +41,20 @@ ensure_runtime_dir() {
 # run_timed LABEL TIMEOUT_S LOGFILE CMD...: runs CMD with stdin from /dev/null (it must
 # never wait for a terminal) under `timeout`, output to LOGFILE; sets RUN_STATUS and
 # RUN_SECONDS. Never exits, so the caller can report and keep artifacts.
+# POM_APPS_PRELOAD (set by CMake in sanitizer builds) is preloaded into CMD only: the
+# instrumented layers need the ASan runtime loaded first. Leaks of the applications and
+# the driver are not ours to report.
 run_timed() {
   local label="$1" timeout_s="$2" logfile="$3"
   shift 3
+  local preload=()
+  if [ -n "${POM_APPS_PRELOAD:-}" ]; then
+    preload=(env "LD_PRELOAD=$POM_APPS_PRELOAD" "ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
+  fi
   local start end
   start="$(date +%s.%N)"
   set +e
-  timeout --kill-after=10 "$timeout_s" "$@" </dev/null >"$logfile" 2>&1
+  timeout --kill-after=10 "$timeout_s" "${preload[@]}" "$@" </dev/null >"$logfile" 2>&1
   RUN_STATUS=$?
   set -e
   end="$(date +%s.%N)"

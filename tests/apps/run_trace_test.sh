@@ -68,6 +68,8 @@ failed=0
 read -r native_status native_seconds <"$work_dir/native.status"
 (
   export VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS="$layers"
+  # The layer's info messages (mode, pipelines) give a failure's log some context.
+  export POMEGRANATE_LOG="${POMEGRANATE_LOG:-info}"
   replay "$work_dir/layer" "$layer_log" layer
   echo "$RUN_STATUS $RUN_SECONDS" >"$work_dir/layer.status"
 )

@@ -46,7 +46,7 @@ for required in mode frame_count dump_frames frame_dump_path image_tool xvfb_sta
 done
 case "$mode" in
   deterministic) ;;
-  layer) [ -n "$layers" ] && [ -n "$layer_path" ] || die "--mode layer needs --layers and --layer-path" ;;
+  layer) { [ -n "$layers" ] && [ -n "$layer_path" ]; } || die "--mode layer needs --layers and --layer-path" ;;
   *) die "--mode must be deterministic or layer, got '$mode'" ;;
 esac
 [[ "$frame_count" =~ ^[0-9]+$ ]] || die "--frame-count must be a number, got '$frame_count'"
@@ -76,6 +76,8 @@ run_vkcube() {
     export VK_ADD_LAYER_PATH="${extra_path:+$extra_path:}$frame_dump_path"
     export VK_INSTANCE_LAYERS="${extra_layers:+$extra_layers:}$FRAME_DUMP_LAYER"
     export POM_FRAME_DUMP_FRAMES="$dump_frames" POM_FRAME_DUMP_DIR="$out_dir" VK_LOADER_DEBUG=error,warn,info
+    # The layer's info messages (mode, pipelines) give a failure's log some context.
+    [ -z "$extra_layers" ] || export POMEGRANATE_LOG="${POMEGRANATE_LOG:-info}"
     run_timed "$label run" "$timeout_s" "$logfile" vkcube --c "$frame_count"
     echo "$RUN_STATUS $RUN_SECONDS" >"$work_dir/$label.status"
   )

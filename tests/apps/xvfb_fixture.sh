@@ -23,7 +23,7 @@ readonly SCREEN="1920x1080x24"
 
 usage() { die "usage: $0 start|stop --state-dir DIR"; }
 
-[ $# -eq 3 ] && [ "$2" = "--state-dir" ] || usage
+{ [ $# -eq 3 ] && [ "$2" = "--state-dir" ]; } || usage
 readonly ACTION="$1"
 readonly STATE_DIR="$3"
 
