@@ -7,6 +7,7 @@
 #   run_trace_test.sh --trace FILE --frames 1,10,20 --layers LAYER[:LAYER...]
 #                     --layer-path DIR[:DIR...] --image-tool PATH --xvfb-state DIR
 #                     --work-dir DIR --artifact-dir DIR --timeout SECONDS
+#   POM_KEEP_FRAMES=1 keeps the compared PNGs in --work-dir after a pass.
 set -euo pipefail
 
 POM_LOG_TAG="trace_test"
@@ -104,5 +105,10 @@ if [ "$failed" -ne 0 ]; then
   log "FAILED"
   exit 1
 fi
-rm -rf "$work_dir/native" "$work_dir/layer" "$work_dir"/*.png  # images are large; keep the logs
+# Images are large: keep only the logs, unless the caller (the demo) wants the frames.
+if [ "${POM_KEEP_FRAMES:-0}" != 1 ]; then
+  rm -rf "$work_dir/native" "$work_dir/layer" "$work_dir"/*.png
+else
+  rm -rf "$work_dir/native" "$work_dir/layer"
+fi
 log "PASSED: ${#frame_list[@]} frame(s) identical"
