@@ -11,6 +11,28 @@ set(POMEGRANATE_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "POMEGRANATE_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
 
+# pom_discover_tests(<target> [PREFIX <prefix>] [LABELS <label>...] [ENVIRONMENT <VAR=value>...])
+# gtest_discover_tests() with an environment that arrives whole. On CMake 3.25 its
+# PROPERTIES ENVIRONMENT re-splits a list (escaping does not survive), so only the first
+# variable would reach the tests; instead a CTest include file, run after the discovered
+# tests are added, sets the properties on each of them.
+function(pom_discover_tests target)
+  cmake_parse_arguments(ARG "" "PREFIX" "LABELS;ENVIRONMENT" ${ARGN})
+  string(MAKE_C_IDENTIFIER "${target}_${ARG_PREFIX}" id)
+  gtest_discover_tests(${target} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                       TEST_LIST ${id}_TESTS)
+  set(POM_ENVIRONMENT "${ARG_ENVIRONMENT}")
+  set(POM_LABELS "${ARG_LABELS}")
+  set(POM_LIST "${id}_TESTS")
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${id}_properties.cmake")
+  file(CONFIGURE OUTPUT "${script}" CONTENT [=[
+if(@POM_LIST@)
+  set_tests_properties(${@POM_LIST@} PROPERTIES ENVIRONMENT "@POM_ENVIRONMENT@" LABELS "@POM_LABELS@")
+endif()
+]=] @ONLY)
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
+endfunction()
+
 add_subdirectory(unit)
 add_subdirectory(layer)
 add_subdirectory(harness)

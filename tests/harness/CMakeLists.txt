@@ -7,7 +7,6 @@ add_library(pom_harness STATIC
   gpu_context.cpp
   image_compare.cpp
   pipeline.cpp
-  resources.cpp
-  scene.cpp)
+  resources.cpp)
 target_include_directories(pom_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_harness PUBLIC Vulkan::Vulkan PRIVATE PNG::PNG)

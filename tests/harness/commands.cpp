@@ -87,6 +87,29 @@ void transition_image2(VkCommandBuffer cmd, const Image& image, const LayoutTran
   vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
+VkRenderingAttachmentInfo rendering_attachment(const Image& image, VkImageLayout layout, VkAttachmentLoadOp load_op,
+                                               VkClearValue clear) {
+  VkRenderingAttachmentInfo info{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  info.imageView = image.view;
+  info.imageLayout = layout;
+  info.loadOp = load_op;
+  info.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  info.clearValue = clear;
+  return info;
+}
+
+void begin_rendering(VkCommandBuffer cmd, VkRect2D area, const std::vector<VkRenderingAttachmentInfo>& colors,
+                     const VkRenderingAttachmentInfo* depth, const VkRenderingAttachmentInfo* stencil) {
+  VkRenderingInfo info{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  info.renderArea = area;
+  info.layerCount = 1;
+  info.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+  info.pColorAttachments = colors.data();
+  info.pDepthAttachment = depth;
+  info.pStencilAttachment = stencil;
+  vkCmdBeginRendering(cmd, &info);
+}
+
 namespace {
 
 // Everything written before becomes readable by the copy; the layout becomes TRANSFER_SRC.

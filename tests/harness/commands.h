@@ -1,5 +1,5 @@
 // Command-buffer helpers: allocation, one-shot submission with a fence, image layout
-// barriers (classic and synchronization2), and read-back of colour, depth and stencil
+// barriers (classic and synchronization2), dynamic-rendering begin, and read-back of colour, depth and stencil
 // images into CPU arrays.
 #pragma once
 
@@ -9,6 +9,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace pom::harness {
 
@@ -47,6 +48,14 @@ struct LayoutTransition2 {
 };
 // vkCmdPipelineBarrier2 (synchronization2) with one image memory barrier.
 void transition_image2(VkCommandBuffer cmd, const Image& image, const LayoutTransition2& transition);
+
+// Dynamic rendering (vkCmdBeginRendering): an attachment that stores its result.
+VkRenderingAttachmentInfo rendering_attachment(const Image& image, VkImageLayout layout, VkAttachmentLoadOp load_op,
+                                               VkClearValue clear = {});
+// Begins rendering over `area` (one layer) with colour attachments and optional depth/stencil.
+void begin_rendering(VkCommandBuffer cmd, VkRect2D area, const std::vector<VkRenderingAttachmentInfo>& colors,
+                     const VkRenderingAttachmentInfo* depth = nullptr,
+                     const VkRenderingAttachmentInfo* stencil = nullptr);
 
 // Reads mip 0 of a colour image that is currently in `current_layout` (all prior GPU work
 // is made visible with a full barrier). Works for the 8-bit 4-channel formats only.

@@ -61,7 +61,6 @@ void write_artifacts(const std::string& directory, const SceneOutput& native, co
   std::filesystem::create_directories(directory);
   const bool single = comparison.colors.size() == 1;
   for (size_t i = 0; i < comparison.colors.size(); ++i) {
-    if (comparison.colors[i].identical() && !single) continue;
     const ColorImage& a = native.colors[i];
     const ColorImage& b = layer.colors[i];
     const std::string suffix = single ? "" : "_" + a.label;
@@ -169,7 +168,10 @@ OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& l
   }
   for (size_t i = 0; i < native.colors.size(); ++i) result.colors.push_back(compare_images(native.colors[i], layer.colors[i]));
   if (native.depth_stencil) result.depth_stencil = compare_depth_stencil(*native.depth_stencil, *layer.depth_stencil);
-  if (!result.identical()) {
+  // POM_HARNESS_ALWAYS_WRITE_IMAGES=1 (debugging aid) writes the pictures even when identical,
+  // to look at what a scene draws.
+  const char* always = std::getenv("POM_HARNESS_ALWAYS_WRITE_IMAGES");
+  if (!result.identical() || (always != nullptr && always[0] != '\0' && always[0] != '0')) {
     result.artifact_directory = artifact_directory_for(test_name);
     write_artifacts(result.artifact_directory, native, layer, result);
   }

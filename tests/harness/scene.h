@@ -27,11 +27,26 @@ struct SceneRun {
 
 // Renders `scene` once on a fresh context with `options`, tears the context down (so leak
 // reports are included) and returns the images and the validation messages.
-SceneRun render_scene(const Scene& scene, const ContextOptions& options);
+inline SceneRun render_scene(const Scene& scene, const ContextOptions& options) {
+  SceneRun run;
+  GpuContext ctx(options);
+  run.output = scene.render(ctx);
+  ctx.shutdown();
+  run.validation = ctx.validation_log();
+  return run;
+}
 
-// Renders natively, then through the layer (no validation), and compares; artifacts go to
-// artifact_directory_for(test_name). Set POM_HARNESS_SECOND_RUN_NATIVE=1 to make the second
-// run native as well (to check that a scene is deterministic on its own).
-OutputComparison render_native_and_layer(const Scene& scene, const std::string& test_name);
+// Renders natively, then through the layer (no validation), one after the other in this
+// process, and compares; artifacts go to artifact_directory_for(test_name). With
+// POM_HARNESS_SECOND_RUN_NATIVE=1 the second run is native as well (see GpuContext), which
+// checks that a scene is deterministic on its own.
+inline OutputComparison render_native_and_layer(const Scene& scene, const std::string& test_name) {
+  ContextOptions native;
+  ContextOptions layered;
+  layered.through_layer = true;
+  const SceneOutput native_output = render_scene(scene, native).output;
+  const SceneOutput layer_output = render_scene(scene, layered).output;
+  return compare_outputs(native_output, layer_output, test_name);
+}
 
 }  // namespace pom::harness

@@ -5,10 +5,8 @@ target_link_libraries(pom_layer_tests PRIVATE Vulkan::Vulkan GTest::gtest_main T
 add_dependencies(pom_layer_tests VkLayer_pomegranate)
 
 foreach(mode capture passthrough)
-  gtest_discover_tests(pom_layer_tests
-    TEST_PREFIX "${mode}/"
-    DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_MODE=${mode}" LABELS layer)
+  pom_discover_tests(pom_layer_tests PREFIX "${mode}/" LABELS layer
+                     ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=${mode})
 endforeach()
 
 # An invalid setting is reported with the variable's name and the default taken.

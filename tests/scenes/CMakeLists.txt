@@ -1,1 +1,32 @@
-# (filled in by the scenes work)
+# pom_scene_tests: the conformance scenes, each rendered natively and through the layer in
+# the same process (Scenes/Capture.Identical/<scene>) and under the validation layer
+# (Scenes/Validation.NoErrors/<scene>). Shaders are compiled to headers at build time.
+pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/instanced.vert
+  shaders/mrt.frag
+  shaders/pos_color.vert
+  shaders/push_constants.frag
+  shaders/push_constants.vert
+  shaders/textured.frag
+  shaders/textured.vert
+  shaders/tinted_texture.frag
+  shaders/vertex_color.frag)
+
+add_executable(pom_scene_tests
+  harness_self_test.cpp
+  scene_common.cpp
+  scene_tests.cpp
+  scenes_blending.cpp
+  scenes_commands.cpp
+  scenes_depth_stencil.cpp
+  scenes_dynamic.cpp
+  scenes_geometry.cpp
+  scenes_textures.cpp)
+add_dependencies(pom_scene_tests pom_scene_shaders)
+target_include_directories(pom_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")
+target_link_libraries(pom_scene_tests PRIVATE pom_harness GTest::gtest_main)
+# The layered runs load the layer from the build tree: build it (and its manifest) first.
+add_dependencies(pom_scene_tests VkLayer_pomegranate)
+
+# Test names stay Scenes/Capture.Identical/<scene> (NO_PRETTY_VALUES inside).
+pom_discover_tests(pom_scene_tests LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_ENV})

@@ -1,6 +1,6 @@
 // Shared building blocks for the scenes: vertex layouts matching the scene shaders, a
-// colour(+depth) render-pass target, and small geometry helpers. Keeping these in one place
-// lets each scene file show only what its scenes test.
+// colour(+depth) render-pass target, small geometry helpers, and the lists of scenes per
+// topic file. Keeping these in one place lets each scene file show only what it tests.
 #pragma once
 
 #include "check.h"
@@ -11,6 +11,7 @@
 #include "scene.h"
 
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace pom::scenes {
@@ -78,5 +79,19 @@ class SceneRandom {
  private:
   uint32_t state_;
 };
+
+// ---- The scene lists, one function per topic file ----
+
+std::vector<Scene> geometry_scenes();       // scenes_geometry.cpp
+std::vector<Scene> depth_stencil_scenes();  // scenes_depth_stencil.cpp
+std::vector<Scene> blending_scenes();       // scenes_blending.cpp
+std::vector<Scene> texture_scenes();        // scenes_textures.cpp
+std::vector<Scene> command_scenes();        // scenes_commands.cpp
+std::vector<Scene> dynamic_scenes();        // scenes_dynamic.cpp
+
+// Every scene, in a fixed order, built once (scene_tests.cpp).
+const std::vector<Scene>& all_scenes();
+// The scene with this name; throws HarnessError if there is none.
+const Scene& scene_named(const std::string& name);
 
 }  // namespace pom::scenes

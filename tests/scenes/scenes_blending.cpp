@@ -1,6 +1,5 @@
 // Blending scenes: alpha "over", additive, constant-colour and MAX blending on a gradient
 // background, and multiple render targets (two formats, independent blend and write masks).
-#include "all_scenes.h"
 #include "scene_common.h"
 
 #include "mrt.frag.h"

@@ -1,7 +1,6 @@
 // Depth and stencil scenes: depth testing with interpenetrating and z-clipped triangles,
 // stencil marking/counting/testing on D24_UNORM_S8_UINT, and vkCmdClearAttachments on colour
 // and depth in the middle of a render pass. All return their depth/stencil image too.
-#include "all_scenes.h"
 #include "scene_common.h"
 
 namespace pom::scenes {
@@ -29,7 +28,7 @@ SceneOutput render_depth_test(GpuContext& ctx) {
   }
   const uint32_t depth_tested_count = static_cast<uint32_t>(vertices.size());
   const float behind_color[4] = {0.1f, 0.9f, 0.9f, 1.0f};
-  add_rectangle(vertices, -0.7f, -0.7f, 0.7f, 0.6f, 0.45f, behind_color);
+  add_rectangle(vertices, -0.7f, -0.7f, 0.7f, 0.6f, 0.3f, behind_color);
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
 
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
@@ -152,7 +151,7 @@ SceneOutput render_clear_attachments(GpuContext& ctx) {
                           color[0], color[1], color[2], color[3]});
   }
   const float overlay[4] = {0.95f, 0.95f, 0.4f, 1.0f};
-  add_rectangle(vertices, -1.0f, -1.0f, 1.0f, 1.0f, 0.6f, overlay);
+  add_rectangle(vertices, -0.1f, -1.0f, 1.0f, 1.0f, 0.6f, overlay);  // right part only
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
 
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});

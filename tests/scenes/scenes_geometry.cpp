@@ -1,6 +1,5 @@
 // Geometry scenes: plain triangle lists, indexed strips with primitive restart, instancing
 // and indirect draws. Each renders into a small non-power-of-two target and reads it back.
-#include "all_scenes.h"
 #include "scene_common.h"
 
 #include "instanced.vert.h"

@@ -1,7 +1,6 @@
 // Texture scenes: a mipmapped texture minified in perspective (trilinear and nearest-mip
 // samplers), a two-pass frame that renders to an image and samples it in the next pass, and
 // descriptors given with vkCmdPushDescriptorSetKHR.
-#include "all_scenes.h"
 #include "scene_common.h"
 
 #include "textured.frag.h"

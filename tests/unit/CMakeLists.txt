@@ -3,4 +3,4 @@ add_executable(pom_unit_tests
   settings_test.cpp
   command_arena_test.cpp)
 target_link_libraries(pom_unit_tests PRIVATE pom_runtime pom_layer_core GTest::gtest_main)
-gtest_discover_tests(pom_unit_tests DISCOVERY_TIMEOUT 60)
+pom_discover_tests(pom_unit_tests LABELS unit)

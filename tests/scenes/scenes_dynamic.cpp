@@ -1,0 +1,304 @@
+// Scenes for the Vulkan 1.3 paths: dynamic rendering (vkCmdBeginRendering, two instances with
+// LOAD and a smaller render area), extended dynamic state (cull mode, front face, topology,
+// depth state, viewport/scissor with count, vertex stride, primitive restart), and
+// synchronization2 barriers around blits and copies between rendered images.
+#include "scene_common.h"
+
+namespace pom::scenes {
+
+namespace {
+
+std::vector<ColorVertex> random_triangles(uint32_t seed, int count, float z_min, float z_range, float alpha) {
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(seed);
+  for (int triangle = 0; triangle < count; ++triangle) {
+    const float color[4] = {random.next(), random.next(), random.next(), alpha};
+    for (int corner = 0; corner < 3; ++corner)
+      vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, z_min + z_range * random.next(),
+                          color[0], color[1], color[2], color[3]});
+  }
+  return vertices;
+}
+
+// Two vkCmdBeginRendering instances on colour + D32 depth: the first clears and draws, the
+// second loads both, uses a smaller render area (and matching dynamic scissor) and draws more.
+SceneOutput render_dynamic_rendering(GpuContext& ctx) {
+  const uint32_t width = 90, height = 70;
+  Image color = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image depth = create_depth_target(ctx, VK_FORMAT_D32_SFLOAT, width, height);
+  std::vector<ColorVertex> vertices = random_triangles(606, 12, 0.0f, 1.0f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .dynamic_state(VK_DYNAMIC_STATE_VIEWPORT)
+                            .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                            .dynamic_rendering({VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_D32_SFLOAT)
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    transition_image(cmd, color,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT});
+    transition_image(cmd, depth,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    VkClearValue color_clear{};
+    color_clear.color = {{0.15f, 0.1f, 0.2f, 1.0f}};
+    VkClearValue depth_clear{};
+    depth_clear.depthStencil = {1.0f, 0};
+    VkRenderingAttachmentInfo color_attachment = rendering_attachment(
+        color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, color_clear);
+    VkRenderingAttachmentInfo depth_attachment = rendering_attachment(
+        depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, depth_clear);
+    begin_rendering(cmd, {{0, 0}, {width, height}}, {color_attachment}, &depth_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    set_viewport_and_scissor(cmd, width, height);
+    vkCmdDraw(cmd, 18, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+
+    // Attachment writes of the first instance before the second one's loads.
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    const VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+
+    color_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    const VkRect2D inner{{11, 9}, {61, 47}};
+    begin_rendering(cmd, inner, {color_attachment}, &depth_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdSetScissor(cmd, 0, 1, &inner);
+    vkCmdDraw(cmd, 18, 1, 18, 0);
+    vkCmdEndRendering(cmd);
+  });
+  SceneOutput output;
+  output.colors.push_back(read_color(ctx, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+  output.depth_stencil = read_depth_stencil(ctx, depth, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+  return output;
+}
+
+// One pipeline whose cull mode, front face, topology, primitive restart, depth test/write/
+// compare, viewport/scissor (with count) and vertex stride are all set by commands between draws.
+SceneOutput render_extended_dynamic_state(GpuContext& ctx) {
+  const uint32_t width = 103, height = 73;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+
+  std::vector<ColorVertex> vertices = random_triangles(1717, 10, 0.1f, 0.8f, 1.0f);  // 0-29
+  // 30-35: a strip across the middle; 36-41: a rectangle at mid depth.
+  for (int i = 0; i < 6; ++i)
+    vertices.push_back({-0.9f + 0.36f * float(i), (i % 2 == 0) ? -0.15f : 0.2f, 0.3f, 0.9f, 0.2f * float(i), 0.4f, 1});
+  const float mid[4] = {0.95f, 0.95f, 0.95f, 1.0f};
+  add_rectangle(vertices, -0.5f, -0.8f, 0.6f, 0.7f, 0.5f, mid);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  PipelineBuilder builder = color_vertex_pipeline(ctx, layout, width, height);
+  for (VkDynamicState state :
+       {VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_FRONT_FACE, VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY,
+        VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE, VK_DYNAMIC_STATE_DEPTH_TEST_ENABLE,
+        VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE, VK_DYNAMIC_STATE_DEPTH_COMPARE_OP, VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT,
+        VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT, VK_DYNAMIC_STATE_VERTEX_INPUT_BINDING_STRIDE})
+    builder.dynamic_state(state);
+  VkPipeline pipeline = builder.render_pass(target.render_pass).build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    const VkDeviceSize stride = sizeof(ColorVertex);
+    vkCmdBindVertexBuffers2(cmd, 0, 1, &vertex_buffer.buffer, &zero, nullptr, &stride);
+    const VkViewport full{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
+    const VkRect2D full_scissor{{0, 0}, {width, height}};
+    vkCmdSetViewportWithCount(cmd, 1, &full);
+    vkCmdSetScissorWithCount(cmd, 1, &full_scissor);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_FALSE);
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdSetDepthTestEnable(cmd, VK_TRUE);
+    vkCmdSetDepthWriteEnable(cmd, VK_TRUE);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS);
+    vkCmdDraw(cmd, 12, 1, 0, 0);
+
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_BACK_BIT);  // random windings: about half are culled
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_CLOCKWISE);
+    vkCmdDraw(cmd, 9, 1, 12, 0);
+    vkCmdSetFrontFace(cmd, VK_FRONT_FACE_COUNTER_CLOCKWISE);
+    vkCmdDraw(cmd, 9, 1, 21, 0);
+
+    vkCmdSetCullMode(cmd, VK_CULL_MODE_NONE);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP);
+    vkCmdDraw(cmd, 6, 1, 30, 0);
+
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_GREATER);
+    vkCmdSetDepthWriteEnable(cmd, VK_FALSE);
+    vkCmdDraw(cmd, 6, 1, 36, 0);
+
+    // A smaller viewport and scissor, depth off, and every other vertex (double stride).
+    const VkViewport corner{51.0f, 3.0f, 49.0f, 37.0f, 0.0f, 1.0f};
+    const VkRect2D corner_scissor{{55, 5}, {40, 30}};
+    vkCmdSetViewportWithCount(cmd, 1, &corner);
+    vkCmdSetScissorWithCount(cmd, 1, &corner_scissor);
+    vkCmdSetDepthTestEnable(cmd, VK_FALSE);
+    const VkDeviceSize double_stride = 2 * sizeof(ColorVertex);
+    vkCmdBindVertexBuffers2(cmd, 0, 1, &vertex_buffer.buffer, &zero, nullptr, &double_stride);
+    vkCmdDraw(cmd, 9, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Rendering into image A, then synchronization2 barriers (vkCmdPipelineBarrier2 with image and
+// global memory barriers) around vkCmdBlitImage2 (mirrored) and vkCmdCopyImage2 from A into B,
+// and more rendering into B on top of the copied pixels. Both images are compared.
+SceneOutput render_synchronization2(GpuContext& ctx) {
+  const uint32_t width = 71, height = 57;
+  Image first = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image second = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  std::vector<ColorVertex> vertices = random_triangles(2718, 6, 0.5f, 0.0f, 1.0f);
+  const std::vector<ColorVertex> translucent = random_triangles(3141, 4, 0.5f, 0.0f, 0.5f);
+  vertices.insert(vertices.end(), translucent.begin(), translucent.end());
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                            .blend(alpha_over_blend())
+                            .dynamic_rendering({VK_FORMAT_R8G8B8A8_UNORM})
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    transition_image2(cmd, first,
+                      {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE,
+                       VK_ACCESS_2_NONE, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkClearValue clear{};
+    clear.color = {{0.8f, 0.75f, 0.6f, 1.0f}};
+    VkRenderingAttachmentInfo attachment =
+        rendering_attachment(first, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, clear);
+    begin_rendering(cmd, {{0, 0}, {width, height}}, {attachment});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdDraw(cmd, 18, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+
+    // Both images change layout in one dependency, plus a global barrier for the vertex
+    // buffer (host writes, read again by the later draw).
+    VkImageMemoryBarrier2 images[2]{};
+    for (auto& image_barrier : images) {
+      image_barrier.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2;
+      image_barrier.srcQueueFamilyIndex = image_barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+      image_barrier.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+    }
+    images[0].image = first.image;
+    images[0].srcStageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+    images[0].srcAccessMask = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    images[0].dstStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
+    images[0].dstAccessMask = VK_ACCESS_2_TRANSFER_READ_BIT;
+    images[0].oldLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    images[0].newLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    images[1].image = second.image;
+    images[1].srcStageMask = VK_PIPELINE_STAGE_2_NONE;
+    images[1].dstStageMask = VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT;
+    images[1].dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    images[1].oldLayout = VK_IMAGE_LAYOUT_UNDEFINED;
+    images[1].newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    VkMemoryBarrier2 memory{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+    memory.srcStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    memory.srcAccessMask = VK_ACCESS_2_HOST_WRITE_BIT;
+    memory.dstStageMask = VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT;
+    memory.dstAccessMask = VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT;
+    VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dependency.memoryBarrierCount = 1;
+    dependency.pMemoryBarriers = &memory;
+    dependency.imageMemoryBarrierCount = 2;
+    dependency.pImageMemoryBarriers = images;
+    vkCmdPipelineBarrier2(cmd, &dependency);
+
+    // Mirror A into B horizontally, then copy a block of A over part of B unmirrored.
+    VkImageBlit2 blit{VK_STRUCTURE_TYPE_IMAGE_BLIT_2};
+    blit.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    blit.srcOffsets[0] = {0, 0, 0};
+    blit.srcOffsets[1] = {int32_t(width), int32_t(height), 1};
+    blit.dstSubresource = blit.srcSubresource;
+    blit.dstOffsets[0] = {int32_t(width), 0, 0};
+    blit.dstOffsets[1] = {0, int32_t(height), 1};
+    VkBlitImageInfo2 blit_info{VK_STRUCTURE_TYPE_BLIT_IMAGE_INFO_2};
+    blit_info.srcImage = first.image;
+    blit_info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    blit_info.dstImage = second.image;
+    blit_info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    blit_info.regionCount = 1;
+    blit_info.pRegions = &blit;
+    blit_info.filter = VK_FILTER_NEAREST;
+    vkCmdBlitImage2(cmd, &blit_info);
+
+    // Copy after blit to the same image: a transfer-write to transfer-write dependency.
+    transition_image2(cmd, second,
+                      {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                       VK_ACCESS_2_TRANSFER_WRITE_BIT});
+    VkImageCopy2 copy{VK_STRUCTURE_TYPE_IMAGE_COPY_2};
+    copy.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    copy.srcOffset = {3, 5, 0};
+    copy.dstSubresource = copy.srcSubresource;
+    copy.dstOffset = {37, 29, 0};
+    copy.extent = {29, 23, 1};
+    VkCopyImageInfo2 copy_info{VK_STRUCTURE_TYPE_COPY_IMAGE_INFO_2};
+    copy_info.srcImage = first.image;
+    copy_info.srcImageLayout = VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL;
+    copy_info.dstImage = second.image;
+    copy_info.dstImageLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL;
+    copy_info.regionCount = 1;
+    copy_info.pRegions = &copy;
+    vkCmdCopyImage2(cmd, &copy_info);
+
+    transition_image2(cmd, second,
+                      {VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_BLIT_BIT | VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                       VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                       VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT});
+    VkRenderingAttachmentInfo load_second =
+        rendering_attachment(second, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_LOAD, {});
+    begin_rendering(cmd, {{0, 0}, {width, height}}, {load_second});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdDraw(cmd, 12, 1, 18, 0);
+    vkCmdEndRendering(cmd);
+  });
+  SceneOutput output;
+  output.colors.push_back(read_color(ctx, second, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, "blitted_and_drawn"));
+  output.colors.push_back(read_color(ctx, first, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, "first_pass"));
+  return output;
+}
+
+}  // namespace
+
+std::vector<Scene> dynamic_scenes() {
+  return {
+      {"dynamic_rendering", "vkCmdBeginRendering with colour + depth, CLEAR then LOAD, smaller render area, "
+                            "dynamic viewport/scissor",
+       render_dynamic_rendering},
+      {"extended_dynamic_state", "cull mode, front face, topology, primitive restart, depth test/write/compare, "
+                                 "viewport/scissor with count, vertex binding stride as dynamic state",
+       render_extended_dynamic_state},
+      {"synchronization2", "vkCmdPipelineBarrier2 (image + global barriers), vkCmdBlitImage2, vkCmdCopyImage2",
+       render_synchronization2},
+  };
+}
+
+}  // namespace pom::scenes
