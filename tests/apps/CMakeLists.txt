@@ -130,6 +130,26 @@ else()
                      --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}")
     pom_set_app_test_properties(${test_name})
   endforeach()
+
+  # Our own Vulkan usage must be validation-clean: the validation layer sits below ours,
+  # so it sees only the layer's calls (the replay's own invalid usage, such as resetting
+  # a pending command buffer, never reaches it).
+  foreach(trace_name IN ITEMS vkcube_50f sw_texture sw_dynamicrendering sw_offscreen)
+    set(test_name "apps.validation.${trace_name}")
+    add_test(NAME ${test_name}
+             COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
+                     --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
+                     --frames 1,10
+                     --layers "${POM_APPS_LAYER}:VK_LAYER_KHRONOS_validation"
+                     --layer-path "${POM_APPS_LAYER_PATH}"
+                     --image-tool "${POM_APPS_IMAGE_TOOL}"
+                     --xvfb-state "${POM_APPS_XVFB_STATE}"
+                     --work-dir "${POM_APPS_WORK}/validation.${trace_name}"
+                     --artifact-dir "${POM_APPS_ARTIFACTS}/validation.${trace_name}"
+                     --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}"
+                     --forbid "Validation (Error|Warning)")
+    pom_set_app_test_properties(${test_name})
+  endforeach()
 endif()
 
 # --- vkcube -----------------------------------------------------------------------------

@@ -7,6 +7,9 @@
 #   run_trace_test.sh --trace FILE --frames 1,10,20 --layers LAYER[:LAYER...]
 #                     --layer-path DIR[:DIR...] --image-tool PATH --xvfb-state DIR
 #                     --work-dir DIR --artifact-dir DIR --timeout SECONDS
+#                     [--forbid REGEX]
+#   --forbid REGEX   fail when a line of the layer run's log matches REGEX (with the
+#                    validation layer below ours: "Validation Error").
 #   POM_KEEP_FRAMES=1 keeps the compared PNGs in --work-dir after a pass.
 set -euo pipefail
 
@@ -14,7 +17,7 @@ POM_LOG_TAG="trace_test"
 # shellcheck source=apps_common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/apps_common.sh"
 
-trace="" frames="" layers="" layer_path="" image_tool="" xvfb_state="" work_dir="" artifact_dir="" timeout_s=""
+trace="" frames="" layers="" layer_path="" image_tool="" xvfb_state="" work_dir="" artifact_dir="" timeout_s="" forbid=""
 while [ $# -gt 0 ]; do
   [ $# -ge 2 ] || die "option $1 needs a value"
   case "$1" in
@@ -27,6 +30,7 @@ while [ $# -gt 0 ]; do
     --work-dir) work_dir="$2" ;;
     --artifact-dir) artifact_dir="$2" ;;
     --timeout) timeout_s="$2" ;;
+    --forbid) forbid="$2" ;;
     *) die "unknown option $1" ;;
   esac
   shift 2
@@ -91,6 +95,12 @@ for logfile in "$native_log" "$layer_log"; do
     failed=1
   fi
 done
+
+if [ -n "$forbid" ] && grep -E "$forbid" "$layer_log" >/dev/null; then
+  log "FAIL: the layer run's log has $(grep -cE "$forbid" "$layer_log") line(s) matching '$forbid', first ones:"
+  grep -E "$forbid" "$layer_log" | head -5 | cut -c1-400 | sed 's/^/    /'
+  failed=1
+fi
 
 IFS=',' read -r -a frame_list <<<"$frames"
 for frame in "${frame_list[@]}"; do
