@@ -75,6 +75,7 @@ VkResult SubmitTracker::acquire_fence(VkFence* fence) {
 }
 
 VkResult SubmitTracker::track(VkQueue queue, uint32_t family, std::vector<VkCommandBuffer> cbs) {
+  if (cbs.empty()) return VK_SUCCESS;  // a submit of semaphores or a fence only
   Batch batch;
   batch.queue = queue;
   batch.family = family;
