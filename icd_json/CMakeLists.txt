@@ -6,8 +6,12 @@ configure_file(VkLayer_pomegranate.json.in "${CMAKE_CURRENT_BINARY_DIR}/VkLayer_
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/VkLayer_pomegranate.json"
      INPUT "${CMAKE_CURRENT_BINARY_DIR}/VkLayer_pomegranate.json.tmp")
 
+# The installed manifest names the library relative to itself (the loader resolves a
+# library_path with a slash against the manifest's directory), so that it stays right for
+# any prefix given at install time (cmake --install build --prefix DIR).
 include(GNUInstallDirs)
-set(POMEGRANATE_LAYER_LIBRARY_PATH "${CMAKE_INSTALL_FULL_LIBDIR}/libVkLayer_pomegranate.so")
+set(manifest_dir "/${CMAKE_INSTALL_DATADIR}/vulkan/explicit_layer.d")
+file(RELATIVE_PATH POMEGRANATE_LAYER_LIBRARY_PATH "${manifest_dir}" "/${CMAKE_INSTALL_LIBDIR}/libVkLayer_pomegranate.so")
 configure_file(VkLayer_pomegranate.json.in "${CMAKE_CURRENT_BINARY_DIR}/install/VkLayer_pomegranate.json" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/install/VkLayer_pomegranate.json"
         DESTINATION "${CMAKE_INSTALL_DATADIR}/vulkan/explicit_layer.d")
