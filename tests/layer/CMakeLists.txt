@@ -25,3 +25,19 @@ add_test(NAME install/LayerLoadsFromInstallPrefix
           -P "${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake")
 set_tests_properties(install/LayerLoadsFromInstallPrefix PROPERTIES
   ENVIRONMENT "VK_DRIVER_FILES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json" LABELS layer)
+
+# The acceptance check of the README: through the layer, vulkaninfo exits 0 and lists it;
+# the layer's own info line proves it was loaded into the chain, not just found.
+find_program(POM_VULKANINFO vulkaninfo)
+if(POM_VULKANINFO)
+  add_test(NAME vulkaninfo/ListsTheLayer
+    COMMAND sh -c "\"$0\" --summary > vulkaninfo.log 2>&1; status=$?; cat vulkaninfo.log; \
+[ $status -eq 0 ] && grep -q 'VK_LAYER_POMEGRANATE_sort_everywhere.*Pomegranate' vulkaninfo.log && \
+! grep -q 'pomegranate: error' vulkaninfo.log" "${POM_VULKANINFO}")
+  set_tests_properties(vulkaninfo/ListsTheLayer PROPERTIES
+    ENVIRONMENT "${POMEGRANATE_TEST_ENV};VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere;POMEGRANATE_LOG=info;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
+    LABELS layer)
+else()
+  message(WARNING "vulkaninfo not found (Debian package vulkan-tools): vulkaninfo/ListsTheLayer not registered")
+endif()
