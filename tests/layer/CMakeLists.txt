@@ -33,6 +33,7 @@ if(POM_VULKANINFO)
   add_test(NAME vulkaninfo/ListsTheLayer
     COMMAND sh -c "\"$0\" --summary > vulkaninfo.log 2>&1; status=$?; cat vulkaninfo.log; \
 [ $status -eq 0 ] && grep -q 'VK_LAYER_POMEGRANATE_sort_everywhere.*Pomegranate' vulkaninfo.log && \
+grep -q 'pomegranate: info: mode' vulkaninfo.log && \
 ! grep -q 'pomegranate: error' vulkaninfo.log" "${POM_VULKANINFO}")
   set_tests_properties(vulkaninfo/ListsTheLayer PROPERTIES
     ENVIRONMENT "${POMEGRANATE_TEST_ENV};VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere;POMEGRANATE_LOG=info;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}"
