@@ -4,3 +4,5 @@ add_library(pom_runtime STATIC
   common/settings.cpp)
 target_include_directories(pom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_runtime PUBLIC Threads::Threads)
+
+add_subdirectory(sequencer)

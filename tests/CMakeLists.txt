@@ -35,6 +35,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(layer)
+add_subdirectory(sequencer)
 add_subdirectory(harness)
 add_subdirectory(scenes)
 add_subdirectory(apps)
