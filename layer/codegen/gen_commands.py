@@ -188,22 +188,25 @@ class Analysis:
         cat = self.reg.category(tname)
         return cat in ("basetype", "bitmask", "enum", "handle", "funcpointer")
 
+    def value_reason(self, tname):
+        """None if a value (or pointee) of type `tname` can be copied, else a reason."""
+        if self.plain(tname):
+            return None
+        if self.reg.category(tname) in ("struct", "union"):
+            if not self.struct_handleable(tname):
+                return f"{tname}: {self.struct_reason.get(tname)}"
+            if self.reg.category(tname) == "union" and self.needs_deep.get(tname):
+                return f"union {tname} holds pointers"
+            return None
+        return f"unknown type {tname}"
+
     def item_reason(self, d, owner_is_struct, len_expr):
         """None if `d` can be copied, else a reason."""
         tname = self.reg.resolve_type(d.type)
-        cat = self.reg.category(tname)
         if d.name == "pNext" and owner_is_struct:
             return None
         if d.pointers == 0:
-            if self.plain(tname):
-                return None
-            if cat in ("struct", "union"):
-                if not self.struct_handleable(tname):
-                    return f"{tname}: {self.struct_reason.get(tname)}"
-                if cat == "union" and self.needs_deep.get(tname):
-                    return f"union {tname} holds pointers"
-                return None
-            return f"unknown type {tname}"
+            return self.value_reason(tname)
         if d.pointers > 1:
             return f"{d.name}: pointer to pointer"
         if d.len and "null-terminated" in d.len:
@@ -212,15 +215,7 @@ class Analysis:
             return f"{d.name}: len {d.len}"
         if tname == "void":
             return None if len_expr else f"{d.name}: void pointer without length"
-        if self.plain(tname):
-            return None
-        if cat in ("struct", "union"):
-            if not self.struct_handleable(tname):
-                return f"{tname}: {self.struct_reason.get(tname)}"
-            if cat == "union" and self.needs_deep.get(tname):
-                return f"union {tname} holds pointers"
-            return None
-        return f"unknown type {tname}"
+        return self.value_reason(tname)
 
     def member_len_expr(self, struct, d):
         if not d.len or d.len == "null-terminated":
