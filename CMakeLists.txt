@@ -36,6 +36,7 @@ add_subdirectory(compute_shaders)
 add_subdirectory(layer)
 add_subdirectory(icd_json)
 add_subdirectory(samples)
+add_subdirectory(tools)
 
 if(POMEGRANATE_BUILD_TESTS)
   enable_testing()

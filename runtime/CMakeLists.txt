@@ -6,3 +6,19 @@ target_include_directories(pom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_runtime PUBLIC Threads::Threads)
 
 add_subdirectory(sequencer)
+
+# The CPU geometry stage and the distribution processor (issue 4): plain C++, no Vulkan.
+# Floating-point contraction is off so that only the explicit std::fma calls fuse, as in
+# lavapipe (LAVAPIPE-EXACTNESS.md).
+add_library(pom_geometry STATIC
+  geometry/clipper.cpp
+  geometry/draw_region.cpp
+  geometry/geometry_stage.cpp
+  geometry/line_setup.cpp
+  geometry/point_setup.cpp
+  geometry/primitive_assembly.cpp
+  geometry/triangle_setup.cpp
+  geometry/vertex_transform.cpp
+  distribution/distributor.cpp)
+target_include_directories(pom_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(pom_geometry PRIVATE -ffp-contract=off -fno-fast-math)

@@ -34,6 +34,7 @@ endif()
 endfunction()
 
 add_subdirectory(unit)
+add_subdirectory(geometry)
 add_subdirectory(layer)
 add_subdirectory(sequencer)
 add_subdirectory(harness)

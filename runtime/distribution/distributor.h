@@ -1,0 +1,127 @@
+// The distribution processor of one graphics context (paper sections 3.2 and 4.1): it
+// owns one command stream per rasterizer, asks its policy where every primitive piece
+// goes, writes NextR at every block end so that the blocks form a linked list in API
+// order, broadcasts state commands to all rasterizers, emits BarrierR / BarrierF, and
+// counts work and traffic per rasterizer.
+//
+// A pass is begin_pass() ... end_pass(); end_pass() emits BarrierF(EndOfPass). Readers
+// start the pass in the stream of first_rasterizer().
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "distribution/command_stream.h"
+#include "distribution/distribution_policy.h"
+#include "records/ring_records.h"
+
+namespace pom::distribution {
+
+// What the distributor counts per rasterizer, for the statistics: work (primitives,
+// estimated fragments, blocks) and network traffic by record type in the paper's units
+// (160-bit flits: vertex packet 2 flits, NextR 1 flit, ...) next to the words our own ring
+// records take.
+struct RasterizerCounters {
+  uint64_t primitives = 0;           // primitive packets (pieces of subdivided ones count each)
+  uint64_t estimated_fragments = 0;  // sum of the pieces' estimates
+  uint64_t vertex_packets = 0;       // paper vertex packets (mesh reuse inside a block)
+  uint64_t next_r = 0;               // NextR commands received (blocks ended here)
+  uint64_t state_commands = 0;
+  uint64_t barriers = 0;
+
+  uint64_t vertex_flits = 0;
+  uint64_t next_r_flits = 0;
+  uint64_t state_flits = 0;
+  uint64_t barrier_flits = 0;
+  uint64_t ring_words = 0;  // words of our ring records
+
+  uint64_t total_flits() const { return vertex_flits + next_r_flits + state_flits + barrier_flits; }
+};
+
+class Distributor final : public RouteSink {
+ public:
+  // Vertex ids are post-transform indices or clipper ids, never this value.
+  static constexpr uint32_t kNoVertex = 0xffffffffu;
+
+  // `rasterizer_count` is clamped to 1..64 (POMEGRANATE_PIPELINES is validated to that
+  // range by the settings); a null policy means Pomegranate's with the default limits.
+  Distributor(uint32_t rasterizer_count, std::unique_ptr<DistributionPolicy> policy);
+
+  uint32_t rasterizer_count() const { return count_; }
+  DistributionPolicy& policy() { return *policy_; }
+
+  // Starts a pass: clears the streams (keeping their memory) and the counters.
+  void begin_pass();
+  // Ends the pass with BarrierF(EndOfPass) in every stream.
+  void end_pass();
+  uint32_t first_rasterizer() const { return first_rasterizer_; }
+
+  // Hot path. Routes one primitive piece (may emit NextR first) and returns the
+  // destination mask.
+  uint64_t route(const PrimitiveSummary& prim) { return policy_->route(prim, *this); }
+  // Appends a primitive packet of `words` words to rasterizer `r`, writes its sequence
+  // number, accounts for it and returns the packet for the caller to fill (header, id,
+  // box and setup). `id0..id2` are the primitive's vertices (kNoVertex where a line or
+  // point has fewer), for the paper's vertex-packet count with mesh reuse in a block.
+  __attribute__((always_inline)) uint32_t* emit_primitive(uint32_t r, uint32_t words,
+                                                          uint32_t estimated_fragments,
+                                                          uint32_t id0, uint32_t id1,
+                                                          uint32_t id2) {
+    RasterizerCounters& c = counters_[r];
+    MeshState& mesh = mesh_[r];
+    // A vertex sent with the previous primitive of this block is not sent again; every
+    // primitive sends at least one vertex packet (it carries the primitive's box).
+    const uint32_t fresh = is_fresh(mesh, id0) + (id1 != kNoVertex && is_fresh(mesh, id1)) +
+                           (id2 != kNoVertex && is_fresh(mesh, id2));
+    const uint32_t packets = fresh ? fresh : 1;
+    mesh.ids[0] = id0;
+    mesh.ids[1] = id1;
+    mesh.ids[2] = id2;
+    ++c.primitives;
+    c.estimated_fragments += estimated_fragments;
+    c.vertex_packets += packets;
+    c.vertex_flits += uint64_t(packets) * records::kVertexPacketFlits;
+    c.ring_words += words;
+    uint32_t* p = streams_[r].append(words);
+    p[records::kPrimWordSequence] = sequence_++;
+    return p;
+  }
+
+  // Broadcasts a state command (records::kState*) with up to kStateMaxPayloadWords words.
+  // State is a value (last writer wins), so a plain broadcast keeps API order without a
+  // barrier. `bracket` = records::kRecordBarrierR or kRecordBarrierF puts that barrier
+  // before and after the command (the paper's glTexImage2D pattern) for state that must
+  // not overlap the work around it; 0 for none. Returns false (and emits nothing) when
+  // the payload is too long or `bracket` is not a barrier type.
+  bool broadcast_state(uint32_t kind, const uint32_t* payload, uint32_t payload_words,
+                       uint32_t bracket = 0);
+  // Emits BarrierR or BarrierF (records::kRecordBarrier*) with an action to every stream.
+  void barrier(uint32_t record_type, uint32_t action, uint32_t arg0 = 0, uint32_t arg1 = 0);
+
+  // RouteSink: NextR(next) into `from`'s stream.
+  void end_block(uint32_t from, uint32_t next) override;
+
+  const CommandStream& stream(uint32_t r) const { return streams_[r]; }
+  const RasterizerCounters& counters(uint32_t r) const { return counters_[r]; }
+  uint32_t packets_in_pass() const { return sequence_; }
+
+ private:
+  struct MeshState {
+    uint32_t ids[3] = {kNoVertex, kNoVertex, kNoVertex};
+  };
+  static uint32_t is_fresh(const MeshState& m, uint32_t id) {
+    return (id != m.ids[0]) & (id != m.ids[1]) & (id != m.ids[2]);
+  }
+
+  uint32_t count_;
+  std::unique_ptr<DistributionPolicy> policy_;
+  std::vector<CommandStream> streams_;
+  std::vector<RasterizerCounters> counters_;
+  std::vector<MeshState> mesh_;  // last primitive's vertices per rasterizer, this block
+  uint32_t sequence_ = 0;
+  uint32_t barrier_sequence_ = 0;
+  uint32_t first_rasterizer_ = 0;
+};
+
+}  // namespace pom::distribution

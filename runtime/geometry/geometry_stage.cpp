@@ -1,0 +1,415 @@
+// The geometry stage's per-draw loop (see geometry_stage.h): validation, per-vertex
+// transform, assembly, and for each primitive cull distances -> clipping -> draw-module
+// cull -> setup -> subdivision -> distribution. The hot path (an unclipped primitive)
+// allocates nothing and copies no vertex data.
+#include "geometry/geometry_stage.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "geometry/primitive_assembly.h"
+#include "geometry/primitive_setup.h"
+#include "geometry/subdivision.h"
+#include "records/ring_records.h"
+
+namespace pom::geometry {
+
+namespace rec = pom::records;
+
+namespace {
+
+constexpr uint32_t kMaxFramebuffer = 16384;  // lavapipe maxFramebufferWidth / Height
+constexpr float kMaxViewportDimension = 16384.0f;
+constexpr float kViewportBound = 32768.0f;  // viewportBoundsRange
+
+// PIPE_FACE_* bits.
+uint32_t face_bits(CullMode mode) {
+  switch (mode) {
+    case CullMode::none:
+      return 0;
+    case CullMode::front:
+      return 1;
+    case CullMode::back:
+      return 2;
+    case CullMode::front_and_back:
+      return 3;
+  }
+  return 0;
+}
+
+inline bool cull_distance_out(float d) { return d < 0.0f || !std::isfinite(d); }
+
+}  // namespace
+
+GeometryStage::GeometryStage(const GeometryConfig& config)
+    : config_(config),
+      scratch_packet_(rec::pom_prim_packet_words(rec::kPrimKindPoint, rec::kMaxVaryingSlots)) {}
+
+Status GeometryStage::check_state(const DrawInput& draw, const RasterState& state) const {
+  if (!config_.valid())
+    return Status::error(
+        StatusCode::invalid_argument,
+        "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
+  if (state.polygon_mode != PolygonMode::fill)
+    return Status::error(StatusCode::unsupported,
+                         "polygon mode line/point (lavapipe's draw-module unfilled stage) is not "
+                         "implemented");
+  if (state.provoking_vertex != ProvokingVertex::first)
+    return Status::error(StatusCode::unsupported, "last-vertex provoking mode is not implemented");
+  if (vertices_per_primitive(draw.topology) == 2) {
+    if (state.line_mode != LineMode::rectangular)
+      return Status::error(StatusCode::unsupported,
+                           "Bresenham and smooth line rasterization are not implemented");
+    if (state.line_stipple_enable)
+      return Status::error(StatusCode::unsupported, "line stipple is not implemented");
+  }
+  if (state.framebuffer_width > kMaxFramebuffer || state.framebuffer_height > kMaxFramebuffer)
+    return Status::error(StatusCode::out_of_range,
+                         "framebuffer larger than 16384 pixels: fixed-point setup would overflow");
+  const Viewport& v = state.viewport;
+  const bool finite = std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.width) &&
+                      std::isfinite(v.height) && std::isfinite(v.min_depth) &&
+                      std::isfinite(v.max_depth);
+  if (!finite)
+    return Status::error(StatusCode::invalid_argument, "viewport has a non-finite value");
+  if (std::fabs(v.width) > kMaxViewportDimension || std::fabs(v.height) > kMaxViewportDimension ||
+      std::fabs(v.x) > kViewportBound || std::fabs(v.y) > kViewportBound)
+    return Status::error(StatusCode::out_of_range,
+                         "viewport beyond maxViewportDimensions / viewportBoundsRange");
+  return Status::success();
+}
+
+Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
+                               distribution::Distributor& out) {
+  Status status = validate_draw_input(draw);
+  if (!status.ok()) return status;
+  status = check_state(draw, state);
+  if (!status.ok()) return status;
+  if (state.rasterizer_discard) return Status::success();
+
+  out_ = &out;
+  vertices_ = draw.vertices;
+  stride_ = draw.layout.stride();
+  varyings_offset_ = draw.layout.varyings_offset();
+  cull_offset_ = draw.layout.cull_offset();
+  cull_count_ = draw.layout.cull_count;
+  pipeline_for_all_ = cull_count_ > 0;
+  draw_cull_mode_ = state.cull_mode;
+  front_ccw_ = state.front_face == FrontFace::counter_clockwise;
+
+  const ViewportTransform viewport =
+      make_viewport_transform(state.viewport, state.depth_zero_to_one);
+  ctx_ = SetupContext{};
+  ctx_.pixel_offset = 0.5f;
+  ctx_.ccw_is_front = front_ccw_;
+  ctx_.cull_mode = state.cull_mode;
+  ctx_.draw_region = compute_draw_region(state, viewport);
+  ctx_.varying_count = draw.layout.varying_count;
+  for (uint32_t i = 0; i < draw.layout.varying_count; ++i)
+    ctx_.interpolation[i] = draw.layout.interpolation[i];
+  set_depth_bias(ctx_, state);
+  ctx_.line_width = state.line_width;
+  clipper_.configure(draw.layout, viewport, state.depth_zero_to_one);
+
+  ClipTestSettings clip;
+  clip.clip_z = state.depth_clip_enable;
+  clip.depth_zero_to_one = state.depth_zero_to_one;
+  clip.clip_distance_count = draw.layout.clip_count;
+  if (transformed_.size() < draw.vertex_count) transformed_.resize(draw.vertex_count);
+  transform_vertices(draw.vertices, draw.vertex_count, draw.layout, viewport, clip,
+                     transformed_.data());
+
+  with_fetch(draw, [&](const auto& fetch) { run_assembly(draw, fetch); });
+  out_ = nullptr;
+  return Status::success();
+}
+
+template <typename Fetch>
+void GeometryStage::run_assembly(const DrawInput& draw, const Fetch& fetch) {
+  const uint32_t length = assembly_length(draw);
+  switch (vertices_per_primitive(draw.topology)) {
+    case 1:
+      assemble_points(length, fetch, [this](uint32_t id, uint32_t a) { process_point(id, a); });
+      break;
+    case 2:
+      assemble_lines(draw.topology, length, fetch,
+                     [this](uint32_t id, uint32_t a, uint32_t b) { process_line(id, a, b); });
+      break;
+    default:
+      assemble_triangles(draw.topology, length, fetch,
+                         [this](uint32_t id, uint32_t a, uint32_t b, uint32_t c) {
+                           process_triangle(id, a, b, c);
+                         });
+      break;
+  }
+}
+
+SetupVertex GeometryStage::vertex(uint32_t slot) const {
+  return SetupVertex{transformed_[slot].window,
+                     vertices_ + size_t(slot) * stride_ + varyings_offset_, slot};
+}
+
+// draw_pipe_user_cull.c: culled when, for some cull distance, every vertex is outside.
+bool GeometryStage::cull_distance_rejects(const uint32_t* slots, uint32_t count) const {
+  for (uint32_t j = 0; j < cull_count_; ++j) {
+    bool all_out = true;
+    for (uint32_t k = 0; k < count; ++k)
+      all_out &= cull_distance_out(vertices_[size_t(slots[k]) * stride_ + cull_offset_ + j]);
+    if (all_out) return true;
+  }
+  return false;
+}
+
+// draw_pipe_cull.c cull_tri(): float determinant of the window positions.
+bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const float* w2) const {
+  const float ex = w0[0] - w2[0];
+  const float ey = w0[1] - w2[1];
+  const float fx = w1[0] - w2[0];
+  const float fy = w1[1] - w2[1];
+  const float det = ex * fy - ey * fx;
+  const uint32_t cull = face_bits(draw_cull_mode_);
+  if (det != 0) {
+    const bool ccw = det < 0;
+    const uint32_t face = ccw == front_ccw_ ? 1u : 2u;
+    return (face & cull) != 0;
+  }
+  return (cull & 2u) != 0;  // zero area counts as back facing here
+}
+
+void GeometryStage::process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
+  ++counters_.input_primitives;
+  if (cull_count_) {
+    const uint32_t slots[3] = {a, b, c};
+    if (cull_distance_rejects(slots, 3)) {
+      ++counters_.culled_cull_distance;
+      return;
+    }
+  }
+  const TransformedVertex& ta = transformed_[a];
+  const TransformedVertex& tb = transformed_[b];
+  const TransformedVertex& tc = transformed_[c];
+  const uint32_t mask = ta.clipmask | tb.clipmask | tc.clipmask;
+  if (mask) {
+    process_clipped_triangle(prim_id, a, b, c, mask);
+    return;
+  }
+  if (pipeline_for_all_ && draw_cull_mode_ != CullMode::none &&
+      draw_module_culls(ta.window, tb.window, tc.window)) {
+    ++counters_.culled_draw_cull;
+    return;
+  }
+  const SetupVertex v0 = vertex(a), v1 = vertex(b), v2 = vertex(c);
+  setup_triangle(prim_id, v0, v1, v2, nullptr);
+}
+
+void GeometryStage::process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+                                             uint32_t mask) {
+  const TransformedVertex& ta = transformed_[a];
+  const TransformedVertex& tb = transformed_[b];
+  const TransformedVertex& tc = transformed_[c];
+  if (ta.clipmask & tb.clipmask & tc.clipmask) {
+    ++counters_.culled_clip;
+    return;
+  }
+  ++counters_.clipped;
+  clipper_.load_vertex(loaded_[0], vertices_ + size_t(a) * stride_, ta, a);
+  clipper_.load_vertex(loaded_[1], vertices_ + size_t(b) * stride_, tb, b);
+  clipper_.load_vertex(loaded_[2], vertices_ + size_t(c) * stride_, tc, c);
+  const ClipVertex* polygon[Clipper::kMaxPolygonVertices];
+  const uint32_t n = clipper_.clip_triangle(&loaded_[0], &loaded_[1], &loaded_[2], mask, polygon);
+  if (n < 3) {
+    ++counters_.culled_clip;
+    return;
+  }
+  // emit_poly(): the fan (p0, p[i-1], p[i]); flat attributes from the original v0.
+  for (uint32_t i = 2; i < n; ++i) {
+    const ClipVertex* p0 = polygon[0];
+    const ClipVertex* p1 = polygon[i - 1];
+    const ClipVertex* p2 = polygon[i];
+    if (draw_cull_mode_ != CullMode::none &&
+        draw_module_culls(p0->window(), p1->window(), p2->window())) {
+      ++counters_.culled_draw_cull;
+      continue;
+    }
+    const SetupVertex v0{p0->window(), p0->varyings(), p0->id};
+    const SetupVertex v1{p1->window(), p1->varyings(), p1->id};
+    const SetupVertex v2{p2->window(), p2->varyings(), p2->id};
+    setup_triangle(prim_id, v0, v1, v2, loaded_[0].varyings());
+  }
+}
+
+void GeometryStage::setup_triangle(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1,
+                                   const SetupVertex& v2, const float* flat_override) {
+  PreparedPrimitive p;
+  switch (prepare_triangle(ctx_, v0, v1, v2, &p)) {
+    case SetupOutcome::drawn:
+      break;
+    case SetupOutcome::culled_zero_area:
+      ++counters_.culled_zero_area;
+      return;
+    case SetupOutcome::culled_facing:
+      ++counters_.culled_facing;
+      return;
+    case SetupOutcome::culled_outside:
+      ++counters_.culled_outside;
+      return;
+  }
+  if (flat_override) p.flat_source = flat_override;
+  emit(prim_id, p);
+}
+
+void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
+  ++counters_.input_primitives;
+  if (cull_count_) {
+    const uint32_t slots[2] = {a, b};
+    if (cull_distance_rejects(slots, 2)) {
+      ++counters_.culled_cull_distance;
+      return;
+    }
+  }
+  const uint32_t m0 = transformed_[a].clipmask, m1 = transformed_[b].clipmask;
+  SetupVertex v0, v1;
+  const float* flat_override = nullptr;
+  if (m0 | m1) {
+    if (m0 & m1) {
+      ++counters_.culled_clip;
+      return;
+    }
+    ++counters_.clipped;
+    clipper_.load_vertex(loaded_[0], vertices_ + size_t(a) * stride_, transformed_[a], a);
+    clipper_.load_vertex(loaded_[1], vertices_ + size_t(b) * stride_, transformed_[b], b);
+    const ClipVertex* ends[2];
+    if (!clipper_.clip_line(&loaded_[0], m0, &loaded_[1], m1, ends)) {
+      ++counters_.culled_clip;
+      return;
+    }
+    v0 = SetupVertex{ends[0]->window(), ends[0]->varyings(), ends[0]->id};
+    v1 = SetupVertex{ends[1]->window(), ends[1]->varyings(), ends[1]->id};
+    flat_override = loaded_[0].varyings();
+  } else {
+    v0 = vertex(a);
+    v1 = vertex(b);
+  }
+  PreparedPrimitive p;
+  switch (prepare_line(ctx_, v0, v1, &p)) {
+    case SetupOutcome::drawn:
+      break;
+    case SetupOutcome::culled_zero_area:
+      ++counters_.culled_zero_area;
+      return;
+    default:
+      ++counters_.culled_outside;
+      return;
+  }
+  if (flat_override) p.flat_source = flat_override;
+  emit(prim_id, p);
+}
+
+void GeometryStage::process_point(uint32_t prim_id, uint32_t a) {
+  ++counters_.input_primitives;
+  if (cull_count_ && cull_distance_rejects(&a, 1)) {
+    ++counters_.culled_cull_distance;
+    return;
+  }
+  const float* vertex_data = vertices_ + size_t(a) * stride_;
+  if (!Clipper::point_survives(vertex_data, transformed_[a].clipmask)) {
+    ++counters_.culled_clip;
+    return;
+  }
+  const SetupVertex v = vertex(a);
+  PreparedPrimitive p;
+  if (prepare_point(ctx_, v, vertex_data[rec::kVertexWordPointSize], &p) != SetupOutcome::drawn) {
+    ++counters_.culled_outside;
+    return;
+  }
+  emit(prim_id, p);
+}
+
+void GeometryStage::write_setup(const PreparedPrimitive& p, uint32_t* packet) const {
+  switch (p.kind) {
+    case rec::kPrimKindTriangle:
+      write_triangle_setup(ctx_, p, packet);
+      break;
+    case rec::kPrimKindLine:
+      write_line_setup(ctx_, p, packet);
+      break;
+    default:
+      write_point_setup(ctx_, p, packet);
+      break;
+  }
+}
+
+void GeometryStage::emit(uint32_t prim_id, PreparedPrimitive& p) {
+  ++counters_.setup_primitives;
+  const uint32_t bound = fragment_bound(p.twice_area_fixed, p.extent_fixed);
+  const uint32_t words = rec::pom_prim_packet_words(p.kind, ctx_.varying_count);
+  const uint32_t header = rec::pom_make_header(
+      rec::kRecordPrimitive, words, p.kind | (p.front_facing ? rec::kPrimFlagFrontFacing : 0u));
+  constexpr uint32_t none = distribution::Distributor::kNoVertex;
+  const uint32_t id0 = p.v[0]->id;
+  const uint32_t id1 = p.kind != rec::kPrimKindPoint ? p.v[1]->id : none;
+  const uint32_t id2 = p.kind == rec::kPrimKindTriangle ? p.v[2]->id : none;
+  auto fill_fixed = [&](uint32_t* packet, const PixelRect& piece) {
+    packet[rec::kPrimWordHeader] = header;
+    packet[rec::kPrimWordPrimitiveId] = prim_id;
+    packet[rec::kPrimWordBoxMin] = rec::pom_pack_xy(uint32_t(piece.x0), uint32_t(piece.y0));
+    packet[rec::kPrimWordBoxMax] = rec::pom_pack_xy(uint32_t(piece.x1), uint32_t(piece.y1));
+  };
+
+  const int32_t stamp = int32_t(config_.stamp_size);
+  const bool one_stamp = p.box.x1 - (p.box.x0 & ~1) < stamp && p.box.y1 - (p.box.y0 & ~1) < stamp;
+  if (one_stamp) {
+    // The common case: one piece, and (Pomegranate) one destination; the setup is
+    // written straight into the stream.
+    distribution::PrimitiveSummary summary;
+    summary.kind = p.kind;
+    summary.estimated_fragments = piece_fragment_estimate(p.box, bound);
+    summary.box = p.box;
+    uint64_t mask = out_->route(summary);
+    if ((mask & (mask - 1)) == 0 && mask) {
+      const uint32_t r = static_cast<uint32_t>(__builtin_ctzll(mask));
+      uint32_t* packet = out_->emit_primitive(r, words, summary.estimated_fragments, id0, id1, id2);
+      ++counters_.pieces;
+      fill_fixed(packet, p.box);
+      write_setup(p, packet);
+      return;
+    }
+    // Several destinations (a broadcasting policy): same as the pieces below.
+    write_setup(p, scratch_packet_.data());
+    while (mask) {
+      const uint32_t r = static_cast<uint32_t>(__builtin_ctzll(mask));
+      mask &= mask - 1;
+      uint32_t* packet = out_->emit_primitive(r, words, summary.estimated_fragments, id0, id1, id2);
+      ++counters_.pieces;
+      fill_fixed(packet, p.box);
+      std::memcpy(packet + rec::kPrimWordPlanes, scratch_packet_.data() + rec::kPrimWordPlanes,
+                  (words - rec::kPrimWordPlanes) * sizeof(uint32_t));
+    }
+    return;
+  }
+
+  // Subdivided: the same setup for every stamp, computed once and copied.
+  const StampGrid grid = make_stamp_grid(p.box, config_.stamp_size);
+  ++counters_.subdivided;
+  write_setup(p, scratch_packet_.data());
+  for (uint32_t i = 0; i < grid.count(); ++i) {
+    const PixelRect piece = grid.piece(i);
+    distribution::PrimitiveSummary summary;
+    summary.kind = p.kind;
+    summary.estimated_fragments = piece_fragment_estimate(piece, bound);
+    summary.box = piece;
+    uint64_t mask = out_->route(summary);
+    while (mask) {
+      const uint32_t r = static_cast<uint32_t>(__builtin_ctzll(mask));
+      mask &= mask - 1;
+      uint32_t* packet = out_->emit_primitive(r, words, summary.estimated_fragments, id0, id1, id2);
+      ++counters_.pieces;
+      fill_fixed(packet, piece);
+      std::memcpy(packet + rec::kPrimWordPlanes, scratch_packet_.data() + rec::kPrimWordPlanes,
+                  (words - rec::kPrimWordPlanes) * sizeof(uint32_t));
+    }
+  }
+}
+
+}  // namespace pom::geometry

@@ -1,0 +1,91 @@
+// The CPU geometry stage of one context: takes a draw's post-transform vertices (what
+// vertex shading wrote, records/vertex_layout.h) and its rasterization state, and runs
+// primitive assembly, cull distances, clipping, the draw module's float culling where
+// lavapipe runs it, setup (triangles, rectangular lines, square points), 64x64 stamp
+// subdivision, and hands every primitive piece to the distribution processor, which
+// writes the per-rasterizer command streams.
+//
+// Where lavapipe runs its draw-module pipeline (the float-determinant cull of
+// draw_pipe_cull.c in front of llvmpipe's fixed-point one): for every primitive that needs
+// clipping, and for every primitive of a draw that writes cull distances. lavapipe also
+// runs it for the unclipped primitives of a vertex chunk (up to 4096 vertices, size
+// dependent) that contains a clipped vertex; we do not reproduce chunk boundaries, which
+// only matters for triangles whose float and fixed-point areas disagree in sign.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "distribution/distributor.h"
+#include "geometry/clipper.h"
+#include "geometry/config.h"
+#include "geometry/geometry_types.h"
+#include "geometry/primitive_setup.h"
+
+namespace pom::geometry {
+
+struct GeometryCounters {
+  uint64_t input_primitives = 0;
+  uint64_t culled_cull_distance = 0;  // gl_CullDistance
+  uint64_t clipped = 0;               // primitives that went through the clipper
+  uint64_t culled_clip = 0;           // nothing left after clipping (or trivially outside)
+  uint64_t culled_draw_cull = 0;      // float-determinant cull of the draw module
+  uint64_t culled_zero_area = 0;
+  uint64_t culled_facing = 0;
+  uint64_t culled_outside = 0;    // bounding box misses the draw region
+  uint64_t setup_primitives = 0;  // primitives set up (after clipping)
+  uint64_t subdivided = 0;        // of which split into several stamps
+  uint64_t pieces = 0;            // primitive packets sent
+};
+
+class GeometryStage {
+ public:
+  explicit GeometryStage(const GeometryConfig& config = {});
+
+  // Processes one draw (one instance) into `out`, which must be inside a pass. Returns a
+  // clear status for bad input (nothing is emitted then) or unsupported state.
+  Status run_draw(const DrawInput& draw, const RasterState& state, distribution::Distributor& out);
+
+  const GeometryCounters& counters() const { return counters_; }
+  void reset_counters() { counters_ = {}; }
+  const GeometryConfig& config() const { return config_; }
+
+ private:
+  Status check_state(const DrawInput& draw, const RasterState& state) const;
+  template <typename Fetch>
+  void run_assembly(const DrawInput& draw, const Fetch& fetch);
+
+  void process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
+  void process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+                                uint32_t mask);
+  void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
+  void process_point(uint32_t prim_id, uint32_t a);
+  bool cull_distance_rejects(const uint32_t* slots, uint32_t count) const;
+  bool draw_module_culls(const float* w0, const float* w1, const float* w2) const;
+  void setup_triangle(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1,
+                      const SetupVertex& v2, const float* flat_override);
+  void emit(uint32_t prim_id, PreparedPrimitive& prim);
+  void write_setup(const PreparedPrimitive& prim, uint32_t* packet) const;
+  SetupVertex vertex(uint32_t slot) const;
+
+  GeometryConfig config_;
+  GeometryCounters counters_;
+
+  // Per draw.
+  distribution::Distributor* out_ = nullptr;
+  const float* vertices_ = nullptr;
+  uint32_t stride_ = 0;
+  uint32_t varyings_offset_ = 0;
+  uint32_t cull_offset_ = 0;
+  uint32_t cull_count_ = 0;
+  bool pipeline_for_all_ = false;  // cull distances written: every primitive takes draw's path
+  CullMode draw_cull_mode_ = CullMode::none;
+  bool front_ccw_ = true;
+  SetupContext ctx_;
+  std::vector<TransformedVertex> transformed_;
+  Clipper clipper_;
+  ClipVertex loaded_[3];
+  std::vector<uint32_t> scratch_packet_;
+};
+
+}  // namespace pom::geometry

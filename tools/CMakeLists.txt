@@ -1,0 +1,2 @@
+# Developer tools that are not tests: benchmarks.
+add_subdirectory(bench)
