@@ -22,3 +22,24 @@ add_library(pom_geometry STATIC
   distribution/distributor.cpp)
 target_include_directories(pom_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pom_geometry PRIVATE -ffp-contract=off -fno-fast-math)
+
+# pom_shader: the shader translator (app vertex/fragment SPIR-V -> compute), usable and
+# tested on its own (docs/shader-translation.md).
+find_package(SPIRV-Tools-opt REQUIRED)
+find_package(SPIRV-Tools-link REQUIRED)
+find_package(glslang REQUIRED)
+add_library(pom_shader STATIC
+  shader/spirv_module.cpp
+  shader/interface_rewriter.cpp
+  shader/fragment_rewriter.cpp
+  shader/fragment_control_flow.cpp
+  shader/vertex_formats.cpp
+  shader/vertex_wrapper.cpp
+  shader/fragment_wrapper.cpp
+  shader/wrapper_linkage.cpp
+  shader/spirv_tools.cpp
+  shader/translator.cpp)
+target_include_directories(pom_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pom_shader PUBLIC Vulkan::Headers
+  PRIVATE SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static glslang::glslang glslang::SPIRV
+          glslang::glslang-default-resource-limits)

@@ -1,0 +1,341 @@
+// Fragment operation rewrites (see fragment_rewriter.h).
+#include "shader/fragment_rewriter.h"
+
+#include <algorithm>
+#include <map>
+
+#include "shader/fragment_control_flow.h"
+
+namespace pom::shader {
+namespace {
+
+using spv::Op;
+
+// Operand words following each image-operand bit, in bit order (SPIR-V 3.14).
+uint32_t image_operand_words(uint32_t bit) {
+  switch (spv::ImageOperandsMask(bit)) {
+    case spv::ImageOperandsMask::Grad: return 2;
+    case spv::ImageOperandsMask::NonPrivateTexel:
+    case spv::ImageOperandsMask::VolatileTexel:
+    case spv::ImageOperandsMask::SignExtend:
+    case spv::ImageOperandsMask::ZeroExtend:
+    case spv::ImageOperandsMask::Nontemporal: return 0;
+    default: return 1;
+  }
+}
+
+class FragmentRewriter {
+ public:
+  FragmentRewriter(SpirvModule& module, FragmentHelperUse* helpers) : m_(module), helpers_(helpers) {}
+
+  bool run(std::string* message);
+
+ private:
+  // Declares (once) an imported helper "name" of type ret(ptr-to-Function arg...).
+  uint32_t helper(const std::string& name, uint32_t return_type, const std::vector<uint32_t>& value_types);
+  // A Function-storage temporary in the current function, for a by-pointer argument.
+  uint32_t temporary(uint32_t value_type);
+  // Emits a call of helper `name` with value arguments, returning the result id.
+  uint32_t call(std::vector<Instruction>& out, const std::string& name, uint32_t return_type,
+                const std::vector<std::pair<uint32_t, uint32_t>>& typed_args);
+  // "f1", "v2", ... for a float scalar/vector type.
+  bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count);
+  bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+
+  SpirvModule& m_;
+  FragmentHelperUse* helpers_;
+  std::map<std::string, uint32_t> declared_;  // helper name -> function id
+  std::vector<Instruction> declarations_;     // helper OpFunction ... OpFunctionEnd
+  std::vector<Instruction> pending_variables_;  // temporaries of the current function
+};
+
+bool FragmentRewriter::float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count) {
+  const Instruction* t = m_.definition(type);
+  if (!t) return false;
+  uint32_t n = 1;
+  if (t->opcode == Op::OpTypeVector) {
+    n = t->operands[2];
+    t = m_.definition(t->operands[1]);
+  }
+  if (t->opcode != Op::OpTypeFloat || t->operands[1] != 32) return false;
+  *suffix = n == 1 ? "f1" : "v" + std::to_string(n);
+  if (count) *count = n;
+  return true;
+}
+
+uint32_t FragmentRewriter::helper(const std::string& name, uint32_t return_type,
+                                  const std::vector<uint32_t>& value_types) {
+  auto it = declared_.find(name);
+  if (it != declared_.end()) return it->second;
+  std::vector<uint32_t> pointer_types;
+  for (uint32_t t : value_types) pointer_types.push_back(m_.type_pointer(spv::StorageClass::Function, t));
+  uint32_t function_type = m_.type_function(return_type, pointer_types);
+  uint32_t id = m_.allocate_id();
+  declarations_.push_back(Instruction(Op::OpFunction, {return_type, id, 0u, function_type}));
+  for (uint32_t p : pointer_types) declarations_.push_back(Instruction(Op::OpFunctionParameter, {p, m_.allocate_id()}));
+  declarations_.push_back(Instruction(Op::OpFunctionEnd, {}));
+  std::vector<uint32_t> literals = encode_string(name);
+  literals.push_back(uint32_t(spv::LinkageType::Import));
+  m_.add_decoration(id, spv::Decoration::LinkageAttributes, literals);
+  declared_[name] = id;
+  helpers_->functions.push_back(name);
+  return id;
+}
+
+uint32_t FragmentRewriter::temporary(uint32_t value_type) {
+  uint32_t pointer = m_.type_pointer(spv::StorageClass::Function, value_type);
+  uint32_t id = m_.allocate_id();
+  pending_variables_.push_back(Instruction(Op::OpVariable, {pointer, id, uint32_t(spv::StorageClass::Function)}));
+  return id;
+}
+
+uint32_t FragmentRewriter::call(std::vector<Instruction>& out, const std::string& name, uint32_t return_type,
+                                const std::vector<std::pair<uint32_t, uint32_t>>& typed_args) {
+  std::vector<uint32_t> types;
+  for (const auto& [type, value] : typed_args) types.push_back(type);
+  uint32_t function = helper(name, return_type, types);
+  std::vector<uint32_t> operands = {return_type, m_.allocate_id(), function};
+  for (const auto& [type, value] : typed_args) {
+    uint32_t tmp = temporary(type);
+    out.push_back(Instruction(Op::OpStore, {tmp, value}));
+    operands.push_back(tmp);
+  }
+  uint32_t result = operands[1];
+  out.push_back(Instruction(Op::OpFunctionCall, std::move(operands)));
+  return result;
+}
+
+bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
+  const bool dref = inst.opcode == Op::OpImageSampleDrefImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
+  const bool proj = inst.opcode == Op::OpImageSampleProjImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
+  uint32_t result_type = inst.operands[0], result = inst.operands[1], sampled_image = inst.operands[2];
+  uint32_t coord = inst.operands[3];
+  size_t at = 4;
+  uint32_t dref_value = 0;
+  if (dref) dref_value = inst.operands[at++];
+  uint32_t mask = at < inst.operands.size() ? inst.operands[at++] : 0u;
+  std::map<uint32_t, std::vector<uint32_t>> operand_by_bit;
+  for (uint32_t bit = 1; bit != 0 && bit <= mask; bit <<= 1) {
+    if (!(mask & bit)) continue;
+    std::vector<uint32_t> words(inst.operands.begin() + long(at), inst.operands.begin() + long(at + image_operand_words(bit)));
+    at += image_operand_words(bit);
+    operand_by_bit[bit] = words;
+  }
+
+  // The image's dimensionality decides how many coordinates take gradients.
+  const Instruction* si_value = m_.definition(sampled_image);
+  const Instruction* si_type = si_value ? m_.definition(si_value->operands[0]) : nullptr;
+  const Instruction* image_type = si_type && si_type->opcode == Op::OpTypeSampledImage ? m_.definition(si_type->operands[1]) : nullptr;
+  if (!image_type) {
+    *message = "error: implicit-LOD sample of an unknown image type";
+    return false;
+  }
+  uint32_t dims = 0;
+  switch (spv::Dim(image_type->operands[2])) {
+    case spv::Dim::Dim1D: dims = 1; break;
+    case spv::Dim::Dim2D:
+    case spv::Dim::Rect: dims = 2; break;
+    case spv::Dim::Dim3D: dims = 3; break;
+    case spv::Dim::Cube: *message = "unsupported: implicit-LOD sampling of cube maps"; return false;
+    default: *message = "unsupported: implicit-LOD sampling of this image dimension"; return false;
+  }
+  std::string coord_suffix;
+  uint32_t coord_count = 0;
+  uint32_t coord_type = m_.definition(coord) ? m_.definition(coord)->result_type() : 0;
+  if (!float_type_suffix(coord_type, &coord_suffix, &coord_count)) {
+    *message = "unsupported: implicit-LOD sampling with non-float coordinates";
+    return false;
+  }
+  const uint32_t f32 = m_.type_float(32);
+  const uint32_t grad_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
+  // The coordinates the LOD is computed from.
+  uint32_t grad_coord = coord;
+  if (proj) {
+    uint32_t q = m_.allocate_id();
+    out.push_back(Instruction(Op::OpCompositeExtract, {f32, q, coord, coord_count - 1}));
+    uint32_t one_over_q = m_.allocate_id();
+    uint32_t one = 0;
+    for (const Instruction& c : m_.instructions()) {
+      if (c.opcode == Op::OpFunction) break;
+      if (c.opcode == Op::OpConstant && c.operands[0] == f32 && c.operands[2] == 0x3f800000u) one = c.operands[1];
+    }
+    if (!one) {
+      one = m_.allocate_id();
+      m_.insert_in_section(Section::global, Instruction(Op::OpConstant, {f32, one, 0x3f800000u}));
+    }
+    out.push_back(Instruction(Op::OpFDiv, {f32, one_over_q, one, q}));
+    uint32_t xy = m_.allocate_id();
+    if (dims == 1)
+      out.push_back(Instruction(Op::OpCompositeExtract, {f32, xy, coord, 0u}));
+    else {
+      std::vector<uint32_t> shuffle = {grad_type, xy, coord, coord};
+      for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
+      out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+    }
+    grad_coord = m_.allocate_id();
+    out.push_back(Instruction(dims == 1 ? Op::OpFMul : Op::OpVectorTimesScalar, {grad_type, grad_coord, xy, one_over_q}));
+  } else if (coord_count != dims) {
+    grad_coord = m_.allocate_id();
+    if (dims == 1)
+      out.push_back(Instruction(Op::OpCompositeExtract, {f32, grad_coord, coord, 0u}));
+    else {
+      std::vector<uint32_t> shuffle = {grad_type, grad_coord, coord, coord};
+      for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
+      out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+    }
+  }
+  std::string suffix = dims == 1 ? "f1" : "v" + std::to_string(dims);
+  uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
+  uint32_t dy = call(out, "pom_grady_" + suffix, grad_type, {{grad_type, grad_coord}});
+  auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
+  if (bias != operand_by_bit.end()) {
+    uint32_t scale = call(out, "pom_bias_scale", f32, {{f32, bias->second[0]}});
+    Op multiply = dims == 1 ? Op::OpFMul : Op::OpVectorTimesScalar;
+    uint32_t sx = m_.allocate_id(), sy = m_.allocate_id();
+    out.push_back(Instruction(multiply, {grad_type, sx, dx, scale}));
+    out.push_back(Instruction(multiply, {grad_type, sy, dy, scale}));
+    dx = sx;
+    dy = sy;
+    operand_by_bit.erase(bias);
+  }
+  operand_by_bit[uint32_t(spv::ImageOperandsMask::Grad)] = {dx, dy};
+  Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
+                   : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod
+                   : inst.opcode == Op::OpImageSampleProjImplicitLod ? Op::OpImageSampleProjExplicitLod
+                                                                     : Op::OpImageSampleProjDrefExplicitLod;
+  std::vector<uint32_t> operands = {result_type, result, sampled_image, coord};
+  if (dref) operands.push_back(dref_value);
+  uint32_t new_mask = 0;
+  for (const auto& [bit, words] : operand_by_bit) new_mask |= bit;
+  operands.push_back(new_mask);
+  for (const auto& [bit, words] : operand_by_bit) operands.insert(operands.end(), words.begin(), words.end());
+  out.push_back(Instruction(explicit_op, std::move(operands)));
+  return true;
+}
+
+bool FragmentRewriter::run(std::string* message) {
+  std::vector<Instruction> out;
+  out.reserve(m_.instructions().size() + 64);
+  // Function bodies are rebuilt into `out`; types, constants and decorations the rewrite
+  // needs are added to the module itself, whose sections before the functions stay live.
+  size_t functions_begin = 0;
+  while (functions_begin < m_.instructions().size() && m_.instructions()[functions_begin].opcode != Op::OpFunction)
+    ++functions_begin;
+  std::vector<Instruction> input(m_.instructions().begin() + long(functions_begin), m_.instructions().end());
+  size_t first_block_label = 0;  // position in `out` of the current function's first OpLabel
+  bool in_function = false, seen_label = false;
+  const uint32_t void_type_in = [&] {
+    for (const Instruction& i : m_.instructions())
+      if (i.opcode == Op::OpTypeVoid) return i.operands[0];
+    return 0u;
+  }();
+  std::vector<std::pair<size_t, std::vector<Instruction>>> variable_insertions;
+  bool discards = false;
+
+  for (size_t i = 0; i < input.size(); ++i) {
+    const Instruction& inst = input[i];
+    switch (inst.opcode) {
+      case Op::OpFunction:
+        in_function = true;
+        seen_label = false;
+        out.push_back(inst);
+        continue;
+      case Op::OpLabel:
+        out.push_back(inst);
+        if (in_function && !seen_label) {
+          seen_label = true;
+          first_block_label = out.size() - 1;
+        }
+        continue;
+      case Op::OpFunctionEnd:
+        if (!pending_variables_.empty())
+          variable_insertions.push_back({first_block_label + 1, std::move(pending_variables_)});
+        pending_variables_.clear();
+        in_function = false;
+        out.push_back(inst);
+        continue;
+      case Op::OpDPdx:
+      case Op::OpDPdy:
+      case Op::OpFwidth:
+      case Op::OpDPdxFine:
+      case Op::OpDPdyFine:
+      case Op::OpFwidthFine:
+      case Op::OpDPdxCoarse:
+      case Op::OpDPdyCoarse:
+      case Op::OpFwidthCoarse: {
+        std::string suffix;
+        if (!float_type_suffix(inst.operands[0], &suffix, nullptr)) {
+          *message = "unsupported: derivative of a non-32-bit-float value";
+          return false;
+        }
+        const char* kind = (inst.opcode == Op::OpDPdx || inst.opcode == Op::OpDPdxFine || inst.opcode == Op::OpDPdxCoarse)
+                               ? "pom_dpdx_"
+                           : (inst.opcode == Op::OpDPdy || inst.opcode == Op::OpDPdyFine || inst.opcode == Op::OpDPdyCoarse)
+                               ? "pom_dpdy_"
+                               : "pom_fwidth_";
+        uint32_t value = call(out, kind + suffix, inst.operands[0], {{inst.operands[0], inst.operands[2]}});
+        // Keep the original result id: copy the call's result into it.
+        out.push_back(Instruction(Op::OpCopyObject, {inst.operands[0], inst.operands[1], value}));
+        continue;
+      }
+      case Op::OpImageSampleImplicitLod:
+      case Op::OpImageSampleDrefImplicitLod:
+      case Op::OpImageSampleProjImplicitLod:
+      case Op::OpImageSampleProjDrefImplicitLod:
+        if (!rewrite_sample(inst, out, message)) return false;
+        continue;
+      case Op::OpImageSparseSampleImplicitLod:
+      case Op::OpImageSparseSampleDrefImplicitLod:
+        *message = "unsupported: sparse implicit-LOD sampling";
+        return false;
+      case Op::OpImageQueryLod: *message = "unsupported: OpImageQueryLod (textureQueryLod)"; return false;
+      case Op::OpKill:
+      case Op::OpTerminateInvocation: {
+        uint32_t void_type = void_type_in ? void_type_in : m_.type_void();
+        call(out, "pom_demote", void_type, {});
+        out.push_back(inst);  // becomes a branch to the enclosing merge (fragment_control_flow.h)
+        discards = true;
+        continue;
+      }
+      case Op::OpDemoteToHelperInvocation: {
+        uint32_t void_type = void_type_in ? void_type_in : m_.type_void();
+        call(out, "pom_demote", void_type, {});
+        discards = true;
+        continue;
+      }
+      case Op::OpIsHelperInvocationEXT: {
+        uint32_t value = call(out, "pom_is_helper", inst.operands[0], {});
+        out.push_back(Instruction(Op::OpCopyObject, {inst.operands[0], inst.operands[1], value}));
+        continue;
+      }
+      default: out.push_back(inst); continue;
+    }
+  }
+  for (auto it = variable_insertions.rbegin(); it != variable_insertions.rend(); ++it)
+    out.insert(out.begin() + long(it->first), it->second.begin(), it->second.end());
+
+  const HelperDeclarer bool_helper = [this](const std::string& name) { return helper(name, m_.type_bool(), {}); };
+  if (discards && !rewrite_discard_control_flow(m_, out, bool_helper, message)) return false;
+  if (!suppress_helper_side_effects(m_, out, bool_helper, message)) return false;
+
+  // Sections before the functions, then the helper declarations (declarations precede
+  // definitions), then the rewritten bodies.
+  size_t first_function = 0;
+  while (first_function < m_.instructions().size() && m_.instructions()[first_function].opcode != Op::OpFunction)
+    ++first_function;
+  m_.instructions().resize(first_function);
+  m_.instructions().insert(m_.instructions().end(), declarations_.begin(), declarations_.end());
+  m_.instructions().insert(m_.instructions().end(), out.begin(), out.end());
+  m_.invalidate();
+  if (!declared_.empty()) m_.add_capability(spv::Capability::Linkage);
+  return true;
+}
+
+}  // namespace
+
+bool rewrite_fragment_operations(SpirvModule& module, FragmentHelperUse* helpers, std::string* message) {
+  FragmentRewriter rewriter(module, helpers);
+  return rewriter.run(message);
+}
+
+}  // namespace pom::shader

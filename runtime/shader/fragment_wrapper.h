@@ -1,0 +1,71 @@
+// The fragment compute wrapper: GLSL generated per interface signature that runs the
+// app's translated fragment shader on 2x2 quads (one invocation per pixel, 4 consecutive
+// invocations per quad: TL, TR, BL, BR), interpolating its inputs from per-primitive
+// plane equations as llvmpipe does, and writing every output per pixel.
+//
+// Resources (descriptor set `layer_set`, after the app's sets):
+//   binding 0  PomFragmentParams { uint quad_count; }               (std430, read-only)
+//   binding 1  quads: uvec4 per quad {x, y of the top-left pixel (even), primitive index,
+//              coverage mask (bit i = lane i covered)}
+//   binding 2  primitives: kFragmentPrimitiveHeaderWords + 16 * input_slots words each:
+//              [0] flags (bit 0: front facing) [1] primitive id [2..3] reserved
+//              [4..6] z plane (a0, dadx, dady)  [8..10] 1/w plane
+//              then per input location s and component c, at header + 16 s + 4 c:
+//              (a0, dadx, dady) of that component; flat ones hold the provoking vertex's
+//              bits in a0. Smooth planes are of a/w (llvmpipe pre-multiplies by 1/w).
+//              a0 is the value at pixel (0,0)'s centre; a pixel (x, y) reads
+//              fma(dady, y, fma(dadx, x, a0)), fused, x first; smooth values times 1/(1/w).
+//   binding 3  output: FragmentOutputLayout::pixel_words per pixel, pixel = 4 * quad + lane:
+//              4 words per colour location (bits of the shader's type), then depth,
+//              sample mask, status (bit 0: covered and not discarded, bit 1: discarded).
+// Dispatch ceil(quad_count * 4 / 64) workgroups of 64 invocations.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "shader/shader_interface.h"
+
+namespace pom::shader {
+
+inline constexpr uint32_t kFragmentWrapperLocalSize = 64;
+inline constexpr uint32_t kFragmentPrimitiveHeaderWords = 16;
+
+enum class QuadOperations : uint8_t {
+  subgroup,       // GL_KHR_shader_subgroup_quad (lavapipe 22.3 supports it in compute)
+  shared_memory,  // shared memory and subgroup barriers, for devices without quad ops
+};
+
+struct FragmentWrapperOptions {
+  uint32_t layer_set = 0;
+  QuadOperations quad_operations = QuadOperations::subgroup;
+};
+
+struct FragmentOutputLayout {
+  uint32_t color_locations = 0;       // outputs at locations [0, color_locations)
+  ScalarKind color_kind[8] = {};      // per location
+  uint32_t input_slots = 0;           // varying slots the primitive records carry
+  Interpolation interpolation[32] = {};  // per input slot (for the vertex layout)
+  uint32_t pixel_words = 4;
+  uint32_t depth_word = 0, sample_mask_word = 0, status_word = 0;
+  bool writes_depth = false, writes_sample_mask = false;
+  uint32_t primitive_words() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
+};
+
+// Helper functions the rewritten fragment module imports from the wrapper.
+struct FragmentHelperUse {
+  std::vector<std::string> functions;  // link names, e.g. "pom_dpdx_v2"
+};
+
+struct FragmentWrapper {
+  std::string glsl;
+  std::vector<std::string> imported_variables;
+  std::vector<std::string> exported_functions;
+  FragmentOutputLayout layout;
+};
+
+bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelperUse& helpers,
+                               const FragmentWrapperOptions& options, FragmentWrapper* out, std::string* why);
+
+}  // namespace pom::shader
