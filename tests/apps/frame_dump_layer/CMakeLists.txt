@@ -3,7 +3,7 @@
 # directory of its own in the build tree, so VK_ADD_LAYER_PATH can name exactly it.
 find_package(PNG REQUIRED)
 
-add_library(VkLayer_pomegranate_test_frame_dump MODULE frame_dump_layer.cpp)
+add_library(VkLayer_pomegranate_test_frame_dump MODULE frame_dump_layer.cpp frame_png.cpp)
 target_link_libraries(VkLayer_pomegranate_test_frame_dump PRIVATE Vulkan::Headers PNG::PNG Threads::Threads)
 # Only vkNegotiateLoaderLayerInterfaceVersion is exported; everything else is reached
 # through the pointers it hands the loader.

@@ -14,7 +14,6 @@
 // present queue, waiting on the present's wait semaphores and signalling a semaphore
 // of its own, which the present then waits on instead. The image goes
 // PRESENT_SRC -> TRANSFER_SRC -> PRESENT_SRC around the copy.
-#include <png.h>
 #include <vulkan/vk_layer.h>
 #include <vulkan/vulkan.h>
 
@@ -32,9 +31,15 @@
 #include <unordered_map>
 #include <vector>
 
+#include "frame_png.h"
+
 #define POM_EXPORT extern "C" __attribute__((visibility("default")))
 
 namespace {
+
+using pom_frame_dump::PixelOrder;
+using pom_frame_dump::PixelOrderOf;
+using pom_frame_dump::WritePng;
 
 constexpr const char* kLayerName = "VK_LAYER_POMEGRANATE_TEST_frame_dump";
 
@@ -201,54 +206,6 @@ DeviceData* FindDevice(Handle handle) {
 
 // ---------------------------------------------------------------------------------------
 // Dumping a presented image.
-
-// Byte order of the 4-byte formats we can write; anything else is not dumped.
-enum class PixelOrder { kUnsupported, kRgba, kBgra };
-
-PixelOrder PixelOrderOf(VkFormat format) {
-  switch (format) {
-    case VK_FORMAT_R8G8B8A8_UNORM:
-    case VK_FORMAT_R8G8B8A8_SRGB:
-    case VK_FORMAT_A8B8G8R8_UNORM_PACK32:
-    case VK_FORMAT_A8B8G8R8_SRGB_PACK32:
-      return PixelOrder::kRgba;
-    case VK_FORMAT_B8G8R8A8_UNORM:
-    case VK_FORMAT_B8G8R8A8_SRGB:
-      return PixelOrder::kBgra;
-    default:
-      return PixelOrder::kUnsupported;
-  }
-}
-
-// Writes opaque RGB (alpha dropped: presentation ignores it and it is not part of what
-// the application shows). Writes to a temporary name first so a reader never sees half
-// a file.
-bool WritePng(const std::string& path, const uint8_t* pixels, VkExtent2D extent, PixelOrder order) {
-  std::vector<uint8_t> rgb(size_t(extent.width) * extent.height * 3);
-  const size_t pixel_count = size_t(extent.width) * extent.height;
-  const bool swap_red_blue = order == PixelOrder::kBgra;
-  for (size_t i = 0; i < pixel_count; ++i) {
-    rgb[i * 3 + 0] = pixels[i * 4 + (swap_red_blue ? 2 : 0)];
-    rgb[i * 3 + 1] = pixels[i * 4 + 1];
-    rgb[i * 3 + 2] = pixels[i * 4 + (swap_red_blue ? 0 : 2)];
-  }
-  png_image image;
-  std::memset(&image, 0, sizeof(image));
-  image.version = PNG_IMAGE_VERSION;
-  image.width = extent.width;
-  image.height = extent.height;
-  image.format = PNG_FORMAT_RGB;
-  const std::string temporary_path = path + ".tmp";
-  if (!png_image_write_to_file(&image, temporary_path.c_str(), 0, rgb.data(), 0, nullptr)) {
-    Log("cannot write %s: %s", temporary_path.c_str(), image.message);
-    return false;
-  }
-  if (std::rename(temporary_path.c_str(), path.c_str()) != 0) {
-    Log("cannot rename %s to %s: %s", temporary_path.c_str(), path.c_str(), std::strerror(errno));
-    return false;
-  }
-  return true;
-}
 
 bool FindHostVisibleMemoryType(const VkPhysicalDeviceMemoryProperties& properties, uint32_t allowed_types,
                                uint32_t* type_index, bool* coherent) {
@@ -499,9 +456,12 @@ void FinishReadbacks(DeviceData* device, uint64_t frame, std::vector<Readback>* 
         if (invalidate_result != VK_SUCCESS) {
           Log("frame %llu: vkInvalidateMappedMemoryRanges failed: VkResult %d",
               static_cast<unsigned long long>(frame), static_cast<int>(invalidate_result));
-        } else if (WritePng(readback.path, static_cast<const uint8_t*>(mapped), readback.extent, readback.order)) {
+        } else if (std::string error; WritePng(readback.path, static_cast<const uint8_t*>(mapped), readback.extent,
+                                                readback.order, &error)) {
           Log("frame %llu: wrote %s (%ux%u)", static_cast<unsigned long long>(frame), readback.path.c_str(),
               readback.extent.width, readback.extent.height);
+        } else {
+          Log("frame %llu: %s", static_cast<unsigned long long>(frame), error.c_str());
         }
         device->next.UnmapMemory(device->device, readback.memory);
       }
