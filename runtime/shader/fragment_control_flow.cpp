@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_set>
 
 namespace pom::shader {
 namespace {
@@ -276,7 +277,11 @@ bool rewrite_discard_control_flow(SpirvModule& module, std::vector<Instruction>&
 namespace {
 
 // The pointer operand of a store or atomic that may write memory other lanes can see.
-bool writes_visible_memory(const SpirvModule& m, const Instruction& inst) {
+// `locals` holds the function-scope variables of the bodies being rewritten: the
+// rewriter's own argument temporaries are not in the module's definition map yet, and
+// guarding their stores would leave a helper lane's derivative or gradient argument
+// unwritten (and split an OpSampledImage from its sample).
+bool writes_visible_memory(const SpirvModule& m, const std::unordered_set<uint32_t>& locals, const Instruction& inst) {
   uint32_t pointer = 0;
   switch (inst.opcode) {
     case Op::OpImageWrite: return true;
@@ -303,6 +308,7 @@ bool writes_visible_memory(const SpirvModule& m, const Instruction& inst) {
     case Op::OpAtomicFlagClear: pointer = inst.operands[0]; break;
     default: return false;
   }
+  if (locals.count(pointer)) return false;
   const Instruction* def = m.definition(pointer);
   const Instruction* type = def ? m.definition(def->result_type()) : nullptr;
   if (!type || type->opcode != Op::OpTypePointer) return true;  // be safe: guard it
@@ -314,17 +320,47 @@ bool writes_visible_memory(const SpirvModule& m, const Instruction& inst) {
   }
 }
 
+// Instructions whose operand 2 is a sampled image (OpSampledImage results must be used
+// in the block that defines them).
+bool consumes_sampled_image(Op op) {
+  switch (op) {
+    case Op::OpImageSampleImplicitLod:
+    case Op::OpImageSampleExplicitLod:
+    case Op::OpImageSampleDrefImplicitLod:
+    case Op::OpImageSampleDrefExplicitLod:
+    case Op::OpImageSampleProjImplicitLod:
+    case Op::OpImageSampleProjExplicitLod:
+    case Op::OpImageSampleProjDrefImplicitLod:
+    case Op::OpImageSampleProjDrefExplicitLod:
+    case Op::OpImageGather:
+    case Op::OpImageDrefGather:
+    case Op::OpImageQueryLod:
+    case Op::OpImage:
+    case Op::OpImageSparseSampleImplicitLod:
+    case Op::OpImageSparseSampleExplicitLod:
+    case Op::OpImageSparseSampleDrefImplicitLod:
+    case Op::OpImageSparseSampleDrefExplicitLod:
+    case Op::OpImageSparseGather:
+    case Op::OpImageSparseDrefGather: return true;
+    default: return false;
+  }
+}
+
 }  // namespace
 
 bool suppress_helper_side_effects(SpirvModule& module, std::vector<Instruction>& functions,
                                   const HelperDeclarer& helper_call, std::string* message) {
   Editor edit(module);
+  std::unordered_set<uint32_t> locals;
+  for (const Instruction& inst : functions)
+    if (inst.opcode == Op::OpVariable && spv::StorageClass(inst.operands[2]) == spv::StorageClass::Function)
+      locals.insert(inst.operands[1]);
   std::vector<Function> parsed = split_functions(functions);
   const uint32_t bool_type = module.type_bool();
   for (Function& f : parsed) {
     for (size_t b = 0; b < f.blocks.size(); ++b) {
       size_t k = 0;
-      while (k < f.blocks[b].body.size() && !writes_visible_memory(module, f.blocks[b].body[k])) ++k;
+      while (k < f.blocks[b].body.size() && !writes_visible_memory(module, locals, f.blocks[b].body[k])) ++k;
       if (k == f.blocks[b].body.size()) continue;
       if (f.blocks[b].merge() && f.blocks[b].merge()->opcode == Op::OpLoopMerge) {
         *message = "unsupported: buffer/image write or atomic in a loop header block";
@@ -354,6 +390,25 @@ bool suppress_helper_side_effects(SpirvModule& module, std::vector<Instruction>&
         write.operands[1] = written;
         after.push_back(Instruction(
             Op::OpPhi, {write.operands[0], original, written, do_label, edit.undef(write.operands[0]), first_label}));
+      }
+      // OpSampledImage results defined before the write and used after it: define them
+      // again in the after block (SPIR-V requires definition and use in one block).
+      std::map<uint32_t, uint32_t> reissued;
+      for (Instruction& inst : rest) {
+        if (!consumes_sampled_image(inst.opcode) || inst.operands.size() < 3) continue;
+        const uint32_t used = inst.operands[2];
+        auto done = reissued.find(used);
+        if (done == reissued.end()) {
+          auto def = std::find_if(first.begin(), first.end(), [&](const Instruction& i) {
+            return i.opcode == Op::OpSampledImage && i.operands[1] == used;
+          });
+          if (def == first.end()) continue;
+          Instruction copy = *def;
+          copy.operands[1] = module.allocate_id();
+          after.push_back(copy);
+          done = reissued.emplace(used, copy.operands[1]).first;
+        }
+        inst.operands[2] = done->second;
       }
       after.insert(after.end(), rest.begin(), rest.end());
       Block do_block{do_label, {write, Instruction(Op::OpBranch, {after_label})}};

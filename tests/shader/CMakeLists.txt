@@ -26,6 +26,31 @@ foreach(src IN LISTS corpus_hlsl)
 endforeach()
 add_custom_target(pom_shader_corpus_hlsl DEPENDS ${hlsl_headers})
 
+# `spirv-opt -O` builds of some GLSL corpus shaders, made at build time: glslang, then
+# spirv-opt -O, then embed_spirv.cmake wraps the result as <name>.opt.h with the array
+# <var>_opt_spv. Optimised modules (phis, inlined calls, folded constants, no Function
+# variables) exercise the interface and fragment rewriters on very different code.
+find_program(SPIRV_OPT spirv-opt REQUIRED)
+set(corpus_optimized
+  fs_control_flow.frag fs_derivatives.frag fs_discard_loop.frag fs_separate_sampler.frag
+  fs_side_effects.frag fs_texture_mips.frag fs_uniform_buffer.frag
+  vs_aggregates.vert vs_storage_instances.vert vs_transform.vert)
+set(opt_headers)
+foreach(name IN LISTS corpus_optimized)
+  string(REPLACE "." "_" var "${name}")
+  set(src ${corpus_dir}/${name})
+  add_custom_command(OUTPUT ${corpus_out}/${name}.opt.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${corpus_out}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -o ${corpus_out}/${name}.spv ${src}
+    COMMAND ${SPIRV_OPT} -O --target-env=vulkan1.1 ${corpus_out}/${name}.spv -o ${corpus_out}/${name}.opt.spv
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${corpus_out}/${name}.opt.spv -DOUTPUT=${corpus_out}/${name}.opt.h
+            -DVAR=${var}_opt_spv -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    COMMENT "glslang + spirv-opt -O ${name}" VERBATIM)
+  list(APPEND opt_headers ${corpus_out}/${name}.opt.h)
+endforeach()
+add_custom_target(pom_shader_corpus_opt DEPENDS ${opt_headers})
+
 add_executable(pom_shader_tests
   shader_gpu.cpp
   xfb_capture.cpp
@@ -37,7 +62,7 @@ add_executable(pom_shader_tests
   unsupported_test.cpp)
 # The CPU reference of llvmpipe's setup must round every float operation on its own.
 set_source_files_properties(fragment_reference.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-add_dependencies(pom_shader_tests pom_shader_corpus_glsl pom_shader_corpus_hlsl)
+add_dependencies(pom_shader_tests pom_shader_corpus_glsl pom_shader_corpus_hlsl pom_shader_corpus_opt)
 target_include_directories(pom_shader_tests PRIVATE ${corpus_out} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_shader_tests PRIVATE pom_shader Vulkan::Vulkan GTest::gtest_main)
 pom_discover_tests(pom_shader_tests LABELS shader ENVIRONMENT ${POMEGRANATE_TEST_ENV})

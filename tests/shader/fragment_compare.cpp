@@ -75,8 +75,17 @@ FragmentResources make_fragment_resources(ShaderGpu& gpu) {
   FragmentResources res;
   const VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   res.set_layout = gpu.set_layout({{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
-                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr}});
+                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+                                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+                                   {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+                                   {4, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 1, stages, nullptr},
+                                   {5, VK_DESCRIPTOR_TYPE_SAMPLER, 1, stages, nullptr},
+                                   {6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, stages, nullptr},
+                                   {7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr}});
   res.set = gpu.descriptor_set(res.set_layout);
+  res.push_range = {stages, 0, 32};
+  res.push_constants = {0.75f, -0.25f, 0.5f, 1.25f, 0.1f, 0.2f, 0.3f, 0.4f};
+  res.dynamic_offset = kDynamicOffset;
   // 256x256, 9 levels; every level has its own colour scheme (G = 28 * level) over a
   // hash pattern, so a wrong LOD or filter weight shows in the image.
   std::vector<std::vector<uint8_t>> levels;
@@ -99,6 +108,27 @@ FragmentResources make_fragment_resources(ShaderGpu& gpu) {
   gpu.write_image(res.set, 0, texture.view, sampler);
   res.storage = gpu.buffer(4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   gpu.write_buffer(res.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, res.storage);
+
+  std::vector<float> uniforms(64);
+  for (uint32_t i = 0; i < 64; ++i) uniforms[i] = float((i * 37) % 17) / 16.0f - 0.5f;
+  gpu.write_buffer(res.set, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                   gpu.buffer(uniforms.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms.data()));
+  std::vector<uint32_t> table(256);
+  for (uint32_t i = 0; i < 256; ++i) table[i] = (i * 2654435761u) >> 20;
+  gpu.write_buffer(res.set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                   gpu.buffer(table.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, table.data()));
+  gpu.write_separate(res.set, 4, texture.view, VK_NULL_HANDLE);
+  gpu.write_separate(res.set, 5, VK_NULL_HANDLE,
+                     gpu.sampler(VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE));
+  std::vector<uint8_t> texels(64 * 4);
+  for (uint32_t i = 0; i < texels.size(); ++i) texels[i] = uint8_t((i * 167u + 13u) ^ (i >> 3));
+  GpuBuffer texel_buffer = gpu.buffer(texels.size(), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, texels.data());
+  gpu.write_texel_buffer(res.set, 6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                         gpu.buffer_view(texel_buffer, VK_FORMAT_R8G8B8A8_UNORM));
+  std::vector<float> dynamic(kDynamicOffset / 4 + 64);
+  for (uint32_t i = 0; i < dynamic.size(); ++i) dynamic[i] = float(i % 29) * 0.03125f;
+  gpu.write_buffer_range(res.set, 7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                         gpu.buffer(dynamic.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, dynamic.data()), 0, 256);
   return res;
 }
 
@@ -113,7 +143,7 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
   VkDevice device = gpu.device();
   VkShaderModule vs = gpu.shader(vs_spirv.data(), vs_spirv.size() * 4);
   VkShaderModule fs = gpu.shader(fragment_spirv.data(), fragment_spirv.size() * 4);
-  VkPipelineLayout pipeline_layout = gpu.pipeline_layout({res.set_layout});
+  VkPipelineLayout pipeline_layout = gpu.pipeline_layout({res.set_layout}, {res.push_range});
 
   VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
                                                {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
@@ -197,7 +227,10 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
     ri.pColorAttachments = attachments.data();
     vkCmdBeginRendering(cmd, &ri);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &res.set, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &res.set, 1,
+                            &res.dynamic_offset);
+    vkCmdPushConstants(cmd, pipeline_layout, res.push_range.stageFlags, 0, res.push_range.size,
+                       res.push_constants.data());
     VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb.buffer, &offset);
     vkCmdDraw(cmd, uint32_t(scene.vertices.size()), 1, 0, 0);
@@ -232,13 +265,15 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   gpu.write_buffer(layer_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, quads);
   gpu.write_buffer(layer_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, primitives);
   gpu.write_buffer(layer_set, 3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, output);
-  VkPipelineLayout pipeline_layout = gpu.pipeline_layout({res.set_layout, layer_layout});
+  VkPipelineLayout pipeline_layout = gpu.pipeline_layout({res.set_layout, layer_layout}, {res.push_range});
   VkPipeline pipeline = gpu.compute_pipeline(translation.spirv, pipeline_layout);
   std::memset(res.storage.mapped, 0, size_t(res.storage.size));
   gpu.run([&](VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
     VkDescriptorSet sets[2] = {res.set, layer_set};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 2, sets, 0, nullptr);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 2, sets, 1, &res.dynamic_offset);
+    vkCmdPushConstants(cmd, pipeline_layout, res.push_range.stageFlags, 0, res.push_range.size,
+                       res.push_constants.data());
     const uint32_t groups = (quad_count * 4 + pom::shader::kFragmentWrapperLocalSize - 1) /
                             pom::shader::kFragmentWrapperLocalSize;
     if (groups) vkCmdDispatch(cmd, groups, 1, 1);

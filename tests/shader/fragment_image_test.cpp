@@ -8,16 +8,37 @@
 #include <set>
 
 #include "fragment_compare.h"
+#include "fs_bias_nearest_mip.frag.h"
 #include "fs_builtins.frag.h"
+#include "fs_control_flow.frag.h"
+#include "fs_control_flow.frag.opt.h"
 #include "fs_demote.frag.h"
 #include "fs_derivatives.frag.h"
+#include "fs_derivatives.frag.opt.h"
 #include "fs_discard_call_loop.frag.h"
 #include "fs_discard_loop.frag.h"
+#include "fs_discard_loop.frag.opt.h"
 #include "fs_discard_loop_helpers.frag.h"
+#include "fs_dynamic_offset.frag.h"
 #include "fs_flat_color.frag.h"
+#include "fs_hlsl_discard_loop.hlsl.h"
+#include "fs_hlsl_texture.hlsl.h"
+#include "fs_math.frag.h"
+#include "fs_math_contraction.frag.h"
+#include "fs_multiple_outputs.frag.h"
+#include "fs_push_constants.frag.h"
+#include "fs_separate_sampler.frag.h"
+#include "fs_separate_sampler.frag.opt.h"
 #include "fs_side_effects.frag.h"
+#include "fs_side_effects.frag.opt.h"
+#include "fs_storage_read.frag.h"
+#include "fs_texel_buffer.frag.h"
 #include "fs_texture_lod.frag.h"
 #include "fs_texture_mips.frag.h"
+#include "fs_texture_mips.frag.opt.h"
+#include "fs_texture_variants.frag.h"
+#include "fs_uniform_buffer.frag.h"
+#include "fs_uniform_buffer.frag.opt.h"
 #include "fs_varying.frag.h"
 
 namespace pom::shader_test {
@@ -45,6 +66,31 @@ const std::vector<FragmentCase>& cases() {
       {"DiscardLoopHelpers", words_of(fs_discard_loop_helpers_frag_spv), 0.0f, 0.8f, 0},
       {"Demote", words_of(fs_demote_frag_spv), 0.0f, 1.0f, 0},
       {"SideEffects", words_of(fs_side_effects_frag_spv), 0.0f, 1.0f, 0},
+      // Descriptors and push constants (fragment_compare.h lists the bindings).
+      {"UniformBuffer", words_of(fs_uniform_buffer_frag_spv), -1.0f, 2.0f, 0},
+      {"PushConstants", words_of(fs_push_constants_frag_spv), -2.0f, 2.0f, 0},
+      {"StorageRead", words_of(fs_storage_read_frag_spv), 0.0f, 1.0f, 0x3u << 4},
+      {"SeparateSampler", words_of(fs_separate_sampler_frag_spv), 0.0f, 1.5f, 0},
+      {"TexelBuffer", words_of(fs_texel_buffer_frag_spv), 0.0f, 1.0f, 0x1u},
+      {"DynamicOffset", words_of(fs_dynamic_offset_frag_spv), 0.0f, 1.0f, 0},
+      // Outputs, control flow, texturing, arithmetic.
+      {"MultipleOutputs", words_of(fs_multiple_outputs_frag_spv), -1.0f, 2.0f, 0x3u << 4},
+      {"ControlFlow", words_of(fs_control_flow_frag_spv), 0.0f, 1.2f, 0},
+      {"TextureVariants", words_of(fs_texture_variants_frag_spv), 0.0f, 1.5f, 0},
+      {"Math", words_of(fs_math_frag_spv), -2.0f, 2.0f, 0},
+      {"MathContraction", words_of(fs_math_contraction_frag_spv), -2.0f, 2.0f, 0},
+      {"BiasNearestMip", words_of(fs_bias_nearest_mip_frag_spv), 0.0f, 1.5f, 0},
+      // HLSL through glslang's HLSL front end.
+      {"HlslTexture", words_of(fs_hlsl_texture_hlsl_spv), 0.0f, 1.2f, 0},
+      {"HlslDiscardLoop", words_of(fs_hlsl_discard_loop_hlsl_spv), 0.0f, 0.5f, 0},
+      // spirv-opt -O builds (tests/shader/CMakeLists.txt).
+      {"ControlFlowOpt", words_of(fs_control_flow_frag_opt_spv), 0.0f, 1.2f, 0},
+      {"DerivativesOpt", words_of(fs_derivatives_frag_opt_spv), -3.0f, 5.0f, 0xfu << 8},
+      {"DiscardLoopOpt", words_of(fs_discard_loop_frag_opt_spv), 0.0f, 1.3f, 0},
+      {"SeparateSamplerOpt", words_of(fs_separate_sampler_frag_opt_spv), 0.0f, 1.5f, 0},
+      {"SideEffectsOpt", words_of(fs_side_effects_frag_opt_spv), 0.0f, 1.0f, 0},
+      {"TextureMipsOpt", words_of(fs_texture_mips_frag_opt_spv), -12.0f, 12.0f, 0},
+      {"UniformBufferOpt", words_of(fs_uniform_buffer_frag_opt_spv), -1.0f, 2.0f, 0},
   };
   return all;
 }
@@ -89,7 +135,7 @@ TEST_P(FragmentImage, MatchesNative) {
   EXPECT_GT(written_pixels(native[0]), 500u) << "the scene should cover much of the target";
   EXPECT_EQ(compare_images(native, translated, scene.width), "");
   EXPECT_EQ(native_storage, translated_storage) << "storage-buffer side effects differ";
-  if (std::string(c.name) == "SideEffects") {
+  if (std::string(c.name).rfind("SideEffects", 0) == 0) {
     EXPECT_GT(native_storage[0], 0u);
   }
   if (std::string(c.name) == "TextureLod") {
@@ -115,6 +161,20 @@ const char* known_difference(const std::string& name, QuadOperations quads) {
     // lane looping while any live lane of its 8-pixel group (two quads) loops; the
     // translation decides per quad, not knowing how llvmpipe groups quads.
     return "llvmpipe loops discarded lanes per 8-pixel group, the translation per quad";
+  }
+  if (name == "MathContraction") {
+    // ~550 pixels, 1 ulp, only in location 1 x (a precise fma + normalize(v).x +
+    // smoothstep): without the normalize term it matches, and the same sum alone in a
+    // small shader matches too. Presumably an fmul+fadd contracted differently by
+    // lavapipe's compilation of the two shaders; not confirmed.
+    return "one sum differs by 1 ulp in 550 pixels (cause not found; contraction suspected)";
+  }
+  if (name == "BiasNearestMip") {
+    // Implicit LOD with bias 0.75 through a MIPMAP_MODE_NEAREST sampler: the bias folded
+    // into the gradients (x exp2(bias)) selects another mip level than native in some
+    // pixels (measured; the same sample without bias matches). Needs the bias applied to
+    // the LOD as llvmpipe does, which an explicit-gradient sample cannot express.
+    return "bias folded into gradients picks other mip levels with a nearest-mip sampler";
   }
   if (name == "Demote" && quads == QuadOperations::subgroup) {
     // 1 pixel, 1/255 in red, only on the subgroup path; cause not found yet.

@@ -81,12 +81,17 @@ ShaderGpu::ShaderGpu() {
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
   pool_info.queueFamilyIndex = family_;
   SHADER_TEST_VK(vkCreateCommandPool(device_, &pool_info, nullptr, &pool_));
-  std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 256},
-                                             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 64},
-                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 64},
+  // Sets are never freed during a test run: room for every case of the corpus.
+  std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1024},
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 256},
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 256},
+                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 256},
+                                             {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 256},
+                                             {VK_DESCRIPTOR_TYPE_SAMPLER, 256},
+                                             {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256},
                                              {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 16}};
   VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  dp.maxSets = 128;
+  dp.maxSets = 512;
   dp.poolSizeCount = uint32_t(sizes.size());
   dp.pPoolSizes = sizes.data();
   SHADER_TEST_VK(vkCreateDescriptorPool(device_, &dp, nullptr, &descriptor_pool_));
@@ -297,6 +302,51 @@ void ShaderGpu::write_image(VkDescriptorSet set, uint32_t binding, VkImageView v
   w.descriptorCount = 1;
   w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
   w.pImageInfo = &info;
+  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+}
+
+void ShaderGpu::write_buffer_range(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& b,
+                                   VkDeviceSize offset, VkDeviceSize range) {
+  VkDescriptorBufferInfo info{b.buffer, offset, range};
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.dstSet = set;
+  w.dstBinding = binding;
+  w.descriptorCount = 1;
+  w.descriptorType = type;
+  w.pBufferInfo = &info;
+  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+}
+
+void ShaderGpu::write_separate(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler s) {
+  VkDescriptorImageInfo info{s, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.dstSet = set;
+  w.dstBinding = binding;
+  w.descriptorCount = 1;
+  w.descriptorType = view ? VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLER;
+  w.pImageInfo = &info;
+  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+}
+
+VkBufferView ShaderGpu::buffer_view(const GpuBuffer& b, VkFormat format) {
+  VkBufferViewCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_VIEW_CREATE_INFO};
+  info.buffer = b.buffer;
+  info.format = format;
+  info.range = VK_WHOLE_SIZE;
+  VkBufferView view;
+  SHADER_TEST_VK(vkCreateBufferView(device_, &info, nullptr, &view));
+  VkDevice d = device_;
+  defer([d, view] { vkDestroyBufferView(d, view, nullptr); });
+  return view;
+}
+
+void ShaderGpu::write_texel_buffer(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBufferView view) {
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.dstSet = set;
+  w.dstBinding = binding;
+  w.descriptorCount = 1;
+  w.descriptorType = type;
+  w.pTexelBufferView = &view;
   vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
 }
 

@@ -55,6 +55,14 @@ class ShaderGpu {
   VkDescriptorSet descriptor_set(VkDescriptorSetLayout layout);
   void write_buffer(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& buffer);
   void write_image(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
+  // Any buffer descriptor type (uniform, storage, dynamic ones) over [offset, offset + range).
+  void write_buffer_range(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& buffer,
+                          VkDeviceSize offset, VkDeviceSize range);
+  // Separate sampled image (view, no sampler) or separate sampler (sampler, no view).
+  void write_separate(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
+  // A uniform or storage texel buffer view over the whole buffer.
+  VkBufferView buffer_view(const GpuBuffer& buffer, VkFormat format);
+  void write_texel_buffer(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBufferView view);
   VkPipeline compute_pipeline(const std::vector<uint32_t>& spirv, VkPipelineLayout layout);
 
   // Records with `record`, submits and waits.

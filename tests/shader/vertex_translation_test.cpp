@@ -11,9 +11,18 @@
 #include "shader/translator.h"
 #include "shader_gpu.h"
 #include "xfb_capture.h"
+#include "vs_aggregates.vert.h"
+#include "vs_aggregates.vert.opt.h"
 #include "vs_draw_parameters.vert.h"
 #include "vs_formats.vert.h"
+#include "vs_hlsl.hlsl.h"
+#include "vs_hlsl_cbuffer.hlsl.h"
 #include "vs_passthrough.vert.h"
+#include "vs_storage_instances.vert.h"
+#include "vs_storage_instances.vert.opt.h"
+#include "vs_texture_fetch.vert.h"
+#include "vs_transform.vert.h"
+#include "vs_transform.vert.opt.h"
 
 namespace pom::shader_test {
 namespace {
@@ -32,6 +41,7 @@ struct VertexCase {
   VertexInputState input;
   std::vector<std::vector<uint8_t>> buffers;
   VertexDraw draw;
+  AppResources app;  // the app's set 0 and push constants (none by default)
 };
 
 // Translates, validates, runs both ways and compares every captured word.
@@ -41,16 +51,14 @@ void expect_bit_exact(const VertexCase& c) {
   request.source.code = c.spirv.data();
   request.source.size_bytes = c.spirv.size() * 4;
   request.input = c.input;
-  request.layer_set = 0;
+  request.layer_set = uint32_t(c.app.set_layouts.size());  // the layer's set follows the app's
   TranslationResult result = translator.translate_vertex(request);
   ASSERT_TRUE(result.ok) << result.message;
   ASSERT_EQ(pom::shader::validate_spirv(result.spirv), "");
   ShaderGpu& g = gpu();
-  VkPipelineLayout native_layout = g.pipeline_layout({});
-  std::vector<uint32_t> native =
-      capture_native(g, c.spirv, result.vertex_layout, c.input, c.buffers, c.draw, native_layout, VK_NULL_HANDLE, {});
+  std::vector<uint32_t> native = capture_native(g, c.spirv, result.vertex_layout, c.input, c.buffers, c.draw, c.app);
   std::vector<uint32_t> translated =
-      run_translated(g, result.spirv, result.vertex_layout, c.input, c.buffers, c.draw, {}, VK_NULL_HANDLE, {}, {});
+      run_translated(g, result.spirv, result.vertex_layout, c.input, c.buffers, c.draw, c.app);
   std::vector<bool> mask = captured_words(c.spirv, result.vertex_layout);
   const uint32_t stride = result.vertex_layout.stride();
   ASSERT_EQ(native.size(), translated.size());
@@ -230,6 +238,169 @@ TEST(VertexTranslation, PerInstanceAttributes) {
   c.draw.vertex_count = 5;
   c.draw.instance_count = 4;
   c.draw.first_instance = 3;
+  expect_bit_exact(c);
+}
+
+// The app's set 0 for the descriptor-reading corpus shaders, with VERTEX | COMPUTE stage
+// bits on every binding and on the push-constant range (what the layer patches into the
+// app's layouts), shared by the native and the translated pipeline:
+//   binding 0  uniform buffer: 32 floats, word i = ((i * 29) % 23) / 8 - 1.25
+//   binding 1  read-only storage buffer: 128 floats, word i = ((i * 53) % 31) / 16 - 0.875
+//   binding 2  combined image sampler: 64x64 RGBA8, 7 levels of hash texels, trilinear
+//   binding 3  uniform texel buffer: R8G8B8A8_UNORM, 64 texels of hash bytes
+//   binding 4  dynamic uniform buffer bound at dynamic offset 256: word i of the buffer
+//              = float(i % 19) * 0.0625 - 0.5
+//   push constants: 32 bytes, floats 0.5, -0.25, 0.125, 0, 1.5, then zeros
+AppResources vertex_app_resources() {
+  static AppResources app = [] {
+    ShaderGpu& g = gpu();
+    AppResources r;
+    const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+    r.set_layouts = {g.set_layout({{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+                                   {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
+                                   {3, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, stages, nullptr},
+                                   {4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr}})};
+    r.set = g.descriptor_set(r.set_layouts[0]);
+    std::vector<float> uniforms(32), storage(128), dynamic(64 + 64);
+    for (uint32_t i = 0; i < uniforms.size(); ++i) uniforms[i] = float((i * 29) % 23) / 8.0f - 1.25f;
+    for (uint32_t i = 0; i < storage.size(); ++i) storage[i] = float((i * 53) % 31) / 16.0f - 0.875f;
+    for (uint32_t i = 0; i < dynamic.size(); ++i) dynamic[i] = float(i % 19) * 0.0625f - 0.5f;
+    g.write_buffer(r.set, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
+                   g.buffer(uniforms.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms.data()));
+    g.write_buffer(r.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+                   g.buffer(storage.size() * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, storage.data()));
+    std::vector<std::vector<uint8_t>> levels;
+    for (uint32_t level = 0, size = 64; size >= 1; ++level, size /= 2) {
+      std::vector<uint8_t> texels(size_t(size) * size * 4);
+      for (uint32_t t = 0; t < texels.size(); ++t) texels[t] = uint8_t((t * 2654435761u + level * 40503u) >> 13);
+      levels.push_back(std::move(texels));
+    }
+    GpuImage texture = g.texture(VK_FORMAT_R8G8B8A8_UNORM, 64, 64, levels);
+    g.write_image(r.set, 2, texture.view,
+                  g.sampler(VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT));
+    std::vector<uint8_t> texels = random_bytes(64 * 4, 77);
+    GpuBuffer texel_buffer = g.buffer(texels.size(), VK_BUFFER_USAGE_UNIFORM_TEXEL_BUFFER_BIT, texels.data());
+    g.write_texel_buffer(r.set, 3, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER,
+                         g.buffer_view(texel_buffer, VK_FORMAT_R8G8B8A8_UNORM));
+    g.write_buffer_range(r.set, 4, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
+                         g.buffer(dynamic.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, dynamic.data()), 0, 256);
+    r.dynamic_offsets = {256};
+    r.push_ranges = {{stages, 0, 32}};
+    r.push_constants = float_bytes({0.5f, -0.25f, 0.125f, 0.0f, 1.5f, 0.0f, 0.0f, 0.0f});
+    return r;
+  }();
+  return app;
+}
+
+// vs_transform.vert's and vs_hlsl_cbuffer.hlsl's inputs: position, normal (vec3), uv.
+VertexCase transform_case(std::vector<uint32_t> spirv) {
+  VertexCase c;
+  c.spirv = std::move(spirv);
+  c.app = vertex_app_resources();
+  c.input.bindings = {{0, 32, VK_VERTEX_INPUT_RATE_VERTEX}};
+  c.input.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 12},
+                        {2, 0, VK_FORMAT_R16G16_UNORM, 24}};
+  std::vector<uint8_t> bytes = random_bytes(32 * 19, 91);
+  std::mt19937 rng(92);
+  std::uniform_real_distribution<float> value(-4.0f, 4.0f);
+  for (uint32_t v = 0; v < 19; ++v)
+    for (uint32_t k = 0; k < 6; ++k) {
+      float f = value(rng);
+      std::memcpy(&bytes[v * 32 + 4 * k], &f, 4);
+    }
+  c.buffers = {bytes};
+  c.draw.vertex_count = 19;
+  c.draw.instance_count = 2;
+  return c;
+}
+
+TEST(VertexTranslation, UniformBufferAndPushConstants) { expect_bit_exact(transform_case(words_of(vs_transform_vert_spv))); }
+
+TEST(VertexTranslation, UniformBufferAndPushConstantsOptimized) {
+  expect_bit_exact(transform_case(words_of(vs_transform_vert_opt_spv)));
+}
+
+TEST(VertexTranslation, HlslCbufferAndPushConstants) {
+  expect_bit_exact(transform_case(words_of(vs_hlsl_cbuffer_hlsl_spv)));
+}
+
+VertexCase storage_instances_case(std::vector<uint32_t> spirv) {
+  VertexCase c;
+  c.spirv = std::move(spirv);
+  c.app = vertex_app_resources();
+  c.input.bindings = {{0, 16, VK_VERTEX_INPUT_RATE_VERTEX}, {1, 8, VK_VERTEX_INPUT_RATE_INSTANCE}};
+  c.input.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0}, {1, 1, VK_FORMAT_R32G32_UINT, 0}};
+  std::vector<float> positions;
+  for (int i = 0; i < 4 * 9; ++i) positions.push_back(float(i % 11) * 0.375f - 1.5f);
+  std::vector<uint8_t> ids = random_bytes(8 * 6, 13);
+  c.buffers = {float_bytes(positions), ids};
+  c.draw.indices = {0, 3, 1, 8, 2, 2, 7, 4};
+  c.draw.vertex_count = 8;
+  c.draw.instance_count = 3;
+  c.draw.vertex_offset = 1;
+  c.draw.first_instance = 2;
+  return c;
+}
+
+TEST(VertexTranslation, StorageBufferTexelBufferDynamicOffset) {
+  expect_bit_exact(storage_instances_case(words_of(vs_storage_instances_vert_spv)));
+}
+
+TEST(VertexTranslation, StorageBufferTexelBufferDynamicOffsetOptimized) {
+  expect_bit_exact(storage_instances_case(words_of(vs_storage_instances_vert_opt_spv)));
+}
+
+TEST(VertexTranslation, TextureFetch) {
+  VertexCase c;
+  c.spirv = words_of(vs_texture_fetch_vert_spv);
+  c.app = vertex_app_resources();
+  c.input.bindings = {{0, 8, VK_VERTEX_INPUT_RATE_VERTEX}};
+  c.input.attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, 0}};
+  std::vector<float> uv;
+  for (int i = 0; i < 2 * 23; ++i) uv.push_back(float((i * 7) % 23) / 9.0f - 0.6f);
+  c.buffers = {float_bytes(uv)};
+  c.draw.vertex_count = 23;
+  expect_bit_exact(c);
+}
+
+// vs_aggregates.vert: a mat2 attribute (locations 1, 2), matrix, array and struct
+// varyings; specialization constants at their defaults.
+VertexCase aggregates_case(std::vector<uint32_t> spirv) {
+  VertexCase c;
+  c.spirv = std::move(spirv);
+  c.input.bindings = {{0, 32, VK_VERTEX_INPUT_RATE_VERTEX}};
+  c.input.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 0},
+                        {1, 0, VK_FORMAT_R32G32_SFLOAT, 16},
+                        {2, 0, VK_FORMAT_R16G16_SNORM, 24}};
+  std::vector<float> data;
+  for (int i = 0; i < 8 * 11; ++i) data.push_back(float((i * 13) % 17) * 0.25f - 2.0f);
+  c.buffers = {float_bytes(data)};
+  c.draw.vertex_count = 11;
+  return c;
+}
+
+TEST(VertexTranslation, AggregateVaryings) { expect_bit_exact(aggregates_case(words_of(vs_aggregates_vert_spv))); }
+
+TEST(VertexTranslation, AggregateVaryingsOptimized) {
+  expect_bit_exact(aggregates_case(words_of(vs_aggregates_vert_opt_spv)));
+}
+
+TEST(VertexTranslation, HlslVertexId) {
+  VertexCase c;
+  c.spirv = words_of(vs_hlsl_hlsl_spv);
+  c.input.bindings = {{0, 16, VK_VERTEX_INPUT_RATE_VERTEX}};
+  c.input.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_B8G8R8A8_UNORM, 12}};
+  std::vector<uint8_t> bytes = random_bytes(16 * 12, 3);
+  for (uint32_t v = 0; v < 12; ++v)
+    for (uint32_t k = 0; k < 3; ++k) {
+      float f = float(int(v * 3 + k) - 17) * 0.1875f;
+      std::memcpy(&bytes[v * 16 + 4 * k], &f, 4);
+    }
+  c.buffers = {bytes};
+  c.draw.vertex_count = 12;
+  c.draw.first_vertex = 3;
   expect_bit_exact(c);
 }
 

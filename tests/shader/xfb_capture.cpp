@@ -84,8 +84,9 @@ XfbPlan plan_and_decorate(SpirvModule& module, const records::VertexLayout& layo
 std::vector<uint32_t> capture_native(ShaderGpu& gpu, const std::vector<uint32_t>& vertex_spirv,
                                      const records::VertexLayout& layout, const pom::shader::VertexInputState& input,
                                      const std::vector<std::vector<uint8_t>>& vertex_buffers, const VertexDraw& draw,
-                                     VkPipelineLayout pipeline_layout, VkDescriptorSet app_set,
-                                     const std::vector<uint8_t>& push_constants) {
+                                     const AppResources& app) {
+  VkPipelineLayout pipeline_layout =
+      app.native_layout ? app.native_layout : gpu.pipeline_layout(app.set_layouts, app.push_ranges);
   SpirvModule module;
   std::string error;
   if (!module.parse(vertex_spirv.data(), vertex_spirv.size(), &error)) throw std::runtime_error(error);
@@ -164,10 +165,12 @@ std::vector<uint32_t> capture_native(ShaderGpu& gpu, const std::vector<uint32_t>
     ri.layerCount = 1;
     vkCmdBeginRendering(cmd, &ri);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    if (app_set) vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &app_set, 0, nullptr);
-    if (!push_constants.empty())
-      vkCmdPushConstants(cmd, pipeline_layout, VK_SHADER_STAGE_VERTEX_BIT, 0, uint32_t(push_constants.size()),
-                         push_constants.data());
+    if (app.set)
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &app.set,
+                              uint32_t(app.dynamic_offsets.size()), app.dynamic_offsets.data());
+    if (!app.push_constants.empty())
+      vkCmdPushConstants(cmd, pipeline_layout, app.push_ranges[0].stageFlags, 0, uint32_t(app.push_constants.size()),
+                         app.push_constants.data());
     for (uint32_t b = 0; b < vbs.size(); ++b) {
       VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(cmd, input.bindings[b].binding, 1, &vbs[b].buffer, &offset);
@@ -205,9 +208,7 @@ std::vector<bool> captured_words(const std::vector<uint32_t>& vertex_spirv, cons
 std::vector<uint32_t> run_translated(ShaderGpu& gpu, const std::vector<uint32_t>& compute_spirv,
                                      const records::VertexLayout& layout, const pom::shader::VertexInputState& input,
                                      const std::vector<std::vector<uint8_t>>& vertex_buffers, const VertexDraw& draw,
-                                     const std::vector<VkDescriptorSetLayout>& app_set_layouts, VkDescriptorSet app_set,
-                                     const std::vector<VkPushConstantRange>& push_ranges,
-                                     const std::vector<uint8_t>& push_constants) {
+                                     const AppResources& app) {
   using pom::shader::VertexDrawParams;
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   for (uint32_t b = 0; b < 3; ++b)
@@ -215,9 +216,9 @@ std::vector<uint32_t> run_translated(ShaderGpu& gpu, const std::vector<uint32_t>
   for (const auto& vb : input.bindings)
     bindings.push_back({3 + vb.binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
   VkDescriptorSetLayout layer_layout = gpu.set_layout(bindings);
-  std::vector<VkDescriptorSetLayout> sets = app_set_layouts;
+  std::vector<VkDescriptorSetLayout> sets = app.set_layouts;
   sets.push_back(layer_layout);
-  VkPipelineLayout pipeline_layout = gpu.pipeline_layout(sets, push_ranges);
+  VkPipelineLayout pipeline_layout = gpu.pipeline_layout(sets, app.push_ranges);
   VkPipeline pipeline = gpu.compute_pipeline(compute_spirv, pipeline_layout);
 
   VertexDrawParams params;
@@ -250,12 +251,14 @@ std::vector<uint32_t> run_translated(ShaderGpu& gpu, const std::vector<uint32_t>
   }
   gpu.run([&](VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    if (app_set) vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 1, &app_set, 0, nullptr);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, uint32_t(app_set_layouts.size()), 1,
+    if (app.set)
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 1, &app.set,
+                              uint32_t(app.dynamic_offsets.size()), app.dynamic_offsets.data());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, uint32_t(app.set_layouts.size()), 1,
                             &set, 0, nullptr);
-    if (!push_constants.empty())
-      vkCmdPushConstants(cmd, pipeline_layout, push_ranges[0].stageFlags, 0, uint32_t(push_constants.size()),
-                         push_constants.data());
+    if (!app.push_constants.empty())
+      vkCmdPushConstants(cmd, pipeline_layout, app.push_ranges[0].stageFlags, 0, uint32_t(app.push_constants.size()),
+                         app.push_constants.data());
     vkCmdDispatch(cmd, (total + 63) / 64, 1, 1);
   });
   std::vector<uint32_t> words(size_t(total) * layout.stride());

@@ -22,6 +22,18 @@ struct VertexDraw {
   VkIndexType index_type = VK_INDEX_TYPE_UINT32;
 };
 
+// The app's resources for a draw: its set-0 layout and set (binding set 0 with these
+// dynamic offsets) and push constants. Layouts carry VERTEX | COMPUTE stage bits, as the
+// layer patches them; the native and translated pipelines are built from the same ones.
+struct AppResources {
+  std::vector<VkDescriptorSetLayout> set_layouts;  // empty or one (set 0)
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  std::vector<uint32_t> dynamic_offsets;
+  std::vector<VkPushConstantRange> push_ranges;  // empty or one
+  std::vector<uint8_t> push_constants;
+  VkPipelineLayout native_layout = VK_NULL_HANDLE;  // made by capture_native when null
+};
+
 // Words of the layout the capture fills (the rest of each vertex is zero in both runs).
 std::vector<bool> captured_words(const std::vector<uint32_t>& vertex_spirv, const records::VertexLayout& layout);
 
@@ -32,15 +44,12 @@ std::vector<uint32_t> add_transform_feedback(const std::vector<uint32_t>& spirv,
 std::vector<uint32_t> capture_native(ShaderGpu& gpu, const std::vector<uint32_t>& vertex_spirv,
                                      const records::VertexLayout& layout, const pom::shader::VertexInputState& input,
                                      const std::vector<std::vector<uint8_t>>& vertex_buffers, const VertexDraw& draw,
-                                     VkPipelineLayout pipeline_layout, VkDescriptorSet app_set,
-                                     const std::vector<uint8_t>& push_constants);
+                                     const AppResources& app);
 
 // Translated run: the compute shader from the translator, same inputs.
 std::vector<uint32_t> run_translated(ShaderGpu& gpu, const std::vector<uint32_t>& compute_spirv,
                                      const records::VertexLayout& layout, const pom::shader::VertexInputState& input,
                                      const std::vector<std::vector<uint8_t>>& vertex_buffers, const VertexDraw& draw,
-                                     const std::vector<VkDescriptorSetLayout>& app_set_layouts, VkDescriptorSet app_set,
-                                     const std::vector<VkPushConstantRange>& push_ranges,
-                                     const std::vector<uint8_t>& push_constants);
+                                     const AppResources& app);
 
 }  // namespace pom::shader_test
