@@ -12,7 +12,7 @@ function(pomegranate_compile_shaders target out_dir)
     add_custom_command(
       OUTPUT "${header}"
       COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
-      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_SOURCE_DIR}/compute_shaders
+      COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_SOURCE_DIR}/compute_shaders -I${CMAKE_SOURCE_DIR}/runtime
               --vn ${var}_spv -o "${header}" "${abs}"
       DEPENDS "${abs}"
       COMMENT "glslang ${name}"

@@ -43,3 +43,7 @@ target_include_directories(pom_shader PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_shader PUBLIC Vulkan::Headers
   PRIVATE SPIRV-Tools-link SPIRV-Tools-opt SPIRV-Tools-static glslang::glslang glslang::SPIRV
           glslang::glslang-default-resource-limits)
+
+# Ring buffers of the network (layout shared with the kernels in records/ring_layout.h).
+add_library(pom_rings STATIC rings/ring_network.cpp)
+target_include_directories(pom_rings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

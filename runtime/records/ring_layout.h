@@ -1,0 +1,62 @@
+// The memory layout of a ring buffer (a bounded FIFO of the paper's network) in a device
+// buffer of 32-bit words, shared by the CPU (which writes primitive rings from the
+// geometry stage and checks canaries) and the stage kernels (compute_shaders/ring_access.glsl).
+// Valid both as C++17 and as GLSL 4.50.
+//
+// One ring at word offset `base`:
+//   base + 0 .. 3   head canary        kRingCanaryHead x 4
+//   base + 4        write position     producer-owned, in [0, 2 * capacity)
+//   base + 5        read position      consumer-owned, in [0, 2 * capacity)
+//   base + 6        capacity           entries
+//   base + 7        entry words        words per entry
+//   base + 8 ..     entries            capacity * entry words
+//   then            tail canary        kRingCanaryTail x 4
+// The ring's size is rounded up to 4 words so every ring starts 16-byte aligned.
+// Positions run over twice the capacity, so that a full ring (write = read + capacity)
+// and an empty one (write = read) differ for any capacity, not only powers of two; a
+// position's slot is the position modulo the capacity. A producer finding the ring full
+// stops and resumes in the next round.
+#ifndef POM_RING_LAYOUT_H
+#define POM_RING_LAYOUT_H
+
+#include "dual_language.h"
+
+#ifdef __cplusplus
+namespace pom::records {
+#endif
+
+POM_CONST uint kRingCanaryHead = 0x504f4d52u;  // "POMR"
+POM_CONST uint kRingCanaryTail = 0x52494e47u;  // "RING"
+POM_CONST uint kRingCanaryWords = 4u;
+POM_CONST uint kRingWordWrite = 4u;
+POM_CONST uint kRingWordRead = 5u;
+POM_CONST uint kRingWordCapacity = 6u;
+POM_CONST uint kRingWordEntryWords = 7u;
+POM_CONST uint kRingWordEntries = 8u;
+
+POM_FN uint pom_ring_words(uint capacity, uint entry_words) {
+  return (kRingWordEntries + capacity * entry_words + kRingCanaryWords + 3u) & ~3u;
+}
+POM_FN uint pom_ring_tail_canary(uint capacity, uint entry_words) {
+  return kRingWordEntries + capacity * entry_words;
+}
+
+POM_FN uint pom_ring_occupancy(uint write, uint read, uint capacity) {
+  return (write + 2u * capacity - read) % (2u * capacity);
+}
+POM_FN uint pom_ring_slot(uint position, uint capacity) {
+  return position < capacity ? position : position - capacity;
+}
+POM_FN uint pom_ring_advance(uint position, uint capacity) {
+  return position + 1u == 2u * capacity ? 0u : position + 1u;
+}
+
+#ifdef __cplusplus
+static_assert(pom_ring_words(1, 1) == 16, "");
+static_assert(pom_ring_occupancy(0, 0, 3) == 0 && pom_ring_occupancy(3, 0, 3) == 3, "");
+static_assert(pom_ring_occupancy(1, 4, 3) == 3 && pom_ring_advance(5, 3) == 0, "");
+static_assert(pom_ring_words(4, 3) == 24, "");
+}  // namespace pom::records
+#endif
+
+#endif  // POM_RING_LAYOUT_H
