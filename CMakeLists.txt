@@ -20,7 +20,10 @@ if(POMEGRANATE_WERROR)
   add_compile_options(-Werror)
 endif()
 if(POMEGRANATE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # No vptr checks: Debian's glslang is built without RTTI, so its classes have no
+  # typeinfo for UBSan to compare against.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

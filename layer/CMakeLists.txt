@@ -20,6 +20,7 @@ add_library(pom_layer_core STATIC
   device.cpp
   command_buffers.cpp
   queue_submit.cpp
+  compute_stage_layouts.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
   capture/replay.cpp

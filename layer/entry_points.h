@@ -15,5 +15,7 @@ POM_DEVICE_ENTRY_POINTS(POM_DECLARE)
 
 // True when the layer captures command buffers (capture or pomegranate mode).
 bool capturing();
+// True when render passes go through the Pomegranate pipeline (POMEGRANATE_MODE=pomegranate).
+bool pomegranate_mode();
 
 }  // namespace pom

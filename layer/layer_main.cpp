@@ -14,7 +14,16 @@
 namespace pom {
 namespace {
 
-enum Intercept { ALWAYS, CAPTURE };
+enum Intercept { ALWAYS, CAPTURE, POMEGRANATE };
+
+bool intercepted(Intercept intercept) {
+  switch (intercept) {
+    case ALWAYS: return true;
+    case CAPTURE: return capturing();
+    case POMEGRANATE: return pomegranate_mode();
+  }
+  return false;
+}
 
 struct EntryPoint {
   const char* name;
@@ -40,7 +49,7 @@ const EntryPoint kDeviceEntryPoints[] = {
 template <size_t N>
 PFN_vkVoidFunction lookup(const EntryPoint (&table)[N], const char* name) {
   for (const EntryPoint& e : table) {
-    if (std::strcmp(e.name, name) == 0) return (e.intercept == ALWAYS || capturing()) ? e.function : nullptr;
+    if (std::strcmp(e.name, name) == 0) return intercepted(e.intercept) ? e.function : nullptr;
   }
   return nullptr;
 }

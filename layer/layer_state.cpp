@@ -50,6 +50,7 @@ Registry<VkCommandBuffer, CommandBufferState>& command_buffers() {
 }  // namespace
 
 bool capturing() { return settings().mode != Mode::passthrough; }
+bool pomegranate_mode() { return settings().mode == Mode::pomegranate; }
 
 void register_instance(std::unique_ptr<InstanceState> state) {
   DispatchKey key = dispatch_key(state->handle);

@@ -65,6 +65,10 @@ struct DeviceState {
   std::shared_mutex template_mutex;
   std::unordered_map<VkDescriptorUpdateTemplate, DescriptorTemplateState> templates;
 
+  // Pipeline layouts given a COMPUTE push-constant range (pomegranate mode).
+  std::shared_mutex layout_mutex;
+  std::unordered_set<VkPipelineLayout> compute_push_layouts;
+
   SubmitTracker submits;
 };
 

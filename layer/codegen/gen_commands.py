@@ -38,7 +38,7 @@ CUSTOM_CAPTURE = {"vkCmdPushDescriptorSetWithTemplateKHR"}
 # Commands replayed by hand-written handlers.
 CUSTOM_REPLAY = {
     "vkCmdExecuteCommands", "vkCmdBeginRenderPass", "vkCmdBeginRenderPass2",
-    "vkCmdNextSubpass", "vkCmdNextSubpass2", "vkCmdBeginRendering",
+    "vkCmdNextSubpass", "vkCmdNextSubpass2", "vkCmdBeginRendering", "vkCmdPushConstants",
 }
 PLAIN_C_TYPES = {
     "void", "char", "float", "double", "int", "uint8_t", "uint16_t", "uint32_t", "uint64_t",

@@ -3,8 +3,9 @@
 // vkGetInstanceProcAddr / vkGetDeviceProcAddr lookup of the layer's implementation.
 // vkCmd* entry points come from the generated list in commands.gen.h.
 //
-// X(Name, Intercept): Name without "vk"; Intercept is ALWAYS (every mode) or CAPTURE
-// (only when the layer captures command buffers, i.e. not in passthrough mode).
+// X(Name, Intercept): Name without "vk"; Intercept is ALWAYS (every mode), CAPTURE (only
+// when the layer captures command buffers, i.e. not in passthrough mode) or POMEGRANATE
+// (only when render passes go through the Pomegranate pipeline).
 #pragma once
 
 #define POM_INSTANCE_ENTRY_POINTS(X)           \
@@ -32,7 +33,10 @@
   X(QueueWaitIdle, CAPTURE)              \
   X(DeviceWaitIdle, CAPTURE)             \
   X(CreateDescriptorUpdateTemplate, CAPTURE) \
-  X(DestroyDescriptorUpdateTemplate, CAPTURE)
+  X(DestroyDescriptorUpdateTemplate, CAPTURE) \
+  X(CreateDescriptorSetLayout, POMEGRANATE)  \
+  X(CreatePipelineLayout, POMEGRANATE)       \
+  X(DestroyPipelineLayout, POMEGRANATE)
 
 // Extension names of the entry points above: X(Name, "vkAliasName").
 #define POM_DEVICE_ENTRY_POINT_ALIASES(X)                              \

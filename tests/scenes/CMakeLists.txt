@@ -30,3 +30,8 @@ add_dependencies(pom_scene_tests VkLayer_pomegranate)
 
 # Test names stay Scenes/Capture.Identical/<scene> (NO_PRETTY_VALUES inside).
 pom_discover_tests(pom_scene_tests LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_ENV})
+# The same scenes in pomegranate mode: the layer then adds the COMPUTE stage to every
+# layout and push-constant call of the application; images must stay identical and the
+# validation layer below must stay silent.
+pom_discover_tests(pom_scene_tests PREFIX "pomegranate-mode/" LABELS scenes
+                   ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate)
