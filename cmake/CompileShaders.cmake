@@ -9,12 +9,15 @@ function(pomegranate_compile_shaders target out_dir)
     get_filename_component(name "${src}" NAME)
     string(REPLACE "." "_" var "${name}")
     set(header "${out_dir}/${name}.h")
+    # The depfile makes an edit of an #included file (ring_access.glsl, records/*.h)
+    # rebuild every kernel that includes it.
     add_custom_command(
       OUTPUT "${header}"
       COMMAND ${CMAKE_COMMAND} -E make_directory "${out_dir}"
       COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_SOURCE_DIR}/compute_shaders -I${CMAKE_SOURCE_DIR}/runtime
-              --vn ${var}_spv -o "${header}" "${abs}"
+              --depfile "${header}.d" --vn ${var}_spv -o "${header}" "${abs}"
       DEPENDS "${abs}"
+      DEPFILE "${header}.d"
       COMMENT "glslang ${name}"
       VERBATIM)
     list(APPEND headers "${header}")

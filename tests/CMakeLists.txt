@@ -11,6 +11,20 @@ set(POMEGRANATE_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "POMEGRANATE_TEST_ARTIFACTS=${CMAKE_BINARY_DIR}/test-artifacts")
 
+# In a sanitizer build the layer is ASan-instrumented; programs that are not (vulkaninfo,
+# vkcube, gfxrecon-replay) must preload ASan's runtime, which insists on coming first.
+set(POMEGRANATE_ASAN_RUNTIME "")
+if(POMEGRANATE_SANITIZE)
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+                  OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  if(IS_ABSOLUTE "${asan_runtime}" AND EXISTS "${asan_runtime}")
+    set(POMEGRANATE_ASAN_RUNTIME "${asan_runtime}")
+  else()
+    message(WARNING "ASan runtime not found (${CMAKE_CXX_COMPILER} -print-file-name=libasan.so); "
+                    "tests of uninstrumented programs will fail to load the instrumented layer")
+  endif()
+endif()
+
 # pom_discover_tests(<target> [PREFIX <prefix>] [LABELS <label>...] [ENVIRONMENT <VAR=value>...])
 # gtest_discover_tests() with an environment that arrives whole. On CMake 3.25 its
 # PROPERTIES ENVIRONMENT re-splits a list (escaping does not survive), so only the first
@@ -42,3 +56,4 @@ add_subdirectory(harness)
 add_subdirectory(scenes)
 add_subdirectory(apps)
 add_subdirectory(shader)
+add_subdirectory(raster)

@@ -54,17 +54,10 @@ set(POM_APPS_ARTIFACTS "${CMAKE_BINARY_DIR}/test-artifacts/apps")
 math(EXPR POM_APPS_TEST_TIMEOUT "2 * ${POMEGRANATE_APPS_RUN_TIMEOUT} + 60")
 set(POM_APPS_ENV ${POMEGRANATE_TEST_ENV} "XDG_RUNTIME_DIR=${POM_APPS_XVFB_STATE}/xdg-runtime")
 # In a sanitizer build the layers are ASan-instrumented but vkcube and gfxrecon-replay
-# are not, and ASan insists on being the first library loaded: the scripts preload its
-# runtime into the application runs.
-if(POMEGRANATE_SANITIZE)
-  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
-                  OUTPUT_VARIABLE POM_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
-  if(IS_ABSOLUTE "${POM_ASAN_RUNTIME}" AND EXISTS "${POM_ASAN_RUNTIME}")
-    list(APPEND POM_APPS_ENV "POM_APPS_PRELOAD=${POM_ASAN_RUNTIME}")
-  else()
-    message(WARNING "ASan runtime not found (${CMAKE_CXX_COMPILER} -print-file-name=libasan.so); "
-                    "application tests will fail to load the instrumented layers")
-  endif()
+# are not: the scripts preload ASan's runtime (POMEGRANATE_ASAN_RUNTIME, tests/CMakeLists.txt)
+# into the application runs.
+if(POMEGRANATE_ASAN_RUNTIME)
+  list(APPEND POM_APPS_ENV "POM_APPS_PRELOAD=${POMEGRANATE_ASAN_RUNTIME}")
 endif()
 
 # One Xvfb for all application tests.

@@ -30,13 +30,18 @@ set_tests_properties(install/LayerLoadsFromInstallPrefix PROPERTIES
 # the layer's own info line proves it was loaded into the chain, not just found.
 find_program(POM_VULKANINFO vulkaninfo)
 if(POM_VULKANINFO)
+  set(vulkaninfo_env ${POMEGRANATE_TEST_ENV} VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere
+      POMEGRANATE_LOG=info XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR})
+  if(POMEGRANATE_ASAN_RUNTIME)
+    list(APPEND vulkaninfo_env LD_PRELOAD=${POMEGRANATE_ASAN_RUNTIME} ASAN_OPTIONS=detect_leaks=0)
+  endif()
   add_test(NAME vulkaninfo/ListsTheLayer
     COMMAND sh -c "\"$0\" --summary > vulkaninfo.log 2>&1; status=$?; cat vulkaninfo.log; \
 [ $status -eq 0 ] && grep -q 'VK_LAYER_POMEGRANATE_sort_everywhere.*Pomegranate' vulkaninfo.log && \
 grep -q 'pomegranate: info: mode' vulkaninfo.log && \
 ! grep -q 'pomegranate: error' vulkaninfo.log" "${POM_VULKANINFO}")
   set_tests_properties(vulkaninfo/ListsTheLayer PROPERTIES
-    ENVIRONMENT "${POMEGRANATE_TEST_ENV};VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere;POMEGRANATE_LOG=info;XDG_RUNTIME_DIR=${CMAKE_CURRENT_BINARY_DIR}"
+    ENVIRONMENT "${vulkaninfo_env}"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}"
     LABELS layer)
 else()
