@@ -5,6 +5,7 @@
 
 #include <cstring>
 #include <functional>
+#include <optional>
 #include <sstream>
 
 #include "shader/fragment_rewriter.h"
@@ -76,10 +77,13 @@ bool prepare_module(const ShaderSource& source, spv::ExecutionModel stage, Spirv
   return true;
 }
 
-std::shared_ptr<const TranslationResult> ShaderTranslator::lookup(const std::string& key) const {
+std::optional<TranslationResult> ShaderTranslator::lookup(const std::string& key) const {
   std::lock_guard<std::mutex> lock(mutex_);
   auto it = cache_.find(key);
-  return it == cache_.end() ? nullptr : it->second;
+  if (it == cache_.end()) return std::nullopt;
+  TranslationResult copy = *it->second;
+  copy.from_cache = true;
+  return copy;
 }
 
 void ShaderTranslator::store(const std::string& key, const TranslationResult& result) {
@@ -127,11 +131,7 @@ TranslationResult ShaderTranslator::translate_vertex(const VertexRequest& reques
   for (const auto& b : request.input.bindings) key << 'b' << b.binding << ',' << b.stride << ',' << b.inputRate << ';';
   for (const auto& a : request.input.attributes)
     key << 'a' << a.location << ',' << a.binding << ',' << a.format << ',' << a.offset << ';';
-  if (auto cached = lookup(key.str())) {
-    TranslationResult copy = *cached;
-    copy.from_cache = true;
-    return copy;
-  }
+  if (auto cached = lookup(key.str())) return *cached;
   TranslationResult result;
   SpirvModule module;
   if (!prepare_module(request.source, spv::ExecutionModel::Vertex, &module, &result.interface, &result.message)) {
@@ -161,11 +161,7 @@ TranslationResult ShaderTranslator::translate_fragment(const FragmentRequest& re
   std::ostringstream key;
   key << source_key(request.source, "fs") << "set" << request.options.layer_set << ";q"
       << int(request.options.quad_operations);
-  if (auto cached = lookup(key.str())) {
-    TranslationResult copy = *cached;
-    copy.from_cache = true;
-    return copy;
-  }
+  if (auto cached = lookup(key.str())) return *cached;
   TranslationResult result;
   SpirvModule module;
   if (!prepare_module(request.source, spv::ExecutionModel::Fragment, &module, &result.interface, &result.message)) {

@@ -20,6 +20,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -70,7 +71,8 @@ class ShaderTranslator {
   size_t cache_size() const;
 
  private:
-  std::shared_ptr<const TranslationResult> lookup(const std::string& key) const;
+  // A copy of the cached result for `key`, marked from_cache.
+  std::optional<TranslationResult> lookup(const std::string& key) const;
   void store(const std::string& key, const TranslationResult& result);
 
   mutable std::mutex mutex_;
