@@ -1,0 +1,143 @@
+// Records and memory layouts of the fragment side of the network (paper sections 3.4-3.5,
+// 4.1; DESIGN.md sections 3 and 6), valid both as C++17 and as GLSL 4.50 like
+// ring_records.h (whose header word format is used here too):
+//   - the shaded-quad record that a texture processor sends to the fragment processor
+//     owning the quad, through the ring of that (texture/rasterizer i, fragment f) pair;
+//     NextR, barrier and state records travel in the same rings unchanged (broadcast);
+//   - the fixed 2D interleave that says which fragment processor owns quad (qx, qy);
+//   - the framebuffer memory of a fragment processor: one block per owned quad,
+//     component-major (all colours of the quad, then all depths), as in paper 3.5;
+//   - the cursor words that the router (texture stand-in) and fragment kernels keep in
+//     device memory between rounds.
+// This slice carries one colour attachment (RGBA, fp32 from the shader) and fp32 depth.
+#ifndef POM_FRAGMENT_RECORDS_H
+#define POM_FRAGMENT_RECORDS_H
+
+#include "dual_language.h"
+
+#ifdef __cplusplus
+namespace pom::records {
+#endif
+
+// Away from ring_records.h (1..5) and quad_records.h (16) so one reader decodes all.
+POM_CONST uint kRecordShadedQuad = 17u;
+
+// ---- Shaded quad ---------------------------------------------------------------------
+// Header flags: the coverage mask and facing exactly as in a quad record
+// (kQuadFlagCoverageMask, kQuadFlagFrontFacing of quad_records.h): bit p = pixel
+// (x + (p & 1), y + (p >> 1)), p = 0 TL, 1 TR, 2 BL, 3 BR.
+POM_CONST uint kShadedWordHeader = 0u;
+POM_CONST uint kShadedWordSequence = 1u;     // packet sequence (API order) of the primitive
+POM_CONST uint kShadedWordPosition = 2u;     // x | y << 16 of the top-left pixel, both even
+POM_CONST uint kShadedWordPrimitiveId = 3u;  // gl_PrimitiveID
+POM_CONST uint kShadedWordDepth = 4u;        // 4 x fp32 window depth, pixel order
+POM_CONST uint kShadedWordColor = 8u;        // 4 pixels x RGBA fp32, pixel-major
+POM_CONST uint kShadedQuadWords = 24u;
+
+// Fragment input ring entries hold a shaded quad; NextR, barriers and small state
+// commands fit too (state records larger than an entry are dropped and counted).
+POM_CONST uint kFragmentInputEntryWords = kShadedQuadWords;
+
+POM_FN uint pom_shaded_quad_header(uint coverage_and_facing) {
+  return (kRecordShadedQuad & 0xffu) | (kShadedQuadWords << 8) | ((coverage_and_facing & 0xffu) << 24);
+}
+
+// ---- Ownership: a fixed 2D interleave of quads over n fragment processors --------------
+// Quad (qx, qy) (pixel (2qx, 2qy) is its top-left) belongs to
+//   f = (qx + s * qy) mod n,   s = floor(sqrt(n)),
+// so along a row n consecutive quads go to n different units, and the rows are shifted
+// by s: a s x (n / s) block of neighbouring quads meets every unit once when s divides n
+// (n = 4: 2x2 blocks, n = 16: 4x4 blocks), spreading small primitives over all units.
+POM_FN uint pom_fragment_interleave_stride(uint n) {
+  uint s = 1u;
+  while ((s + 1u) * (s + 1u) <= n) s = s + 1u;
+  return s;
+}
+POM_FN uint pom_fragment_owner(uint qx, uint qy, uint n) {
+  return (qx + pom_fragment_interleave_stride(n) * qy) % n;
+}
+
+// ---- Fragment-processor memory ----------------------------------------------------------
+// Every unit has the same number of quad slots, `pom_fragment_slots`; unit f's memory
+// starts at word f * slots * kFragmentQuadWords of one buffer. Quad (qx, qy) of its owner
+// is slot qy * ceil(quads_per_row / n) + qx / n: the quads one unit owns in a row are n
+// apart, so qx / n tells them apart. Per slot, component-major:
+//   words 0..3  colour of the 4 pixels (pixel order), R8G8B8A8_UNORM packed R | G << 8 |
+//               B << 16 | A << 24 (the attachment's byte order in memory)
+//   words 4..7  depth of the 4 pixels, fp32 bits (D32_SFLOAT)
+// Slots of pixels outside the framebuffer (odd sizes) exist and are never displayed.
+POM_CONST uint kFragmentQuadWords = 8u;
+POM_CONST uint kFragmentWordColor = 0u;
+POM_CONST uint kFragmentWordDepth = 4u;
+
+POM_FN uint pom_quads_per_row(uint width) { return (width + 1u) / 2u; }
+POM_FN uint pom_fragment_slots_per_row(uint width, uint n) { return (pom_quads_per_row(width) + n - 1u) / n; }
+POM_FN uint pom_fragment_slots(uint width, uint height, uint n) {
+  return pom_fragment_slots_per_row(width, n) * ((height + 1u) / 2u);
+}
+POM_FN uint pom_fragment_slot(uint qx, uint qy, uint width, uint n) {
+  return qy * pom_fragment_slots_per_row(width, n) + qx / n;
+}
+// Word offset of pixel (x, y)'s `component` word (kFragmentWordColor / kFragmentWordDepth)
+// in the buffer of all units' memories.
+POM_FN uint pom_fragment_pixel_word(uint x, uint y, uint width, uint height, uint n, uint component) {
+  return (pom_fragment_owner(x / 2u, y / 2u, n) * pom_fragment_slots(width, height, n) +
+          pom_fragment_slot(x / 2u, y / 2u, width, n)) * kFragmentQuadWords +
+         component + (x & 1u) + 2u * (y & 1u);
+}
+
+// ---- Router (texture stand-in) cursor: kRouterCursorWords per unit ------------------------
+POM_CONST uint kRouterCursorWords = 12u;
+POM_CONST uint kRouterWordSentLo = 0u;     // fragment rings that already hold the record being
+POM_CONST uint kRouterWordSentHi = 1u;     // broadcast (bit f), while a broadcast is stalled
+POM_CONST uint kRouterWordQuads = 2u;      // shaded quads routed
+POM_CONST uint kRouterWordFragments = 3u;  // covered pixels routed
+POM_CONST uint kRouterWordBroadcasts = 4u; // NextR / barrier / state records broadcast
+POM_CONST uint kRouterWordDropped = 5u;    // records too large for an entry, or unknown
+POM_CONST uint kRouterWordStalls = 6u;     // rounds that ended on a full fragment ring
+POM_CONST uint kRouterWordBadPacket = 7u;  // quads naming no packet of the packet table
+POM_CONST uint kRouterWordColorBase = 8u;  // current kStateColorBase value (starts at 0)
+
+// The router's own state command (ring_records.h kStateUser range): payload word 0 is
+// added to gl_PrimitiveID to index the colour table (the draw's first colour).
+POM_CONST uint kStateColorBase = 65u;
+
+// ---- Fragment processor cursor: kFragmentCursorWords per unit -----------------------------
+POM_CONST uint kFragmentCursorWords = 16u;
+POM_CONST uint kFragWordListen = 0u;          // rasterizer whose ring is being followed
+POM_CONST uint kFragWordBarrier = 1u;         // 1 + action while collecting a barrier's copies, else 0
+POM_CONST uint kFragWordBarrierLo = 2u;       // rings whose copy was consumed (bit r)
+POM_CONST uint kFragWordBarrierHi = 3u;
+POM_CONST uint kFragWordBarrierSeq = 4u;      // barrier_sequence being collected
+POM_CONST uint kFragWordBarrierResume = 5u;   // rasterizer to follow after it
+POM_CONST uint kFragWordQuads = 6u;           // shaded quads merged
+POM_CONST uint kFragWordFragments = 7u;       // covered pixels merged
+POM_CONST uint kFragWordPassed = 8u;          // pixels that passed the depth test
+POM_CONST uint kFragWordNextR = 9u;           // NextR followed
+POM_CONST uint kFragWordBarriers = 10u;       // barriers completed
+POM_CONST uint kFragWordStates = 11u;         // state records seen
+POM_CONST uint kFragWordDropped = 12u;        // unknown records
+POM_CONST uint kFragWordEndOfPass = 13u;      // barriers with kBarrierActionEndOfPass completed
+POM_CONST uint kFragWordStalls = 14u;         // rounds that ended on an empty ring
+POM_CONST uint kFragWordOrderErrors = 15u;    // records that break the ordering protocol
+
+// ---- Fragment state (push constants of the fragment kernel in this slice) -----------------
+POM_CONST uint kDepthFlagTest = 1u;   // depth test enabled (else: no test, no write)
+POM_CONST uint kDepthFlagWrite = 2u;  // depth writes enabled
+POM_CONST uint kDepthCompareShift = 4u;  // VkCompareOp (NEVER 0 .. ALWAYS 7) in bits 4-6
+POM_CONST uint kBlendNone = 0u;
+// SRC_ALPHA / ONE_MINUS_SRC_ALPHA with ADD for colour and alpha alike (8-bit arithmetic)
+POM_CONST uint kBlendSrcAlphaOver = 1u;
+
+#ifdef __cplusplus
+static_assert(kShadedWordColor + 16u == kShadedQuadWords, "shaded quad layout");
+static_assert(pom_fragment_interleave_stride(1) == 1 && pom_fragment_interleave_stride(4) == 2 &&
+                  pom_fragment_interleave_stride(16) == 4 && pom_fragment_interleave_stride(64) == 8,
+              "");
+static_assert(pom_fragment_owner(1, 0, 4) == 1 && pom_fragment_owner(0, 1, 4) == 2 && pom_fragment_owner(1, 1, 4) == 3,
+              "n = 4: 2x2 blocks");
+static_assert(pom_fragment_slots(67, 45, 16) == 3 * 23, "");
+}  // namespace pom::records
+#endif
+
+#endif  // POM_FRAGMENT_RECORDS_H
