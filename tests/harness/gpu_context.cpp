@@ -158,6 +158,9 @@ void GpuContext::create_device() {
   enabled.features.multiDrawIndirect = supported.features.multiDrawIndirect;
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
+  // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.
+  enabled.features.shaderFloat64 = supported.features.shaderFloat64;
+  enabled.features.shaderInt64 = supported.features.shaderInt64;
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
