@@ -29,6 +29,7 @@
 
 #include "check.h"
 #include "commands.h"
+#include "compute.h"
 #include "display.comp.h"
 #include "distribution/distributor.h"
 #include "distribution/pomegranate_policy.h"
@@ -232,50 +233,6 @@ CpuPass run_geometry(const SceneData& scene, uint32_t width, uint32_t height, ui
 
 // ---- GPU pipeline ---------------------------------------------------------------------------
 
-VkPipeline compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module) {
-  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                module, "main", nullptr};
-  info.layout = layout;
-  VkPipeline pipeline;
-  POM_CHECK_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  ctx.defer_destroy([&ctx, pipeline] { vkDestroyPipeline(ctx.device(), pipeline, nullptr); });
-  return pipeline;
-}
-
-// A compute kernel with `bindings` storage buffers and `push_words` push-constant words.
-struct Kernel {
-  VkPipelineLayout layout = VK_NULL_HANDLE;
-  VkPipeline pipeline = VK_NULL_HANDLE;
-  VkDescriptorSet set = VK_NULL_HANDLE;
-  std::vector<uint32_t> push;
-
-  void record(VkCommandBuffer cmd, uint32_t groups) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
-    vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push.size() * 4), push.data());
-    vkCmdDispatch(cmd, groups, 1, 1);
-  }
-};
-
-template <size_t N>
-Kernel make_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t (&code)[N], const std::vector<VkBuffer>& buffers,
-                   std::vector<uint32_t> push) {
-  std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (uint32_t b = 0; b < buffers.size(); ++b)
-    bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
-  VkDescriptorSetLayout set_layout = create_set_layout(ctx, bindings);
-  Kernel k;
-  k.layout = create_pipeline_layout(ctx, {set_layout},
-                                    {{VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push.size() * sizeof(uint32_t))}});
-  k.pipeline = compute_pipeline(ctx, k.layout, create_shader(ctx, code));
-  k.set = allocate_descriptor_set(ctx, pool, set_layout);
-  for (uint32_t b = 0; b < buffers.size(); ++b)
-    write_buffer_descriptor(ctx, k.set, b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers[b], 0, VK_WHOLE_SIZE);
-  k.push = std::move(push);
-  return k;
-}
-
 struct FragmentState {
   uint32_t depth_flags = 0;  // rec::kDepthFlag*, compare op << kDepthCompareShift
   uint32_t blend = rec::kBlendNone;
@@ -333,17 +290,17 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
   VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16}}, 4);
-  const Kernel raster = make_kernel(ctx, pool, rasterizer_comp_spv,
+  const StorageKernel raster = create_storage_kernel(ctx, pool, rasterizer_comp_spv,
                                     {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer},
                                     {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height});
-  const Kernel router = make_kernel(
+  const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},
       {n, raster_net.ring_words(), frag_net.ring_words(), pass.packets, uint32_t(scene.colors.size() / 4)});
-  const Kernel fragment = make_kernel(ctx, pool, fragment_processor_comp_spv,
+  const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer},
                                       {n, frag_net.ring_words(), width, height, fs.depth_flags, fs.blend});
-  Kernel display = make_kernel(ctx, pool, display_comp_spv, {memory.buffer, color_image.buffer, depth_image.buffer},
+  StorageKernel display = create_storage_kernel(ctx, pool, display_comp_spv, {memory.buffer, color_image.buffer, depth_image.buffer},
                                {n, width, height, 1u});
   const uint32_t unit_groups = (n + 15) / 16, pixel_groups = (pixels + 63) / 64;
 

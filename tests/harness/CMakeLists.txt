@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 
 add_library(pom_harness STATIC
   commands.cpp
+  compute.cpp
   gpu_context.cpp
   image_compare.cpp
   pipeline.cpp

@@ -25,6 +25,7 @@
 #include "check.h"
 #include "clip_position.vert.h"
 #include "commands.h"
+#include "compute.h"
 #include "count_coverage.frag.h"
 #include "distribution/distributor.h"
 #include "distribution/pomegranate_policy.h"
@@ -323,17 +324,6 @@ std::string describe_record(const uint32_t* w, size_t available) {
 
 // ---- GPU ---------------------------------------------------------------------------------
 
-VkPipeline compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module) {
-  VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                module, "main", nullptr};
-  info.layout = layout;
-  VkPipeline pipeline;
-  POM_CHECK_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
-  ctx.defer_destroy([&ctx, pipeline] { vkDestroyPipeline(ctx.device(), pipeline, nullptr); });
-  return pipeline;
-}
-
 struct PumpResult {
   std::vector<std::vector<uint32_t>> logs;  // per rasterizer
   std::vector<bool> log_overflow;
@@ -376,8 +366,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
       create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 6 * sizeof(uint32_t)}});
   VkPipelineLayout sink_layout =
       create_pipeline_layout(ctx, {sink_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 3 * sizeof(uint32_t)}});
-  VkPipeline raster = compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
-  VkPipeline sink = compute_pipeline(ctx, sink_layout, create_shader(ctx, quad_sink_comp_spv));
+  VkPipeline raster = create_compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
+  VkPipeline sink = create_compute_pipeline(ctx, sink_layout, create_shader(ctx, quad_sink_comp_spv));
   VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}}, 2);
   VkDescriptorSet raster_set = allocate_descriptor_set(ctx, pool, raster_set_layout);
   VkDescriptorSet sink_set = allocate_descriptor_set(ctx, pool, sink_set_layout);

@@ -9,7 +9,9 @@
 
 #include "check.h"
 #include "commands.h"
+#include "compute.h"
 #include "gpu_context.h"
+#include "pipeline.h"
 #include "resources.h"
 #include "ring_pump.comp.h"
 #include "rings/ring_network.h"
@@ -126,76 +128,22 @@ TEST_P(RingPump, KernelsDrainEveryStreamInOrderThroughBoundedRings) {
   Buffer total = create_buffer_from(ctx, usage, totals);
   Buffer log = create_buffer(ctx, sizeof(uint32_t) * pairs * log_stride, usage);
 
-  VkDescriptorSetLayoutBinding bindings[4];
-  for (uint32_t b = 0; b < 4; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 4;
-  set_info.pBindings = bindings;
-  VkDescriptorSetLayout set_layout;
-  POM_CHECK_VK(vkCreateDescriptorSetLayout(ctx.device(), &set_info, nullptr, &set_layout));
-  ctx.defer_destroy([&ctx, set_layout] { vkDestroyDescriptorSetLayout(ctx.device(), set_layout, nullptr); });
-  VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 16};
-  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-  layout_info.setLayoutCount = 1;
-  layout_info.pSetLayouts = &set_layout;
-  layout_info.pushConstantRangeCount = 1;
-  layout_info.pPushConstantRanges = &range;
-  VkPipelineLayout layout;
-  POM_CHECK_VK(vkCreatePipelineLayout(ctx.device(), &layout_info, nullptr, &layout));
-  ctx.defer_destroy([&ctx, layout] { vkDestroyPipelineLayout(ctx.device(), layout, nullptr); });
-  VkShaderModule module = create_shader(ctx, ring_pump_comp_spv);
-  VkComputePipelineCreateInfo pipe_info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-  pipe_info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                     module, "main", nullptr};
-  pipe_info.layout = layout;
-  VkPipeline pipeline;
-  POM_CHECK_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &pipe_info, nullptr, &pipeline));
-  ctx.defer_destroy([&ctx, pipeline] { vkDestroyPipeline(ctx.device(), pipeline, nullptr); });
-
-  VkDescriptorPoolSize pool_size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &pool_size;
-  VkDescriptorPool pool;
-  POM_CHECK_VK(vkCreateDescriptorPool(ctx.device(), &pool_info, nullptr, &pool));
-  ctx.defer_destroy([&ctx, pool] { vkDestroyDescriptorPool(ctx.device(), pool, nullptr); });
-  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  alloc.descriptorPool = pool;
-  alloc.descriptorSetCount = 1;
-  alloc.pSetLayouts = &set_layout;
-  VkDescriptorSet set;
-  POM_CHECK_VK(vkAllocateDescriptorSets(ctx.device(), &alloc, &set));
-  VkDescriptorBufferInfo infos[4] = {{rings.buffer, 0, VK_WHOLE_SIZE},
-                                     {sent.buffer, 0, VK_WHOLE_SIZE},
-                                     {total.buffer, 0, VK_WHOLE_SIZE},
-                                     {log.buffer, 0, VK_WHOLE_SIZE}};
-  VkWriteDescriptorSet writes[4];
-  for (uint32_t b = 0; b < 4; ++b) {
-    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[b].dstSet = set;
-    writes[b].dstBinding = b;
-    writes[b].descriptorCount = 1;
-    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[b].pBufferInfo = &infos[b];
-  }
-  vkUpdateDescriptorSets(ctx.device(), 4, writes, 0, nullptr);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4}}, 1);
+  StorageKernel pump = create_storage_kernel(ctx, pool, ring_pump_comp_spv,
+                                             {rings.buffer, sent.buffer, total.buffer, log.buffer},
+                                             {0, pairs, net.ring_words(), log_stride});
 
   // Every round moves at least one entry of every unfinished stream, at most a ring's
   // capacity: the stream needs ceil(length / capacity) rounds; one more must change nothing.
   const uint32_t rounds = (longest + net.capacity() - 1) / net.capacity() + 1;
   const uint32_t groups = (pairs + 63) / 64;
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &set, 0, nullptr);
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
                             VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
     for (uint32_t r = 0; r < rounds; ++r) {
       for (uint32_t mode = 0; mode < 2; ++mode) {
-        uint32_t params[4] = {mode, pairs, net.ring_words(), log_stride};
-        vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(params), params);
-        vkCmdDispatch(cmd, groups, 1, 1);
+        pump.push[0] = mode;  // produce, then consume
+        pump.record(cmd, groups);
         vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
                              &barrier, 0, nullptr, 0, nullptr);
       }

@@ -1,0 +1,34 @@
+// Compute helpers for tests that run stage kernels directly: a compute pipeline, and a
+// kernel whose bindings are all storage buffers with a block of push-constant words.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gpu_context.h"
+
+namespace pom::harness {
+
+VkPipeline create_compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module);
+
+// A kernel with buffers[i] at storage-buffer binding i of set 0 and `push` as its push
+// constants.
+struct StorageKernel {
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  std::vector<uint32_t> push;
+
+  // Binds the kernel, pushes its constants and dispatches `groups` workgroups.
+  void record(VkCommandBuffer cmd, uint32_t groups) const;
+};
+
+StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t* code, size_t code_bytes,
+                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push);
+template <size_t N>
+StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t (&code)[N],
+                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push) {
+  return create_storage_kernel(ctx, pool, code, sizeof(code), buffers, std::move(push));
+}
+
+}  // namespace pom::harness
