@@ -283,49 +283,36 @@ VkDescriptorSet ShaderGpu::descriptor_set(VkDescriptorSetLayout layout) {
   return s;
 }
 
-void ShaderGpu::write_buffer(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& b) {
-  VkDescriptorBufferInfo info{b.buffer, 0, VK_WHOLE_SIZE};
+void ShaderGpu::write_descriptor(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                                 const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image) {
   VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
   w.dstSet = set;
   w.dstBinding = binding;
   w.descriptorCount = 1;
   w.descriptorType = type;
-  w.pBufferInfo = &info;
+  w.pBufferInfo = buffer;
+  w.pImageInfo = image;
   vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+}
+
+void ShaderGpu::write_buffer(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& b) {
+  write_buffer_range(set, binding, type, b, 0, VK_WHOLE_SIZE);
 }
 
 void ShaderGpu::write_image(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler s) {
   VkDescriptorImageInfo info{s, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set;
-  w.dstBinding = binding;
-  w.descriptorCount = 1;
-  w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-  w.pImageInfo = &info;
-  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+  write_descriptor(set, binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, nullptr, &info);
 }
 
 void ShaderGpu::write_buffer_range(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& b,
                                    VkDeviceSize offset, VkDeviceSize range) {
   VkDescriptorBufferInfo info{b.buffer, offset, range};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set;
-  w.dstBinding = binding;
-  w.descriptorCount = 1;
-  w.descriptorType = type;
-  w.pBufferInfo = &info;
-  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+  write_descriptor(set, binding, type, &info, nullptr);
 }
 
 void ShaderGpu::write_separate(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler s) {
   VkDescriptorImageInfo info{s, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-  w.dstSet = set;
-  w.dstBinding = binding;
-  w.descriptorCount = 1;
-  w.descriptorType = view ? VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLER;
-  w.pImageInfo = &info;
-  vkUpdateDescriptorSets(device_, 1, &w, 0, nullptr);
+  write_descriptor(set, binding, view ? VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE : VK_DESCRIPTOR_TYPE_SAMPLER, nullptr, &info);
 }
 
 VkBufferView ShaderGpu::buffer_view(const GpuBuffer& b, VkFormat format) {

@@ -77,6 +77,8 @@ class ShaderGpu {
   void defer(std::function<void()> destroy) { destroys_.push_back(std::move(destroy)); }
 
  private:
+  void write_descriptor(VkDescriptorSet set, uint32_t binding, VkDescriptorType type,
+                        const VkDescriptorBufferInfo* buffer, const VkDescriptorImageInfo* image);
   uint32_t memory_type(uint32_t bits, VkMemoryPropertyFlags flags) const;
 
   VkInstance instance_ = VK_NULL_HANDLE;
