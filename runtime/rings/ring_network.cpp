@@ -79,11 +79,18 @@ uint32_t RingNetwork::occupancy(const uint32_t* words, uint32_t source, uint32_t
 }
 
 bool RingNetwork::push(uint32_t* words, uint32_t source, uint32_t destination, const uint32_t* entry) const {
+  return push_record(words, source, destination, entry, spec_.entry_words);
+}
+
+bool RingNetwork::push_record(uint32_t* words, uint32_t source, uint32_t destination, const uint32_t* record,
+                              uint32_t record_words) const {
+  if (record_words > spec_.entry_words) return false;
   uint32_t* ring = words + ring_offset(source, destination);
   const uint32_t write = ring[kRingWordWrite];
-  if (pom_ring_occupancy(write, ring[kRingWordRead], capacity_) >= capacity_) return false;  // full: stop
-  std::memcpy(ring + kRingWordEntries + pom_ring_slot(write, capacity_) * spec_.entry_words, entry,
-              sizeof(uint32_t) * spec_.entry_words);
+  if (pom_ring_occupancy(write, ring[kRingWordRead], capacity_) >= capacity_) return false;
+  uint32_t* entry = ring + kRingWordEntries + pom_ring_slot(write, capacity_) * spec_.entry_words;
+  std::memcpy(entry, record, sizeof(uint32_t) * record_words);
+  std::memset(entry + record_words, 0, sizeof(uint32_t) * (spec_.entry_words - record_words));
   ring[kRingWordWrite] = pom_ring_advance(write, capacity_);
   return true;
 }

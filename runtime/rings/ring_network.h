@@ -45,6 +45,10 @@ class RingNetwork {
   // CPU ring operations on the ring (source, destination) in `words`.
   uint32_t occupancy(const uint32_t* words, uint32_t source, uint32_t destination) const;
   bool push(uint32_t* words, uint32_t source, uint32_t destination, const uint32_t* entry) const;
+  // Pushes a record of `record_words` <= entry words, zero-padded to a whole entry; false
+  // when the ring is full or the record does not fit an entry.
+  bool push_record(uint32_t* words, uint32_t source, uint32_t destination, const uint32_t* record,
+                   uint32_t record_words) const;
   bool pop(uint32_t* words, uint32_t source, uint32_t destination, uint32_t* entry) const;
 
  private:

@@ -336,16 +336,13 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   };
   constexpr uint32_t kRoundsPerSubmit = 16;
   std::vector<size_t> next(n, 0);
-  std::vector<uint32_t> entry(pass.max_record_words);
   std::vector<uint32_t> before;
   for (uint32_t submit = 0; submit < 20000; ++submit) {
     bool all_pushed = true;
     for (uint32_t r = 0; r < n; ++r) {
       while (next[r] < pass.records[r].size()) {
         const Record& rw = pass.records[r][next[r]];
-        std::fill(entry.begin(), entry.end(), 0u);
-        std::copy(rw.begin(), rw.end(), entry.begin());
-        if (!prim_net.push(prim_words, 0, r, entry.data())) break;  // full: more next time
+        if (!prim_net.push_record(prim_words, 0, r, rw.data(), static_cast<uint32_t>(rw.size()))) break;  // full: next time
         ++next[r];
       }
       all_pushed = all_pushed && next[r] == pass.records[r].size();

@@ -385,7 +385,6 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
 
   PumpResult result;
   std::vector<size_t> next(n, 0);
-  std::vector<uint32_t> entry(pass.max_record_words);
   // Every submit moves at least one record or quad (the CPU refills the input rings only
   // between submits), so this bounds a correct run.
   size_t work = 0;
@@ -396,9 +395,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
     for (uint32_t r = 0; r < n; ++r) {
       while (next[r] < pass.records[r].size()) {
         const Record& rw = pass.records[r][next[r]];
-        std::fill(entry.begin(), entry.end(), 0u);
-        std::copy(rw.begin(), rw.end(), entry.begin());
-        if (!in_net.push(in_words, 0, r, entry.data())) break;  // full: more next time
+        if (!in_net.push_record(in_words, 0, r, rw.data(), static_cast<uint32_t>(rw.size()))) break;  // full: next time
         ++next[r];
       }
       all_pushed = all_pushed && next[r] == pass.records[r].size();

@@ -100,6 +100,19 @@ TEST(RingNetwork, CpuPushStopsWhenFullAndPopsInOrderAcrossManyWraps) {
   }
 }
 
+TEST(RingNetwork, ShortRecordsArePaddedAndLongOnesRefused) {
+  RingNetwork net = make({1, 1, 2, 4});
+  std::vector<uint32_t> words(net.total_words());
+  net.initialize(words.data());
+  const uint32_t record[5] = {1, 2, 3, 4, 5};
+  EXPECT_FALSE(net.push_record(words.data(), 0, 0, record, 5)) << "longer than an entry";
+  ASSERT_TRUE(net.push_record(words.data(), 0, 0, record, 2));
+  uint32_t entry[4] = {9, 9, 9, 9};
+  ASSERT_TRUE(net.pop(words.data(), 0, 0, entry));
+  EXPECT_EQ(std::vector<uint32_t>(entry, entry + 4), (std::vector<uint32_t>{1, 2, 0, 0}));
+  EXPECT_TRUE(net.check(words.data()).empty());
+}
+
 // --- GPU ------------------------------------------------------------------------------
 
 struct PumpCase {
