@@ -1,0 +1,96 @@
+// What the runtime's GPU stages need of a device, and the few objects they are built
+// from: host-visible storage buffers, compute kernels whose bindings are all storage
+// buffers, and a command buffer that is recorded, submitted and waited for.
+//
+// Every function returns the VkResult of the first call that failed (objects made so far
+// are released by their destroy functions, which accept partly made objects).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "vulkan/device_functions.h"
+
+namespace pom::gpu {
+
+struct DeviceContext {
+  VkDevice device = VK_NULL_HANDLE;
+  VkQueue queue = VK_NULL_HANDLE;
+  uint32_t queue_family = 0;
+  VkPhysicalDeviceMemoryProperties memory{};
+  DeviceFunctions vk;
+  // Called for every command buffer the runtime allocates (a layer sets its loader data
+  // there); may be empty.
+  std::function<VkResult(VkCommandBuffer)> init_command_buffer;
+};
+
+// A buffer in host-visible, host-coherent memory, persistently mapped, zero-filled.
+struct HostBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;
+  uint32_t* words() const { return static_cast<uint32_t*>(mapped); }
+};
+VkResult create_host_buffer(const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, HostBuffer* out);
+void destroy_host_buffer(const DeviceContext& ctx, HostBuffer* buffer);
+
+// A compute pipeline whose set 0 bindings 0..binding_count-1 are storage buffers, with
+// `push_words` words of push constants; one descriptor set from its own pool.
+struct StorageKernel {
+  VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkDescriptorPool pool = VK_NULL_HANDLE;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  uint32_t binding_count = 0;
+  uint32_t push_words = 0;
+};
+VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, size_t code_bytes,
+                               uint32_t binding_count, uint32_t push_words, StorageKernel* out);
+template <size_t N>
+VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t (&code)[N], uint32_t binding_count,
+                               uint32_t push_words, StorageKernel* out) {
+  return create_storage_kernel(ctx, code, sizeof(code), binding_count, push_words, out);
+}
+// Points binding i at buffers[i] (whole buffer).
+void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel, const std::vector<VkBuffer>& buffers);
+// Binds the kernel and its set, pushes `push` (kernel.push_words words) and dispatches.
+void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
+                     const uint32_t* push, uint32_t groups_x);
+void destroy_storage_kernel(const DeviceContext& ctx, StorageKernel* kernel);
+
+// A compute pipeline from SPIR-V with a given layout (entry point "main").
+VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layout, const uint32_t* code,
+                                 size_t code_bytes, VkPipeline* out);
+
+// Full barrier between compute dispatches (shader writes before shader reads/writes).
+void record_compute_barrier(const DeviceContext& ctx, VkCommandBuffer cmd);
+// Shader and transfer writes made visible to the host.
+void record_host_barrier(const DeviceContext& ctx, VkCommandBuffer cmd);
+
+// One command buffer of the runtime's own with a fence: begin() ... submit_and_wait().
+class CommandRunner {
+ public:
+  VkResult create(const DeviceContext& ctx);
+  void destroy();
+  ~CommandRunner() { destroy(); }
+
+  VkResult begin();
+  VkCommandBuffer cmd() const { return cmd_; }
+  // Ends, submits (with the given waits/signals, may be empty) and waits for completion.
+  VkResult submit_and_wait(uint32_t wait_count = 0, const VkSemaphore* waits = nullptr,
+                           const VkPipelineStageFlags* wait_stages = nullptr, uint32_t signal_count = 0,
+                           const VkSemaphore* signals = nullptr);
+
+ private:
+  const DeviceContext* ctx_ = nullptr;
+  VkCommandPool pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+};
+
+}  // namespace pom::gpu
