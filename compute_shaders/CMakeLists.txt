@@ -4,6 +4,8 @@ pomegranate_compile_shaders(pom_stage_kernels "${CMAKE_CURRENT_BINARY_DIR}/kerne
   rasterizer.comp
   quad_router.comp
   fragment_processor.comp
-  display.comp)
+  display.comp
+  texture_gather.comp
+  texture_route.comp)
 # Built with everything else, so a kernel that stops compiling breaks the build at once.
 add_custom_target(pom_stage_kernels_all ALL DEPENDS pom_stage_kernels)

@@ -1,7 +1,8 @@
 # The Pomegranate machine: plain C++ that can be unit-tested without a GPU.
 add_library(pom_runtime STATIC
   common/log.cpp
-  common/settings.cpp)
+  common/settings.cpp
+  stats/render_statistics.cpp)
 target_include_directories(pom_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_runtime PUBLIC Threads::Threads)
 
@@ -53,3 +54,14 @@ target_include_directories(pom_rings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 add_library(pom_gpu STATIC vulkan/device_functions.cpp vulkan/device_context.cpp)
 target_include_directories(pom_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_gpu PUBLIC Vulkan::Headers)
+
+# The fragment side of the machine (runtime/machine): rings, texture stage around the
+# app's translated fragment shader, fragment processors and display, pumped in rounds.
+# Uses pom_shader's headers only (FragmentOutputLayout) and the stage kernels' headers.
+add_library(pom_machine STATIC machine/pass_work.cpp machine/fragment_machine.cpp machine/fragment_pump.cpp)
+target_include_directories(pom_machine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+  PRIVATE ${CMAKE_BINARY_DIR}/compute_shaders/kernels)
+target_link_libraries(pom_machine PUBLIC pom_gpu pom_geometry pom_rings pom_runtime Vulkan::Headers)
+add_dependencies(pom_machine pom_stage_kernels)
+# The depth offset is added to the z plane in fp32, as quad_router.comp does: no contraction.
+target_compile_options(pom_machine PRIVATE -ffp-contract=off -fno-fast-math)

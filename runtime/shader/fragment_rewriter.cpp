@@ -26,7 +26,8 @@ uint32_t image_operand_words(uint32_t bit) {
 
 class FragmentRewriter {
  public:
-  FragmentRewriter(SpirvModule& module, FragmentHelperUse* helpers) : m_(module), helpers_(helpers) {}
+  FragmentRewriter(SpirvModule& module, const FragmentWrapperOptions& options, FragmentHelperUse* helpers)
+      : m_(module), options_(options), helpers_(helpers) {}
 
   bool run(std::string* message);
 
@@ -41,8 +42,26 @@ class FragmentRewriter {
   // "f1", "v2", ... for a float scalar/vector type.
   bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count);
   bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+  bool rewrite_query_lod(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+  // The OpTypeImage of a sampled-image value, or nullptr.
+  const Instruction* image_type_of(uint32_t sampled_image) const;
+  // textureSize(s, 0) of the sampled image's view, as int / ivec<dims> (array layers
+  // dropped): the size llvmpipe scales the gradients with.
+  uint32_t view_size(std::vector<Instruction>& out, uint32_t sampled_image, uint32_t image_type_id, uint32_t dims);
+  // The (set, binding) of the sampler a sampled-image value was made from: an OpLoad of
+  // a combined image sampler variable, or OpSampledImage of an OpLoad of a sampler one.
+  bool sampler_binding(uint32_t sampled_image, uint32_t* set, uint32_t* binding) const;
+  // The index in options_.samplers of the state of the sampler a sampled-image value goes
+  // through; false with `message` set (unsupported) when it is unknown. `what` names the
+  // operation in the message.
+  bool sampler_state_index(uint32_t sampled_image, const std::string& what, uint32_t* index,
+                           std::string* message) const;
+  // The coordinates the LOD is computed from (P, or P.xy / q for Proj), `dims` of them.
+  uint32_t lod_coordinates(std::vector<Instruction>& out, uint32_t coord, uint32_t coord_count, uint32_t dims,
+                           bool proj);
 
   SpirvModule& m_;
+  const FragmentWrapperOptions& options_;
   FragmentHelperUse* helpers_;
   std::map<std::string, uint32_t> declared_;  // helper name -> function id
   std::vector<Instruction> declarations_;     // helper OpFunction ... OpFunctionEnd
@@ -105,6 +124,155 @@ uint32_t FragmentRewriter::call(std::vector<Instruction>& out, const std::string
   return result;
 }
 
+const Instruction* FragmentRewriter::image_type_of(uint32_t sampled_image) const {
+  const Instruction* value = m_.definition(sampled_image);
+  const Instruction* type = value ? m_.definition(value->operands[0]) : nullptr;
+  return type && type->opcode == Op::OpTypeSampledImage ? m_.definition(type->operands[1]) : nullptr;
+}
+
+uint32_t FragmentRewriter::view_size(std::vector<Instruction>& out, uint32_t sampled_image,
+                                     uint32_t image_type_id, uint32_t dims) {
+  // OpTypeImage: result, sampled type, Dim, Depth, Arrayed, MS, Sampled, Format. Read
+  // first: the type and constant helpers below may reallocate the instruction list (so
+  // callers pass the id, not a pointer into it).
+  const Instruction* image_type = m_.definition(image_type_id);
+  const spv::Dim dim = spv::Dim(image_type->operands[2]);
+  const bool arrayed = image_type->operands[4] != 0;
+  if (dim == spv::Dim::Rect || image_type->operands[5] != 0) return 0;
+  m_.add_capability(spv::Capability::ImageQuery);
+  const uint32_t i32 = m_.type_int(32, true);
+  const uint32_t components = dims + (arrayed ? 1u : 0u);
+  const uint32_t query_type = components == 1 ? i32 : m_.type_vector(i32, components);
+  uint32_t image = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImage, {image_type_id, image, sampled_image}));
+  uint32_t size = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImageQuerySizeLod, {query_type, size, image, m_.constant_u32(0)}));
+  if (!arrayed) return size;
+  uint32_t trimmed = m_.allocate_id();
+  if (dims == 1) {
+    out.push_back(Instruction(Op::OpCompositeExtract, {i32, trimmed, size, 0u}));
+  } else {
+    std::vector<uint32_t> shuffle = {m_.type_vector(i32, dims), trimmed, size, size};
+    for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
+    out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+  }
+  return trimmed;
+}
+
+bool FragmentRewriter::sampler_binding(uint32_t sampled_image, uint32_t* set, uint32_t* binding) const {
+  const Instruction* value = m_.definition(sampled_image);
+  if (value && value->opcode == Op::OpSampledImage) value = m_.definition(value->operands[3]);
+  while (value && value->opcode == Op::OpCopyObject) value = m_.definition(value->operands[2]);
+  if (!value || value->opcode != Op::OpLoad) return false;
+  const Instruction* variable = m_.definition(value->operands[2]);
+  if (!variable || variable->opcode != Op::OpVariable) return false;  // arrays: element unknown
+  return m_.has_decoration(variable->operands[1], spv::Decoration::DescriptorSet, set) &&
+         m_.has_decoration(variable->operands[1], spv::Decoration::Binding, binding);
+}
+
+bool FragmentRewriter::sampler_state_index(uint32_t sampled_image, const std::string& what, uint32_t* index,
+                                           std::string* message) const {
+  uint32_t set = 0, binding = 0;
+  if (!sampler_binding(sampled_image, &set, &binding)) {
+    *message = "unsupported: " + what + " through a sampler that is not a plain descriptor variable";
+    return false;
+  }
+  for (uint32_t i = 0; i < options_.samplers.size(); ++i)
+    if (options_.samplers[i].set == set && options_.samplers[i].binding == binding) {
+      *index = i;
+      return true;
+    }
+  *message = "unsupported: " + what + " needs the sampler's state (set " + std::to_string(set) + ", binding " +
+             std::to_string(binding) + ") in FragmentWrapperOptions::samplers";
+  return false;
+}
+
+uint32_t FragmentRewriter::lod_coordinates(std::vector<Instruction>& out, uint32_t coord, uint32_t coord_count,
+                                           uint32_t dims, bool proj) {
+  const uint32_t f32 = m_.type_float(32);
+  const uint32_t grad_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
+  if (proj) {
+    uint32_t q = m_.allocate_id();
+    out.push_back(Instruction(Op::OpCompositeExtract, {f32, q, coord, coord_count - 1}));
+    uint32_t one_over_q = m_.allocate_id();
+    uint32_t one = 0;
+    for (const Instruction& c : m_.instructions()) {
+      if (c.opcode == Op::OpFunction) break;
+      if (c.opcode == Op::OpConstant && c.operands[0] == f32 && c.operands[2] == 0x3f800000u) one = c.operands[1];
+    }
+    if (!one) {
+      one = m_.allocate_id();
+      m_.insert_in_section(Section::global, Instruction(Op::OpConstant, {f32, one, 0x3f800000u}));
+    }
+    out.push_back(Instruction(Op::OpFDiv, {f32, one_over_q, one, q}));
+    uint32_t xy = m_.allocate_id();
+    if (dims == 1)
+      out.push_back(Instruction(Op::OpCompositeExtract, {f32, xy, coord, 0u}));
+    else {
+      std::vector<uint32_t> shuffle = {grad_type, xy, coord, coord};
+      for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
+      out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+    }
+    uint32_t projected = m_.allocate_id();
+    out.push_back(Instruction(dims == 1 ? Op::OpFMul : Op::OpVectorTimesScalar, {grad_type, projected, xy, one_over_q}));
+    return projected;
+  }
+  if (coord_count == dims) return coord;
+  uint32_t trimmed = m_.allocate_id();
+  if (dims == 1)
+    out.push_back(Instruction(Op::OpCompositeExtract, {f32, trimmed, coord, 0u}));
+  else {
+    std::vector<uint32_t> shuffle = {grad_type, trimmed, coord, coord};
+    for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
+    out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+  }
+  return trimmed;
+}
+
+bool FragmentRewriter::rewrite_query_lod(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
+  const uint32_t result_type = inst.operands[0], result = inst.operands[1], sampled_image = inst.operands[2];
+  const uint32_t coord = inst.operands[3];
+  const Instruction* image_type = image_type_of(sampled_image);
+  if (!image_type) {
+    *message = "error: OpImageQueryLod of an unknown image type";
+    return false;
+  }
+  const uint32_t image_type_id = image_type->operands[0];  // `image_type` dies with new types
+  uint32_t dims = 0;
+  switch (spv::Dim(image_type->operands[2])) {
+    case spv::Dim::Dim1D: dims = 1; break;
+    case spv::Dim::Dim2D: dims = 2; break;
+    case spv::Dim::Dim3D: dims = 3; break;
+    default: *message = "unsupported: OpImageQueryLod of this image dimension (cube)"; return false;
+  }
+  uint32_t index = 0;
+  if (!sampler_state_index(sampled_image, "OpImageQueryLod", &index, message)) return false;
+  std::string suffix;
+  uint32_t coord_count = 0;
+  const Instruction* coord_def = m_.definition(coord);
+  if (!coord_def || !float_type_suffix(coord_def->result_type(), &suffix, &coord_count) || coord_count < dims) {
+    *message = "unsupported: OpImageQueryLod with non-float coordinates";
+    return false;
+  }
+  const uint32_t f32 = m_.type_float(32), i32 = m_.type_int(32, true);
+  const uint32_t coord_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
+  const uint32_t size_type = dims == 1 ? i32 : m_.type_vector(i32, dims);
+  uint32_t p = lod_coordinates(out, coord, coord_count, dims, false);
+  uint32_t size = view_size(out, sampled_image, image_type_id, dims);
+  if (!size) {
+    *message = "unsupported: OpImageQueryLod of a multisampled image";
+    return false;
+  }
+  uint32_t image = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImage, {image_type_id, image, sampled_image}));
+  uint32_t levels = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImageQueryLevels, {i32, levels, image}));
+  uint32_t value = call(out, "pom_query_lod_d" + std::to_string(dims) + "_s" + std::to_string(index), result_type,
+                        {{coord_type, p}, {size_type, size}, {i32, levels}});
+  out.push_back(Instruction(Op::OpCopyObject, {result_type, result, value}));
+  return true;
+}
+
 bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
   const bool dref = inst.opcode == Op::OpImageSampleDrefImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
   const bool proj = inst.opcode == Op::OpImageSampleProjImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
@@ -130,14 +298,22 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     *message = "error: implicit-LOD sample of an unknown image type";
     return false;
   }
+  const uint32_t image_type_id = image_type->operands[0];  // `image_type` dies with new types
   uint32_t dims = 0;
+  const bool cube = spv::Dim(image_type->operands[2]) == spv::Dim::Cube;
   switch (spv::Dim(image_type->operands[2])) {
     case spv::Dim::Dim1D: dims = 1; break;
     case spv::Dim::Dim2D:
     case spv::Dim::Rect: dims = 2; break;
-    case spv::Dim::Dim3D: dims = 3; break;
-    case spv::Dim::Cube: *message = "unsupported: implicit-LOD sampling of cube maps"; return false;
+    case spv::Dim::Dim3D:
+    case spv::Dim::Cube: dims = 3; break;  // a cube's LOD comes from the 3D direction
     default: *message = "unsupported: implicit-LOD sampling of this image dimension"; return false;
+  }
+  auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
+  const bool to_explicit_lod = cube || bias != operand_by_bit.end();
+  if (to_explicit_lod && operand_by_bit.count(uint32_t(spv::ImageOperandsMask::MinLod))) {
+    *message = "unsupported: MinLod on an implicit-LOD sample that becomes an explicit-Lod one (bias or cube map)";
+    return false;
   }
   std::string coord_suffix;
   uint32_t coord_count = 0;
@@ -148,57 +324,49 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   }
   const uint32_t f32 = m_.type_float(32);
   const uint32_t grad_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
-  // The coordinates the LOD is computed from.
-  uint32_t grad_coord = coord;
-  if (proj) {
-    uint32_t q = m_.allocate_id();
-    out.push_back(Instruction(Op::OpCompositeExtract, {f32, q, coord, coord_count - 1}));
-    uint32_t one_over_q = m_.allocate_id();
-    uint32_t one = 0;
-    for (const Instruction& c : m_.instructions()) {
-      if (c.opcode == Op::OpFunction) break;
-      if (c.opcode == Op::OpConstant && c.operands[0] == f32 && c.operands[2] == 0x3f800000u) one = c.operands[1];
+  uint32_t grad_coord = lod_coordinates(out, coord, coord_count, dims, proj);
+  if (cube) {
+    // llvmpipe selects the face and transforms the derivatives per pixel and takes the
+    // LOD per quad (per pixel with a bias); an explicit-gradient sample would take it per
+    // pixel: compute the LOD as llvmpipe does and sample with it (fragment_lod.h).
+    const uint32_t i32 = m_.type_int(32, true);
+    uint32_t size = view_size(out, sampled_image, image_type_id, 2);
+    if (!size) {
+      *message = "error: implicit-LOD sampling of a multisampled cube map";
+      return false;
     }
-    if (!one) {
-      one = m_.allocate_id();
-      m_.insert_in_section(Section::global, Instruction(Op::OpConstant, {f32, one, 0x3f800000u}));
+    uint32_t lod = 0;
+    if (bias != operand_by_bit.end()) {
+      lod = call(out, "pom_lod_cube_bias", f32,
+                 {{grad_type, grad_coord}, {m_.type_vector(i32, 2), size}, {f32, bias->second[0]}});
+      operand_by_bit.erase(bias);
+    } else {
+      // Without a bias llvmpipe's level rounding depends on the sampler's mip mode.
+      uint32_t index = 0;
+      if (!sampler_state_index(sampled_image, "implicit-LOD sampling of cube maps", &index, message)) return false;
+      lod = call(out, "pom_lod_cube_s" + std::to_string(index), f32,
+                 {{grad_type, grad_coord}, {m_.type_vector(i32, 2), size}});
     }
-    out.push_back(Instruction(Op::OpFDiv, {f32, one_over_q, one, q}));
-    uint32_t xy = m_.allocate_id();
-    if (dims == 1)
-      out.push_back(Instruction(Op::OpCompositeExtract, {f32, xy, coord, 0u}));
-    else {
-      std::vector<uint32_t> shuffle = {grad_type, xy, coord, coord};
-      for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
-      out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
+    operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
+  } else if (bias != operand_by_bit.end()) {
+    // llvmpipe adds the bias to log2 of the gradients' rho, and rounds it per its own
+    // rules: compute that LOD as it does and sample with it (fragment_lod.h).
+    uint32_t size = view_size(out, sampled_image, image_type_id, dims);
+    if (!size) {
+      *message = "unsupported: implicit-LOD sampling with bias of a rectangle or multisampled image";
+      return false;
     }
-    grad_coord = m_.allocate_id();
-    out.push_back(Instruction(dims == 1 ? Op::OpFMul : Op::OpVectorTimesScalar, {grad_type, grad_coord, xy, one_over_q}));
-  } else if (coord_count != dims) {
-    grad_coord = m_.allocate_id();
-    if (dims == 1)
-      out.push_back(Instruction(Op::OpCompositeExtract, {f32, grad_coord, coord, 0u}));
-    else {
-      std::vector<uint32_t> shuffle = {grad_type, grad_coord, coord, coord};
-      for (uint32_t i = 0; i < dims; ++i) shuffle.push_back(i);
-      out.push_back(Instruction(Op::OpVectorShuffle, shuffle));
-    }
-  }
-  std::string suffix = dims == 1 ? "f1" : "v" + std::to_string(dims);
-  uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
-  uint32_t dy = call(out, "pom_grady_" + suffix, grad_type, {{grad_type, grad_coord}});
-  auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
-  if (bias != operand_by_bit.end()) {
-    uint32_t scale = call(out, "pom_bias_scale", f32, {{f32, bias->second[0]}});
-    Op multiply = dims == 1 ? Op::OpFMul : Op::OpVectorTimesScalar;
-    uint32_t sx = m_.allocate_id(), sy = m_.allocate_id();
-    out.push_back(Instruction(multiply, {grad_type, sx, dx, scale}));
-    out.push_back(Instruction(multiply, {grad_type, sy, dy, scale}));
-    dx = sx;
-    dy = sy;
+    const uint32_t size_type = dims == 1 ? m_.type_int(32, true) : m_.type_vector(m_.type_int(32, true), dims);
+    uint32_t lod = call(out, "pom_lod_bias_d" + std::to_string(dims), f32,
+                        {{grad_type, grad_coord}, {size_type, size}, {f32, bias->second[0]}});
     operand_by_bit.erase(bias);
+    operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
+  } else {
+    std::string suffix = dims == 1 ? "f1" : "v" + std::to_string(dims);
+    uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
+    uint32_t dy = call(out, "pom_grady_" + suffix, grad_type, {{grad_type, grad_coord}});
+    operand_by_bit[uint32_t(spv::ImageOperandsMask::Grad)] = {dx, dy};
   }
-  operand_by_bit[uint32_t(spv::ImageOperandsMask::Grad)] = {dx, dy};
   Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
                    : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod
                    : inst.opcode == Op::OpImageSampleProjImplicitLod ? Op::OpImageSampleProjExplicitLod
@@ -288,7 +456,9 @@ bool FragmentRewriter::run(std::string* message) {
       case Op::OpImageSparseSampleDrefImplicitLod:
         *message = "unsupported: sparse implicit-LOD sampling";
         return false;
-      case Op::OpImageQueryLod: *message = "unsupported: OpImageQueryLod (textureQueryLod)"; return false;
+      case Op::OpImageQueryLod:
+        if (!rewrite_query_lod(inst, out, message)) return false;
+        continue;
       case Op::OpKill:
       case Op::OpTerminateInvocation: {
         uint32_t void_type = void_type_in ? void_type_in : m_.type_void();
@@ -333,8 +503,9 @@ bool FragmentRewriter::run(std::string* message) {
 
 }  // namespace
 
-bool rewrite_fragment_operations(SpirvModule& module, FragmentHelperUse* helpers, std::string* message) {
-  FragmentRewriter rewriter(module, helpers);
+bool rewrite_fragment_operations(SpirvModule& module, const FragmentWrapperOptions& options, FragmentHelperUse* helpers,
+                                 std::string* message) {
+  FragmentRewriter rewriter(module, options, helpers);
   return rewriter.run(message);
 }
 

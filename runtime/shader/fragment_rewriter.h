@@ -3,13 +3,19 @@
 //   - OpDPdx/OpDPdy/OpFwidth (all Fine/Coarse variants) -> calls of the wrapper's quad
 //     helpers (fine per-row / per-column differences, as llvmpipe computes all of them);
 //   - implicit-LOD samples (plain, Dref, Proj, ProjDref) -> explicit-gradient samples with
-//     llvmpipe's top-left quad gradients (P[TR]-P[TL], P[BL]-P[TL]); a Bias operand is
-//     folded in as gradients * exp2(bias); Proj takes the gradients of P.xy * (1/q);
+//     llvmpipe's top-left quad gradients (P[TR]-P[TL], P[BL]-P[TL]); Proj takes the
+//     gradients of P.xy * (1/q); with a Bias operand the sample takes explicit Lod instead,
+//     computed as llvmpipe computes an implicit LOD plus bias (fragment_lod.h); on cube
+//     maps always explicit Lod, llvmpipe's per-pixel face-projected LOD (fragment_lod.h),
+//     which without a bias needs the sampler's state (options.samplers);
 //   - OpKill / OpTerminateInvocation -> "discarded" flag (pom_demote) then a return from
 //     the current function, so the lane finishes as a helper; demote -> the flag only;
 //     OpIsHelperInvocationEXT -> pom_is_helper().
-// Refused (unsupported): OpImageQueryLod, implicit LOD on cube maps, sparse implicit-LOD
-// samples.
+//   - OpImageQueryLod (1D/2D/3D) -> pom_query_lod_* with the view's size and level count,
+//     given the sampler's state in options.samplers (fragment_lod.h).
+// Refused (unsupported): OpImageQueryLod without the sampler state or on cube maps,
+// unbiased implicit LOD on cube maps without the sampler state, MinLod on samples that
+// become explicit-Lod ones, sparse implicit-LOD samples.
 #pragma once
 
 #include <string>
@@ -19,6 +25,7 @@
 
 namespace pom::shader {
 
-bool rewrite_fragment_operations(SpirvModule& module, FragmentHelperUse* helpers, std::string* message);
+bool rewrite_fragment_operations(SpirvModule& module, const FragmentWrapperOptions& options, FragmentHelperUse* helpers,
+                                 std::string* message);
 
 }  // namespace pom::shader

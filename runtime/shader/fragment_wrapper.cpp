@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "shader/fragment_lod.h"
+
 namespace pom::shader {
 namespace {
 
@@ -53,7 +55,6 @@ void emit_quad_helpers(std::ostringstream& g, const FragmentWrapperOptions& opti
     g << t << " pom_gradx_" << s << "(" << t << " v) { return POM_QUAD_READ(v, 1u) - POM_QUAD_READ(v, 0u); }\n";
     g << t << " pom_grady_" << s << "(" << t << " v) { return POM_QUAD_READ(v, 2u) - POM_QUAD_READ(v, 0u); }\n";
   }
-  g << "float pom_bias_scale(float b) { return exp2(b); }\n";
 }
 
 std::string bits_of(const std::string& expr, ScalarKind kind) {
@@ -83,6 +84,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
     layout.color_locations = std::max(layout.color_locations, ref.leaf->location + 1);
     layout.color_kind[ref.leaf->location] = ref.leaf->kind;
   }
+  layout.point_coord = iface.find_builtin(spv::BuiltIn::PointCoord, true, nullptr) != nullptr;
   layout.depth_word = 4 * layout.color_locations;
   layout.sample_mask_word = layout.depth_word + 1;
   layout.status_word = layout.depth_word + 2;
@@ -146,6 +148,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  }\n"
        "  return float(s);\n"
        "}\n";
+  emit_lod_helpers(g, helpers.functions, options);
   g << "float pom_plane(uint at, float x, float y) {\n"
        "  float a0 = uintBitsToFloat(pom_prims.words[at]);\n"
        "  float dadx = uintBitsToFloat(pom_prims.words[at + 1u]);\n"
@@ -184,7 +187,23 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
         case spv::BuiltIn::FrontFacing: g << "  " << target << " = (pom_prims.words[prim] & 1u) != 0u;\n"; break;
         case spv::BuiltIn::PrimitiveId: g << "  " << target << " = int(pom_prims.words[prim + 1u]);\n"; break;
         case spv::BuiltIn::HelperInvocation: g << "  " << target << " = pom_helper;\n"; break;
-        default: *why = "unsupported: fragment input builtin (gl_PointCoord needs point rasterization)"; return false;
+        case spv::BuiltIn::PointCoord: {
+          // llvmpipe's texcoord_coef with perspective: each plane term times 1/w (the
+          // point's constant 1/w plane), evaluated, then times w.
+          const std::string at = "prim + " + std::to_string(layout.point_coord_word()) + "u";
+          g << "  {\n"
+               "    float oow0 = uintBitsToFloat(pom_prims.words[prim + 8u]);\n"
+               "    precise float pc[6];\n"
+               "    for (uint i = 0u; i < 6u; ++i) pc[i] = uintBitsToFloat(pom_prims.words["
+            << at
+            << " + i]) * oow0;\n"
+               "    precise float s = pom_fma(pc[2], y, pom_fma(pc[1], x, pc[0])) * w;\n"
+               "    precise float t = pom_fma(pc[5], y, pom_fma(pc[4], x, pc[3])) * w;\n"
+               "    "
+            << target << " = vec2(s, t);\n  }\n";
+          break;
+        }
+        default: *why = "unsupported: fragment input builtin " + std::to_string(uint32_t(b.builtin)); return false;
       }
     }
     for (const InterfaceLeaf& leaf : v.leaves) {

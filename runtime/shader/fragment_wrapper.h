@@ -15,6 +15,16 @@
 //              bits in a0. Smooth planes are of a/w (llvmpipe pre-multiplies by 1/w).
 //              a0 is the value at pixel (0,0)'s centre; a pixel (x, y) reads
 //              fma(dady, y, fma(dadx, x, a0)), fused, x first; smooth values times 1/(1/w).
+//              Shaders reading gl_PointCoord (layout.point_coord) have 8 more words
+//              after the varyings, at kFragmentPrimitiveHeaderWords + 16 * input_slots:
+//              { s.a0, s.dadx, s.dady, t.a0, t.dadx, t.dady, 0, 0 }, llvmpipe's sprite
+//              planes (texcoord_coef, upper-left origin) *not* pre-multiplied by 1/w: for
+//              a point of snapped width W (1/256 units, at least 256) centred at window
+//              (px, py): s.dadx = t.dady = 256.0f / float(W), s.dady = t.dadx = 0,
+//              s.a0 = 0.5 - s.dadx * (px - 0.5) (and t likewise with py), as the packets'
+//              kPointCoordWords (runtime/records/ring_records.h); zeros for non-points.
+//              The wrapper pre-multiplies them by the 1/w plane's a0 (point planes are
+//              constant) and interpolates them perspective-correct, as llvmpipe does.
 //   binding 3  output: FragmentOutputLayout::pixel_words per pixel, pixel = 4 * quad + lane:
 //              4 words per colour location (bits of the shader's type), then depth,
 //              sample mask, status (bit 0: covered and not discarded, bit 1: discarded).
@@ -37,9 +47,21 @@ enum class QuadOperations : uint8_t {
   shared_memory,  // shared memory and subgroup barriers, for devices without quad ops
 };
 
+// Static state of a sampler the shader queries the LOD with (textureQueryLod): llvmpipe's
+// answer depends on it, and a shader cannot read it. Keyed by the descriptor (set,
+// binding) of the sampler or combined image sampler the query uses; the values are the
+// app's VkSamplerCreateInfo ones. The layer passes it for immutable samplers, or
+// translates per bound sampler state at draw time; a query without it is unsupported.
+struct SamplerState {
+  uint32_t set = 0, binding = 0;
+  bool mip_nearest = false;  // VK_SAMPLER_MIPMAP_MODE_NEAREST (else LINEAR)
+  float mip_lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
+};
+
 struct FragmentWrapperOptions {
   uint32_t layer_set = 0;
   QuadOperations quad_operations = QuadOperations::subgroup;
+  std::vector<SamplerState> samplers;
 };
 
 struct FragmentOutputLayout {
@@ -50,7 +72,9 @@ struct FragmentOutputLayout {
   uint32_t pixel_words = 4;
   uint32_t depth_word = 0, sample_mask_word = 0, status_word = 0;
   bool writes_depth = false, writes_sample_mask = false;
-  uint32_t primitive_words() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
+  bool point_coord = false;  // the records carry the sprite planes (8 words, see above)
+  uint32_t point_coord_word() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
+  uint32_t primitive_words() const { return point_coord_word() + (point_coord ? 8u : 0u); }
 };
 
 // Helper functions the rewritten fragment module imports from the wrapper.

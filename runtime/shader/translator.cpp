@@ -161,6 +161,9 @@ TranslationResult ShaderTranslator::translate_fragment(const FragmentRequest& re
   std::ostringstream key;
   key << source_key(request.source, "fs") << "set" << request.options.layer_set << ";q"
       << int(request.options.quad_operations);
+  for (const SamplerState& s : request.options.samplers)
+    key << ";s" << s.set << '.' << s.binding << (s.mip_nearest ? 'n' : 'l') << s.mip_lod_bias << ',' << s.min_lod << ','
+        << s.max_lod;
   if (auto cached = lookup(key.str())) return *cached;
   TranslationResult result;
   SpirvModule module;
@@ -169,7 +172,7 @@ TranslationResult ShaderTranslator::translate_fragment(const FragmentRequest& re
     return result;
   }
   FragmentHelperUse helpers;
-  if (!rewrite_fragment_operations(module, &helpers, &result.message)) {
+  if (!rewrite_fragment_operations(module, request.options, &helpers, &result.message)) {
     store(key.str(), result);
     return result;
   }

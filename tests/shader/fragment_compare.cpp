@@ -21,7 +21,7 @@ VkFormat target_format(ScalarKind kind) {
 
 // A pass-through vertex shader declaring exactly the fragment shader's inputs, each fed
 // from the scene's varying bits without arithmetic.
-std::string native_vertex_glsl(const pom::shader::ShaderInterface& iface) {
+std::string native_vertex_glsl(const pom::shader::ShaderInterface& iface, float point_size) {
   std::ostringstream g;
   g << "#version 450\nlayout(location = 0) in vec4 pom_position;\n";
   for (uint32_t s = 0; s < kReferenceSlots; ++s) g << "layout(location = " << 1 + s << ") in vec4 pom_slot" << s << ";\n";
@@ -47,6 +47,11 @@ std::string native_vertex_glsl(const pom::shader::ShaderInterface& iface) {
     body << "  pom_out" << k << " = " << source << ";\n";
     ++k;
   }
+  if (point_size > 0.0f) {
+    uint32_t size_bits;
+    std::memcpy(&size_bits, &point_size, 4);
+    body << "  gl_PointSize = uintBitsToFloat(" << size_bits << "u);\n";
+  }
   g << "void main() {\n  gl_Position = pom_position;\n" << body.str() << "}\n";
   return g.str();
 }
@@ -65,27 +70,7 @@ std::vector<float> vertex_data(const Scene& scene) {
   return data;
 }
 
-Images cleared_images(const FragmentOutputLayout& layout, const Scene& scene) {
-  return Images(layout.color_locations, std::vector<uint32_t>(size_t(scene.width) * scene.height * 4, kClearBits));
-}
-
-}  // namespace
-
-FragmentResources make_fragment_resources(ShaderGpu& gpu) {
-  FragmentResources res;
-  const VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-  res.set_layout = gpu.set_layout({{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
-                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-                                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
-                                   {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
-                                   {4, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 1, stages, nullptr},
-                                   {5, VK_DESCRIPTOR_TYPE_SAMPLER, 1, stages, nullptr},
-                                   {6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, stages, nullptr},
-                                   {7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr}});
-  res.set = gpu.descriptor_set(res.set_layout);
-  res.push_range = {stages, 0, 32};
-  res.push_constants = {0.75f, -0.25f, 0.5f, 1.25f, 0.1f, 0.2f, 0.3f, 0.4f};
-  res.dynamic_offset = kDynamicOffset;
+GpuImage mip_texture(ShaderGpu& gpu) {
   // 256x256, 9 levels; every level has its own colour scheme (G = 28 * level) over a
   // hash pattern, so a wrong LOD or filter weight shows in the image.
   std::vector<std::vector<uint8_t>> levels;
@@ -103,14 +88,82 @@ FragmentResources make_fragment_resources(ShaderGpu& gpu) {
       }
     levels.push_back(std::move(texels));
   }
-  GpuImage texture = gpu.texture(VK_FORMAT_R8G8B8A8_UNORM, 256, 256, levels);
+  return gpu.texture(VK_FORMAT_R8G8B8A8_UNORM, 256, 256, levels);
+}
+
+GpuImage mip_cube(ShaderGpu& gpu) {
+  // 64x64 per face, 7 levels: G = 28 * level as in mip_texture, B tells the face apart.
+  std::vector<std::vector<std::vector<uint8_t>>> faces(6);
+  for (uint32_t f = 0; f < 6; ++f)
+    for (uint32_t level = 0, size = 64; size >= 1; ++level, size /= 2) {
+      std::vector<uint8_t> texels(size_t(size) * size * 4);
+      for (uint32_t j = 0; j < size; ++j)
+        for (uint32_t i = 0; i < size; ++i) {
+          uint32_t h = (i * 73856093u) ^ (j * 19349663u) ^ (level * 83492791u) ^ (f * 2654435761u);
+          h = (h ^ (h >> 13)) * 0x5bd1e995u;
+          uint8_t* t = &texels[(size_t(j) * size + i) * 4];
+          t[0] = uint8_t(h >> 24);
+          t[1] = uint8_t(28 * level);
+          t[2] = uint8_t(f * 40 + ((i + j) & 31));
+          t[3] = uint8_t(255 - 20 * level);
+        }
+      faces[f].push_back(std::move(texels));
+    }
+  return gpu.cube_texture(VK_FORMAT_R8G8B8A8_UNORM, 64, faces);
+}
+
+std::vector<float> uniform_values() {
+  std::vector<float> uniforms(64);
+  for (uint32_t i = 0; i < 64; ++i) uniforms[i] = float((i * 37) % 17) / 16.0f - 0.5f;
+  return uniforms;
+}
+
+// Binds (or pushes) the app's set 0 at `bind_point`.
+void bind_app_set(ShaderGpu& gpu, VkCommandBuffer cmd, VkPipelineBindPoint bind_point, VkPipelineLayout layout,
+                  FragmentResources& res) {
+  if (!res.push_descriptors) {
+    vkCmdBindDescriptorSets(cmd, bind_point, layout, 0, 1, &res.set, 1, &res.dynamic_offset);
+    return;
+  }
+  size_t image = 0, buffer = 0;
+  for (VkWriteDescriptorSet& w : res.push_writes) {
+    const bool is_image = w.descriptorType == VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.pImageInfo = is_image ? &res.push_images[image++] : nullptr;
+    w.pBufferInfo = is_image ? nullptr : &res.push_buffers[buffer++];
+  }
+  gpu.push_descriptor_set()(cmd, bind_point, layout, 0, uint32_t(res.push_writes.size()), res.push_writes.data());
+}
+
+Images cleared_images(const FragmentOutputLayout& layout, const Scene& scene) {
+  return Images(layout.color_locations, std::vector<uint32_t>(size_t(scene.width) * scene.height * 4, kClearBits));
+}
+
+}  // namespace
+
+FragmentResources make_fragment_resources(ShaderGpu& gpu) {
+  FragmentResources res;
+  const VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  res.set_layout = gpu.set_layout({{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
+                                   {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+                                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr},
+                                   {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr},
+                                   {4, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 1, stages, nullptr},
+                                   {5, VK_DESCRIPTOR_TYPE_SAMPLER, 1, stages, nullptr},
+                                   {6, VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 1, stages, nullptr},
+                                   {7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 1, stages, nullptr},
+                                   {8, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
+                                   {9, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr}});
+  res.set = gpu.descriptor_set(res.set_layout);
+  res.push_range = {stages, 0, 32};
+  res.push_constants = {0.75f, -0.25f, 0.5f, 1.25f, 0.1f, 0.2f, 0.3f, 0.4f};
+  res.dynamic_offset = kDynamicOffset;
+  GpuImage texture = mip_texture(gpu);
   VkSampler sampler = gpu.sampler(VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
   gpu.write_image(res.set, 0, texture.view, sampler);
   res.storage = gpu.buffer(4096, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   gpu.write_buffer(res.set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, res.storage);
 
-  std::vector<float> uniforms(64);
-  for (uint32_t i = 0; i < 64; ++i) uniforms[i] = float((i * 37) % 17) / 16.0f - 0.5f;
+  std::vector<float> uniforms = uniform_values();
   gpu.write_buffer(res.set, 2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER,
                    gpu.buffer(uniforms.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms.data()));
   std::vector<uint32_t> table(256);
@@ -129,15 +182,60 @@ FragmentResources make_fragment_resources(ShaderGpu& gpu) {
   for (uint32_t i = 0; i < dynamic.size(); ++i) dynamic[i] = float(i % 29) * 0.03125f;
   gpu.write_buffer_range(res.set, 7, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC,
                          gpu.buffer(dynamic.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, dynamic.data()), 0, 256);
+  GpuImage cube = mip_cube(gpu);
+  gpu.write_image(res.set, 8, cube.view, sampler);
+  gpu.write_image(res.set, 9, cube.view,
+                  gpu.sampler(VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_NEAREST, VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE));
   return res;
 }
 
+FragmentResources make_push_descriptor_resources(ShaderGpu& gpu) {
+  FragmentResources res;
+  const VkShaderStageFlags stages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
+  res.set_layout = gpu.set_layout({{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, stages, nullptr},
+                                   {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, stages, nullptr}},
+                                  VK_DESCRIPTOR_SET_LAYOUT_CREATE_PUSH_DESCRIPTOR_BIT_KHR);
+  res.push_descriptors = true;
+  res.push_range = {stages, 0, 32};
+  res.push_constants = {0.75f, -0.25f, 0.5f, 1.25f, 0.1f, 0.2f, 0.3f, 0.4f};
+  res.storage = gpu.buffer(16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);  // unused; zeroed per run
+  GpuImage texture = mip_texture(gpu);
+  VkSampler sampler = gpu.sampler(VK_FILTER_LINEAR, VK_SAMPLER_MIPMAP_MODE_LINEAR, VK_SAMPLER_ADDRESS_MODE_REPEAT);
+  std::vector<float> uniforms = uniform_values();
+  GpuBuffer ubo = gpu.buffer(uniforms.size() * 4, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, uniforms.data());
+  res.push_images.push_back({sampler, texture.view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL});
+  res.push_buffers.push_back({ubo.buffer, 0, VK_WHOLE_SIZE});
+  VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+  w.descriptorCount = 1;
+  w.dstBinding = 0;
+  w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+  res.push_writes.push_back(w);
+  w.dstBinding = 2;
+  w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  res.push_writes.push_back(w);
+  return res;
+}
+
+std::vector<pom::shader::SamplerState> fragment_sampler_states() {
+  pom::shader::SamplerState trilinear, nearest_mip;
+  trilinear.set = nearest_mip.set = 0;
+  trilinear.binding = 0;
+  nearest_mip.binding = 5;
+  nearest_mip.mip_nearest = true;
+  trilinear.max_lod = nearest_mip.max_lod = VK_LOD_CLAMP_NONE;  // ShaderGpu::sampler()
+  pom::shader::SamplerState cube_trilinear = trilinear, cube_nearest_mip = nearest_mip;
+  cube_trilinear.binding = 8;
+  cube_nearest_mip.binding = 9;
+  return {trilinear, nearest_mip, cube_trilinear, cube_nearest_mip};
+}
+
 Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv,
-                     const pom::shader::TranslationResult& translation, const Scene& scene, FragmentResources& res) {
+                     const pom::shader::TranslationResult& translation, const Scene& scene, FragmentResources& res,
+                     std::vector<uint32_t>* depth) {
   const FragmentOutputLayout& layout = translation.fragment_layout;
   std::vector<uint32_t> vs_spirv;
   std::string log;
-  if (!pom::shader::compile_glsl(native_vertex_glsl(translation.interface), pom::shader::GlslStage::vertex,
+  if (!pom::shader::compile_glsl(native_vertex_glsl(translation.interface, scene.point_size), pom::shader::GlslStage::vertex,
                                  0x00010300, &vs_spirv, &log))
     throw std::runtime_error("native vertex shader: " + log);
   VkDevice device = gpu.device();
@@ -162,7 +260,7 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
   vi.vertexAttributeDescriptionCount = uint32_t(attributes.size());
   vi.pVertexAttributeDescriptions = attributes.data();
   VkPipelineInputAssemblyStateCreateInfo ia{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
-  ia.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  ia.topology = scene.point_size > 0.0f ? VK_PRIMITIVE_TOPOLOGY_POINT_LIST : VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   VkViewport viewport{0, 0, float(scene.width), float(scene.height), 0, 1};
   VkRect2D area{{0, 0}, {scene.width, scene.height}};
   VkPipelineViewportStateCreateInfo vp{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
@@ -188,8 +286,17 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.colorAttachmentCount = uint32_t(formats.size());
   rendering.pColorAttachmentFormats = formats.data();
+  // Shaders writing gl_FragDepth draw into a D32_SFLOAT target too: test ALWAYS, write on,
+  // so that it ends with the last primitive's depth, as the colours do.
+  const bool with_depth = layout.writes_depth && depth;
+  VkPipelineDepthStencilStateCreateInfo ds{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
+  ds.depthTestEnable = with_depth;
+  ds.depthWriteEnable = with_depth;
+  ds.depthCompareOp = VK_COMPARE_OP_ALWAYS;
+  if (with_depth) rendering.depthAttachmentFormat = VK_FORMAT_D32_SFLOAT;
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = &rendering;
+  info.pDepthStencilState = &ds;
   info.stageCount = 2;
   info.pStages = stages;
   info.pVertexInputState = &vi;
@@ -207,6 +314,8 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
   GpuBuffer vb = gpu.buffer(vertices.size() * 4, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices.data());
   std::vector<GpuImage> targets;
   for (VkFormat format : formats) targets.push_back(gpu.color_target(format, scene.width, scene.height));
+  GpuImage depth_image;
+  if (with_depth) depth_image = gpu.depth_target(scene.width, scene.height);
   std::memset(res.storage.mapped, 0, size_t(res.storage.size));
   gpu.run([&](VkCommandBuffer cmd) {
     std::vector<VkRenderingAttachmentInfo> attachments;
@@ -225,10 +334,19 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
     ri.layerCount = 1;
     ri.colorAttachmentCount = uint32_t(attachments.size());
     ri.pColorAttachments = attachments.data();
+    VkRenderingAttachmentInfo depth_attachment{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    if (with_depth) {
+      ShaderGpu::transition_depth(cmd, depth_image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL);
+      depth_attachment.imageView = depth_image.view;
+      depth_attachment.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+      depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+      depth_attachment.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+      depth_attachment.clearValue.depthStencil.depth = 1.0f;
+      ri.pDepthAttachment = &depth_attachment;
+    }
     vkCmdBeginRendering(cmd, &ri);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, 0, 1, &res.set, 1,
-                            &res.dynamic_offset);
+    bind_app_set(gpu, cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_layout, res);
     vkCmdPushConstants(cmd, pipeline_layout, res.push_range.stageFlags, 0, res.push_range.size,
                        res.push_constants.data());
     VkDeviceSize offset = 0;
@@ -238,11 +356,12 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
   });
   Images images;
   for (const GpuImage& target : targets) images.push_back(gpu.read_image(target));
+  if (with_depth) *depth = gpu.read_depth(depth_image);
   return images;
 }
 
 Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& translation, const Scene& scene,
-                         FragmentResources& res) {
+                         FragmentResources& res, std::vector<uint32_t>* depth) {
   const FragmentOutputLayout& layout = translation.fragment_layout;
   RasterWork work = rasterize_reference(scene, layout);
   const uint32_t quad_count = work.quad_count();
@@ -270,8 +389,8 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   std::memset(res.storage.mapped, 0, size_t(res.storage.size));
   gpu.run([&](VkCommandBuffer cmd) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
-    VkDescriptorSet sets[2] = {res.set, layer_set};
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 0, 2, sets, 1, &res.dynamic_offset);
+    bind_app_set(gpu, cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, res);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline_layout, 1, 1, &layer_set, 0, nullptr);
     vkCmdPushConstants(cmd, pipeline_layout, res.push_range.stageFlags, 0, res.push_range.size,
                        res.push_constants.data());
     const uint32_t groups = (quad_count * 4 + pom::shader::kFragmentWrapperLocalSize - 1) /
@@ -280,13 +399,20 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   });
 
   // Compose in primitive order, as the native draw does without depth test or blending.
+  // With one sample per pixel, a written sample mask without bit 0 drops the fragment;
+  // depth (when written) is the shader's value (the scenes keep it inside [0, 1], where
+  // the viewport clamp does nothing).
   Images images = cleared_images(layout, scene);
+  const bool with_depth = layout.writes_depth && depth;
+  if (with_depth) depth->assign(size_t(scene.width) * scene.height, 0x3f800000u);
   const uint32_t* words = static_cast<const uint32_t*>(output.mapped);
   for (uint32_t q = 0; q < quad_count; ++q) {
     for (uint32_t lane = 0; lane < 4; ++lane) {
       const uint32_t* pixel = words + (size_t(q) * 4 + lane) * layout.pixel_words;
       if (!(pixel[layout.status_word] & 1u)) continue;
+      if (layout.writes_sample_mask && !(pixel[layout.sample_mask_word] & 1u)) continue;
       const uint32_t x = work.quads[4 * q] + (lane & 1), y = work.quads[4 * q + 1] + (lane >> 1);
+      if (with_depth) (*depth)[size_t(y) * scene.width + x] = pixel[layout.depth_word];
       for (uint32_t l = 0; l < layout.color_locations; ++l)
         std::memcpy(&images[l][(size_t(y) * scene.width + x) * 4], pixel + 4 * l, 16);
     }

@@ -4,6 +4,7 @@
 // identical bit for bit, with both quad-operation paths. No tolerance anywhere.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <set>
 
@@ -12,7 +13,9 @@
 #include "fs_builtins.frag.h"
 #include "fs_control_flow.frag.h"
 #include "fs_control_flow.frag.opt.h"
+#include "fs_cube.frag.h"
 #include "fs_demote.frag.h"
+#include "fs_depth_sample_mask.frag.h"
 #include "fs_derivatives.frag.h"
 #include "fs_derivatives.frag.opt.h"
 #include "fs_discard_call_loop.frag.h"
@@ -26,7 +29,10 @@
 #include "fs_math.frag.h"
 #include "fs_math_contraction.frag.h"
 #include "fs_multiple_outputs.frag.h"
+#include "fs_point_coord.frag.h"
 #include "fs_push_constants.frag.h"
+#include "fs_push_descriptors.frag.h"
+#include "fs_query_lod.frag.h"
 #include "fs_separate_sampler.frag.h"
 #include "fs_separate_sampler.frag.opt.h"
 #include "fs_side_effects.frag.h"
@@ -80,6 +86,9 @@ const std::vector<FragmentCase>& cases() {
       {"Math", words_of(fs_math_frag_spv), -2.0f, 2.0f, 0},
       {"MathContraction", words_of(fs_math_contraction_frag_spv), -2.0f, 2.0f, 0},
       {"BiasNearestMip", words_of(fs_bias_nearest_mip_frag_spv), 0.0f, 1.5f, 0},
+      {"QueryLod", words_of(fs_query_lod_frag_spv), 0.0f, 1.5f, 0},
+      {"CubeMap", words_of(fs_cube_frag_spv), -1.0f, 1.0f, 0},
+      {"DepthSampleMask", words_of(fs_depth_sample_mask_frag_spv), -1.0f, 2.0f, 0},
       // HLSL through glslang's HLSL front end.
       {"HlslTexture", words_of(fs_hlsl_texture_hlsl_spv), 0.0f, 1.2f, 0},
       {"HlslDiscardLoop", words_of(fs_hlsl_discard_loop_hlsl_spv), 0.0f, 0.5f, 0},
@@ -118,16 +127,18 @@ TEST_P(FragmentImage, MatchesNative) {
   request.source.size_bytes = c.spirv.size() * 4;
   request.options.layer_set = 1;
   request.options.quad_operations = GetParam().quads;
+  request.options.samplers = fragment_sampler_states();
   pom::shader::TranslationResult r = translator.translate_fragment(request);
   ASSERT_TRUE(r.ok) << r.message;
   ASSERT_EQ(pom::shader::validate_spirv(r.spirv), "");
 
   Scene scene = make_scene(7, c.lo, c.hi, c.integer_components);
   FragmentResources res = make_fragment_resources(gpu());
-  Images native = render_native(gpu(), c.spirv, r, scene, res);
+  std::vector<uint32_t> native_depth, translated_depth;
+  Images native = render_native(gpu(), c.spirv, r, scene, res, &native_depth);
   std::vector<uint32_t> native_storage(res.storage.size / 4);
   std::memcpy(native_storage.data(), res.storage.mapped, size_t(res.storage.size));
-  Images translated = render_translated(gpu(), r, scene, res);
+  Images translated = render_translated(gpu(), r, scene, res, &translated_depth);
   std::vector<uint32_t> translated_storage(res.storage.size / 4);
   std::memcpy(translated_storage.data(), res.storage.mapped, size_t(res.storage.size));
 
@@ -135,10 +146,15 @@ TEST_P(FragmentImage, MatchesNative) {
   EXPECT_GT(written_pixels(native[0]), 500u) << "the scene should cover much of the target";
   EXPECT_EQ(compare_images(native, translated, scene.width), "");
   EXPECT_EQ(native_storage, translated_storage) << "storage-buffer side effects differ";
+  EXPECT_EQ(native_depth == translated_depth, true) << "gl_FragDepth differs";
+  if (r.fragment_layout.writes_depth) {
+    EXPECT_FALSE(native_depth.empty());
+    EXPECT_GT(std::count(native_depth.begin(), native_depth.end(), 0x3f800000u), 0) << "some pixels stay cleared";
+  }
   if (std::string(c.name).rfind("SideEffects", 0) == 0) {
     EXPECT_GT(native_storage[0], 0u);
   }
-  if (std::string(c.name) == "TextureLod") {
+  if (std::string(c.name) == "TextureLod" || std::string(c.name) == "CubeMap") {
     // Level l's texels have green 28 * l: count the levels the native image shows.
     std::set<int> levels;
     for (size_t p = 0; p < native[0].size() / 4; ++p) {
@@ -150,6 +166,91 @@ TEST_P(FragmentImage, MatchesNative) {
     EXPECT_GE(levels.size(), 5u) << "the scene should minify across at least 5 LOD levels";
   }
 }
+
+// The app's set 0 as a push-descriptor set (VK_KHR_push_descriptor): the translated
+// pipeline's layout keeps it as set 0 (push descriptors) with the layer's set after it, and
+// the app's pushes are replayed at the compute bind point.
+class PushDescriptors : public ::testing::TestWithParam<QuadOperations> {
+ protected:
+  static ShaderGpu& gpu() {
+    static ShaderGpu instance;
+    return instance;
+  }
+};
+
+TEST_P(PushDescriptors, MatchesNative) {
+  if (!gpu().push_descriptor_set()) GTEST_SKIP() << "device has no VK_KHR_push_descriptor";
+  if (GetParam() == QuadOperations::subgroup && !gpu().quad_ops_in_compute())
+    GTEST_SKIP() << "device has no quad operations in compute";
+  const std::vector<uint32_t> spirv = words_of(fs_push_descriptors_frag_spv);
+  pom::shader::ShaderTranslator translator;
+  pom::shader::FragmentRequest request;
+  request.source.code = spirv.data();
+  request.source.size_bytes = spirv.size() * 4;
+  request.options.layer_set = 1;
+  request.options.quad_operations = GetParam();
+  pom::shader::TranslationResult r = translator.translate_fragment(request);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(pom::shader::validate_spirv(r.spirv), "");
+  Scene scene = make_scene(11, 0.0f, 1.2f);
+  FragmentResources res = make_push_descriptor_resources(gpu());
+  Images native = render_native(gpu(), spirv, r, scene, res);
+  Images translated = render_translated(gpu(), r, scene, res);
+  ASSERT_FALSE(native.empty());
+  EXPECT_GT(written_pixels(native[0]), 500u);
+  EXPECT_EQ(compare_images(native, translated, scene.width), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(QuadPaths, PushDescriptors,
+                         ::testing::Values(QuadOperations::subgroup, QuadOperations::shared_memory),
+                         [](const ::testing::TestParamInfo<QuadOperations>& p) {
+                           return std::string(p.param == QuadOperations::subgroup ? "Subgroup" : "SharedMemory");
+                         });
+
+// Points: gl_PointCoord from the sprite planes the primitive records carry after the
+// varyings (fragment_wrapper.h), on llvmpipe's point squares (fragment_reference.h); point
+// sizes with a fractional snapped width, an odd and an even one.
+class PointCoord : public ::testing::TestWithParam<std::tuple<QuadOperations, float>> {
+ protected:
+  static ShaderGpu& gpu() {
+    static ShaderGpu instance;
+    return instance;
+  }
+};
+
+TEST_P(PointCoord, MatchesNative) {
+  const QuadOperations quads = std::get<0>(GetParam());
+  if (quads == QuadOperations::subgroup && !gpu().quad_ops_in_compute())
+    GTEST_SKIP() << "device has no quad operations in compute";
+  const std::vector<uint32_t> spirv = words_of(fs_point_coord_frag_spv);
+  pom::shader::ShaderTranslator translator;
+  pom::shader::FragmentRequest request;
+  request.source.code = spirv.data();
+  request.source.size_bytes = spirv.size() * 4;
+  request.options.layer_set = 1;
+  request.options.quad_operations = quads;
+  pom::shader::TranslationResult r = translator.translate_fragment(request);
+  ASSERT_TRUE(r.ok) << r.message;
+  ASSERT_EQ(pom::shader::validate_spirv(r.spirv), "");
+  ASSERT_TRUE(r.fragment_layout.point_coord);
+  Scene scene = make_point_scene(5, std::get<1>(GetParam()), -1.0f, 2.0f);
+  for (SceneVertex& v : scene.vertices) v.slots[1][0] = uint32_t(int32_t(v.slots[1][0] % 50));  // flat int
+  FragmentResources res = make_fragment_resources(gpu());
+  Images native = render_native(gpu(), spirv, r, scene, res);
+  Images translated = render_translated(gpu(), r, scene, res);
+  ASSERT_FALSE(native.empty());
+  EXPECT_GT(written_pixels(native[0]), 100u);
+  EXPECT_EQ(compare_images(native, translated, scene.width), "");
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, PointCoord,
+                         ::testing::Combine(::testing::Values(QuadOperations::subgroup, QuadOperations::shared_memory),
+                                            ::testing::Values(3.3f, 5.0f, 8.0f)),
+                         [](const ::testing::TestParamInfo<std::tuple<QuadOperations, float>>& p) {
+                           return std::string(std::get<0>(p.param) == QuadOperations::subgroup ? "Subgroup"
+                                                                                                : "SharedMemory") +
+                                  "_Size" + std::to_string(int(std::get<1>(p.param) * 10.0f));
+                         });
 
 // Cases that are known to differ from native, and why. They are not run by default
 // (gtest's DISABLED_ prefix; run them with --gtest_also_run_disabled_tests), so that the
@@ -168,13 +269,6 @@ const char* known_difference(const std::string& name, QuadOperations quads) {
     // small shader matches too. Presumably an fmul+fadd contracted differently by
     // lavapipe's compilation of the two shaders; not confirmed.
     return "one sum differs by 1 ulp in 550 pixels (cause not found; contraction suspected)";
-  }
-  if (name == "BiasNearestMip") {
-    // Implicit LOD with bias 0.75 through a MIPMAP_MODE_NEAREST sampler: the bias folded
-    // into the gradients (x exp2(bias)) selects another mip level than native in some
-    // pixels (measured; the same sample without bias matches). Needs the bias applied to
-    // the LOD as llvmpipe does, which an explicit-gradient sample cannot express.
-    return "bias folded into gradients picks other mip levels with a nearest-mip sampler";
   }
   if (name == "Demote" && quads == QuadOperations::subgroup) {
     // 1 pixel, 1/255 in red, only on the subgroup path; cause not found yet.

@@ -72,10 +72,65 @@ Edge edge(int64_t xi, int64_t yi, int64_t dcdx, int64_t dcdy) {
   return e;
 }
 
+// util_iround: round half away from zero.
+int64_t iround(float f) { return int64_t(f >= 0.0f ? f + 0.5f : f - 0.5f); }
+
+void rasterize_points(const Scene& scene, const FragmentOutputLayout& layout, RasterWork* work) {
+  const uint32_t words = layout.primitive_words();
+  const int64_t width = std::max<int64_t>(256, iround(256.0f * scene.point_size));
+  for (size_t p = 0; p < scene.vertices.size(); ++p) {
+    const WindowVertex v = to_window(scene.vertices[p], scene);
+    const int64_t x0 = iround(256.0f * (v.x - 0.5f)) - width / 2, y0 = iround(256.0f * (v.y - 0.5f)) - width / 2;
+    std::vector<uint32_t> record(words, 0u);
+    record[0] = 1u;  // points are front facing
+    record[1] = uint32_t(p);
+    record[4] = bits(v.z);
+    record[8] = bits(v.oow);
+    for (uint32_t s = 0; s < layout.input_slots && s < kReferenceSlots; ++s)
+      for (uint32_t c = 0; c < 4; ++c) {
+        const uint32_t b = v.source->slots[s][c];
+        record[kFragmentPrimitiveHeaderWords + 16 * s + 4 * c] =
+            layout.interpolation[s] == Interpolation::smooth ? bits(from_bits(b) * v.oow) : b;
+      }
+    if (layout.point_coord) {
+      // texcoord_coef: 0.5 - (dadx * x0 + dady * y0), the subtraction in double.
+      const float step = 256.0f / float(width);
+      const float sx = v.x - 0.5f, sy = v.y - 0.5f;
+      uint32_t* pc = &record[layout.point_coord_word()];
+      pc[0] = bits(float(0.5 - double(step * sx + 0.0f * sy)));
+      pc[1] = bits(step);
+      pc[2] = bits(0.0f);
+      pc[3] = bits(float(0.5 - double(0.0f * sx + step * sy)));
+      pc[4] = bits(0.0f);
+      pc[5] = bits(step);
+    }
+    const uint32_t primitive_index = uint32_t(work->primitives.size() / words);
+    work->primitives.insert(work->primitives.end(), record.begin(), record.end());
+    auto inside = [&](int64_t px, int64_t py) {
+      return px >= 0 && py >= 0 && px < int64_t(scene.width) && py < int64_t(scene.height) && x0 <= 256 * px &&
+             256 * px < x0 + width && y0 <= 256 * py && 256 * py < y0 + width;
+    };
+    const int64_t min_x = std::max<int64_t>(0, x0 >> 8), min_y = std::max<int64_t>(0, y0 >> 8);
+    const int64_t max_x = std::min<int64_t>(scene.width - 1, (x0 + width) >> 8);
+    const int64_t max_y = std::min<int64_t>(scene.height - 1, (y0 + width) >> 8);
+    for (int64_t qy = min_y & ~int64_t(1); qy <= max_y; qy += 2)
+      for (int64_t qx = min_x & ~int64_t(1); qx <= max_x; qx += 2) {
+        uint32_t mask = 0;
+        for (uint32_t lane = 0; lane < 4; ++lane)
+          if (inside(qx + (lane & 1), qy + (lane >> 1))) mask |= 1u << lane;
+        if (mask) work->quads.insert(work->quads.end(), {uint32_t(qx), uint32_t(qy), primitive_index, mask});
+      }
+  }
+}
+
 }  // namespace
 
 RasterWork rasterize_reference(const Scene& scene, const FragmentOutputLayout& layout) {
   RasterWork work;
+  if (scene.point_size > 0.0f) {
+    rasterize_points(scene, layout, &work);
+    return work;
+  }
   const uint32_t words = layout.primitive_words();
   for (size_t t = 0; t + 2 < scene.vertices.size(); t += 3) {
     WindowVertex v[3] = {to_window(scene.vertices[t], scene), to_window(scene.vertices[t + 1], scene),
@@ -144,6 +199,26 @@ RasterWork rasterize_reference(const Scene& scene, const FragmentOutputLayout& l
     }
   }
   return work;
+}
+
+Scene make_point_scene(uint32_t seed, float size, float lo, float hi) {
+  Scene scene = make_scene(seed, lo, hi);
+  scene.point_size = size;
+  uint32_t state = seed * 747796405u + 2891336453u;
+  auto next = [&]() {
+    state = state * 1664525u + 1013904223u;
+    return float(state >> 8) / float(1u << 24);
+  };
+  // Reuse the scene's varyings; new positions: centres inside the view volume (a point
+  // outside is clipped whole), squares partly outside the framebuffer; w in [1, 3].
+  for (SceneVertex& v : scene.vertices) {
+    const float w = 1.0f + 2.0f * next();
+    v.clip[0] = (next() * 1.96f - 0.98f) * w;
+    v.clip[1] = (next() * 1.96f - 0.98f) * w;
+    v.clip[2] = next() * w;
+    v.clip[3] = w;
+  }
+  return scene;
 }
 
 Scene make_scene(uint32_t seed, float lo, float hi, uint32_t integer_components) {

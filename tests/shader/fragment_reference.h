@@ -23,7 +23,8 @@ struct SceneVertex {
 
 struct Scene {
   uint32_t width = 64, height = 64;
-  std::vector<SceneVertex> vertices;  // triangle list
+  std::vector<SceneVertex> vertices;  // triangle list, or point list when point_size > 0
+  float point_size = 0.0f;            // gl_PointSize of every point
 };
 
 // What the fragment wrapper reads (see fragment_wrapper.h for the record layouts).
@@ -33,6 +34,10 @@ struct RasterWork {
   uint32_t quad_count() const { return uint32_t(quads.size() / 4); }
 };
 
+// Points (scene.point_size > 0) follow llvmpipe's lp_setup_point: a square of snapped
+// width W = max(256, iround(256 * size)) from x0 = iround(256 * (x - 0.5)) - W / 2 (same in
+// y), pixel centres with x0 <= 256 px < x0 + W covered; constant planes (smooth ones a/w,
+// as llvmpipe pre-multiplies), and the sprite planes of gl_PointCoord (fragment_wrapper.h).
 RasterWork rasterize_reference(const Scene& scene, const pom::shader::FragmentOutputLayout& layout);
 
 // A deterministic scene: one large, strongly perspective triangle, a clockwise one,
@@ -40,5 +45,9 @@ RasterWork rasterize_reference(const Scene& scene, const pom::shader::FragmentOu
 // components get values in [lo, hi] (floats), integers 0..99 where `integer_slot` bits
 // (bit 4 * slot + component) are set.
 Scene make_scene(uint32_t seed, float lo, float hi, uint32_t integer_components = 0);
+
+// Points of size `size` at random positions and depths, w in [1, 3], some overlapping and
+// some partly outside the framebuffer; varyings as make_scene.
+Scene make_point_scene(uint32_t seed, float size, float lo, float hi);
 
 }  // namespace pom::shader_test

@@ -3,6 +3,7 @@
 
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 namespace pom::shader_test {
 
@@ -67,14 +68,24 @@ ShaderGpu::ShaderGpu() {
   queue_info.queueFamilyIndex = family_;
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
-  const char* extensions[] = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
+  std::vector<const char*> extensions = {VK_EXT_TRANSFORM_FEEDBACK_EXTENSION_NAME};
+  uint32_t extension_count = 0;
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extension_count, nullptr);
+  std::vector<VkExtensionProperties> available(extension_count);
+  vkEnumerateDeviceExtensionProperties(physical_, nullptr, &extension_count, available.data());
+  for (const VkExtensionProperties& e : available)
+    if (std::string(e.extensionName) == VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME)
+      extensions.push_back(VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME);
   VkDeviceCreateInfo device_info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   device_info.pNext = &features;
   device_info.queueCreateInfoCount = 1;
   device_info.pQueueCreateInfos = &queue_info;
-  device_info.enabledExtensionCount = 1;
-  device_info.ppEnabledExtensionNames = extensions;
+  device_info.enabledExtensionCount = uint32_t(extensions.size());
+  device_info.ppEnabledExtensionNames = extensions.data();
   SHADER_TEST_VK(vkCreateDevice(physical_, &device_info, nullptr, &device_));
+  if (extensions.size() > 1)
+    push_descriptor_set_ = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
+        vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
   vkGetDeviceQueue(device_, family_, 0, &queue_);
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -85,7 +96,7 @@ ShaderGpu::ShaderGpu() {
   std::vector<VkDescriptorPoolSize> sizes = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1024},
                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 256},
                                              {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, 256},
-                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 256},
+                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 512},
                                              {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 256},
                                              {VK_DESCRIPTOR_TYPE_SAMPLER, 256},
                                              {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256},
@@ -139,20 +150,29 @@ GpuBuffer ShaderGpu::buffer(VkDeviceSize size, VkBufferUsageFlags usage, const v
   return b;
 }
 
+// The one depth format the tests use is D32_SFLOAT; everything else is colour.
+static VkImageAspectFlags aspect_of(VkFormat format) {
+  return format == VK_FORMAT_D32_SFLOAT ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+}
+
+// A 2D image (cube = false) or a cube map of 6 layers (cube = true), with one view.
 static GpuImage make_image(ShaderGpu& gpu, VkDevice device, VkFormat format, uint32_t width, uint32_t height,
                            uint32_t mips, VkImageUsageFlags usage,
-                           const std::function<uint32_t(uint32_t, VkMemoryPropertyFlags)>& memory_type) {
+                           const std::function<uint32_t(uint32_t, VkMemoryPropertyFlags)>& memory_type,
+                           bool cube = false) {
   GpuImage image;
   image.format = format;
   image.width = width;
   image.height = height;
   image.mip_levels = mips;
+  image.layers = cube ? 6 : 1;
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  if (cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
   info.mipLevels = mips;
-  info.arrayLayers = 1;
+  info.arrayLayers = image.layers;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
@@ -166,9 +186,9 @@ static GpuImage make_image(ShaderGpu& gpu, VkDevice device, VkFormat format, uin
   SHADER_TEST_VK(vkBindImageMemory(device, image.image, image.memory, 0));
   VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view.image = image.image;
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.viewType = cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
   view.format = format;
-  view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, mips, 0, 1};
+  view.subresourceRange = {aspect_of(format), 0, mips, 0, image.layers};
   SHADER_TEST_VK(vkCreateImageView(device, &view, nullptr, &image.view));
   gpu.defer([device, image] {
     vkDestroyImageView(device, image.view, nullptr);
@@ -178,7 +198,8 @@ static GpuImage make_image(ShaderGpu& gpu, VkDevice device, VkFormat format, uin
   return image;
 }
 
-static void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t mips) {
+static void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkImageLayout to, uint32_t mips,
+                    VkImageAspectFlags aspect = VK_IMAGE_ASPECT_COLOR_BIT, uint32_t layers = 1) {
   VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
   b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
   b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
@@ -186,7 +207,7 @@ static void barrier(VkCommandBuffer cmd, VkImage image, VkImageLayout from, VkIm
   b.newLayout = to;
   b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   b.image = image;
-  b.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, mips, 0, 1};
+  b.subresourceRange = {aspect, 0, mips, 0, layers};
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0, nullptr, 0,
                        nullptr, 1, &b);
 }
@@ -218,10 +239,45 @@ GpuImage ShaderGpu::texture(VkFormat format, uint32_t width, uint32_t height,
   return image;
 }
 
+GpuImage ShaderGpu::cube_texture(VkFormat format, uint32_t size,
+                                 const std::vector<std::vector<std::vector<uint8_t>>>& faces) {
+  auto mt = [this](uint32_t bits, VkMemoryPropertyFlags f) { return memory_type(bits, f); };
+  const uint32_t mips = uint32_t(faces[0].size());
+  GpuImage image = make_image(*this, device_, format, size, size, mips,
+                              VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, mt, true);
+  std::vector<uint8_t> staging_data;
+  for (const auto& face : faces)
+    for (const auto& level : face) staging_data.insert(staging_data.end(), level.begin(), level.end());
+  GpuBuffer staging = buffer(staging_data.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, staging_data.data());
+  run([&](VkCommandBuffer cmd) {
+    barrier(cmd, image.image, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, mips,
+            VK_IMAGE_ASPECT_COLOR_BIT, 6);
+    VkDeviceSize offset = 0;
+    for (uint32_t f = 0; f < 6; ++f)
+      for (uint32_t i = 0; i < mips; ++i) {
+        VkBufferImageCopy region{};
+        region.bufferOffset = offset;
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, i, f, 1};
+        region.imageExtent = {std::max(1u, size >> i), std::max(1u, size >> i), 1};
+        vkCmdCopyBufferToImage(cmd, staging.buffer, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
+        offset += faces[f][i].size();
+      }
+    barrier(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, mips,
+            VK_IMAGE_ASPECT_COLOR_BIT, 6);
+  });
+  return image;
+}
+
 GpuImage ShaderGpu::color_target(VkFormat format, uint32_t width, uint32_t height) {
   auto mt = [this](uint32_t bits, VkMemoryPropertyFlags f) { return memory_type(bits, f); };
   return make_image(*this, device_, format, width, height, 1,
                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, mt);
+}
+
+GpuImage ShaderGpu::depth_target(uint32_t width, uint32_t height) {
+  auto mt = [this](uint32_t bits, VkMemoryPropertyFlags f) { return memory_type(bits, f); };
+  return make_image(*this, device_, VK_FORMAT_D32_SFLOAT, width, height, 1,
+                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, mt);
 }
 
 VkSampler ShaderGpu::sampler(VkFilter filter, VkSamplerMipmapMode mip_mode, VkSamplerAddressMode address) {
@@ -248,8 +304,10 @@ VkShaderModule ShaderGpu::shader(const uint32_t* code, size_t size_bytes) {
   return m;
 }
 
-VkDescriptorSetLayout ShaderGpu::set_layout(const std::vector<VkDescriptorSetLayoutBinding>& bindings) {
+VkDescriptorSetLayout ShaderGpu::set_layout(const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                            VkDescriptorSetLayoutCreateFlags flags) {
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.flags = flags;
   info.bindingCount = uint32_t(bindings.size());
   info.pBindings = bindings.data();
   VkDescriptorSetLayout l;
@@ -399,6 +457,26 @@ std::vector<uint32_t> ShaderGpu::read_image(const GpuImage& image) {
   std::vector<uint32_t> out(size / 4);
   std::memcpy(out.data(), staging.mapped, size);
   return out;
+}
+
+std::vector<uint32_t> ShaderGpu::read_depth(const GpuImage& image) {
+  VkDeviceSize size = VkDeviceSize(image.width) * image.height * 4;
+  GpuBuffer staging = buffer(size, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
+  run([&](VkCommandBuffer cmd) {
+    barrier(cmd, image.image, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, 1,
+            VK_IMAGE_ASPECT_DEPTH_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 0, 1};
+    region.imageExtent = {image.width, image.height, 1};
+    vkCmdCopyImageToBuffer(cmd, image.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, staging.buffer, 1, &region);
+  });
+  std::vector<uint32_t> out(size / 4);
+  std::memcpy(out.data(), staging.mapped, size);
+  return out;
+}
+
+void ShaderGpu::transition_depth(VkCommandBuffer cmd, const GpuImage& image, VkImageLayout from, VkImageLayout to) {
+  barrier(cmd, image.image, from, to, 1, VK_IMAGE_ASPECT_DEPTH_BIT);
 }
 
 }  // namespace pom::shader_test

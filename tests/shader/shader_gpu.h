@@ -29,7 +29,7 @@ struct GpuImage {
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;
-  uint32_t width = 0, height = 0, mip_levels = 1;
+  uint32_t width = 0, height = 0, mip_levels = 1, layers = 1;
 };
 
 class ShaderGpu {
@@ -46,10 +46,18 @@ class ShaderGpu {
   GpuBuffer buffer(VkDeviceSize size, VkBufferUsageFlags usage, const void* data = nullptr);
   // RGBA texture with the given mip levels (tightly packed texels per level), sampled.
   GpuImage texture(VkFormat format, uint32_t width, uint32_t height, const std::vector<std::vector<uint8_t>>& levels);
+  // Cube map of size x size texels per face: faces[f][level] tightly packed, +X -X +Y -Y
+  // +Z -Z; viewed as VK_IMAGE_VIEW_TYPE_CUBE, sampled.
+  GpuImage cube_texture(VkFormat format, uint32_t size, const std::vector<std::vector<std::vector<uint8_t>>>& faces);
   GpuImage color_target(VkFormat format, uint32_t width, uint32_t height);
+  // D32_SFLOAT depth attachment, readable by read_depth (left in DEPTH_ATTACHMENT_OPTIMAL).
+  GpuImage depth_target(uint32_t width, uint32_t height);
   VkSampler sampler(VkFilter filter, VkSamplerMipmapMode mip_mode, VkSamplerAddressMode address);
   VkShaderModule shader(const uint32_t* code, size_t size_bytes);
-  VkDescriptorSetLayout set_layout(const std::vector<VkDescriptorSetLayoutBinding>& bindings);
+  VkDescriptorSetLayout set_layout(const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                   VkDescriptorSetLayoutCreateFlags flags = 0);
+  // VK_KHR_push_descriptor, when the device has it (null otherwise).
+  PFN_vkCmdPushDescriptorSetKHR push_descriptor_set() const { return push_descriptor_set_; }
   VkPipelineLayout pipeline_layout(const std::vector<VkDescriptorSetLayout>& sets,
                                    const std::vector<VkPushConstantRange>& push = {});
   VkDescriptorSet descriptor_set(VkDescriptorSetLayout layout);
@@ -70,9 +78,12 @@ class ShaderGpu {
   // Reads back mip 0 of a colour target (R32G32B32A32_SFLOAT: 4 words per pixel) left in
   // COLOR_ATTACHMENT_OPTIMAL.
   std::vector<uint32_t> read_image(const GpuImage& image);
+  // Reads back a depth_target: one float's bits per pixel.
+  std::vector<uint32_t> read_depth(const GpuImage& image);
 
   // Colour-image layout transition with a full barrier (all mips).
   static void transition(VkCommandBuffer cmd, const GpuImage& image, VkImageLayout from, VkImageLayout to);
+  static void transition_depth(VkCommandBuffer cmd, const GpuImage& image, VkImageLayout from, VkImageLayout to);
 
   void defer(std::function<void()> destroy) { destroys_.push_back(std::move(destroy)); }
 
@@ -90,6 +101,7 @@ class ShaderGpu {
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
   VkPhysicalDeviceMemoryProperties memory_{};
   bool quad_in_compute_ = false;
+  PFN_vkCmdPushDescriptorSetKHR push_descriptor_set_ = nullptr;
   std::vector<std::function<void()>> destroys_;
 };
 

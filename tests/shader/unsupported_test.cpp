@@ -57,13 +57,21 @@ TEST(Unsupported, GeometryCapabilityInVertexRequest) {
   expect_unsupported(vertex(gs_passthrough_geom_spv), "geometry or tessellation");
 }
 
-TEST(Unsupported, TextureQueryLod) { expect_unsupported(fragment(fs_query_lod_frag_spv), "OpImageQueryLod"); }
+// textureQueryLod is translated when the request carries the sampler's state
+// (FragmentImage.MatchesNative/QueryLod_*); without it the answer cannot be computed.
+TEST(Unsupported, TextureQueryLodWithoutSamplerState) {
+  expect_unsupported(fragment(fs_query_lod_frag_spv), "OpImageQueryLod needs the sampler's state");
+}
 
 TEST(Unsupported, PerSampleShading) { expect_unsupported(fragment(fs_sample_id_frag_spv), "per-sample"); }
 
 TEST(Unsupported, InputAttachments) { expect_unsupported(fragment(fs_input_attachment_frag_spv), "input attachments"); }
 
-TEST(Unsupported, ImplicitLodOnCubeMaps) { expect_unsupported(fragment(fs_cube_frag_spv), "cube maps"); }
+// Cube maps are translated with the samplers' state (FragmentImage.MatchesNative/CubeMap_*):
+// without a bias llvmpipe's level rounding depends on the sampler's mip mode.
+TEST(Unsupported, ImplicitLodOnCubeMapsWithoutSamplerState) {
+  expect_unsupported(fragment(fs_cube_frag_spv), "implicit-LOD sampling of cube maps needs the sampler's state");
+}
 
 TEST(Unsupported, LayerOutputBuiltin) { expect_unsupported(vertex(vs_layer_vert_spv), "builtin Layer"); }
 

@@ -1,0 +1,87 @@
+// Texture stage, part 1 of 3 (records/texture_records.h): invocation i is texture
+// processor i. When its batch is empty it pops up to B records (B = batch_quads) from
+// rasterizer i's output ring in order into the batch: quad records become wrapper quads
+// at slot i * B + k for the app's fragment shader, NextR / barrier / state records keep
+// their place in the batch so that texture_route sends everything in stream order. A
+// non-empty batch (still being sent) is left alone: the unit takes new work only once the
+// previous batch is out, which keeps the order of its output.
+//
+// A quad naming no packet of the pass would make the shader read outside the primitive
+// table; it is dropped and counted (kTexWordBadPacket). The shader's indirect dispatch is
+// raised (atomicMax) to cover the highest slot filled.
+//
+// Bindings: 0 raster output rings (ring i at i * in_ring_words), 1 batches, 2 cursors
+// (kTextureCursorWords per unit), 3 wrapper quad list, 4 indirect dispatch arguments.
+#version 450
+#extension GL_GOOGLE_include_directive : require
+
+layout(local_size_x = 16) in;
+
+layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
+layout(std430, binding = 1) buffer Batches { uint words[]; } batches;
+layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;
+layout(std430, binding = 3) buffer WrapperQuads { uvec4 quads[]; } wrapper;
+layout(std430, binding = 4) buffer Dispatch { uint words[]; } dispatch;
+
+layout(push_constant) uniform Params {
+  uint units;
+  uint in_ring_words;
+  uint batch_quads;   // B
+  uint packet_count;  // packets of the pass (primitive-table entries)
+} params;
+
+#define POM_RING_WORDS in_rings.words
+#include "ring_access.glsl"
+#include "records/ring_records.h"
+#include "records/quad_records.h"
+#include "records/texture_records.h"
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= params.units) return;
+  uint cursor = i * kTextureCursorWords;
+  if (cursors.words[cursor + kTexWordBatchState] != kBatchEmpty) return;
+
+  uint ring = i * params.in_ring_words;
+  uint entry_words = min(in_rings.words[ring + kRingWordEntryWords], kBatchEntryWords);
+  uint first_slot = i * params.batch_quads;
+  uint count = 0u;
+  uint quads = 0u;
+  uint fragments = 0u;
+  while (count < params.batch_quads && pom_ring_used(ring) > 0u) {
+    uint e = pom_ring_read_entry(ring);
+    uint header = in_rings.words[e];
+    uint type = pom_header_type(header);
+    uint size = pom_header_size(header);
+    uint dst = (first_slot + count) * kBatchEntryWords;
+    if (type == kRecordQuad) {
+      uint sequence = in_rings.words[e + kQuadWordSequence];
+      if (sequence >= params.packet_count) {
+        cursors.words[cursor + kTexWordBadPacket] += 1u;
+      } else {
+        for (uint k = 0u; k < kQuadWords; ++k) batches.words[dst + k] = in_rings.words[e + k];
+        uint position = in_rings.words[e + kQuadWordPosition];
+        uint coverage = pom_quad_coverage(header);
+        wrapper.quads[first_slot + count] = uvec4(pom_unpack_x(position), pom_unpack_y(position), sequence, coverage);
+        quads += 1u;
+        fragments += bitCount(coverage);
+        count += 1u;
+      }
+    } else if ((type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState) &&
+               size >= 1u && size <= entry_words) {
+      for (uint k = 0u; k < size; ++k) batches.words[dst + k] = in_rings.words[e + k];
+      count += 1u;
+    } else {
+      cursors.words[cursor + kTexWordDropped] += 1u;
+    }
+    pom_ring_commit_read(ring);
+  }
+  if (count == 0u) return;
+  cursors.words[cursor + kTexWordBatchState] = kBatchGathered;
+  cursors.words[cursor + kTexWordBatchCount] = count;
+  cursors.words[cursor + kTexWordBatchNext] = 0u;
+  cursors.words[cursor + kTexWordQuads] += quads;
+  cursors.words[cursor + kTexWordFragments] += fragments;
+  cursors.words[cursor + kTexWordBatches] += 1u;
+  if (quads > 0u) atomicMax(dispatch.words[0], pom_texture_groups(first_slot + count));
+}

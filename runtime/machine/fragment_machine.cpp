@@ -1,0 +1,249 @@
+// The fragment machine (fragment_machine.h): its resources, the display pass, and the
+// pump that runs one distributor pass through rasterizers, texture processors and
+// fragment processors.
+#include "machine/fragment_machine.h"
+
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+#include "common/log.h"
+#include "display.comp.h"
+#include "fragment_processor.comp.h"
+#include "rasterizer.comp.h"
+#include "records/quad_records.h"
+#include "records/texture_records.h"
+#include "texture_gather.comp.h"
+#include "texture_route.comp.h"
+
+namespace pom::machine {
+
+namespace rec = pom::records;
+
+static_assert(rec::kTextureShaderLocalSize == shader::kFragmentWrapperLocalSize,
+              "texture_gather sizes the shader dispatch by the wrapper's workgroup size");
+
+namespace {
+
+constexpr uint32_t kMaxPipelines = 64;
+constexpr uint32_t kMaxExtent = 16384;      // lavapipe's maxFramebufferWidth / Height
+constexpr uint32_t kDisplayGroupPixels = 64;  // display.comp's local size
+
+void record_barrier(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, VkPipelineStageFlags src_stages,
+                    VkAccessFlags src_access, VkPipelineStageFlags dst_stages, VkAccessFlags dst_access) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = src_access;
+  barrier.dstAccessMask = dst_access;
+  ctx.vk.CmdPipelineBarrier(cmd, src_stages, dst_stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+}  // namespace
+
+VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMachineConfig& config) {
+  destroy();
+  const FragmentMachineConfig& c = config;
+  std::ostringstream bad;
+  if (c.pipelines < 1 || c.pipelines > kMaxPipelines) bad << "pipelines " << c.pipelines << " outside 1.." << kMaxPipelines;
+  else if (c.width < 1 || c.height < 1 || c.width > kMaxExtent || c.height > kMaxExtent)
+    bad << "render area " << c.width << "x" << c.height << " outside 1.." << kMaxExtent;
+  else if (c.batch_quads < 1 || c.batch_quads > 4096) bad << "batch of " << c.batch_quads << " quads outside 1..4096";
+  else if (c.rounds_per_submit < 1) bad << "no rounds per submit";
+  else if (c.max_primitive_words < rec::kPrimFixedWords)
+    bad << "primitive entries of " << c.max_primitive_words << " words cannot hold a packet";
+  if (!bad.str().empty()) {
+    POM_LOG_ERROR("fragment machine: %s", bad.str().c_str());
+    return VK_ERROR_INITIALIZATION_FAILED;
+  }
+  ctx_ = &ctx;
+  config_ = config;
+  const uint32_t n = c.pipelines;
+  std::string error;
+  if (!rings::RingNetwork::create({1, n, c.primitive_fifo, c.max_primitive_words}, &prim_net_, &error) ||
+      !rings::RingNetwork::create({1, n, c.raster_fifo, rec::kRasterOutputMinEntryWords}, &raster_net_, &error) ||
+      !rings::RingNetwork::create({n, n, c.fragment_fifo, rec::kFragmentInputEntryWords}, &frag_net_, &error)) {
+    POM_LOG_ERROR("fragment machine: %s", error.c_str());
+    destroy();
+    return VK_ERROR_INITIALIZATION_FAILED;
+  }
+  VkResult r = create_buffers();
+  if (r == VK_SUCCESS) r = create_kernels();
+  if (r == VK_SUCCESS) r = runner_.create(ctx);
+  if (r != VK_SUCCESS) {
+    POM_LOG_ERROR("fragment machine: creation failed (VkResult %d)", int(r));
+    destroy();
+  }
+  return r;
+}
+
+VkResult FragmentMachine::create_buffers() {
+  const uint32_t n = config_.pipelines;
+  const uint64_t pixels = uint64_t(config_.width) * config_.height;
+  const uint64_t slots = uint64_t(n) * config_.batch_quads;
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  const VkBufferUsageFlags image = storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  struct Want {
+    gpu::HostBuffer* buffer;
+    uint64_t words;
+    VkBufferUsageFlags usage;
+    const char* what;
+  };
+  const Want wants[] = {
+      {&prim_rings_, prim_net_.total_words(), storage, "primitive rings"},
+      {&raster_rings_, raster_net_.total_words(), storage, "raster-output rings"},
+      {&frag_rings_, frag_net_.total_words(), storage, "fragment rings"},
+      {&raster_cursors_, uint64_t(n) * rec::kRasterCursorWords, storage, "rasterizer cursors"},
+      {&texture_cursors_, uint64_t(n) * rec::kTextureCursorWords, storage, "texture cursors"},
+      {&fragment_cursors_, uint64_t(n) * rec::kFragmentCursorWords, storage, "fragment cursors"},
+      {&batches_, slots * rec::kBatchEntryWords, storage, "texture batches"},
+      {&wrapper_params_, 4, storage, "shader parameters"},
+      {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
+      {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
+      {&memory_, uint64_t(n) * rec::pom_fragment_slots(config_.width, config_.height, n) * rec::kFragmentQuadWords,
+       storage, "fragment memory"},
+      {&color_image_, pixels, image, "colour image"},
+      {&depth_image_, pixels, image, "depth image"},
+  };
+  for (const Want& w : wants) {
+    if (4 * w.words > config_.max_buffer_bytes) {
+      POM_LOG_ERROR("fragment machine: %s need %llu bytes, more than the %llu a storage buffer may hold", w.what,
+                    static_cast<unsigned long long>(4 * w.words),
+                    static_cast<unsigned long long>(config_.max_buffer_bytes));
+      return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+    const VkResult r = gpu::create_host_buffer(*ctx_, 4 * w.words, w.usage, w.buffer);
+    if (r != VK_SUCCESS) return r;
+  }
+  wrapper_params_.words()[0] = static_cast<uint32_t>(slots);  // PomFragmentParams::quad_count
+  return VK_SUCCESS;
+}
+
+VkResult FragmentMachine::create_kernels() {
+  const gpu::DeviceContext& ctx = *ctx_;
+  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 4, &gather_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 8, &route_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 3, 6, &fragment_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, 4, &display_);
+  if (r != VK_SUCCESS) return r;
+  gpu::bind_storage_buffers(ctx, raster_, {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer});
+  gpu::bind_storage_buffers(ctx, gather_, {raster_rings_.buffer, batches_.buffer, texture_cursors_.buffer,
+                                           wrapper_quads_.buffer, dispatch_.buffer});
+  gpu::bind_storage_buffers(ctx, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer});
+  gpu::bind_storage_buffers(ctx, display_, {memory_.buffer, color_image_.buffer, depth_image_.buffer});
+  // texture_route is bound once the shader's output buffer exists (ensure_shader_buffers).
+
+  // The wrapper's own set (fragment_wrapper.h): four storage buffers.
+  VkDescriptorSetLayoutBinding bindings[4];
+  for (uint32_t b = 0; b < 4; ++b) bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = 4;
+  set_info.pBindings = bindings;
+  r = ctx.vk.CreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &layer_set_layout_);
+  if (r != VK_SUCCESS) return r;
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &size;
+  r = ctx.vk.CreateDescriptorPool(ctx.device, &pool_info, nullptr, &layer_pool_);
+  if (r != VK_SUCCESS) return r;
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = layer_pool_;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &layer_set_layout_;
+  return ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &layer_set_);
+}
+
+void FragmentMachine::destroy() {
+  if (!ctx_) return;
+  const gpu::DeviceContext& ctx = *ctx_;
+  runner_.destroy();
+  for (gpu::StorageKernel* k : {&raster_, &gather_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
+  if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
+  if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);
+  layer_pool_ = VK_NULL_HANDLE;
+  layer_set_layout_ = VK_NULL_HANDLE;
+  layer_set_ = VK_NULL_HANDLE;
+  for (gpu::HostBuffer* b : {&prim_rings_, &raster_rings_, &frag_rings_, &raster_cursors_, &texture_cursors_,
+                             &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_,
+                             &wrapper_primitives_, &wrapper_output_, &memory_, &color_image_, &depth_image_})
+    gpu::destroy_host_buffer(ctx, b);
+  ctx_ = nullptr;
+}
+
+VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words) {
+  const uint64_t primitive_bytes = 4ull * std::max<uint64_t>(primitive_words, 1);
+  const uint64_t output_bytes = 4ull * config_.pipelines * config_.batch_quads * 4 * pixel_words;
+  for (uint64_t bytes : {primitive_bytes, output_bytes}) {
+    if (bytes > config_.max_buffer_bytes) {
+      POM_LOG_ERROR("fragment machine: a shader buffer of %llu bytes exceeds the %llu a storage buffer may hold",
+                    static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(config_.max_buffer_bytes));
+      return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+  }
+  bool rebind = false;
+  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  // Nothing of ours is in flight between runs (run() waits for every submit).
+  if (wrapper_primitives_.size < primitive_bytes) {
+    gpu::destroy_host_buffer(*ctx_, &wrapper_primitives_);
+    const VkResult r = gpu::create_host_buffer(*ctx_, primitive_bytes, storage, &wrapper_primitives_);
+    if (r != VK_SUCCESS) return r;
+    rebind = true;
+  }
+  if (wrapper_output_.size != output_bytes) {
+    gpu::destroy_host_buffer(*ctx_, &wrapper_output_);
+    const VkResult r = gpu::create_host_buffer(*ctx_, output_bytes, storage, &wrapper_output_);
+    if (r != VK_SUCCESS) return r;
+    gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
+                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
+    rebind = true;
+  }
+  if (rebind) bind_layer_set();
+  return VK_SUCCESS;
+}
+
+void FragmentMachine::bind_layer_set() {
+  const VkBuffer buffers[4] = {wrapper_params_.buffer, wrapper_quads_.buffer, wrapper_primitives_.buffer,
+                               wrapper_output_.buffer};
+  VkDescriptorBufferInfo infos[4];
+  VkWriteDescriptorSet writes[4];
+  for (uint32_t b = 0; b < 4; ++b) {
+    infos[b] = {buffers[b], 0, VK_WHOLE_SIZE};
+    writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[b].dstSet = layer_set_;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].pBufferInfo = &infos[b];
+  }
+  ctx_->vk.UpdateDescriptorSets(ctx_->device, 4, writes, 0, nullptr);
+}
+
+void FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t direction) const {
+  const VkAccessFlags all = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
+                            VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_READ_BIT | VK_ACCESS_HOST_WRITE_BIT;
+  const VkPipelineStageFlags stages =
+      VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT;
+  record_barrier(*ctx_, cmd, stages, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT,
+                 VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  const uint32_t push[4] = {config_.pipelines, config_.width, config_.height, direction};
+  const uint32_t pixels = config_.width * config_.height;
+  gpu::record_dispatch(*ctx_, cmd, display_, push, (pixels + kDisplayGroupPixels - 1) / kDisplayGroupPixels);
+  record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);
+}
+
+void FragmentMachine::record_load(VkCommandBuffer cmd) const { record_display(cmd, 1u); }
+void FragmentMachine::record_store(VkCommandBuffer cmd) const { record_display(cmd, 0u); }
+
+std::vector<std::string> FragmentMachine::check_rings() const {
+  std::vector<std::string> problems;
+  const std::pair<const rings::RingNetwork*, const gpu::HostBuffer*> nets[] = {
+      {&prim_net_, &prim_rings_}, {&raster_net_, &raster_rings_}, {&frag_net_, &frag_rings_}};
+  const char* names[] = {"primitive", "raster-output", "fragment"};
+  for (int i = 0; i < 3; ++i)
+    for (const std::string& line : nets[i].first->check(nets[i].second->words()))
+      problems.push_back(std::string(names[i]) + " " + line);
+  return problems;
+}
+
+}  // namespace pom::machine

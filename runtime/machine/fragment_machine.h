@@ -1,0 +1,191 @@
+// The fragment side of the Pomegranate machine for one render-pass size (DESIGN.md
+// sections 1-3 and 6; paper sections 3.3-3.5, 4.1): n pipelines' rasterizers, texture
+// processors (the app's translated fragment shader) and fragment processors, the rings
+// between them, the fragment processors' framebuffer memory and the display pass, all as
+// compute dispatches pumped in rounds.
+//
+// Use (everything on one DeviceContext; the caller owns the render pass logic):
+//
+//   FragmentMachine machine;
+//   machine.create(ctx, config);                  // n, width, height, FIFO sizes
+//   // The translated fragment shader's pipeline: layout = the app's set layouts plus
+//   // machine.fragment_layer_set_layout() at index layer_set (what the translation's
+//   // FragmentWrapperOptions::layer_set said).
+//   // Load: fill machine.color_words()/depth_words() (a clear), or copy the attachments
+//   // into machine.color_image()/depth_image() with vkCmdCopyImageToBuffer, then
+//   machine.record_load(cmd);                     // image buffers -> fragment memory; submit it
+//   machine.run(distributor, shader, state, &stats);  // one distributor pass, synchronous
+//   ...                                            // more passes (other shaders / state)
+//   machine.record_store(cmd);                    // fragment memory -> image buffers; submit,
+//   // then read the words or copy the buffers back into the attachments.
+//
+// Image buffers: width * height 32-bit words each, row-major: colour packed R8G8B8A8 in
+// the attachment's memory byte order (byte 0 = first component), depth as fp32 bits
+// (D32_SFLOAT). For a B8G8R8A8 attachment set FragmentState::swap_red_blue: the shader's
+// R and B are swapped before the fragment processor, which is exact because the supported
+// blends treat R and B alike.
+//
+// run() takes the per-rasterizer command streams of ONE pass of the distributor
+// (begin_pass() .. end_pass(): one or several draws with the same fragment shader and
+// fragment state; the streams' varying slots laid out as the shader's FragmentOutputLayout
+// reads them). It builds the shader's primitive table from the primitive packets, pushes
+// the streams into the primitive rings as room allows, and per round dispatches
+// rasterizer -> texture_gather -> the shader (indirect, nothing when no quad was gathered)
+// -> texture_route -> fragment processor, several rounds per submit, until every ring and
+// batch is drained and every fragment processor has completed the pass's end barrier. It
+// returns an error (with a log line) on malformed input, an unsupported shader output, a
+// submit that moved nothing (deadlock: never a hang), damaged ring canaries, or a kernel
+// counter that reports a protocol error; the framebuffer memory is then undefined.
+// Texture stage (records/texture_records.h): per round, texture processor i gathers up to
+// batch_quads records of rasterizer i's output into a batch (only when its previous batch
+// is fully sent), the shader shades the batch's quads at wrapper slots i * B + k, and
+// texture_route makes shaded-quad records (coverage AND not discarded AND sample mask bit
+// 0) and sends them in batch order; quads left without a pixel are not sent.
+// Thread safety: none; one machine per queue user. All memory is host-visible and mapped
+// (lavapipe); nothing of the machine's is in flight when run() returns.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "distribution/distributor.h"
+#include "machine/pass_work.h"
+#include "records/fragment_records.h"
+#include "records/ring_records.h"
+#include "records/vertex_layout.h"
+#include "rings/ring_network.h"
+#include "shader/fragment_wrapper.h"
+#include "vulkan/device_context.h"
+
+namespace pom::machine {
+
+struct FragmentMachineConfig {
+  uint32_t pipelines = 4;  // n, 1..64
+  uint32_t width = 0, height = 0;
+  // FIFO entries per destination, divided among the sources (rings/ring_network.h); the
+  // layer passes POMEGRANATE_FIFO_PRIMITIVE / _TEXTURE / _FRAGMENT here.
+  uint32_t primitive_fifo = 64;
+  uint32_t raster_fifo = 256;  // rasterizer -> texture processor (Table 2 "texture")
+  uint32_t fragment_fifo = 64;
+  // Largest primitive record a pass may carry (words of a primitive-ring entry).
+  uint32_t max_primitive_words =
+      records::pom_prim_packet_words(records::kPrimKindPoint, records::kMaxVaryingSlots);
+  uint32_t batch_quads = 32;         // B: records a texture processor gathers per batch
+  uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
+  uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
+};
+
+// The app's translated fragment shader, created by the caller.
+struct TextureShader {
+  VkPipeline pipeline = VK_NULL_HANDLE;
+  VkPipelineLayout layout = VK_NULL_HANDLE;  // app set layouts + fragment_layer_set_layout() at layer_set
+  uint32_t layer_set = 0;
+  shader::FragmentOutputLayout output;  // TranslationResult::fragment_layout
+  // Binds the app's descriptor sets and push constants at the COMPUTE bind point before
+  // every shader dispatch (recorded once per round, after the pipeline is bound and before
+  // the machine binds its own set at layer_set with `layout`, so use `layout` or a layout
+  // compatible with it for sets below layer_set); may be empty.
+  std::function<void(VkCommandBuffer)> bind_app_resources;
+};
+
+// What fragment_processor.comp supports today.
+struct FragmentState {
+  uint32_t depth_flags = 0;  // records::kDepthFlag*, VkCompareOp << kDepthCompareShift
+  uint32_t blend = records::kBlendNone;
+  bool swap_red_blue = false;  // B8G8R8A8 attachment
+};
+
+// Per pipeline, from the kernels' cursors after a run.
+struct UnitStats {
+  uint32_t primitives = 0, raster_quads = 0, raster_fragments = 0, raster_forwarded = 0, raster_stalls = 0;
+  uint32_t batches = 0, shaded_quads = 0, shaded_fragments = 0;  // gathered and shaded
+  uint32_t routed_quads = 0, routed_fragments = 0, killed_quads = 0, texture_broadcasts = 0, texture_stalls = 0;
+  uint32_t merged_quads = 0, merged_fragments = 0, passed_fragments = 0;
+  uint32_t next_r = 0, barriers = 0, states = 0, fragment_stalls = 0;
+};
+
+struct FragmentRunStats {
+  uint32_t rounds = 0, submits = 0;
+  PassWork pass;  // what the streams held (packets, NextR, barriers, state copies)
+  std::vector<UnitStats> units;
+};
+
+class FragmentMachine {
+ public:
+  FragmentMachine() = default;
+  ~FragmentMachine() { destroy(); }
+  FragmentMachine(const FragmentMachine&) = delete;
+  FragmentMachine& operator=(const FragmentMachine&) = delete;
+
+  // Fails with VK_ERROR_INITIALIZATION_FAILED (and a log line) for a bad configuration,
+  // VK_ERROR_OUT_OF_DEVICE_MEMORY for buffers beyond max_buffer_bytes, or the failing
+  // call's result. destroy() releases whatever was made.
+  VkResult create(const gpu::DeviceContext& ctx, const FragmentMachineConfig& config);
+  void destroy();
+  const FragmentMachineConfig& config() const { return config_; }
+
+  VkBuffer color_image() const { return color_image_.buffer; }
+  VkBuffer depth_image() const { return depth_image_.buffer; }
+  uint32_t* color_words() const { return color_image_.words(); }
+  uint32_t* depth_words() const { return depth_image_.words(); }
+  VkDeviceSize image_bytes() const { return VkDeviceSize(4) * config_.width * config_.height; }
+
+  // display.comp: image buffers -> fragment memory (load) and back (store). Each records
+  // a barrier before (host, transfer and compute writes -> its reads) and after (its
+  // writes -> compute, transfer and host access).
+  void record_load(VkCommandBuffer cmd) const;
+  void record_store(VkCommandBuffer cmd) const;
+
+  // The fragment wrapper's own set (params, quads, primitives, output; COMPUTE stage).
+  VkDescriptorSetLayout fragment_layer_set_layout() const { return layer_set_layout_; }
+
+  // VK_ERROR_UNKNOWN for bad input, an unsupported shader output, no progress, damaged
+  // canaries or protocol errors (each with a log line); VK_ERROR_OUT_OF_DEVICE_MEMORY for
+  // shader buffers beyond max_buffer_bytes; otherwise the failing Vulkan call's result.
+  // `stats` may be null.
+  VkResult run(const distribution::Distributor& work, const TextureShader& shader, const FragmentState& state,
+               FragmentRunStats* stats);
+
+  // One line per damaged ring (canaries, fixed fields); empty when all are intact.
+  std::vector<std::string> check_rings() const;
+
+ private:
+  VkResult create_buffers();
+  VkResult create_kernels();
+  VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);
+  void bind_layer_set();
+  void reset_pass(uint32_t first_rasterizer);
+  void record_round(VkCommandBuffer cmd, const TextureShader& shader, const FragmentState& state) const;
+  void record_display(VkCommandBuffer cmd, uint32_t direction) const;
+  bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
+                    uint64_t* pushed) const;
+  bool drained() const;
+  std::vector<uint32_t> progress_signature(uint64_t pushed) const;
+  std::string protocol_errors() const;
+  void collect_stats(FragmentRunStats* stats) const;
+
+  const gpu::DeviceContext* ctx_ = nullptr;
+  FragmentMachineConfig config_;
+  rings::RingNetwork prim_net_, raster_net_, frag_net_;
+
+  gpu::HostBuffer prim_rings_, raster_rings_, frag_rings_;
+  gpu::HostBuffer raster_cursors_, texture_cursors_, fragment_cursors_;
+  gpu::HostBuffer batches_, wrapper_params_, wrapper_quads_, dispatch_;
+  gpu::HostBuffer wrapper_primitives_, wrapper_output_;  // sized per run
+  gpu::HostBuffer memory_, color_image_, depth_image_;
+
+  gpu::StorageKernel raster_, gather_, route_, fragment_, display_;
+  VkDescriptorSetLayout layer_set_layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool layer_pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet layer_set_ = VK_NULL_HANDLE;
+  gpu::CommandRunner runner_;
+
+  // Per run: push constants of the kernels whose values depend on the pass or shader.
+  uint32_t packet_count_ = 0;
+};
+
+}  // namespace pom::machine

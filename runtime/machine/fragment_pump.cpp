@@ -1,0 +1,291 @@
+// The fragment machine's pump (FragmentMachine::run, fragment_machine.h): pushes a
+// distributor pass into the primitive rings between submits and records rounds of
+// rasterizer -> texture_gather -> the app's shader -> texture_route -> fragment processor
+// until everything is drained (DESIGN.md section 2, "Pumps the rings"). Progress is
+// judged between submits from the rings' positions and the kernels' work counters
+// (never the stall counters, which rise in rounds that move nothing): a submit that
+// changes none of them can never be followed by one that does, so the run stops with an
+// error instead of hanging.
+#include <algorithm>
+#include <cstring>
+#include <sstream>
+
+#include "common/log.h"
+#include "machine/fragment_machine.h"
+#include "records/quad_records.h"
+#include "records/texture_records.h"
+
+namespace pom::machine {
+
+namespace rec = pom::records;
+
+namespace {
+
+constexpr uint32_t kUnitsPerGroup = 16;     // local size of gather, route and fragment kernels
+constexpr uint32_t kMaxSubmits = 1u << 22;  // a safety net only: no-progress detection comes first
+
+uint32_t unit_groups(uint32_t n) { return (n + kUnitsPerGroup - 1) / kUnitsPerGroup; }
+
+// Ring positions of every ring of a network (progress and idleness are read from them).
+void append_positions(const rings::RingNetwork& net, const uint32_t* words, std::vector<uint32_t>* out) {
+  for (uint32_t s = 0; s < net.spec().sources; ++s)
+    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
+      const uint32_t* ring = words + net.ring_offset(s, d);
+      out->push_back(ring[rec::kRingWordWrite]);
+      out->push_back(ring[rec::kRingWordRead]);
+    }
+}
+
+bool network_empty(const rings::RingNetwork& net, const uint32_t* words) {
+  for (uint32_t s = 0; s < net.spec().sources; ++s)
+    for (uint32_t d = 0; d < net.spec().destinations; ++d)
+      if (net.occupancy(words, s, d) != 0) return false;
+  return true;
+}
+
+// Cursor words of `units` blocks of `block` words, all but the stall counter.
+void append_cursors(const uint32_t* words, uint32_t units, uint32_t block, uint32_t stall_word,
+                    std::vector<uint32_t>* out) {
+  for (uint32_t u = 0; u < units; ++u)
+    for (uint32_t w = 0; w < block; ++w)
+      if (w != stall_word) out->push_back(words[u * block + w]);
+}
+
+// What texture_route and the fragment processor need of a shader's outputs.
+std::string unsupported_output(const shader::FragmentOutputLayout& out) {
+  if (out.color_locations < 1) return "the shader writes no colour output at location 0";
+  if (out.color_locations > 1) return "the shader writes several colour locations (one attachment supported)";
+  if (out.color_kind[0] != shader::ScalarKind::f32) return "colour location 0 is not a float output (UNORM target)";
+  if (out.pixel_words < 4 || out.depth_word >= out.pixel_words || out.status_word >= out.pixel_words ||
+      out.sample_mask_word >= out.pixel_words)
+    return "inconsistent FragmentOutputLayout";
+  return "";
+}
+
+}  // namespace
+
+void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
+  prim_net_.initialize(prim_rings_.words());
+  raster_net_.initialize(raster_rings_.words());
+  frag_net_.initialize(frag_rings_.words());
+  for (const gpu::HostBuffer* b : {&raster_cursors_, &texture_cursors_, &fragment_cursors_, &wrapper_quads_})
+    std::memset(b->mapped, 0, size_t(b->size));
+  uint32_t* fc = fragment_cursors_.words();
+  for (uint32_t f = 0; f < config_.pipelines; ++f) fc[f * rec::kFragmentCursorWords + rec::kFragWordListen] = first_rasterizer;
+  uint32_t* d = dispatch_.words();
+  d[0] = 0;  // groups_x: raised by texture_gather
+  d[1] = 1;
+  d[2] = 1;
+}
+
+void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader, const FragmentState& state) const {
+  const gpu::DeviceContext& ctx = *ctx_;
+  const uint32_t n = config_.pipelines;
+  const uint32_t raster_push[6] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height};
+  gpu::record_dispatch(ctx, cmd, raster_, raster_push, n);  // one workgroup per rasterizer
+  gpu::record_compute_barrier(ctx, cmd);
+
+  const uint32_t gather_push[4] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_};
+  gpu::record_dispatch(ctx, cmd, gather_, gather_push, unit_groups(n));
+  gpu::record_compute_barrier(ctx, cmd);  // also makes the dispatch count readable as an indirect argument
+
+  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.pipeline);
+  if (shader.bind_app_resources) shader.bind_app_resources(cmd);
+  ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.layout, shader.layer_set, 1, &layer_set_, 0,
+                               nullptr);
+  ctx.vk.CmdDispatchIndirect(cmd, dispatch_.buffer, 0);
+  gpu::record_compute_barrier(ctx, cmd);
+
+  const shader::FragmentOutputLayout& out = shader.output;
+  const uint32_t route_push[8] = {n,
+                                  frag_net_.ring_words(),
+                                  config_.batch_quads,
+                                  out.pixel_words,
+                                  out.depth_word,
+                                  out.status_word,
+                                  out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
+                                  state.swap_red_blue ? rec::kRouteFlagSwapRedBlue : 0u};
+  gpu::record_dispatch(ctx, cmd, route_, route_push, unit_groups(n));
+  gpu::record_compute_barrier(ctx, cmd);
+
+  const uint32_t fragment_push[6] = {n, frag_net_.ring_words(), config_.width, config_.height, state.depth_flags,
+                                     state.blend};
+  gpu::record_dispatch(ctx, cmd, fragment_, fragment_push, unit_groups(n));
+  gpu::record_compute_barrier(ctx, cmd);
+}
+
+bool FragmentMachine::push_streams(const distribution::Distributor& work, const PassWork& pass,
+                                   std::vector<size_t>* next, uint64_t* pushed) const {
+  bool all = true;
+  for (uint32_t r = 0; r < config_.pipelines; ++r) {
+    const uint32_t* data = work.stream(r).data();
+    const std::vector<uint32_t>& offsets = pass.record_offsets[r];
+    size_t& at = (*next)[r];
+    while (at < offsets.size()) {
+      const uint32_t* record = data + offsets[at];
+      // Sizes were checked against the entry size by scan_pass: false means full.
+      if (!prim_net_.push_record(prim_rings_.words(), 0, r, record, rec::pom_header_size(record[0]))) break;
+      ++at;
+      ++*pushed;
+    }
+    all = all && at == offsets.size();
+  }
+  return all;
+}
+
+bool FragmentMachine::drained() const {
+  if (!network_empty(prim_net_, prim_rings_.words()) || !network_empty(raster_net_, raster_rings_.words()) ||
+      !network_empty(frag_net_, frag_rings_.words()))
+    return false;
+  const uint32_t* tc = texture_cursors_.words();
+  const uint32_t* fc = fragment_cursors_.words();
+  for (uint32_t u = 0; u < config_.pipelines; ++u) {
+    if (tc[u * rec::kTextureCursorWords + rec::kTexWordBatchState] != rec::kBatchEmpty) return false;
+    if (fc[u * rec::kFragmentCursorWords + rec::kFragWordBarrier] != 0 ||
+        fc[u * rec::kFragmentCursorWords + rec::kFragWordEndOfPass] != 1)
+      return false;
+  }
+  return true;
+}
+
+std::vector<uint32_t> FragmentMachine::progress_signature(uint64_t pushed) const {
+  std::vector<uint32_t> s{static_cast<uint32_t>(pushed), static_cast<uint32_t>(pushed >> 32)};
+  append_positions(prim_net_, prim_rings_.words(), &s);
+  append_positions(raster_net_, raster_rings_.words(), &s);
+  append_positions(frag_net_, frag_rings_.words(), &s);
+  const uint32_t n = config_.pipelines;
+  append_cursors(raster_cursors_.words(), n, rec::kRasterCursorWords, rec::kCursorWordStalls, &s);
+  append_cursors(texture_cursors_.words(), n, rec::kTextureCursorWords, rec::kTexWordStalls, &s);
+  append_cursors(fragment_cursors_.words(), n, rec::kFragmentCursorWords, rec::kFragWordStalls, &s);
+  return s;
+}
+
+std::string FragmentMachine::protocol_errors() const {
+  std::ostringstream msg;
+  const uint32_t* rc = raster_cursors_.words();
+  const uint32_t* tc = texture_cursors_.words();
+  const uint32_t* fc = fragment_cursors_.words();
+  for (uint32_t u = 0; u < config_.pipelines; ++u) {
+    const auto report = [&msg, u](const char* unit, const char* what, uint32_t count) {
+      if (count) msg << " " << unit << " " << u << ": " << count << " " << what << ";";
+    };
+    report("rasterizer", "records dropped", rc[u * rec::kRasterCursorWords + rec::kCursorWordDropped]);
+    report("texture processor", "records dropped", tc[u * rec::kTextureCursorWords + rec::kTexWordDropped]);
+    report("texture processor", "quads naming no packet", tc[u * rec::kTextureCursorWords + rec::kTexWordBadPacket]);
+    report("fragment processor", "records dropped", fc[u * rec::kFragmentCursorWords + rec::kFragWordDropped]);
+    report("fragment processor", "ordering errors", fc[u * rec::kFragmentCursorWords + rec::kFragWordOrderErrors]);
+  }
+  return msg.str();
+}
+
+void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
+  stats->units.assign(config_.pipelines, UnitStats{});
+  for (uint32_t u = 0; u < config_.pipelines; ++u) {
+    const uint32_t* rc = raster_cursors_.words() + u * rec::kRasterCursorWords;
+    const uint32_t* tc = texture_cursors_.words() + u * rec::kTextureCursorWords;
+    const uint32_t* fc = fragment_cursors_.words() + u * rec::kFragmentCursorWords;
+    UnitStats& s = stats->units[u];
+    s.primitives = rc[rec::kCursorWordPrimitives];
+    s.raster_quads = rc[rec::kCursorWordQuads];
+    s.raster_fragments = rc[rec::kCursorWordFragments];
+    s.raster_forwarded = rc[rec::kCursorWordForwarded];
+    s.raster_stalls = rc[rec::kCursorWordStalls];
+    s.batches = tc[rec::kTexWordBatches];
+    s.shaded_quads = tc[rec::kTexWordQuads];
+    s.shaded_fragments = tc[rec::kTexWordFragments];
+    s.routed_quads = tc[rec::kTexWordRouted];
+    s.routed_fragments = tc[rec::kTexWordRoutedFragments];
+    s.killed_quads = tc[rec::kTexWordKilled];
+    s.texture_broadcasts = tc[rec::kTexWordBroadcasts];
+    s.texture_stalls = tc[rec::kTexWordStalls];
+    s.merged_quads = fc[rec::kFragWordQuads];
+    s.merged_fragments = fc[rec::kFragWordFragments];
+    s.passed_fragments = fc[rec::kFragWordPassed];
+    s.next_r = fc[rec::kFragWordNextR];
+    s.barriers = fc[rec::kFragWordBarriers];
+    s.states = fc[rec::kFragWordStates];
+    s.fragment_stalls = fc[rec::kFragWordStalls];
+  }
+}
+
+VkResult FragmentMachine::run(const distribution::Distributor& work, const TextureShader& shader,
+                              const FragmentState& state, FragmentRunStats* stats) {
+  if (!ctx_) {
+    POM_LOG_ERROR("fragment machine: run() before create()");
+    return VK_ERROR_INITIALIZATION_FAILED;
+  }
+  const uint32_t n = config_.pipelines;
+  FragmentRunStats local;
+  FragmentRunStats& out = stats ? *stats : local;
+  out = FragmentRunStats{};
+  std::string problem;
+  if (work.rasterizer_count() != n) {
+    problem = "the distributor has " + std::to_string(work.rasterizer_count()) + " rasterizers, the machine " +
+              std::to_string(n);
+  } else if (!shader.pipeline || !shader.layout) {
+    problem = "no shader pipeline or layout";
+  } else {
+    problem = unsupported_output(shader.output);
+  }
+  if (problem.empty() && scan_pass(work, config_.max_primitive_words, &out.pass, &problem) &&
+      out.pass.end_of_pass != 1) {
+    problem = "the streams hold " + std::to_string(out.pass.end_of_pass) +
+              " end-of-pass barriers, expected one (begin_pass() .. end_pass())";
+  }
+  if (!problem.empty()) {
+    POM_LOG_ERROR("fragment machine: %s", problem.c_str());
+    return VK_ERROR_UNKNOWN;
+  }
+  const PassWork& pass = out.pass;
+  const uint32_t primitive_words = wrapper_primitive_words(shader.output.input_slots);
+  const uint64_t table_words = uint64_t(std::max(pass.packets, 1u)) * primitive_words;
+  if (table_words > UINT32_MAX) {
+    POM_LOG_ERROR("fragment machine: primitive table of %llu words", static_cast<unsigned long long>(table_words));
+    return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+  }
+  VkResult r = ensure_shader_buffers(static_cast<uint32_t>(table_words), shader.output.pixel_words);
+  if (r != VK_SUCCESS) return r;
+  if (!write_primitive_table(work, pass, shader.output.input_slots, wrapper_primitives_.words(), &problem)) {
+    POM_LOG_ERROR("fragment machine: %s", problem.c_str());
+    return VK_ERROR_UNKNOWN;
+  }
+  packet_count_ = pass.packets;
+  reset_pass(work.first_rasterizer());
+
+  std::vector<size_t> next(n, 0);
+  uint64_t pushed = 0;
+  std::vector<uint32_t> before;
+  bool done = false;
+  for (uint32_t submit = 0; submit < kMaxSubmits && !done; ++submit) {
+    const bool all_pushed = push_streams(work, pass, &next, &pushed);
+    if (all_pushed && drained()) {
+      done = true;
+      break;
+    }
+    std::vector<uint32_t> now = progress_signature(pushed);
+    if (submit > 0 && now == before) {
+      POM_LOG_ERROR("fragment machine: no progress in a whole submit after %u rounds (%llu of the pass's records "
+                    "pushed): the rings are deadlocked",
+                    out.rounds, static_cast<unsigned long long>(pushed));
+      return VK_ERROR_UNKNOWN;
+    }
+    before = std::move(now);
+    r = runner_.begin();
+    if (r != VK_SUCCESS) return r;
+    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader, state);
+    gpu::record_host_barrier(*ctx_, runner_.cmd());
+    r = runner_.submit_and_wait();
+    if (r != VK_SUCCESS) return r;
+    out.rounds += config_.rounds_per_submit;
+    ++out.submits;
+  }
+  collect_stats(&out);
+  const std::vector<std::string> damaged = check_rings();
+  for (const std::string& line : damaged) POM_LOG_ERROR("fragment machine: %s", line.c_str());
+  const std::string errors = protocol_errors();
+  if (!errors.empty()) POM_LOG_ERROR("fragment machine:%s", errors.c_str());
+  if (!done) POM_LOG_ERROR("fragment machine: not drained after %u submits", out.submits);
+  return done && damaged.empty() && errors.empty() ? VK_SUCCESS : VK_ERROR_UNKNOWN;
+}
+
+}  // namespace pom::machine

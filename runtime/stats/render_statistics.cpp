@@ -1,0 +1,178 @@
+// Statistics records and their JSON form (render_statistics.h, docs/statistics.md).
+#include "stats/render_statistics.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace pom::stats {
+namespace {
+
+std::string escaped(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+void write_balance(std::ostringstream& o, const char* name, const std::vector<uint64_t>& values) {
+  const Balance b = balance_of(values);
+  o << "\"" << name << "\": {\"total\": " << b.total << ", \"min_over_average\": " << b.min_over_average
+    << ", \"max_over_average\": " << b.max_over_average << "}";
+}
+
+template <typename Work, typename Field>
+std::vector<uint64_t> column(const std::vector<Work>& units, Field field) {
+  std::vector<uint64_t> v;
+  for (const Work& w : units) v.push_back(w.*field);
+  return v;
+}
+
+void write_units(std::ostringstream& o, const RenderPassRecord& p) {
+  o << "\"rasterizers\": [";
+  for (size_t i = 0; i < p.rasterizers.size(); ++i) {
+    const RasterizerWork& w = p.rasterizers[i];
+    o << (i ? ", " : "") << "{\"primitives\": " << w.primitives << ", \"quads\": " << w.quads
+      << ", \"fragments\": " << w.fragments << ", \"stalls\": " << w.stalls << "}";
+  }
+  o << "],\n      \"textures\": [";
+  for (size_t i = 0; i < p.textures.size(); ++i) {
+    const TextureWork& w = p.textures[i];
+    o << (i ? ", " : "") << "{\"quads\": " << w.quads << ", \"fragments\": " << w.fragments
+      << ", \"killed_quads\": " << w.killed_quads << ", \"stalls\": " << w.stalls << "}";
+  }
+  o << "],\n      \"fragments\": [";
+  for (size_t i = 0; i < p.fragments.size(); ++i) {
+    const FragmentWork& w = p.fragments[i];
+    o << (i ? ", " : "") << "{\"quads\": " << w.quads << ", \"fragments\": " << w.fragments
+      << ", \"passed\": " << w.passed << ", \"stalls\": " << w.stalls << "}";
+  }
+  o << "]";
+}
+
+}  // namespace
+
+Balance balance_of(const std::vector<uint64_t>& per_unit) {
+  Balance b;
+  if (per_unit.empty()) return b;
+  uint64_t lo = per_unit[0], hi = per_unit[0];
+  for (uint64_t v : per_unit) {
+    b.total += v;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  if (b.total == 0) return b;
+  const double average = double(b.total) / double(per_unit.size());
+  b.min_over_average = double(lo) / average;
+  b.max_over_average = double(hi) / average;
+  return b;
+}
+
+RenderPassRecord& RenderStatistics::begin_pass(uint32_t width, uint32_t height) {
+  RenderPassRecord r;
+  r.index = static_cast<uint32_t>(passes_.size());
+  r.frame = frame_;
+  r.width = width;
+  r.height = height;
+  r.rendered_by_layer = true;
+  r.rasterizers.resize(pipelines_);
+  r.textures.resize(pipelines_);
+  r.fragments.resize(pipelines_);
+  passes_.push_back(std::move(r));
+  return passes_.back();
+}
+
+void RenderStatistics::record_fallback(uint32_t width, uint32_t height, const std::string& reason) {
+  RenderPassRecord r;
+  r.index = static_cast<uint32_t>(passes_.size());
+  r.frame = frame_;
+  r.width = width;
+  r.height = height;
+  r.rendered_by_layer = false;
+  r.fallback_reason = reason;
+  passes_.push_back(std::move(r));
+}
+
+std::string RenderStatistics::to_json() const {
+  std::ostringstream o;
+  uint64_t layer_passes = 0, driver_passes = 0;
+  std::vector<uint64_t> raster_total(pipelines_), texture_total(pipelines_), fragment_total(pipelines_);
+  for (const RenderPassRecord& p : passes_) {
+    (p.rendered_by_layer ? layer_passes : driver_passes)++;
+    for (uint32_t i = 0; i < pipelines_ && p.rendered_by_layer; ++i) {
+      raster_total[i] += p.rasterizers[i].fragments;
+      texture_total[i] += p.textures[i].fragments;
+      fragment_total[i] += p.fragments[i].fragments;
+    }
+  }
+  o << "{\n  \"schema\": \"pomegranate-stats/1\",\n  \"pipelines\": " << pipelines_
+    << ",\n  \"architecture\": \"pomegranate\",\n  \"summary\": {\"render_passes\": " << passes_.size()
+    << ", \"rendered_by_layer\": " << layer_passes << ", \"rendered_by_driver\": " << driver_passes << ", ";
+  write_balance(o, "rasterizer_fragments", raster_total);
+  o << ", ";
+  write_balance(o, "texture_fragments", texture_total);
+  o << ", ";
+  write_balance(o, "fragment_fragments", fragment_total);
+  o << "},\n  \"render_passes\": [";
+  for (size_t k = 0; k < passes_.size(); ++k) {
+    const RenderPassRecord& p = passes_[k];
+    o << (k ? "," : "") << "\n    {\"index\": " << p.index << ", \"frame\": " << p.frame << ", \"width\": " << p.width
+      << ", \"height\": " << p.height << ", \"rendered_by\": \"" << (p.rendered_by_layer ? "layer" : "driver")
+      << "\"";
+    if (!p.rendered_by_layer) {
+      o << ", \"fallback_reason\": \"" << escaped(p.fallback_reason) << "\"}";
+      continue;
+    }
+    const GeometryWork& g = p.geometry;
+    o << ",\n      \"geometry\": {\"draws\": " << g.draws << ", \"vertices\": " << g.vertices
+      << ", \"input_primitives\": " << g.input_primitives << ", \"clipped\": " << g.clipped << ", \"culled\": " << g.culled
+      << ", \"setup_primitives\": " << g.setup_primitives << ", \"subdivided\": " << g.subdivided
+      << ", \"pieces\": " << g.pieces << "},\n      \"ordering\": {\"next_r\": " << p.next_r
+      << ", \"barriers\": " << p.barriers << ", \"state_copies\": " << p.state_copies << "}, \"rounds\": " << p.rounds
+      << ", \"submits\": " << p.submits << ",\n      \"balance\": {";
+    write_balance(o, "rasterizer_fragments", column(p.rasterizers, &RasterizerWork::fragments));
+    o << ", ";
+    write_balance(o, "texture_fragments", column(p.textures, &TextureWork::fragments));
+    o << ", ";
+    write_balance(o, "fragment_fragments", column(p.fragments, &FragmentWork::fragments));
+    o << "},\n      ";
+    write_units(o, p);
+    o << "}";
+  }
+  o << "\n  ]\n}\n";
+  return o.str();
+}
+
+bool RenderStatistics::write(const std::string& path, std::string* error) const {
+  const std::string temporary = path + ".tmp";
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    if (!file) {
+      *error = "cannot open " + temporary + " for writing";
+      return false;
+    }
+    file << to_json();
+    if (!file.flush()) {
+      *error = "cannot write " + temporary;
+      return false;
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    *error = "cannot rename " + temporary + " to " + path;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace pom::stats

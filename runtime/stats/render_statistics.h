@@ -1,0 +1,78 @@
+// Statistics of the Pomegranate machine (DESIGN.md section 8, paper section 5): one record
+// per render pass with the work every unit did, which path rendered it (the layer, or the
+// driver after a fallback, with the reason), and the load balance of each unit type as
+// the paper's Tables 3 and 4 give it (the busiest and the idlest unit over the average).
+// Plain C++; the layer fills the records and writes them as JSON (schema in
+// docs/statistics.md) to POMEGRANATE_STATS when the device is destroyed.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace pom::stats {
+
+// Per-unit work, one entry per pipeline i of the n.
+struct RasterizerWork {
+  uint64_t primitives = 0, quads = 0, fragments = 0, stalls = 0;
+};
+struct TextureWork {
+  uint64_t quads = 0, fragments = 0, killed_quads = 0, stalls = 0;
+};
+struct FragmentWork {
+  uint64_t quads = 0, fragments = 0, passed = 0, stalls = 0;
+};
+
+struct GeometryWork {
+  uint64_t draws = 0, vertices = 0, input_primitives = 0, clipped = 0, culled = 0, setup_primitives = 0,
+           subdivided = 0, pieces = 0;
+};
+
+struct RenderPassRecord {
+  uint32_t index = 0;  // in the device's order of execution
+  uint32_t frame = 0;
+  uint32_t width = 0, height = 0;
+  bool rendered_by_layer = false;
+  std::string fallback_reason;  // set when the driver rendered it
+  GeometryWork geometry;
+  std::vector<RasterizerWork> rasterizers;
+  std::vector<TextureWork> textures;
+  std::vector<FragmentWork> fragments;
+  uint64_t next_r = 0, barriers = 0, state_copies = 0;
+  uint64_t rounds = 0, submits = 0;
+};
+
+// min/max over average of one per-unit quantity (1.0 = perfect balance); 0 when the
+// average is 0.
+struct Balance {
+  double min_over_average = 0, max_over_average = 0;
+  uint64_t total = 0;
+};
+Balance balance_of(const std::vector<uint64_t>& per_unit);
+
+class RenderStatistics {
+ public:
+  explicit RenderStatistics(uint32_t pipelines = 1) : pipelines_(pipelines) {}
+
+  // A new record for a pass about to run (sized for n units), returned for filling.
+  RenderPassRecord& begin_pass(uint32_t width, uint32_t height);
+  // A pass the driver rendered.
+  void record_fallback(uint32_t width, uint32_t height, const std::string& reason);
+  void next_frame() { ++frame_; }
+
+  const std::vector<RenderPassRecord>& passes() const { return passes_; }
+  uint32_t pipelines() const { return pipelines_; }
+
+  // The whole document (schema "pomegranate-stats/1").
+  std::string to_json() const;
+  // Writes to_json() to `path` (through a temporary file and a rename, so a reader never
+  // sees half a file); false with the reason in *error.
+  bool write(const std::string& path, std::string* error) const;
+
+ private:
+  uint32_t pipelines_;
+  uint32_t frame_ = 0;
+  std::vector<RenderPassRecord> passes_;
+};
+
+}  // namespace pom::stats

@@ -1,0 +1,5 @@
+#version 450
+// The smooth (perspective-correct) colour varying, written unchanged.
+layout(location = 0) in vec4 v_color;
+layout(location = 0) out vec4 out_color;
+void main() { out_color = v_color; }
