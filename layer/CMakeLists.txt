@@ -16,11 +16,27 @@ add_custom_command(
 # exercise capture, the arena and the registries without going through the loader.
 add_library(pom_layer_core STATIC
   layer_state.cpp
+  proc_addr.cpp
   instance.cpp
   device.cpp
   command_buffers.cpp
   queue_submit.cpp
   compute_stage_layouts.cpp
+  tracking/tracked_objects.cpp
+  tracking/pipeline_copy.cpp
+  tracking/render_pass_copy.cpp
+  tracking/pipeline_objects.cpp
+  tracking/usage_patches.cpp
+  tracking/resource_objects.cpp
+  expansion/render_pass_plan.cpp
+  expansion/plan_attachments.cpp
+  expansion/pipeline_support.cpp
+  expansion/graphics_state.cpp
+  expansion/compute_stage.cpp
+  expansion/vertex_shading.cpp
+  expansion/pomegranate_device.cpp
+  expansion/render_pass_executor.cpp
+  expansion/submit_expansion.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
   capture/replay.cpp
@@ -29,7 +45,7 @@ add_library(pom_layer_core STATIC
   "${GEN_DIR}/commands.gen.cpp")
 target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
 target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(pom_layer_core PUBLIC pom_runtime Vulkan::Headers)
+target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu Vulkan::Headers)
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(VkLayer_pomegranate MODULE layer_main.cpp)

@@ -11,6 +11,7 @@
 #include "capture/replay.h"
 #include "entry_points.h"
 #include "layer_state.h"
+#include "tracking/pipeline_copy.h"
 
 namespace pom {
 
@@ -29,7 +30,9 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDescriptorSetLayout(VkDevice device, const 
   for (VkDescriptorSetLayoutBinding& b : bindings) b.stageFlags = with_compute_stage(b.stageFlags);
   VkDescriptorSetLayoutCreateInfo patched = *info;
   patched.pBindings = bindings.data();
-  return state->dispatch.CreateDescriptorSetLayout(device, &patched, allocator, layout);
+  VkResult r = state->dispatch.CreateDescriptorSetLayout(device, &patched, allocator, layout);
+  if (r == VK_SUCCESS) state->objects.descriptor_set_layouts.insert(*layout, copy_descriptor_set_layout(*info));
+  return r;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL CreatePipelineLayout(VkDevice device, const VkPipelineLayoutCreateInfo* info,
@@ -56,6 +59,7 @@ VKAPI_ATTR VkResult VKAPI_CALL CreatePipelineLayout(VkDevice device, const VkPip
   patched.pushConstantRangeCount = static_cast<uint32_t>(ranges.size());
   patched.pPushConstantRanges = ranges.data();
   VkResult r = state->dispatch.CreatePipelineLayout(device, &patched, allocator, layout);
+  if (r == VK_SUCCESS) state->objects.pipeline_layouts.insert(*layout, copy_pipeline_layout(state->objects, *info));
   if (r == VK_SUCCESS && add_range) {
     std::unique_lock<std::shared_mutex> lock(state->layout_mutex);
     state->compute_push_layouts.insert(*layout);
@@ -70,6 +74,7 @@ VKAPI_ATTR void VKAPI_CALL DestroyPipelineLayout(VkDevice device, VkPipelineLayo
     std::unique_lock<std::shared_mutex> lock(state->layout_mutex);
     state->compute_push_layouts.erase(layout);  // the handle value may be reused
   }
+  state->objects.pipeline_layouts.erase(layout);
   state->dispatch.DestroyPipelineLayout(device, layout, allocator);
 }
 

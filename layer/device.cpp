@@ -21,6 +21,7 @@ VKAPI_ATTR void VKAPI_CALL DestroyDevice(VkDevice device, const VkAllocationCall
     std::lock_guard<std::mutex> lock(state->submits.mutex());
     state->submits.destroy();
   }
+  state->pomegranate.reset();  // its objects belong to the device
   {
     std::lock_guard<std::mutex> lock(state->pool_mutex);
     for (auto& pool : state->pool_buffers)

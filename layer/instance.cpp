@@ -37,11 +37,6 @@ bool extension_hidden(const char* name) {
 void announce_mode() {
   const Settings& s = settings();
   POM_LOG_INFO("mode %s, %u pipelines", mode_name(s.mode), s.pipelines);
-  if (s.mode == Mode::pomegranate) {
-    log_once(LogLevel::warn, "mode-pomegranate",
-             "POMEGRANATE_MODE=pomegranate: the Pomegranate pipeline is not available in this build yet; "
-             "every render pass is captured and replayed to the driver (capture mode)");
-  }
   if (!s.stats_path.empty()) {
     log_once(LogLevel::warn, "stats", "POMEGRANATE_STATS=%s: statistics are not collected by this build yet",
              s.stats_path.c_str());

@@ -17,8 +17,13 @@
 #include "capture/command_recorder.h"
 #include "capture/submit_tracker.h"
 #include "dispatch/dispatch_tables.h"
+#include "tracking/object_tracker.h"
 
 namespace pom {
+
+namespace expansion {
+class PomegranateDevice;
+}
 
 using DispatchKey = void*;
 
@@ -68,6 +73,15 @@ struct DeviceState {
   // Pipeline layouts given a COMPUTE push-constant range (pomegranate mode).
   std::shared_mutex layout_mutex;
   std::unordered_set<VkPipelineLayout> compute_push_layouts;
+
+  // The application's objects the Pomegranate executor needs to know (pomegranate mode).
+  ObjectTracker objects;
+
+  // The Pomegranate machine of this device, made at the first render pass the layer
+  // renders (expansion/submit_expansion.h); shared_ptr so this header needs no definition.
+  std::mutex pomegranate_mutex;
+  std::shared_ptr<expansion::PomegranateDevice> pomegranate;
+  bool pomegranate_failed = false;  // creation failed once: render passes go to the driver
 
   SubmitTracker submits;
 };

@@ -2,12 +2,23 @@
 // list into a fresh command buffer of the layer, and the batch is submitted with the
 // application's semaphores, pNext chain and fence unchanged, one layer buffer in place of
 // each application buffer.
+//
+// In pomegranate mode a batch whose command buffers hold a render pass the layer renders
+// itself is expanded instead (expansion/submit_expansion.h): its waits are submitted
+// alone, its command buffers run segment by segment synchronously, and its signals (and
+// the fence, for the last batch) are submitted alone after them. Batches with a pNext
+// chain (timeline values, device groups, ...) are never expanded: their structures would
+// have to be split.
+#include <functional>
 #include <mutex>
 #include <vector>
 
 #include "capture/replay.h"
 #include "common/log.h"
+#include "common/settings.h"
 #include "entry_points.h"
+#include "expansion/pomegranate_device.h"
+#include "expansion/submit_expansion.h"
 #include "layer_state.h"
 
 namespace pom {
@@ -31,14 +42,24 @@ VkResult queue_context(VkQueue queue, QueueContext* out) {
   return VK_SUCCESS;
 }
 
-// Replays `app_cb` into a new layer command buffer. Caller holds the tracker's mutex.
-VkResult record_replay(const QueueContext& q, VkCommandBuffer app_cb, VkCommandBuffer* out) {
+CommandBufferState* executable_primary(VkCommandBuffer app_cb) {
   CommandBufferState* s = find_command_buffer(app_cb);
   if (!s || s->state != RecordingState::executable || s->level != VK_COMMAND_BUFFER_LEVEL_PRIMARY) {
     POM_LOG_ERROR("vkQueueSubmit: command buffer %p is not an executable primary command buffer",
                   static_cast<void*>(app_cb));
-    return VK_ERROR_UNKNOWN;
+    return nullptr;
   }
+  return s;
+}
+
+void mark_submitted(CommandBufferState* s) {
+  if (s->usage & VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT) s->state = RecordingState::invalid;
+}
+
+// Replays `app_cb` into a new layer command buffer. Caller holds the tracker's mutex.
+VkResult record_replay(const QueueContext& q, VkCommandBuffer app_cb, VkCommandBuffer* out) {
+  CommandBufferState* s = executable_primary(app_cb);
+  if (!s) return VK_ERROR_UNKNOWN;
   VkResult r = q.device->submits.begin_command_buffer(q.family, out);
   if (r != VK_SUCCESS) return r;
   ReplayContext ctx(*q.device, *out);
@@ -49,33 +70,40 @@ VkResult record_replay(const QueueContext& q, VkCommandBuffer app_cb, VkCommandB
     q.device->submits.release(q.family, {*out});
     return r;
   }
-  if (s->usage & VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT) s->state = RecordingState::invalid;
+  mark_submitted(s);
   POM_LOG_DEBUG("replayed %zu commands of command buffer %p", s->recorder.count(), static_cast<void*>(app_cb));
   return VK_SUCCESS;
 }
 
-// Replays every command buffer of every batch; `get` and `set` read and replace the
-// application's handle at (batch, index) of the submit's own structures.
-template <typename CountFn, typename GetFn, typename SubmitFn>
-VkResult submit_replayed(VkQueue queue, uint32_t batch_count, CountFn count, GetFn get, SubmitFn submit) {
-  QueueContext q;
-  VkResult r = queue_context(queue, &q);
-  if (r != VK_SUCCESS) return r;
-  std::lock_guard<std::mutex> lock(q.device->submits.mutex());
-  q.device->submits.recycle();
-  std::vector<std::vector<VkCommandBuffer>> replayed(batch_count);
+// One vkQueueSubmit / vkQueueSubmit2 call, taken apart the same way for both.
+struct SubmitOps {
+  uint32_t batch_count = 0;
+  std::function<uint32_t(uint32_t)> count;                      // command buffers of batch b
+  std::function<VkCommandBuffer(uint32_t, uint32_t)> get;       // the app's handle (b, i)
+  std::function<bool(uint32_t)> has_pnext;
+  // Submits batches [first, last) with the layer's command buffers replayed[b].
+  std::function<VkResult(uint32_t, uint32_t, const std::vector<std::vector<VkCommandBuffer>>&, VkFence)> submit;
+  std::function<VkResult(uint32_t)> submit_waits;             // batch b's waits alone (none: no-op)
+  std::function<VkResult(uint32_t, VkFence)> submit_signals;  // batch b's signals alone, with `fence`
+};
+
+// Replays and submits batches [first, last) as the driver's own (one driver call).
+VkResult submit_replayed_batches(VkQueue queue, const QueueContext& q, const SubmitOps& ops, uint32_t first,
+                                 uint32_t last, VkFence fence) {
+  VkResult r = VK_SUCCESS;
+  std::vector<std::vector<VkCommandBuffer>> replayed(ops.batch_count);
   std::vector<VkCommandBuffer> all;
-  for (uint32_t b = 0; b < batch_count && r == VK_SUCCESS; ++b) {
-    for (uint32_t i = 0; i < count(b) && r == VK_SUCCESS; ++i) {
+  for (uint32_t b = first; b < last && r == VK_SUCCESS; ++b) {
+    for (uint32_t i = 0; i < ops.count(b) && r == VK_SUCCESS; ++i) {
       VkCommandBuffer cb = VK_NULL_HANDLE;
-      r = record_replay(q, get(b, i), &cb);
+      r = record_replay(q, ops.get(b, i), &cb);
       if (r == VK_SUCCESS) {
         replayed[b].push_back(cb);
         all.push_back(cb);
       }
     }
   }
-  if (r == VK_SUCCESS) r = submit(replayed);
+  if (r == VK_SUCCESS) r = ops.submit(first, last, replayed, fence);
   if (r != VK_SUCCESS) {
     q.device->submits.release(q.family, all);
     return r;
@@ -83,35 +111,146 @@ VkResult submit_replayed(VkQueue queue, uint32_t batch_count, CountFn count, Get
   return q.device->submits.track(queue, q.family, std::move(all));
 }
 
+// Runs batch b's command buffers segment by segment (their plans made already).
+VkResult run_expanded_batch(VkQueue queue, const QueueContext& q, expansion::PomegranateDevice& pd,
+                            const SubmitOps& ops, uint32_t b,
+                            const std::vector<expansion::SegmentedCommandBuffer>& cbs, VkFence fence) {
+  VkResult r = ops.submit_waits(b);
+  if (r != VK_SUCCESS) return r;
+  // Nothing of the batch may start before its waits are over: wait for the queue here.
+  gpu::CommandRunner& runner = pd.runner();
+  pd.context().queue = queue;
+  r = runner.begin();
+  if (r == VK_SUCCESS) r = runner.submit_and_wait();
+  for (size_t i = 0; i < cbs.size() && r == VK_SUCCESS; ++i) {
+    r = expansion::execute_segments(*q.device, pd, queue, cbs[i]);
+    mark_submitted(const_cast<CommandBufferState*>(cbs[i].state));
+  }
+  if (r != VK_SUCCESS) return r;
+  return ops.submit_signals(b, fence);
+}
+
+VkResult submit(VkQueue queue, const SubmitOps& ops, VkFence fence) {
+  QueueContext q;
+  VkResult r = queue_context(queue, &q);
+  if (r != VK_SUCCESS) return r;
+  std::lock_guard<std::mutex> lock(q.device->submits.mutex());
+  q.device->submits.recycle();
+
+  expansion::PomegranateDevice* pd =
+      settings().mode == Mode::pomegranate ? expansion::pomegranate_device(*q.device) : nullptr;
+  if (!pd) return submit_replayed_batches(queue, q, ops, 0, ops.batch_count, fence);
+
+  std::lock_guard<std::mutex> machine_lock(pd->mutex());
+  std::vector<std::vector<expansion::SegmentedCommandBuffer>> segmented(ops.batch_count);
+  std::vector<bool> expand(ops.batch_count, false);
+  bool any = false;
+  for (uint32_t b = 0; b < ops.batch_count; ++b) {
+    for (uint32_t i = 0; i < ops.count(b); ++i) {
+      CommandBufferState* s = executable_primary(ops.get(b, i));
+      if (!s) return VK_ERROR_UNKNOWN;
+      segmented[b].emplace_back();
+      expansion::segment_command_buffer(*q.device, *pd, *s, &segmented[b].back());
+      expand[b] = expand[b] || segmented[b].back().has_layer_passes;
+    }
+    if (expand[b] && ops.has_pnext(b)) {
+      log_once(LogLevel::warn, "submit-pnext",
+               "a submit batch with a pNext chain: its render passes go to the driver");
+      expand[b] = false;
+    }
+    any = any || expand[b];
+  }
+  if (!any) return submit_replayed_batches(queue, q, ops, 0, ops.batch_count, fence);
+
+  // Runs of non-expanded batches keep one driver call each; expanded batches run alone.
+  for (uint32_t b = 0; b < ops.batch_count && r == VK_SUCCESS;) {
+    const bool last = b + 1 == ops.batch_count;
+    if (expand[b]) {
+      r = run_expanded_batch(queue, q, *pd, ops, b, segmented[b], last ? fence : VK_NULL_HANDLE);
+      ++b;
+      continue;
+    }
+    uint32_t end = b;
+    while (end < ops.batch_count && !expand[end]) ++end;
+    r = submit_replayed_batches(queue, q, ops, b, end, end == ops.batch_count ? fence : VK_NULL_HANDLE);
+    b = end;
+  }
+  return r;
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const VkSubmitInfo* submits, VkFence fence) {
-  return submit_replayed(
-      queue, count, [&](uint32_t b) { return submits[b].commandBufferCount; },
-      [&](uint32_t b, uint32_t i) { return submits[b].pCommandBuffers[i]; },
-      [&](const std::vector<std::vector<VkCommandBuffer>>& replayed) {
-        std::vector<VkSubmitInfo> infos(submits, submits + count);
-        for (uint32_t b = 0; b < count; ++b) infos[b].pCommandBuffers = replayed[b].data();
-        DeviceState* device = find_device(dispatch_key(queue));
-        return device->dispatch.QueueSubmit(queue, count, infos.data(), fence);
-      });
+  DeviceState* device = find_device(dispatch_key(queue));
+  if (!device) return VK_ERROR_DEVICE_LOST;
+  SubmitOps ops;
+  ops.batch_count = count;
+  ops.count = [&](uint32_t b) { return submits[b].commandBufferCount; };
+  ops.get = [&](uint32_t b, uint32_t i) { return submits[b].pCommandBuffers[i]; };
+  ops.has_pnext = [&](uint32_t b) { return submits[b].pNext != nullptr; };
+  ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
+                   VkFence f) {
+    std::vector<VkSubmitInfo> infos(submits + first, submits + last);
+    for (uint32_t b = first; b < last; ++b) {
+      infos[b - first].pCommandBuffers = replayed[b].data();
+      infos[b - first].commandBufferCount = static_cast<uint32_t>(replayed[b].size());
+    }
+    return device->dispatch.QueueSubmit(queue, static_cast<uint32_t>(infos.size()), infos.data(), f);
+  };
+  ops.submit_waits = [&](uint32_t b) {
+    if (submits[b].waitSemaphoreCount == 0) return VK_SUCCESS;
+    VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    info.waitSemaphoreCount = submits[b].waitSemaphoreCount;
+    info.pWaitSemaphores = submits[b].pWaitSemaphores;
+    info.pWaitDstStageMask = submits[b].pWaitDstStageMask;
+    return device->dispatch.QueueSubmit(queue, 1, &info, VK_NULL_HANDLE);
+  };
+  ops.submit_signals = [&](uint32_t b, VkFence f) {
+    if (submits[b].signalSemaphoreCount == 0)
+      return f ? device->dispatch.QueueSubmit(queue, 0, nullptr, f) : VK_SUCCESS;
+    VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    info.signalSemaphoreCount = submits[b].signalSemaphoreCount;
+    info.pSignalSemaphores = submits[b].pSignalSemaphores;
+    return device->dispatch.QueueSubmit(queue, 1, &info, f);
+  };
+  return submit(queue, ops, fence);
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit2(VkQueue queue, uint32_t count, const VkSubmitInfo2* submits,
                                             VkFence fence) {
-  return submit_replayed(
-      queue, count, [&](uint32_t b) { return submits[b].commandBufferInfoCount; },
-      [&](uint32_t b, uint32_t i) { return submits[b].pCommandBufferInfos[i].commandBuffer; },
-      [&](const std::vector<std::vector<VkCommandBuffer>>& replayed) {
-        std::vector<VkSubmitInfo2> infos(submits, submits + count);
-        std::vector<std::vector<VkCommandBufferSubmitInfo>> cb_infos(count);
-        for (uint32_t b = 0; b < count; ++b) {
-          cb_infos[b].assign(submits[b].pCommandBufferInfos,
-                             submits[b].pCommandBufferInfos + submits[b].commandBufferInfoCount);
-          for (uint32_t i = 0; i < cb_infos[b].size(); ++i) cb_infos[b][i].commandBuffer = replayed[b][i];
-          infos[b].pCommandBufferInfos = cb_infos[b].data();
-        }
-        DeviceState* device = find_device(dispatch_key(queue));
-        return device->dispatch.QueueSubmit2(queue, count, infos.data(), fence);
-      });
+  DeviceState* device = find_device(dispatch_key(queue));
+  if (!device) return VK_ERROR_DEVICE_LOST;
+  SubmitOps ops;
+  ops.batch_count = count;
+  ops.count = [&](uint32_t b) { return submits[b].commandBufferInfoCount; };
+  ops.get = [&](uint32_t b, uint32_t i) { return submits[b].pCommandBufferInfos[i].commandBuffer; };
+  ops.has_pnext = [&](uint32_t b) { return submits[b].pNext != nullptr; };
+  ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
+                   VkFence f) {
+    std::vector<VkSubmitInfo2> infos(submits + first, submits + last);
+    std::vector<std::vector<VkCommandBufferSubmitInfo>> cb_infos(last - first);
+    for (uint32_t b = first; b < last; ++b) {
+      std::vector<VkCommandBufferSubmitInfo>& c = cb_infos[b - first];
+      c.assign(submits[b].pCommandBufferInfos, submits[b].pCommandBufferInfos + submits[b].commandBufferInfoCount);
+      for (uint32_t i = 0; i < c.size(); ++i) c[i].commandBuffer = replayed[b][i];
+      infos[b - first].pCommandBufferInfos = c.data();
+    }
+    return device->dispatch.QueueSubmit2(queue, static_cast<uint32_t>(infos.size()), infos.data(), f);
+  };
+  ops.submit_waits = [&](uint32_t b) {
+    if (submits[b].waitSemaphoreInfoCount == 0) return VK_SUCCESS;
+    VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    info.waitSemaphoreInfoCount = submits[b].waitSemaphoreInfoCount;
+    info.pWaitSemaphoreInfos = submits[b].pWaitSemaphoreInfos;
+    return device->dispatch.QueueSubmit2(queue, 1, &info, VK_NULL_HANDLE);
+  };
+  ops.submit_signals = [&](uint32_t b, VkFence f) {
+    if (submits[b].signalSemaphoreInfoCount == 0)
+      return f ? device->dispatch.QueueSubmit2(queue, 0, nullptr, f) : VK_SUCCESS;
+    VkSubmitInfo2 info{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    info.signalSemaphoreInfoCount = submits[b].signalSemaphoreInfoCount;
+    info.pSignalSemaphoreInfos = submits[b].pSignalSemaphoreInfos;
+    return device->dispatch.QueueSubmit2(queue, 1, &info, f);
+  };
+  return submit(queue, ops, fence);
 }
 
 }  // namespace

@@ -35,15 +35,40 @@
   X(CreateDescriptorUpdateTemplate, CAPTURE) \
   X(DestroyDescriptorUpdateTemplate, CAPTURE) \
   X(CreateDescriptorSetLayout, POMEGRANATE)  \
+  X(DestroyDescriptorSetLayout, POMEGRANATE) \
   X(CreatePipelineLayout, POMEGRANATE)       \
-  X(DestroyPipelineLayout, POMEGRANATE)
+  X(DestroyPipelineLayout, POMEGRANATE)      \
+  X(CreateShaderModule, POMEGRANATE)         \
+  X(DestroyShaderModule, POMEGRANATE)        \
+  X(CreateGraphicsPipelines, POMEGRANATE)    \
+  X(DestroyPipeline, POMEGRANATE)            \
+  X(CreateRenderPass, POMEGRANATE)           \
+  X(CreateRenderPass2, POMEGRANATE)          \
+  X(DestroyRenderPass, POMEGRANATE)          \
+  X(CreateFramebuffer, POMEGRANATE)          \
+  X(DestroyFramebuffer, POMEGRANATE)         \
+  X(CreateImage, POMEGRANATE)                \
+  X(DestroyImage, POMEGRANATE)               \
+  X(CreateImageView, POMEGRANATE)            \
+  X(DestroyImageView, POMEGRANATE)           \
+  X(CreateBuffer, POMEGRANATE)               \
+  X(DestroyBuffer, POMEGRANATE)              \
+  X(GetDeviceBufferMemoryRequirements, POMEGRANATE) \
+  X(GetDeviceImageMemoryRequirements, POMEGRANATE)  \
+  X(CreateSwapchainKHR, POMEGRANATE)         \
+  X(DestroySwapchainKHR, POMEGRANATE)        \
+  X(GetSwapchainImagesKHR, POMEGRANATE)
 
-// Extension names of the entry points above: X(Name, "vkAliasName").
+// Extension names of the entry points above: X(Name, "vkAliasName"). An alias is
+// intercepted in the modes its entry point is.
 #define POM_DEVICE_ENTRY_POINT_ALIASES(X)                              \
   X(TrimCommandPool, "vkTrimCommandPoolKHR")                           \
   X(QueueSubmit2, "vkQueueSubmit2KHR")                                 \
   X(CreateDescriptorUpdateTemplate, "vkCreateDescriptorUpdateTemplateKHR") \
-  X(DestroyDescriptorUpdateTemplate, "vkDestroyDescriptorUpdateTemplateKHR")
+  X(DestroyDescriptorUpdateTemplate, "vkDestroyDescriptorUpdateTemplateKHR") \
+  X(CreateRenderPass2, "vkCreateRenderPass2KHR")                      \
+  X(GetDeviceBufferMemoryRequirements, "vkGetDeviceBufferMemoryRequirementsKHR") \
+  X(GetDeviceImageMemoryRequirements, "vkGetDeviceImageMemoryRequirementsKHR")
 
 // Device functions the layer calls but does not intercept.
 #define POM_DEVICE_CALLED_FUNCTIONS(X) \
@@ -57,4 +82,7 @@
 // Instance functions the layer calls but does not intercept.
 #define POM_INSTANCE_CALLED_FUNCTIONS(X)  \
   X(GetPhysicalDeviceProperties)          \
-  X(GetPhysicalDeviceQueueFamilyProperties)
+  X(GetPhysicalDeviceMemoryProperties)    \
+  X(GetPhysicalDeviceQueueFamilyProperties) \
+  X(GetPhysicalDeviceImageFormatProperties) \
+  X(GetPhysicalDeviceSurfaceCapabilitiesKHR)

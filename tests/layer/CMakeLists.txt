@@ -47,3 +47,20 @@ grep -q 'pomegranate: info: mode' vulkaninfo.log && \
 else()
   message(WARNING "vulkaninfo not found (Debian package vulkan-tools): vulkaninfo/ListsTheLayer not registered")
 endif()
+
+# The render-pass planner and the object tracking of pomegranate mode, on command lists
+# and objects made through the layer's own code run in-process on top of the loader
+# (in_process_layer.h), with the validation layer below it.
+pomegranate_compile_shaders(pom_plan_test_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/plan.vert
+  shaders/plan.frag)
+add_executable(pom_render_pass_plan_tests
+  in_process_layer.cpp
+  plan_test_objects.cpp
+  render_pass_plan_test.cpp
+  usage_patch_test.cpp)
+add_dependencies(pom_render_pass_plan_tests pom_plan_test_shaders)
+target_include_directories(pom_render_pass_plan_tests PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/shaders")
+target_link_libraries(pom_render_pass_plan_tests PRIVATE pom_layer_core Vulkan::Vulkan GTest::gtest_main)
+pom_discover_tests(pom_render_pass_plan_tests PREFIX "pomegranate/" LABELS layer
+                   ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate)

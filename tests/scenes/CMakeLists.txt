@@ -14,6 +14,7 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
 
 add_executable(pom_scene_tests
   harness_self_test.cpp
+  layer_statistics.cpp
   scene_common.cpp
   scene_tests.cpp
   scenes_blending.cpp
@@ -24,7 +25,8 @@ add_executable(pom_scene_tests
   scenes_textures.cpp)
 add_dependencies(pom_scene_tests pom_scene_shaders)
 target_include_directories(pom_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")
-target_link_libraries(pom_scene_tests PRIVATE pom_harness GTest::gtest_main)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(pom_scene_tests PRIVATE pom_harness nlohmann_json::nlohmann_json GTest::gtest_main)
 # The layered runs load the layer from the build tree: build it (and its manifest) first.
 add_dependencies(pom_scene_tests VkLayer_pomegranate)
 

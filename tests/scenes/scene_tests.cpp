@@ -3,10 +3,16 @@
 //                                        (exact-match fraction 1.0, no depth/stencil differences);
 //   Scenes/Validation.NoErrors/<scene>   the scene through the layer with VK_LAYER_KHRONOS_validation
 //                                        below it, and natively with validation, reports no errors.
+// In pomegranate mode Capture.Identical also reads the layer's statistics: a scene must be
+// rendered by the Pomegranate machine, or fall back to the driver for exactly the reason
+// kExpectedFallbacks names, and the machine's counters must be consistent.
 #include "check.h"
+#include "layer_statistics.h"
 #include "scene_common.h"
 
 #include <gtest/gtest.h>
+
+#include <map>
 
 namespace pom::scenes {
 
@@ -30,6 +36,46 @@ const harness::Scene& scene_named(const std::string& name) {
 }
 
 namespace {
+
+// Scenes whose render passes the layer cannot render yet, with (part of) the reason it
+// must log. Every other scene must be rendered by the Pomegranate machine.
+const std::map<std::string, std::string> kExpectedFallbacks = {
+    {"indexed_strip_restart", "primitive restart"},
+    {"indirect_draw", "vkCmdDrawIndirect inside the render pass"},
+    {"stencil", "stencil attachment format"},
+    {"clear_attachments", "vkCmdClearAttachments inside the render pass"},
+    {"alpha_blending", "blending other than"},
+    {"multiple_render_targets", "2 colour attachments"},
+    {"push_descriptor", "vkCmdPushDescriptorSetKHR inside the render pass"},
+    {"push_constants", "blending other than"},
+    {"secondary_command_buffers", "secondary command buffers"},
+    {"rerecorded_command_buffer", "blending other than"},
+    {"submit_batches", "blending other than"},
+    {"extended_dynamic_state", "vkCmdBindVertexBuffers2 inside the render pass"},
+    {"synchronization2", "blending other than"},
+};
+
+class LayerStatisticsEnvironment : public testing::Environment {
+ public:
+  void SetUp() override { route_layer_statistics(); }
+};
+testing::Environment* const kLayerStatistics = testing::AddGlobalTestEnvironment(new LayerStatisticsEnvironment);
+
+void expect_rendering_path(const std::string& scene) {
+  const LayerRunSummary stats = read_layer_statistics();
+  ASSERT_TRUE(stats.read) << stats.error;
+  for (const std::string& failure : stats.invariant_failures) ADD_FAILURE() << failure;
+  auto expected = kExpectedFallbacks.find(scene);
+  if (expected == kExpectedFallbacks.end()) {
+    EXPECT_GE(stats.layer_passes, 1u) << "no render pass was rendered by the layer";
+    for (const std::string& reason : stats.fallback_reasons) ADD_FAILURE() << "fell back to the driver: " << reason;
+    return;
+  }
+  bool found = false;
+  for (const std::string& reason : stats.fallback_reasons) found = found || reason.find(expected->second) != std::string::npos;
+  EXPECT_TRUE(found) << "expected a fallback for '" << expected->second << "'; " << stats.driver_passes
+                     << " passes fell back, " << stats.layer_passes << " were rendered by the layer";
+}
 
 std::vector<std::string> scene_names() {
   std::vector<std::string> names;
@@ -61,6 +107,7 @@ TEST_P(Capture, Identical) {
     EXPECT_EQ(comparison.depth_stencil->stencil_differences, 0u) << comparison.depth_stencil->describe();
   }
   EXPECT_TRUE(comparison.identical()) << comparison.report();
+  if (pomegranate_mode_run()) expect_rendering_path(scene.name);
 }
 
 TEST_P(Validation, NoErrors) {

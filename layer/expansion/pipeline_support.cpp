@@ -1,0 +1,90 @@
+// pipeline_unsupported_reason (render_pass_plan.h): which tracked graphics pipelines the
+// first executor can render. Each check names the one thing the executor does not do
+// yet, so the log line tells what to implement next.
+#include <string>
+
+#include "expansion/render_pass_plan.h"
+
+namespace pom {
+namespace {
+
+std::string number(uint64_t v) { return std::to_string(v); }
+
+std::string stages_reason(const GraphicsPipelineState& p) {
+  if (p.has_tessellation) return "tessellation shaders";
+  if (p.has_geometry) return "a geometry shader";
+  if (p.has_mesh) return "task or mesh shaders";
+  for (const ShaderStageState& s : p.stages) {
+    if (s.stage != VK_SHADER_STAGE_VERTEX_BIT && s.stage != VK_SHADER_STAGE_FRAGMENT_BIT)
+      return "shader stage " + number(s.stage);
+    if (!s.spirv || s.spirv->empty()) return "a shader stage without SPIR-V";
+  }
+  if (!p.stage(VK_SHADER_STAGE_VERTEX_BIT)) return "no vertex shader";
+  if (!p.stage(VK_SHADER_STAGE_FRAGMENT_BIT)) return "no fragment shader";
+  return "";
+}
+
+std::string fixed_function_reason(const GraphicsPipelineState& p) {
+  for (VkDynamicState d : p.dynamic_states) {
+    if (d != VK_DYNAMIC_STATE_VIEWPORT && d != VK_DYNAMIC_STATE_SCISSOR) return "dynamic state " + number(d);
+  }
+  for (const VkVertexInputBindingDivisorDescriptionEXT& d : p.vertex_input.divisors)
+    if (d.divisor != 1) return "a vertex attribute divisor";
+  switch (p.input_assembly.topology) {
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST:
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP:
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN: break;
+    default: return "primitive topology " + number(p.input_assembly.topology) + " (only triangles)";
+  }
+  if (p.input_assembly.primitive_restart) return "primitive restart";
+  const RasterizationState& r = p.rasterization;
+  if (r.rasterizer_discard) return "rasterizer discard";
+  if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
+  if (r.depth_bias) return "depth bias";
+  if (r.depth_clamp) return "depth clamp";
+  if (r.has_extensions) return "a rasterization state extension";
+  if (p.viewport.viewport_count != 1 || p.viewport.scissor_count != 1) return "more than one viewport or scissor";
+  const MultisampleState& m = p.multisample;
+  if (m.samples != VK_SAMPLE_COUNT_1_BIT) return "multisampling";
+  if (m.sample_shading || m.alpha_to_coverage || m.alpha_to_one) return "sample shading or alpha to coverage/one";
+  if (!m.sample_mask.empty() && (m.sample_mask[0] & 1u) == 0) return "a sample mask without sample 0";
+  return "";
+}
+
+std::string blend_reason(const ColorBlendState& b) {
+  if (!b.present || b.attachments.size() != 1) return "no colour blend state for one attachment";
+  if (b.logic_op_enable) return "a logic op";
+  if (b.has_extensions) return "a colour blend state extension (advanced blend, colour write enable)";
+  const VkPipelineColorBlendAttachmentState& a = b.attachments[0];
+  constexpr VkColorComponentFlags kRgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
+                                          VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
+  if (a.colorWriteMask != kRgba) return "a colour write mask other than RGBA";
+  if (!a.blendEnable) return "";
+  const bool alpha_blend = a.srcColorBlendFactor == VK_BLEND_FACTOR_SRC_ALPHA &&
+                           a.dstColorBlendFactor == VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA &&
+                           a.colorBlendOp == VK_BLEND_OP_ADD && a.srcAlphaBlendFactor == VK_BLEND_FACTOR_SRC_ALPHA &&
+                           a.dstAlphaBlendFactor == VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA &&
+                           a.alphaBlendOp == VK_BLEND_OP_ADD;
+  return alpha_blend ? "" : "blending other than SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD";
+}
+
+std::string depth_stencil_reason(const DepthStencilState& d) {
+  if (!d.present) return "";
+  if (d.info.stencilTestEnable) return "the stencil test";
+  if (d.info.depthBoundsTestEnable) return "the depth bounds test";
+  if (d.info.flags != 0) return "depth/stencil state flags (rasterization order attachment access)";
+  return "";
+}
+
+}  // namespace
+
+std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
+  if (!p.unsupported_reason.empty()) return p.unsupported_reason;
+  std::string reason = stages_reason(p);
+  if (reason.empty()) reason = fixed_function_reason(p);
+  if (reason.empty()) reason = blend_reason(p.color_blend);
+  if (reason.empty()) reason = depth_stencil_reason(p.depth_stencil);
+  return reason;
+}
+
+}  // namespace pom

@@ -1,0 +1,184 @@
+// The per-device Pomegranate machine of the layer (pomegranate_device.h).
+#include "expansion/pomegranate_device.h"
+
+#include <algorithm>
+
+#include "common/log.h"
+#include "common/settings.h"
+#include "layer_state.h"
+
+namespace pom::expansion {
+namespace {
+
+// Render-pass sizes whose fragment machines are kept (a frame rarely has more).
+constexpr size_t kMaxCachedMachines = 4;
+
+uint32_t interpolation_mode(shader::Interpolation mode) {
+  switch (mode) {
+    case shader::Interpolation::flat: return records::kInterpFlat;
+    case shader::Interpolation::noperspective: return records::kInterpNoPerspective;
+    default: return records::kInterpSmooth;
+  }
+}
+
+struct Specialization {
+  VkSpecializationInfo info{};
+  const VkSpecializationInfo* get(const ShaderStageState& stage) {
+    if (stage.specialization_entries.empty()) return nullptr;
+    info.mapEntryCount = static_cast<uint32_t>(stage.specialization_entries.size());
+    info.pMapEntries = stage.specialization_entries.data();
+    info.dataSize = stage.specialization_data.size();
+    info.pData = stage.specialization_data.data();
+    return &info;
+  }
+};
+
+shader::ShaderSource source_of(const ShaderStageState& stage, Specialization* spec) {
+  shader::ShaderSource s;
+  s.code = stage.spirv->data();
+  s.size_bytes = stage.spirv->size() * 4;
+  s.entry_point = stage.entry_point;
+  s.specialization = spec->get(stage);
+  return s;
+}
+
+// The fragment wrapper's own set (shader/fragment_wrapper.h: params, quads, primitives,
+// output), defined exactly as FragmentMachine defines it.
+VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescriptorSetLayout* out) {
+  VkDescriptorSetLayoutBinding bindings[4];
+  for (uint32_t b = 0; b < 4; ++b) bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.bindingCount = 4;
+  info.pBindings = bindings;
+  return ctx.vk.CreateDescriptorSetLayout(ctx.device, &info, nullptr, out);
+}
+
+}  // namespace
+
+PomegranateDevice::~PomegranateDevice() {
+  const std::string& path = settings().stats_path;
+  if (!path.empty()) {
+    std::string error;
+    if (statistics_.write(path, &error))
+      POM_LOG_INFO("statistics of %zu render passes written to %s", statistics_.passes().size(), path.c_str());
+    else
+      POM_LOG_ERROR("POMEGRANATE_STATS: %s", error.c_str());
+  }
+  machines_.clear();
+  for (auto& entry : pipelines_) {
+    entry.second->vertex.reset();
+    destroy_compute_stage(ctx_, &entry.second->fragment);
+  }
+  pipelines_.clear();
+  if (fragment_layer_set_layout_) ctx_.vk.DestroyDescriptorSetLayout(ctx_.device, fragment_layer_set_layout_, nullptr);
+  runner_.destroy();
+}
+
+VkResult PomegranateDevice::init(DeviceState& device) {
+  device_ = &device;
+  statistics_ = stats::RenderStatistics(settings().pipelines);
+  ctx_.device = device.handle;
+  const char* missing = nullptr;
+  if (!ctx_.vk.load(device.dispatch.GetDeviceProcAddr, device.handle, &missing)) {
+    POM_LOG_ERROR("the next layer has no %s; render passes go to the driver", missing);
+    return VK_ERROR_INITIALIZATION_FAILED;
+  }
+  device.instance->dispatch.GetPhysicalDeviceMemoryProperties(device.physical_device, &ctx_.memory);
+  PFN_vkSetDeviceLoaderData set_loader_data = device.set_loader_data;
+  VkDevice handle = device.handle;
+  ctx_.init_command_buffer = [set_loader_data, handle](VkCommandBuffer cb) {
+    return set_loader_data ? set_loader_data(handle, cb) : VK_SUCCESS;
+  };
+  VkResult r = create_fragment_layer_set_layout(ctx_, &fragment_layer_set_layout_);
+  if (r != VK_SUCCESS) return r;
+  return runner_.create(ctx_);
+}
+
+VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,
+                                        machine::FragmentMachine** out) {
+  const auto key = std::make_tuple(width, height, max_primitive_words);
+  auto it = machines_.find(key);
+  if (it != machines_.end()) {
+    *out = it->second.get();
+    return VK_SUCCESS;
+  }
+  if (machines_.size() >= kMaxCachedMachines) machines_.erase(machines_.begin());
+  const Settings& s = settings();
+  machine::FragmentMachineConfig config;
+  config.pipelines = s.pipelines;
+  config.width = width;
+  config.height = height;
+  config.primitive_fifo = s.fifo_primitive;
+  config.raster_fifo = s.fifo_texture;
+  config.fragment_fifo = s.fifo_fragment;
+  config.max_primitive_words = max_primitive_words;
+  auto m = std::make_unique<machine::FragmentMachine>();
+  VkResult r = m->create(ctx_, config);
+  if (r != VK_SUCCESS) return r;
+  *out = m.get();
+  machines_[key] = std::move(m);
+  return VK_SUCCESS;
+}
+
+const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline) {
+  auto it = pipelines_.find(pipeline.get());
+  if (it != pipelines_.end()) return *it->second;
+  auto t = std::make_unique<TranslatedPipeline>();
+  t->pipeline = pipeline;
+  t->unsupported_reason = build(*pipeline, fragment_layer_set_layout_, t.get());
+  if (!t->unsupported_reason.empty()) {
+    t->vertex.reset();
+    destroy_compute_stage(ctx_, &t->fragment);
+  }
+  return *(pipelines_[pipeline.get()] = std::move(t));
+}
+
+std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, VkDescriptorSetLayout layer_set_layout,
+                                     TranslatedPipeline* out) {
+  const ShaderStageState* vs = pipeline.stage(VK_SHADER_STAGE_VERTEX_BIT);
+  const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
+  if (!vs || !fs || !vs->spirv || !fs->spirv) return "the pipeline lacks a vertex or fragment shader";
+  if (!pipeline.layout_state) return "the pipeline layout is unknown to the layer";
+  if (!pipeline.vertex_input.divisors.empty()) return "vertex attribute divisors";
+  const std::vector<VkDescriptorSetLayout>& set_layouts = pipeline.layout_state->set_layouts;
+  for (VkDescriptorSetLayout l : set_layouts)
+    if (!l) return "a pipeline layout with an empty set";
+  uint32_t push_bytes = 0;
+  for (const VkPushConstantRange& r : pipeline.layout_state->push_constant_ranges)
+    push_bytes = std::max(push_bytes, r.offset + r.size);
+  const uint32_t layer_set = static_cast<uint32_t>(set_layouts.size());
+
+  Specialization vs_spec, fs_spec;
+  shader::FragmentRequest freq;
+  freq.source = source_of(*fs, &fs_spec);
+  freq.options.layer_set = layer_set;
+  shader::TranslationResult fragment = translator_.translate_fragment(freq);
+  if (!fragment.ok) return "fragment shader: " + fragment.message;
+  const shader::FragmentOutputLayout& fl = fragment.fragment_layout;
+  if (fl.color_locations < 1 || fl.color_kind[0] != shader::ScalarKind::f32)
+    return "the fragment shader writes no float colour at location 0";
+  if (fl.writes_sample_mask) return "the fragment shader writes gl_SampleMask";
+
+  shader::VertexRequest vreq;
+  vreq.source = source_of(*vs, &vs_spec);
+  vreq.input.bindings = pipeline.vertex_input.bindings;
+  vreq.input.attributes = pipeline.vertex_input.attributes;
+  vreq.layer_set = layer_set;
+  shader::TranslationResult vertex = translator_.translate_vertex(vreq);
+  if (!vertex.ok) return "vertex shader: " + vertex.message;
+
+  out->vertex_layout = vertex.vertex_layout;
+  for (uint32_t s = 0; s < out->vertex_layout.varying_count && s < fl.input_slots && s < records::kMaxVaryingSlots; ++s)
+    out->vertex_layout.interpolation[s] = interpolation_mode(fl.interpolation[s]);
+  out->fragment_layout = fl;
+  out->max_primitive_words = records::pom_prim_packet_words(records::kPrimKindTriangle, out->vertex_layout.varying_count);
+
+  out->vertex = std::make_unique<VertexStage>();
+  VkResult r = out->vertex->create(ctx_, vertex.spirv, set_layouts, push_bytes, vreq.input, out->vertex_layout);
+  if (r != VK_SUCCESS) return "creating the vertex compute stage failed (" + std::to_string(r) + ")";
+  r = create_compute_stage(ctx_, set_layouts, push_bytes, layer_set_layout, fragment.spirv, &out->fragment);
+  if (r != VK_SUCCESS) return "creating the fragment compute stage failed (" + std::to_string(r) + ")";
+  return {};
+}
+
+}  // namespace pom::expansion

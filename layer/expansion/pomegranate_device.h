@@ -1,0 +1,78 @@
+// The Pomegranate machine of one device, as the layer's executor uses it: the runtime's
+// device context (the next layer's functions), the shader translator, the application's
+// graphics pipelines translated into compute stages (cached per pipeline), and fragment
+// machines cached per render-pass size. Created on the first render pass the layer
+// renders itself; all use is serialised by mutex() (one expansion at a time per device).
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+
+#include "expansion/compute_stage.h"
+#include "expansion/vertex_shading.h"
+#include "machine/fragment_machine.h"
+#include "shader/translator.h"
+#include "stats/render_statistics.h"
+#include "tracking/tracked_objects.h"
+#include "vulkan/device_context.h"
+
+namespace pom {
+struct DeviceState;
+}
+
+namespace pom::expansion {
+
+// One app pipeline as compute stages, or why it cannot be.
+struct TranslatedPipeline {
+  std::string unsupported_reason;  // empty: usable
+  std::shared_ptr<const GraphicsPipelineState> pipeline;  // keeps the cache key's address alive
+  std::unique_ptr<VertexStage> vertex;
+  ComputeStage fragment;
+  shader::FragmentOutputLayout fragment_layout;
+  records::VertexLayout vertex_layout;  // with the fragment shader's interpolation per slot
+  uint32_t max_primitive_words = 0;     // largest packet this pipeline's draws produce
+};
+
+class PomegranateDevice {
+ public:
+  ~PomegranateDevice();
+  VkResult init(DeviceState& device);
+
+  std::mutex& mutex() { return mutex_; }
+  // Written to POMEGRANATE_STATS when the device is destroyed.
+  stats::RenderStatistics& statistics() { return statistics_; }
+  gpu::DeviceContext& context() { return ctx_; }
+  gpu::CommandRunner& runner() { return runner_; }
+
+  // The fragment machine for a render-pass size (created on first use).
+  VkResult machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,
+                       machine::FragmentMachine** out);
+
+  // The pipeline's compute stages (failures are cached too). The fragment stage's layer
+  // set layout is defined exactly as every fragment machine's, so the machines' sets can
+  // be bound with it (Vulkan: identically defined set layouts are compatible).
+  const TranslatedPipeline& translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline);
+
+ private:
+  std::string build(const GraphicsPipelineState& pipeline, VkDescriptorSetLayout layer_set_layout,
+                    TranslatedPipeline* out);
+
+  DeviceState* device_ = nullptr;
+  std::mutex mutex_;
+  gpu::DeviceContext ctx_;
+  gpu::CommandRunner runner_;
+  VkDescriptorSetLayout fragment_layer_set_layout_ = VK_NULL_HANDLE;
+  shader::ShaderTranslator translator_;
+  stats::RenderStatistics statistics_;
+  std::unordered_map<const GraphicsPipelineState*, std::unique_ptr<TranslatedPipeline>> pipelines_;
+  std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::unique_ptr<machine::FragmentMachine>> machines_;
+};
+
+}  // namespace pom::expansion

@@ -1,0 +1,340 @@
+// Rendering of one planned render pass on the Pomegranate machine (render_pass_executor.h).
+#include "expansion/render_pass_executor.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "capture/replay.h"
+#include "common/log.h"
+#include "common/settings.h"
+#include "distribution/distributor.h"
+#include "distribution/pomegranate_policy.h"
+#include "expansion/pomegranate_device.h"
+#include "geometry/geometry_stage.h"
+#include "layer_state.h"
+
+namespace pom::expansion {
+namespace {
+
+using geometry::CullMode;
+using geometry::Topology;
+
+Topology topology_of(VkPrimitiveTopology t) {
+  switch (t) {
+    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: return Topology::point_list;
+    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST: return Topology::line_list;
+    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP: return Topology::line_strip;
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP: return Topology::triangle_strip;
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN: return Topology::triangle_fan;
+    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY: return Topology::line_list_with_adjacency;
+    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP_WITH_ADJACENCY: return Topology::line_strip_with_adjacency;
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY: return Topology::triangle_list_with_adjacency;
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY: return Topology::triangle_strip_with_adjacency;
+    case VK_PRIMITIVE_TOPOLOGY_PATCH_LIST: return Topology::patch_list;
+    default: return Topology::triangle_list;
+  }
+}
+
+CullMode cull_mode_of(VkCullModeFlags mode) {
+  switch (mode) {
+    case VK_CULL_MODE_FRONT_BIT: return CullMode::front;
+    case VK_CULL_MODE_BACK_BIT: return CullMode::back;
+    case VK_CULL_MODE_FRONT_AND_BACK: return CullMode::front_and_back;
+    default: return CullMode::none;
+  }
+}
+
+geometry::IndexType index_type_of(VkIndexType type) {
+  switch (type) {
+    case VK_INDEX_TYPE_UINT32: return geometry::IndexType::uint32;
+    case VK_INDEX_TYPE_UINT8_EXT: return geometry::IndexType::uint8;
+    default: return geometry::IndexType::uint16;
+  }
+}
+
+geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
+  const GraphicsPipelineState& p = *draw.pipeline;
+  geometry::RasterState s;
+  s.cull_mode = cull_mode_of(p.rasterization.cull_mode);
+  s.front_face = p.rasterization.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
+                                                                       : geometry::FrontFace::counter_clockwise;
+  s.depth_clip_enable = !p.rasterization.depth_clamp;
+  s.depth_format = plan.depth_attachment ? geometry::DepthFormat::float32 : geometry::DepthFormat::none;
+  s.line_width = p.rasterization.line_width;
+  s.viewport = {draw.viewport.x,     draw.viewport.y,        draw.viewport.width,
+                draw.viewport.height, draw.viewport.minDepth, draw.viewport.maxDepth};
+  s.scissor_x = draw.scissor.offset.x;
+  s.scissor_y = draw.scissor.offset.y;
+  s.scissor_width = draw.scissor.extent.width;
+  s.scissor_height = draw.scissor.extent.height;
+  // lavapipe renders into the render area's far corner (its framebuffer state).
+  s.framebuffer_width = std::min<uint32_t>(plan.framebuffer_width,
+                                           uint32_t(plan.render_area.offset.x) + plan.render_area.extent.width);
+  s.framebuffer_height = std::min<uint32_t>(plan.framebuffer_height,
+                                            uint32_t(plan.render_area.offset.y) + plan.render_area.extent.height);
+  return s;
+}
+
+machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const GraphicsPipelineState& p) {
+  machine::FragmentState f;
+  const VkPipelineDepthStencilStateCreateInfo& ds = p.depth_stencil.info;
+  if (plan.depth_attachment && p.depth_stencil.present && ds.depthTestEnable) {
+    f.depth_flags = records::kDepthFlagTest | (ds.depthWriteEnable ? records::kDepthFlagWrite : 0u) |
+                    (uint32_t(ds.depthCompareOp) << records::kDepthCompareShift);
+  }
+  if (!p.color_blend.attachments.empty() && p.color_blend.attachments[0].blendEnable)
+    f.blend = records::kBlendSrcAlphaOver;
+  f.swap_red_blue = plan.color_attachments[0].format == VK_FORMAT_B8G8R8A8_UNORM;
+  return f;
+}
+
+AppResources app_resources_of(const PlannedDraw& draw) {
+  AppResources app;
+  for (uint32_t s = 0; s < draw.descriptor_sets.size(); ++s)
+    if (draw.descriptor_sets[s].set) app.sets.push_back({s, draw.descriptor_sets[s].set, draw.descriptor_sets[s].dynamic_offsets});
+  app.push_constants = draw.push_constants.bytes;
+  return app;
+}
+
+VertexDraw vertex_draw_of(const PlannedDraw& draw, const AppResources& app) {
+  VertexDraw v;
+  v.app = app;
+  for (const BoundVertexBuffer& b : draw.vertex_buffers) v.vertex_buffers.push_back({b.buffer, b.offset});
+  v.indexed = draw.params.indexed;
+  v.index_buffer = draw.index_buffer.buffer;
+  v.index_offset = draw.index_buffer.offset;
+  v.index_type = draw.index_buffer.type;
+  v.count = draw.params.count;
+  v.instance_count = draw.params.instance_count;
+  v.first = draw.params.first;
+  v.vertex_offset = draw.params.vertex_offset;
+  v.first_instance = draw.params.first_instance;
+  v.primitive_restart = draw.pipeline->input_assembly.primitive_restart;
+  return v;
+}
+
+// The attachment region the machine's image buffers mirror: the framebuffer from (0, 0),
+// within the attachment's mip level.
+VkBufferImageCopy attachment_region(const RenderPassPlan& plan, const PlannedAttachment& a) {
+  VkBufferImageCopy region{};
+  region.bufferRowLength = plan.framebuffer_width;
+  region.bufferImageHeight = plan.framebuffer_height;
+  region.imageSubresource = {a.aspect, a.mip_level, a.base_array_layer, 1};
+  region.imageExtent = {std::min(plan.framebuffer_width, a.mip_extent.width),
+                        std::min(plan.framebuffer_height, a.mip_extent.height), 1};
+  return region;
+}
+
+// A full barrier with a layout change: these are a few barriers per pass, so precision
+// about stages buys nothing.
+void record_layout_change(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const PlannedAttachment& a,
+                          VkImageLayout from, VkImageLayout to) {
+  VkImageMemoryBarrier b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
+  b.srcAccessMask = VK_ACCESS_MEMORY_WRITE_BIT;
+  b.dstAccessMask = VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT;
+  b.oldLayout = from;
+  b.newLayout = to;
+  b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+  b.image = a.image;
+  b.subresourceRange = {a.aspect, a.mip_level, 1, a.base_array_layer, 1};
+  ctx.vk.CmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, 0, 0,
+                            nullptr, 0, nullptr, 1, &b);
+}
+
+// Between the load copy and the store copy an attachment waits in the layout the pass
+// expects at its begin (so that a fallback can replay the pass through the driver), or in
+// its final layout when the pass begins from UNDEFINED.
+VkImageLayout waiting_layout(const PlannedAttachment& a) {
+  return a.initial_layout != VK_IMAGE_LAYOUT_UNDEFINED ? a.initial_layout : a.final_layout;
+}
+
+// Every attachment of the plan with the machine buffer that mirrors it.
+struct MirroredAttachment {
+  const PlannedAttachment* attachment;
+  VkBuffer buffer;
+};
+
+std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machine::FragmentMachine& m) {
+  std::vector<MirroredAttachment> out{{&plan.color_attachments[0], m.color_image()}};
+  if (plan.depth_attachment) out.push_back({&*plan.depth_attachment, m.depth_image()});
+  return out;
+}
+
+uint32_t max_primitive_words(PomegranateDevice& pd, const RenderPassPlan& plan) {
+  uint32_t words = records::pom_prim_packet_words(records::kPrimKindTriangle, 0);
+  for (const PlannedDraw& d : plan.draws) words = std::max(words, pd.translate(d.pipeline).max_primitive_words);
+  return words;
+}
+
+// Adds one machine run (one draw) to the pass's record.
+void add_run(const machine::FragmentRunStats& run, stats::RenderPassRecord* record) {
+  for (size_t i = 0; i < run.units.size() && i < record->rasterizers.size(); ++i) {
+    const machine::UnitStats& u = run.units[i];
+    stats::RasterizerWork& r = record->rasterizers[i];
+    r.primitives += u.primitives;
+    r.quads += u.raster_quads;
+    r.fragments += u.raster_fragments;
+    r.stalls += u.raster_stalls;
+    stats::TextureWork& t = record->textures[i];
+    t.quads += u.shaded_quads;
+    t.fragments += u.shaded_fragments;
+    t.killed_quads += u.killed_quads;
+    t.stalls += u.texture_stalls;
+    stats::FragmentWork& f = record->fragments[i];
+    f.quads += u.merged_quads;
+    f.fragments += u.merged_fragments;
+    f.passed += u.passed_fragments;
+    f.stalls += u.fragment_stalls;
+  }
+  record->next_r += run.pass.next_r;
+  record->barriers += run.pass.barriers;
+  record->state_copies += run.pass.state_copies;
+  record->rounds += run.rounds;
+  record->submits += run.submits;
+}
+
+}  // namespace
+
+std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& plan) {
+  for (const PlannedDraw& d : plan.draws) {
+    const TranslatedPipeline& t = pd.translate(d.pipeline);
+    if (!t.unsupported_reason.empty()) return t.unsupported_reason;
+  }
+  return {};
+}
+
+VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue queue, const RenderPassPlan& plan,
+                             std::string* unsupported) {
+  unsupported->clear();
+  gpu::DeviceContext& ctx = pd.context();
+  ctx.queue = queue;
+  gpu::CommandRunner& runner = pd.runner();
+  machine::FragmentMachine* m = nullptr;
+  VkResult r = pd.machine_for(plan.framebuffer_width, plan.framebuffer_height, max_primitive_words(pd, plan), &m);
+  if (r != VK_SUCCESS) {
+    *unsupported = "no fragment machine for a " + std::to_string(plan.framebuffer_width) + "x" +
+                   std::to_string(plan.framebuffer_height) + " pass (" + std::to_string(r) + ")";
+    return VK_SUCCESS;
+  }
+  const std::vector<MirroredAttachment> attachments = mirrored(plan, *m);
+
+  // 1. The driver's load / clear / layout transitions, then the attachments into the machine.
+  r = runner.begin();
+  if (r != VK_SUCCESS) return r;
+  VkCommandBuffer cmd = runner.cmd();
+  {
+    ReplayContext replay(device, cmd);
+    replay_command(*plan.begin_command, replay);
+    replay_command(*plan.end_command, replay);
+    if (replay.result() != VK_SUCCESS) return replay.result();
+  }
+  for (const MirroredAttachment& a : attachments) {
+    record_layout_change(ctx, cmd, *a.attachment, a.attachment->final_layout, VK_IMAGE_LAYOUT_GENERAL);
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment);
+    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, a.buffer, 1, &region);
+    record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
+  }
+  m->record_load(cmd);
+  r = runner.submit_and_wait();
+  if (r != VK_SUCCESS) return r;
+
+  // 2. The draws, each through vertex shading, the CPU geometry stage and the machine.
+  const Settings& settings_now = settings();
+  geometry::GeometryConfig config;
+  geometry::GeometryStage stage(config);
+  distribution::Distributor distributor(settings_now.pipelines,
+                                        std::make_unique<distribution::PomegranatePolicy>(config));
+  uint32_t draw_index = 0;
+  stats::RenderPassRecord record;
+  record.rasterizers.resize(settings_now.pipelines);
+  record.textures.resize(settings_now.pipelines);
+  record.fragments.resize(settings_now.pipelines);
+  for (const PlannedDraw& d : plan.draws) {
+    const TranslatedPipeline& t = pd.translate(d.pipeline);
+    const AppResources app = app_resources_of(d);
+    VertexDraw vdraw = vertex_draw_of(d, app);
+    vdraw.draw_index = 0;  // gl_DrawID: no multi-draw here
+    r = t.vertex->shade(runner, vdraw);
+    if (r != VK_SUCCESS) return r;
+
+    const geometry::RasterState raster = raster_state_of(plan, d);
+    distributor.begin_pass();
+    for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
+      geometry::DrawInput input;
+      input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
+      input.vertex_count = vdraw.count;
+      input.layout = t.vertex_layout;
+      input.topology = topology_of(d.pipeline->input_assembly.topology);
+      if (vdraw.indexed) {
+        input.index_type = index_type_of(vdraw.index_type);
+        input.indices = t.vertex->indices();
+        input.index_count = vdraw.count;
+        input.index_positional = true;
+        input.primitive_restart = vdraw.primitive_restart;
+      }
+      const geometry::Status status = stage.run_draw(input, raster, distributor);
+      if (!status.ok()) {
+        *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
+        return VK_SUCCESS;
+      }
+    }
+    distributor.end_pass();
+
+    machine::TextureShader shader;
+    shader.pipeline = t.fragment.pipeline;
+    shader.layout = t.fragment.layout;
+    shader.layer_set = t.fragment.layer_set;
+    shader.output = t.fragment_layout;
+    const gpu::DeviceContext* ctx_ptr = &ctx;
+    const ComputeStage* fragment_stage = &t.fragment;
+    shader.bind_app_resources = [ctx_ptr, fragment_stage, &app](VkCommandBuffer c) {
+      record_bind_app_resources(*ctx_ptr, c, *fragment_stage, app);
+    };
+    machine::FragmentRunStats stats;
+    r = m->run(distributor, shader, fragment_state_of(plan, *d.pipeline), &stats);
+    if (r != VK_SUCCESS) {
+      *unsupported = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
+      return VK_SUCCESS;
+    }
+    add_run(stats, &record);
+    record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+    POM_LOG_DEBUG("draw %u: %u primitives set up, %u rounds in %u submits", draw_index,
+                  static_cast<unsigned>(stage.counters().setup_primitives), stats.rounds, stats.submits);
+    ++draw_index;
+  }
+
+  const geometry::GeometryCounters& g = stage.counters();
+  record.geometry.draws = plan.draws.size();
+  record.geometry.input_primitives = g.input_primitives;
+  record.geometry.clipped = g.clipped;
+  record.geometry.culled = g.culled_cull_distance + g.culled_clip + g.culled_draw_cull + g.culled_zero_area +
+                           g.culled_facing + g.culled_outside;
+  record.geometry.setup_primitives = g.setup_primitives;
+  record.geometry.subdivided = g.subdivided;
+  record.geometry.pieces = g.pieces;
+
+  // 3. Display: the machine's memory back into the attachments.
+  r = runner.begin();
+  if (r != VK_SUCCESS) return r;
+  cmd = runner.cmd();
+  m->record_store(cmd);
+  for (const MirroredAttachment& a : attachments) {
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment);
+    record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
+    ctx.vk.CmdCopyBufferToImage(cmd, a.buffer, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, a.attachment->final_layout);
+  }
+  r = runner.submit_and_wait();
+  if (r != VK_SUCCESS) return r;
+  stats::RenderPassRecord& kept = pd.statistics().begin_pass(plan.framebuffer_width, plan.framebuffer_height);
+  record.index = kept.index;
+  record.frame = kept.frame;
+  record.width = kept.width;
+  record.height = kept.height;
+  record.rendered_by_layer = true;
+  kept = std::move(record);
+  return VK_SUCCESS;
+}
+
+}  // namespace pom::expansion

@@ -1,0 +1,174 @@
+// The render-pass plan: everything the Pomegranate executor needs to render one render
+// pass (vkCmdBeginRenderPass / vkCmdBeginRenderPass2 / vkCmdBeginRendering up to its end
+// command) of a captured primary command list without the driver's graphics pipeline,
+// or the one-line reason why the pass must go to the driver instead (DESIGN.md section 2:
+// "never a wrong image").
+//
+// The planner walks the list from the command buffer's beginning, applying the state
+// commands as Vulkan does (bindings and dynamic state persist across draws, render
+// passes and pipeline binds; vkCmdExecuteCommands leaves the state undefined), and
+// snapshots the whole state at every draw of the pass. It only reads: the list, and the
+// objects the layer tracks (tracking/object_tracker.h).
+//
+// Supported in this version (anything else is an unsupported reason):
+// - one subpass (or dynamic rendering), exactly one colour attachment of
+//   R8G8B8A8_UNORM or B8G8R8A8_UNORM, optionally a D32_SFLOAT depth attachment, 1
+//   sample, no resolve / input / preserve attachments, no multiview, one layer, a
+//   framebuffer of at most 4096 x 4096, inline contents only;
+// - inside the pass: vkCmdBindPipeline (graphics), vkCmdSetViewport, vkCmdSetScissor,
+//   vkCmdBindVertexBuffers, vkCmdBindIndexBuffer, vkCmdBindDescriptorSets,
+//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed;
+// - pipelines with vertex + fragment stages only, triangle list / strip / fan, polygon
+//   mode FILL, no depth bias, depth clamp or rasterizer discard, one viewport and one
+//   scissor, blending off or SRC_ALPHA / ONE_MINUS_SRC_ALPHA / ADD for colour and alpha,
+//   colour write mask RGBA, no logic op, depth test off or on with any compare op and
+//   write on or off, no stencil test, no depth bounds test; dynamic states VIEWPORT and
+//   SCISSOR only.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "commands.gen.h"
+#include "tracking/tracked_objects.h"
+
+namespace pom {
+
+class CommandRecorder;
+struct ObjectTracker;
+
+// One attachment of the pass, resolved down to the image subresource it renders to.
+struct PlannedAttachment {
+  VkImage image = VK_NULL_HANDLE;
+  VkImageView view = VK_NULL_HANDLE;
+  VkFormat format = VK_FORMAT_UNDEFINED;      // the view's format
+  VkImageAspectFlags aspect = 0;              // COLOR, or DEPTH for the depth attachment
+  uint32_t mip_level = 0;
+  uint32_t base_array_layer = 0;
+  uint32_t layer_count = 1;                   // always 1 in this version
+  VkExtent2D mip_extent{};                    // the image's extent at mip_level
+  VkAttachmentLoadOp load_op = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  VkAttachmentStoreOp store_op = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  VkClearValue clear_value{};                 // meaningful when load_op is CLEAR
+  // The layout the image is in at the begin command: the render pass attachment's
+  // initialLayout (may be UNDEFINED), or VkRenderingAttachmentInfo::imageLayout.
+  VkImageLayout initial_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  // The layout the subpass uses (VkAttachmentReference::layout, or imageLayout).
+  VkImageLayout subpass_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+  // The layout after the end command: finalLayout, or imageLayout for dynamic rendering.
+  VkImageLayout final_layout = VK_IMAGE_LAYOUT_UNDEFINED;
+};
+
+// A descriptor set bound at the graphics bind point, by set number.
+struct BoundDescriptorSet {
+  VkDescriptorSet set = VK_NULL_HANDLE;  // VK_NULL_HANDLE: nothing bound at this number
+  VkPipelineLayout layout = VK_NULL_HANDLE;  // the layout given to vkCmdBindDescriptorSets
+  std::vector<uint32_t> dynamic_offsets;     // this set's share of pDynamicOffsets
+};
+
+// A range the application pushed with vkCmdPushConstants, with its own stage flags (the
+// layer adds COMPUTE where compute_stage_layouts.h says so) and the layout of its last push.
+struct PushedRange {
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkShaderStageFlags stages = 0;
+  uint32_t offset = 0;
+  uint32_t size = 0;
+};
+
+struct PushConstantState {
+  // The push-constant bytes after every push of the command buffer so far, by offset
+  // (size: the furthest byte pushed). Bytes no push wrote are zero with written[i] == 0.
+  std::vector<uint8_t> bytes;
+  std::vector<uint8_t> written;
+  // Each distinct (stages, offset, size) pushed so far, in order of first push: pushing
+  // each with its slice of `bytes` reproduces the state exactly.
+  std::vector<PushedRange> ranges;
+};
+
+struct BoundVertexBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;  // VK_NULL_HANDLE: not bound
+  VkDeviceSize offset = 0;
+  VkDeviceSize size = VK_WHOLE_SIZE;  // from vkCmdBindVertexBuffers2, else WHOLE_SIZE
+};
+
+struct BoundIndexBuffer {
+  VkBuffer buffer = VK_NULL_HANDLE;  // VK_NULL_HANDLE: not bound
+  VkDeviceSize offset = 0;
+  VkIndexType type = VK_INDEX_TYPE_UINT16;
+};
+
+struct DrawParameters {
+  bool indexed = false;
+  uint32_t count = 0;  // vertexCount, or indexCount when indexed
+  uint32_t instance_count = 0;
+  uint32_t first = 0;  // firstVertex, or firstIndex when indexed
+  int32_t vertex_offset = 0;  // indexed only
+  uint32_t first_instance = 0;
+};
+
+// The full state one draw executes with.
+struct PlannedDraw {
+  const CommandHeader* command = nullptr;  // the CmdDraw / CmdDrawIndexed in the list
+  size_t command_index = 0;                // its position in the list (0 = first command)
+  VkPipeline pipeline_handle = VK_NULL_HANDLE;
+  std::shared_ptr<const GraphicsPipelineState> pipeline;
+  VkPipelineLayout pipeline_layout = VK_NULL_HANDLE;  // the pipeline's layout
+  std::vector<BoundDescriptorSet> descriptor_sets;    // index = set number
+  PushConstantState push_constants;
+  std::vector<BoundVertexBuffer> vertex_buffers;      // index = binding number
+  BoundIndexBuffer index_buffer;
+  VkViewport viewport{};  // viewport 0: the pipeline's static one, or the last vkCmdSetViewport
+  VkRect2D scissor{};     // scissor 0, likewise
+  DrawParameters params;
+};
+
+struct RenderPassPlan {
+  // The begin command itself (CmdBeginRenderPass, CmdBeginRenderPass2 or
+  // CmdBeginRendering): the executor can replay it with the end command, with no draw in
+  // between, so the driver does loadOp / clears / storeOp and the layout transitions.
+  const CommandHeader* begin_command = nullptr;
+  size_t begin_index = 0;
+  const CommandHeader* end_command = nullptr;  // CmdEndRenderPass(2) / CmdEndRendering
+  size_t end_index = 0;
+
+  bool dynamic_rendering = false;
+  VkRenderPass render_pass = VK_NULL_HANDLE;   // VK_NULL_HANDLE for dynamic rendering
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;  // likewise
+  VkRect2D render_area{};
+  uint32_t framebuffer_width = 0;   // framebuffer extent; for dynamic rendering the
+  uint32_t framebuffer_height = 0;  // smallest attachment mip extent
+
+  std::vector<PlannedAttachment> color_attachments;  // exactly one in this version
+  std::optional<PlannedAttachment> depth_attachment;
+
+  std::vector<PlannedDraw> draws;  // in recording order
+
+  // The state commands inside the pass (binds, viewport/scissor, push constants), in
+  // order. Draws carry their own snapshots, so these are not needed to render; but state
+  // set inside a pass persists after it, so the executor replays them after the end
+  // command (all are valid outside a render pass) for the commands that follow.
+  std::vector<const CommandHeader*> state_commands;
+};
+
+struct RenderPassPlanResult {
+  std::optional<RenderPassPlan> plan;
+  std::string unsupported_reason;  // one line; set exactly when plan is empty
+  bool supported() const { return plan.has_value(); }
+};
+
+// Plans the render pass begun by `begin` (a command of `list`, a primary command
+// buffer's captured list). Thread-safe with respect to the tracker.
+RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const CommandRecorder& list,
+                                      const CommandHeader* begin);
+
+// Whether the plan can render a pipeline; empty when it can, else the reason. Cheap, so
+// the executor may also call it once per pipeline to log.
+std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
+
+}  // namespace pom

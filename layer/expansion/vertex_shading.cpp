@@ -1,0 +1,146 @@
+// Vertex shading of one draw (vertex_shading.h).
+#include "expansion/vertex_shading.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "common/log.h"
+
+namespace pom::expansion {
+namespace {
+
+constexpr uint32_t kFixedBindings = 3;  // draw parameters, indices, output
+
+uint32_t index_size(VkIndexType type) {
+  switch (type) {
+    case VK_INDEX_TYPE_UINT32: return 4;
+    case VK_INDEX_TYPE_UINT8_EXT: return 1;
+    default: return 2;
+  }
+}
+
+}  // namespace
+
+VkResult VertexStage::create(const gpu::DeviceContext& ctx, const std::vector<uint32_t>& spirv,
+                             const std::vector<VkDescriptorSetLayout>& app_set_layouts, uint32_t app_push_bytes,
+                             const shader::VertexInputState& input, const records::VertexLayout& layout) {
+  ctx_ = &ctx;
+  layout_ = layout;
+  for (const VkVertexInputBindingDescription& b : input.bindings) binding_slots_ = std::max(binding_slots_, b.binding + 1);
+  const uint32_t binding_count = kFixedBindings + binding_slots_;
+  std::vector<VkDescriptorSetLayoutBinding> bindings(binding_count);
+  for (uint32_t b = 0; b < binding_count; ++b)
+    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = binding_count;
+  set_info.pBindings = bindings.data();
+  VkResult r = ctx.vk.CreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &layer_layout_);
+  if (r != VK_SUCCESS) return r;
+  r = create_compute_stage(ctx, app_set_layouts, app_push_bytes, layer_layout_, spirv, &stage_);
+  if (r != VK_SUCCESS) return r;
+  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, binding_count};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = 1;
+  pool_info.pPoolSizes = &size;
+  r = ctx.vk.CreateDescriptorPool(ctx.device, &pool_info, nullptr, &pool_);
+  if (r != VK_SUCCESS) return r;
+  return gpu::create_host_buffer(ctx, sizeof(shader::VertexDrawParams), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &params_);
+}
+
+void VertexStage::destroy() {
+  if (!ctx_) return;
+  destroy_compute_stage(*ctx_, &stage_);
+  if (pool_) ctx_->vk.DestroyDescriptorPool(ctx_->device, pool_, nullptr);
+  if (layer_layout_) ctx_->vk.DestroyDescriptorSetLayout(ctx_->device, layer_layout_, nullptr);
+  gpu::destroy_host_buffer(*ctx_, &params_);
+  gpu::destroy_host_buffer(*ctx_, &output_);
+  gpu::destroy_host_buffer(*ctx_, &indices_);
+  pool_ = VK_NULL_HANDLE;
+  layer_layout_ = VK_NULL_HANDLE;
+  ctx_ = nullptr;
+}
+
+VkResult VertexStage::ensure_capacity(gpu::HostBuffer* buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
+  if (buffer->buffer && buffer->size >= bytes) return VK_SUCCESS;
+  const VkDeviceSize old_size = buffer->size;
+  gpu::destroy_host_buffer(*ctx_, buffer);
+  // Grow geometrically so a frame of similar draws allocates once.
+  return gpu::create_host_buffer(*ctx_, std::max<VkDeviceSize>(bytes, 2 * old_size), usage, buffer);
+}
+
+VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) {
+  const gpu::DeviceContext& ctx = *ctx_;
+  const uint64_t invocations = uint64_t(draw.count) * draw.instance_count;
+  if (invocations == 0) return VK_SUCCESS;
+  if (invocations > (1u << 26)) {
+    POM_LOG_ERROR("a draw of %llu vertex invocations is beyond what the layer shades at once",
+                  static_cast<unsigned long long>(invocations));
+    return VK_ERROR_OUT_OF_HOST_MEMORY;
+  }
+  VkResult r = ensure_capacity(&output_, 4ull * invocations * layout_.stride(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  if (r != VK_SUCCESS) return r;
+  const uint32_t isize = index_size(draw.index_type);
+  if (draw.indexed) {
+    r = ensure_capacity(&indices_, uint64_t(isize) * draw.count,
+                        VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    if (r != VK_SUCCESS) return r;
+  }
+
+  shader::VertexDrawParams params;
+  params.vertex_count = draw.count;
+  params.instance_count = draw.instance_count;
+  params.first_vertex = draw.indexed ? 0 : draw.first;
+  params.vertex_offset = draw.indexed ? draw.vertex_offset : 0;
+  params.first_instance = draw.first_instance;
+  params.draw_index = draw.draw_index;
+  params.index_size = draw.indexed ? isize : 0;
+  params.index_byte_offset = draw.indexed ? static_cast<uint32_t>(draw.index_offset + uint64_t(draw.first) * isize) : 0;
+  params.primitive_restart = draw.primitive_restart ? 1 : 0;
+  params.output_word_offset = 0;
+  for (uint32_t b = 0; b < binding_slots_ && b < draw.vertex_buffers.size(); ++b)
+    params.binding_byte_offset[b] = static_cast<uint32_t>(draw.vertex_buffers[b].offset);
+  std::memcpy(params_.mapped, &params, sizeof(params));
+
+  r = ctx.vk.ResetDescriptorPool(ctx.device, pool_, 0);
+  if (r != VK_SUCCESS) return r;
+  VkDescriptorSet set = VK_NULL_HANDLE;
+  VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  alloc.descriptorPool = pool_;
+  alloc.descriptorSetCount = 1;
+  alloc.pSetLayouts = &layer_layout_;
+  r = ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &set);
+  if (r != VK_SUCCESS) return r;
+  const uint32_t binding_count = kFixedBindings + binding_slots_;
+  std::vector<VkDescriptorBufferInfo> infos(binding_count, {params_.buffer, 0, VK_WHOLE_SIZE});
+  if (draw.indexed) infos[1].buffer = draw.index_buffer;
+  infos[2].buffer = output_.buffer;
+  for (uint32_t b = 0; b < binding_slots_; ++b)
+    if (b < draw.vertex_buffers.size() && draw.vertex_buffers[b].buffer)
+      infos[kFixedBindings + b].buffer = draw.vertex_buffers[b].buffer;
+  std::vector<VkWriteDescriptorSet> writes(binding_count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
+  for (uint32_t b = 0; b < binding_count; ++b) {
+    writes[b].dstSet = set;
+    writes[b].dstBinding = b;
+    writes[b].descriptorCount = 1;
+    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].pBufferInfo = &infos[b];
+  }
+  ctx.vk.UpdateDescriptorSets(ctx.device, binding_count, writes.data(), 0, nullptr);
+
+  r = runner.begin();
+  if (r != VK_SUCCESS) return r;
+  VkCommandBuffer cmd = runner.cmd();
+  record_bind_stage(ctx, cmd, stage_, draw.app, set);
+  const uint32_t groups = static_cast<uint32_t>((invocations + shader::kVertexWrapperLocalSize - 1) /
+                                                shader::kVertexWrapperLocalSize);
+  ctx.vk.CmdDispatch(cmd, groups, 1, 1);
+  if (draw.indexed) {
+    VkBufferCopy copy{params.index_byte_offset, 0, uint64_t(isize) * draw.count};
+    ctx.vk.CmdCopyBuffer(cmd, draw.index_buffer, indices_.buffer, 1, &copy);
+  }
+  gpu::record_host_barrier(ctx, cmd);
+  return runner.submit_and_wait();
+}
+
+}  // namespace pom::expansion
