@@ -31,10 +31,14 @@ endif()
 # variable would reach the tests; instead a CTest include file, run after the discovered
 # tests are added, sets the properties on each of them.
 function(pom_discover_tests target)
-  cmake_parse_arguments(ARG "" "PREFIX" "LABELS;ENVIRONMENT" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX;FILTER" "LABELS;ENVIRONMENT" ${ARGN})
   string(MAKE_C_IDENTIFIER "${target}_${ARG_PREFIX}" id)
+  set(filter)
+  if(ARG_FILTER)
+    set(filter TEST_FILTER "${ARG_FILTER}")
+  endif()
   gtest_discover_tests(${target} TEST_PREFIX "${ARG_PREFIX}" DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
-                       TEST_LIST ${id}_TESTS)
+                       TEST_LIST ${id}_TESTS ${filter})
   set(POM_ENVIRONMENT "${ARG_ENVIRONMENT}")
   set(POM_LABELS "${ARG_LABELS}")
   set(POM_LIST "${id}_TESTS")

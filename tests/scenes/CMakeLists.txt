@@ -37,3 +37,13 @@ pom_discover_tests(pom_scene_tests LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_
 # validation layer below must stay silent.
 pom_discover_tests(pom_scene_tests PREFIX "pomegranate-mode/" LABELS scenes
                    ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate)
+# Pomegranate mode over the pipeline counts of the paper's experiments (4 above), and with
+# every FIFO at one entry per ring: ordering and back-pressure under stress must not
+# change a pixel.
+foreach(n 1 2 16 64)
+  pom_discover_tests(pom_scene_tests PREFIX "pomegranate-n${n}/" FILTER "Scenes/Capture.*" LABELS scenes
+                     ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_PIPELINES=${n})
+endforeach()
+pom_discover_tests(pom_scene_tests PREFIX "pomegranate-min-fifo/" FILTER "Scenes/Capture.*" LABELS scenes
+                   ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_FIFO_PRIMITIVE=1
+                               POMEGRANATE_FIFO_TEXTURE=1 POMEGRANATE_FIFO_FRAGMENT=1)
