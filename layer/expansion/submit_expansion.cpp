@@ -101,6 +101,14 @@ void segment_command_buffer(DeviceState& device, PomegranateDevice& pd, const Co
     c = plan->end_command;
   }
   if (native_first) out->segments.push_back({native_first, nullptr, nullptr});
+  if (out->has_layer_passes) {
+    for (const Segment& seg : out->segments) {
+      size_t count = 0;
+      for (const CommandHeader* c = seg.first; c && c != seg.end; c = c->next) ++count;
+      POM_LOG_DEBUG("segment: %s, %zu commands from %s", seg.plan ? "layer render pass" : "driver", count,
+                    cmd_type_name(seg.first->type));
+    }
+  }
 }
 
 VkResult execute_segments(DeviceState& device, PomegranateDevice& pd, VkQueue queue, const SegmentedCommandBuffer& cb) {
