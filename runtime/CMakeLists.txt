@@ -34,6 +34,7 @@ add_library(pom_shader STATIC
   shader/interface_rewriter.cpp
   shader/fragment_rewriter.cpp
   shader/fragment_control_flow.cpp
+  shader/fragment_input_attachments.cpp
   shader/vertex_formats.cpp
   shader/vertex_wrapper.cpp
   shader/fragment_wrapper.cpp

@@ -6,9 +6,8 @@
 //     log2, and with a NEAREST mip filter an unbiased sample takes another rounding path;
 //   - pom_query_lod_d<N>_s<k>(P, size, levels) -> vec2: OpImageQueryLod (textureQueryLod),
 //     which needs the sampler's static state (options.samplers[k]);
-//   - pom_lod_cube_s<k>(P, size) / pom_lod_cube_bias(P, size, bias) -> float: the LOD of an
-//     implicit-LOD cube-map sample (without / with a shader bias), sampled with explicit Lod
-//     (cube maps: see "Cube maps" below).
+//   - pom_lod_cube_bias(P, size, bias) -> float: the LOD of an implicit-LOD cube-map sample
+//     with a shader bias (see "Cube maps" below), sampled with explicit Lod.
 //
 // What llvmpipe does by default (no GALLIVM_PERF flags: rho_approx and brilinear off):
 //   gradients: per quad, P[TR] - P[TL] and P[BL] - P[TL] (pom_gradx/pom_grady);
@@ -25,20 +24,17 @@
 // The size is textureSize(s, 0) of the view (llvmpipe's first_level minification).
 //
 // Cube maps (lp_build_cube_lookup with need_derivs, then lp_build_rho with derivatives):
-//   per pixel, from the direction P and its fine derivatives dP/dx, dP/dy (right - left,
-//   bottom - top of the pixel's row / column): face selection as the sampler does it
-//   (x major if |x| > |y|, z major if |z| >= max(|x|, |y|), else y), ma the major
-//   coordinate, the face's (sc, tc) and their derivatives mirrored by sign bits, then
+//   llvmpipe computes a cube map's LOD per pixel (even for implicit LOD), from the
+//   direction P and its fine derivatives dP/dx, dP/dy (right - left, bottom - top of the
+//   pixel's row / column): face selection as the sampler does it (x major if |x| > |y|,
+//   z major if |z| >= max(|x|, |y|), else y), ma the major coordinate, the face's (sc, tc)
+//   and their derivatives mirrored by sign bits, then
 //     d(s)/dx = (d(sc)/dx - (d(ma)/dx * (1/ma)) * sc) * (0.5 * (1/ma))   (same for t and y),
 //   rho^2 = max(sum_i (size_i * ds_i/dx)^2, sum_i (size_i * ds_i/dy)^2), every operation
-//   rounded on its own, infinite or NaN rho^2 -> 0. The LOD is per quad without a bias
-//   (the top-left pixel's rho^2, pack_aos_scalars element 0), per pixel with one (a bias
-//   makes llvmpipe's LOD per element). Lod = fast_log2(rho^2) * 0.5 (+ bias), except for an
-//   unbiased sample through a NEAREST-mip sampler without bias or LOD clamps: llvmpipe then
-//   takes the level straight from the exponent (lp_build_ilog2_sqrt: (exponent + 1) >> 1)
-//   and magnifies for rho^2 <= 1; the helper returns that level (0.25 in place of 0 where
-//   rho^2 > 1, so that an explicit Lod minifies as llvmpipe does and still rounds to 0).
-//   That is why the unbiased helper needs the sampler's state (options.samplers[k]).
+//   rounded on its own, infinite or NaN rho^2 -> 0; Lod = fast_log2(rho^2) * 0.5 + bias.
+//   Without a bias the rewriter needs none of this: an explicit-gradient sample with the
+//   fine derivatives of P makes llvmpipe run exactly that computation itself (and keeps
+//   its level rounding, which depends on the sampler's mip mode).
 //
 // Header-only (inline): included by fragment_wrapper.cpp, the one user, so that the
 // library's source list (runtime/CMakeLists.txt) needs no new entry.
@@ -47,7 +43,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <cstdlib>
 #include <set>
 #include <sstream>
 #include <string>
@@ -164,7 +159,7 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
       bias_helpers.push_back({f, dims});
       rho_dims.insert(dims);
       fast_log2 = true;
-    } else if (f == "pom_lod_cube_bias" || std::sscanf(f.c_str(), "pom_lod_cube_s%u", &sampler) == 1) {
+    } else if (f == "pom_lod_cube_bias") {
       cube_helpers.push_back(f);
       fast_log2 = true;
     }
@@ -189,34 +184,14 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
       << "  return biased;\n"
       << "}\n";
   }
-  for (const std::string& name : cube_helpers) {
-    if (name == "pom_lod_cube_bias") {
-      // Per pixel: the pixel's own direction and fine derivatives.
-      g << "float pom_lod_cube_bias(vec3 p, ivec2 size, float bias) {\n"
-           "  float rho = pom_lp_cube_rho2(p, pom_dpdx_v3(p), pom_dpdy_v3(p), size);\n"
-           "  precise float lod = pom_lp_fast_log2(rho) * 0.5;\n"
-           "  precise float biased = lod + bias;\n"
-           "  return biased;\n"
-           "}\n";
-      continue;
-    }
-    unsigned k = 0;
-    std::sscanf(name.c_str(), "pom_lod_cube_s%u", &k);
-    const SamplerState& s = options.samplers[k];
-    // Per quad: the top-left pixel's direction, whose fine derivatives are the quad's
-    // TR - TL and BL - TL.
-    g << "float " << name << "(vec3 p, ivec2 size) {\n"
-      << (getenv("POM_CUBE_MODE") && getenv("POM_CUBE_MODE")[0]=='1' ? "  float rho = pom_lp_cube_rho2(p, pom_dpdx_v3(p), pom_dpdy_v3(p), size);\n" : "  float rho = pom_lp_cube_rho2(POM_QUAD_READ(p, 0u), pom_gradx_v3(p), pom_grady_v3(p), size);\n");
-    if (s.mip_nearest && s.mip_lod_bias == 0.0f && s.max_lod >= 14.0f && s.min_lod <= 0.0f) {
-      // lp_build_lod_selector's shortcut without post-log2 adjustments (NEAREST mip):
-      // level = (exponent(rho^2) + 1) >> 1 (arithmetic), minified when rho^2 > 1.
-      g << "  int level = (int((floatBitsToUint(rho) >> 23u) & 255u) - 126) >> 1;\n"
-           "  return (level == 0 && rho > 1.0) ? 0.25 : float(level);\n";
-    } else {
-      g << "  precise float lod = pom_lp_fast_log2(rho) * 0.5;\n"
-           "  return lod;\n";
-    }
-    g << "}\n";
+  if (!cube_helpers.empty()) {
+    // Per pixel: the pixel's own direction and fine derivatives.
+    g << "float pom_lod_cube_bias(vec3 p, ivec2 size, float bias) {\n"
+         "  float rho = pom_lp_cube_rho2(p, pom_dpdx_v3(p), pom_dpdy_v3(p), size);\n"
+         "  precise float lod = pom_lp_fast_log2(rho) * 0.5;\n"
+         "  precise float biased = lod + bias;\n"
+         "  return biased;\n"
+         "}\n";
   }
   for (const Query& q : queries) {
     const SamplerState& s = options.samplers[q.sampler];

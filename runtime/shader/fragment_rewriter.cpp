@@ -5,6 +5,7 @@
 #include <map>
 
 #include "shader/fragment_control_flow.h"
+#include "shader/fragment_input_attachments.h"
 
 namespace pom::shader {
 namespace {
@@ -43,6 +44,8 @@ class FragmentRewriter {
   bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count);
   bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   bool rewrite_query_lod(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+  // OpImageRead of a former input attachment -> OpImageFetch at the pixel plus the offset.
+  bool rewrite_subpass_read(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   // The OpTypeImage of a sampled-image value, or nullptr.
   const Instruction* image_type_of(uint32_t sampled_image) const;
   // textureSize(s, 0) of the sampled image's view, as int / ivec<dims> (array layers
@@ -66,6 +69,7 @@ class FragmentRewriter {
   std::map<std::string, uint32_t> declared_;  // helper name -> function id
   std::vector<Instruction> declarations_;     // helper OpFunction ... OpFunctionEnd
   std::vector<Instruction> pending_variables_;  // temporaries of the current function
+  InputAttachmentRewrite input_attachments_;
 };
 
 bool FragmentRewriter::float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count) {
@@ -273,6 +277,27 @@ bool FragmentRewriter::rewrite_query_lod(const Instruction& inst, std::vector<In
   return true;
 }
 
+bool FragmentRewriter::rewrite_subpass_read(const Instruction& inst, std::vector<Instruction>& out,
+                                            std::string* message) {
+  // OpImageRead: result type, result, image, coordinate [, image operands].
+  if (inst.operands.size() > 4) {
+    *message = "unsupported: image operands on subpassLoad";
+    return false;
+  }
+  const uint32_t i32 = m_.type_int(32, true), ivec2 = m_.type_vector(i32, 2);
+  const Instruction* coord = m_.definition(inst.operands[3]);
+  if (!coord || coord->result_type() != ivec2) {
+    *message = "unsupported: subpassLoad with a coordinate that is not an ivec2";
+    return false;
+  }
+  uint32_t pixel = call(out, "pom_pixel_coord", ivec2, {});
+  uint32_t at = m_.allocate_id();
+  out.push_back(Instruction(Op::OpIAdd, {ivec2, at, pixel, inst.operands[3]}));
+  out.push_back(Instruction(Op::OpImageFetch, {inst.operands[0], inst.operands[1], inst.operands[2], at,
+                                               uint32_t(spv::ImageOperandsMask::Lod), m_.constant_u32(0)}));
+  return true;
+}
+
 bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
   const bool dref = inst.opcode == Op::OpImageSampleDrefImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
   const bool proj = inst.opcode == Op::OpImageSampleProjImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
@@ -310,9 +335,8 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     default: *message = "unsupported: implicit-LOD sampling of this image dimension"; return false;
   }
   auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
-  const bool to_explicit_lod = cube || bias != operand_by_bit.end();
-  if (to_explicit_lod && operand_by_bit.count(uint32_t(spv::ImageOperandsMask::MinLod))) {
-    *message = "unsupported: MinLod on an implicit-LOD sample that becomes an explicit-Lod one (bias or cube map)";
+  if (bias != operand_by_bit.end() && operand_by_bit.count(uint32_t(spv::ImageOperandsMask::MinLod))) {
+    *message = "unsupported: MinLod with a bias (the sample becomes an explicit-Lod one)";
     return false;
   }
   std::string coord_suffix;
@@ -326,28 +350,26 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   const uint32_t grad_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
   uint32_t grad_coord = lod_coordinates(out, coord, coord_count, dims, proj);
   if (cube) {
-    // llvmpipe selects the face and transforms the derivatives per pixel and takes the
-    // LOD per quad (per pixel with a bias); an explicit-gradient sample would take it per
-    // pixel: compute the LOD as llvmpipe does and sample with it (fragment_lod.h).
-    const uint32_t i32 = m_.type_int(32, true);
-    uint32_t size = view_size(out, sampled_image, image_type_id, 2);
-    if (!size) {
-      *message = "error: implicit-LOD sampling of a multisampled cube map";
-      return false;
-    }
-    uint32_t lod = 0;
+    // llvmpipe selects the face, transforms the fine derivatives and takes the LOD per
+    // pixel, for implicit LOD as for explicit gradients (fragment_lod.h): without a bias
+    // the sample becomes an explicit-gradient one with the fine derivatives of the
+    // direction; with one, llvmpipe's LOD plus bias is computed and sampled with.
     if (bias != operand_by_bit.end()) {
-      lod = call(out, "pom_lod_cube_bias", f32,
-                 {{grad_type, grad_coord}, {m_.type_vector(i32, 2), size}, {f32, bias->second[0]}});
+      const uint32_t i32 = m_.type_int(32, true);
+      uint32_t size = view_size(out, sampled_image, image_type_id, 2);
+      if (!size) {
+        *message = "error: implicit-LOD sampling of a multisampled cube map";
+        return false;
+      }
+      uint32_t lod = call(out, "pom_lod_cube_bias", f32,
+                          {{grad_type, grad_coord}, {m_.type_vector(i32, 2), size}, {f32, bias->second[0]}});
       operand_by_bit.erase(bias);
+      operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
     } else {
-      // Without a bias llvmpipe's level rounding depends on the sampler's mip mode.
-      uint32_t index = 0;
-      if (!sampler_state_index(sampled_image, "implicit-LOD sampling of cube maps", &index, message)) return false;
-      lod = call(out, "pom_lod_cube_s" + std::to_string(index), f32,
-                 {{grad_type, grad_coord}, {m_.type_vector(i32, 2), size}});
+      uint32_t dx = call(out, "pom_dpdx_v3", grad_type, {{grad_type, grad_coord}});
+      uint32_t dy = call(out, "pom_dpdy_v3", grad_type, {{grad_type, grad_coord}});
+      operand_by_bit[uint32_t(spv::ImageOperandsMask::Grad)] = {dx, dy};
     }
-    operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
   } else if (bias != operand_by_bit.end()) {
     // llvmpipe adds the bias to log2 of the gradients' rho, and rounds it per its own
     // rules: compute that LOD as it does and sample with it (fragment_lod.h).
@@ -382,6 +404,8 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
 }
 
 bool FragmentRewriter::run(std::string* message) {
+  if (!retarget_input_attachments(m_, options_.layer_set, &input_attachments_, message)) return false;
+  helpers_->input_attachments = input_attachments_.mask;
   std::vector<Instruction> out;
   out.reserve(m_.instructions().size() + 64);
   // Function bodies are rebuilt into `out`; types, constants and decorations the rewrite
@@ -459,6 +483,15 @@ bool FragmentRewriter::run(std::string* message) {
       case Op::OpImageQueryLod:
         if (!rewrite_query_lod(inst, out, message)) return false;
         continue;
+      case Op::OpImageRead: {
+        const Instruction* image = m_.definition(inst.operands[2]);
+        if (image && input_attachments_.image_types.count(image->result_type())) {
+          if (!rewrite_subpass_read(inst, out, message)) return false;
+          continue;
+        }
+        out.push_back(inst);
+        continue;
+      }
       case Op::OpKill:
       case Op::OpTerminateInvocation: {
         uint32_t void_type = void_type_in ? void_type_in : m_.type_void();

@@ -105,7 +105,10 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
     g << v.glsl_type << " " << v.link_name << v.glsl_suffix << ";\n";
     out->imported_variables.push_back(v.link_name);
   }
-  g << "uint pom_lane;\nbool pom_discarded;\nbool pom_helper;\n";
+  g << "uint pom_lane;\nbool pom_discarded;\nbool pom_helper;\nivec2 pom_pixel;\n";
+  // The pixel's window coordinates, for input-attachment fetches.
+  g << "ivec2 pom_pixel_coord() { return pom_pixel; }\n";
+  layout.input_attachments = helpers.input_attachments;
   g << "void pom_entry() {}\n";
   g << "layout(set = " << set << ", binding = 0, std430) readonly buffer PomFragmentParams { uint quad_count; } pom_params;\n"
     << "layout(set = " << set << ", binding = 1, std430) readonly buffer PomQuads { uvec4 quads[]; } pom_quads;\n"
@@ -167,6 +170,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  pom_lane = gl_SubgroupInvocationID & 3u;\n"
        "  uvec4 q = pom_quads.quads[quad];\n"
        "  uint px = q.x + (pom_lane & 1u), py = q.y + (pom_lane >> 1u);\n"
+       "  pom_pixel = ivec2(px, py);\n"
        "  uint prim = q.z * "
     << primitive_words
     << "u;\n"

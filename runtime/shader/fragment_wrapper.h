@@ -28,6 +28,13 @@
 //   binding 3  output: FragmentOutputLayout::pixel_words per pixel, pixel = 4 * quad + lane:
 //              4 words per colour location (bits of the shader's type), then depth,
 //              sample mask, status (bit 0: covered and not discarded, bit 1: discarded).
+//   binding 4 + k  (only for shaders reading input attachment index k, bit k of
+//              FragmentOutputLayout::input_attachments) a VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE
+//              view (2D, one level, one layer) of the image the subpass reads as input
+//              attachment k; subpassLoad(a, offset) becomes texelFetch(view, pixel +
+//              offset, 0) (fragment_input_attachments.h). The view's image needs
+//              VK_IMAGE_USAGE_SAMPLED_BIT (the layer adds it) and must hold what the earlier
+//              subpasses wrote before the dispatch.
 // Dispatch ceil(quad_count * 4 / 64) workgroups of 64 invocations.
 #pragma once
 
@@ -41,6 +48,7 @@ namespace pom::shader {
 
 inline constexpr uint32_t kFragmentWrapperLocalSize = 64;
 inline constexpr uint32_t kFragmentPrimitiveHeaderWords = 16;
+inline constexpr uint32_t kFragmentInputAttachmentBinding = 4;  // + input attachment index
 
 enum class QuadOperations : uint8_t {
   subgroup,       // GL_KHR_shader_subgroup_quad (lavapipe 22.3 supports it in compute)
@@ -73,6 +81,7 @@ struct FragmentOutputLayout {
   uint32_t depth_word = 0, sample_mask_word = 0, status_word = 0;
   bool writes_depth = false, writes_sample_mask = false;
   bool point_coord = false;  // the records carry the sprite planes (8 words, see above)
+  uint32_t input_attachments = 0;  // bit k: binding 4 + k holds input attachment k
   uint32_t point_coord_word() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
   uint32_t primitive_words() const { return point_coord_word() + (point_coord ? 8u : 0u); }
 };
@@ -80,6 +89,7 @@ struct FragmentOutputLayout {
 // Helper functions the rewritten fragment module imports from the wrapper.
 struct FragmentHelperUse {
   std::vector<std::string> functions;  // link names, e.g. "pom_dpdx_v2"
+  uint32_t input_attachments = 0;      // bit k: input attachment index k is read
 };
 
 struct FragmentWrapper {

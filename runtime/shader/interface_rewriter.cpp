@@ -299,7 +299,10 @@ RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage,
         if (stage == spv::ExecutionModel::Fragment) break;
         return fail("unsupported: geometry or tessellation capability");
       case spv::Capability::Tessellation: return fail("unsupported: geometry or tessellation capability");
-      case spv::Capability::InputAttachment: return fail("unsupported: input attachments (subpassLoad)");
+      case spv::Capability::InputAttachment:
+        // Fragment shaders: fetched from layer bindings (fragment_input_attachments.h).
+        if (stage == spv::ExecutionModel::Fragment) break;
+        return fail("unsupported: input attachments outside a fragment shader");
       case spv::Capability::MultiView: return fail("unsupported: multiview (ViewIndex)");
       case spv::Capability::Kernel:
       case spv::Capability::Addresses: return fail("unsupported: OpenCL kernel capabilities");

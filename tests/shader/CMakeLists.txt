@@ -59,6 +59,7 @@ add_executable(pom_shader_tests
   fragment_reference.cpp
   fragment_compare.cpp
   fragment_image_test.cpp
+  input_attachment_test.cpp
   unsupported_test.cpp)
 # The CPU reference of llvmpipe's setup must round every float operation on its own.
 set_source_files_properties(fragment_reference.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

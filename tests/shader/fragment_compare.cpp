@@ -361,7 +361,8 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
 }
 
 Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& translation, const Scene& scene,
-                         FragmentResources& res, std::vector<uint32_t>* depth) {
+                         FragmentResources& res, std::vector<uint32_t>* depth,
+                         const std::vector<VkImageView>& input_attachments) {
   const FragmentOutputLayout& layout = translation.fragment_layout;
   RasterWork work = rasterize_reference(scene, layout);
   const uint32_t quad_count = work.quad_count();
@@ -375,11 +376,18 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   GpuBuffer output = gpu.buffer(out_words * 4, usage);
 
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
-  VkDescriptorSetLayout layer_layout = gpu.set_layout({{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
-                                                       {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
-                                                       {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
-                                                       {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr}});
+  std::vector<VkDescriptorSetLayoutBinding> layer_bindings = {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+                                                              {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+                                                              {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr},
+                                                              {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, compute, nullptr}};
+  for (uint32_t k = 0; k < input_attachments.size(); ++k)
+    layer_bindings.push_back(
+        {pom::shader::kFragmentInputAttachmentBinding + k, VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 1, compute, nullptr});
+  VkDescriptorSetLayout layer_layout = gpu.set_layout(layer_bindings);
   VkDescriptorSet layer_set = gpu.descriptor_set(layer_layout);
+  for (uint32_t k = 0; k < input_attachments.size(); ++k)
+    gpu.write_separate(layer_set, pom::shader::kFragmentInputAttachmentBinding + k, input_attachments[k],
+                       VK_NULL_HANDLE);
   gpu.write_buffer(layer_set, 0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, params);
   gpu.write_buffer(layer_set, 1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, quads);
   gpu.write_buffer(layer_set, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, primitives);

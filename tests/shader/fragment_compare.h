@@ -74,8 +74,11 @@ Images render_native(ShaderGpu& gpu, const std::vector<uint32_t>& fragment_spirv
                      const pom::shader::TranslationResult& translation, const Scene& scene, FragmentResources& res,
                      std::vector<uint32_t>* depth = nullptr);
 
+// `input_attachments[k]`: the sampled-image view bound at the layer's binding 4 + k for
+// input attachment index k (fragment_wrapper.h), in SHADER_READ_ONLY_OPTIMAL.
 Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& translation, const Scene& scene,
-                         FragmentResources& res, std::vector<uint32_t>* depth = nullptr);
+                         FragmentResources& res, std::vector<uint32_t>* depth = nullptr,
+                         const std::vector<VkImageView>& input_attachments = {});
 
 // "" when equal, else a summary of the differing pixels.
 std::string compare_images(const Images& native, const Images& translated, uint32_t width);

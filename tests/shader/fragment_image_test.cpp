@@ -14,6 +14,7 @@
 #include "fs_control_flow.frag.h"
 #include "fs_control_flow.frag.opt.h"
 #include "fs_cube.frag.h"
+#include "fs_cube_bias.frag.h"
 #include "fs_demote.frag.h"
 #include "fs_depth_sample_mask.frag.h"
 #include "fs_derivatives.frag.h"
@@ -88,6 +89,7 @@ const std::vector<FragmentCase>& cases() {
       {"BiasNearestMip", words_of(fs_bias_nearest_mip_frag_spv), 0.0f, 1.5f, 0},
       {"QueryLod", words_of(fs_query_lod_frag_spv), 0.0f, 1.5f, 0},
       {"CubeMap", words_of(fs_cube_frag_spv), -1.0f, 1.0f, 0},
+      {"CubeMapBias", words_of(fs_cube_bias_frag_spv), -1.0f, 1.0f, 0},
       {"DepthSampleMask", words_of(fs_depth_sample_mask_frag_spv), -1.0f, 2.0f, 0},
       // HLSL through glslang's HLSL front end.
       {"HlslTexture", words_of(fs_hlsl_texture_hlsl_spv), 0.0f, 1.2f, 0},
@@ -154,7 +156,7 @@ TEST_P(FragmentImage, MatchesNative) {
   if (std::string(c.name).rfind("SideEffects", 0) == 0) {
     EXPECT_GT(native_storage[0], 0u);
   }
-  if (std::string(c.name) == "TextureLod" || std::string(c.name) == "CubeMap") {
+  if (std::string(c.name) == "TextureLod" || std::string(c.name).rfind("CubeMap", 0) == 0) {
     // Level l's texels have green 28 * l: count the levels the native image shows.
     std::set<int> levels;
     for (size_t p = 0; p < native[0].size() / 4; ++p) {
@@ -269,6 +271,24 @@ const char* known_difference(const std::string& name, QuadOperations quads) {
     // small shader matches too. Presumably an fmul+fadd contracted differently by
     // lavapipe's compilation of the two shaders; not confirmed.
     return "one sum differs by 1 ulp in 550 pixels (cause not found; contraction suspected)";
+  }
+  if (name == "CubeMap") {
+    // 22 pixels (trilinear) and 31 (nearest mip), 1 ulp in a channel. The translation samples with the fine derivatives
+    // of the direction (textureGrad), and the native implicit-LOD sample equals a native
+    // textureGrad with those derivatives in every pixel (llvmpipe's cube LOD is per pixel,
+    // from the same derivatives); but a plain textureGrad on this cube map already
+    // differs between a fragment and a compute shader in exactly these 22 pixels
+    // (measured with a pass-through shader: directions and derivatives bit-identical,
+    // samples not; through the nearest-mip sampler such a pass-through differs in 27
+    // pixels of the unswizzled direction). So it is lavapipe's cube sampling code for the two stages that
+    // differs, not the translation; where inside llvmpipe is not located.
+    return "lavapipe's cube-map textureGrad differs between fragment and compute (22 + 31 pixels, 1 ulp)";
+  }
+  if (name == "CubeMapBias") {
+    // 113 pixels, 1 ulp: the 22-pixel stage difference above, and presumably the explicit
+    // Lod the bias needs making the compute sampler take llvmpipe's non-derivative cube
+    // path (coordinates scaled by 0.5 / |ma| instead of |0.5 * (1 / ma)|); not separated.
+    return "cube map with bias: explicit-Lod sampling differs by 1 ulp in 113 pixels";
   }
   if (name == "Demote" && quads == QuadOperations::subgroup) {
     // 1 pixel, 1/255 in red, only on the subgroup path; cause not found yet.

@@ -100,7 +100,8 @@ ShaderGpu::ShaderGpu() {
                                              {VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE, 256},
                                              {VK_DESCRIPTOR_TYPE_SAMPLER, 256},
                                              {VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER, 256},
-                                             {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 16}};
+                                             {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 16},
+                                             {VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT, 16}};
   VkDescriptorPoolCreateInfo dp{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   dp.maxSets = 512;
   dp.poolSizeCount = uint32_t(sizes.size());
@@ -268,10 +269,10 @@ GpuImage ShaderGpu::cube_texture(VkFormat format, uint32_t size,
   return image;
 }
 
-GpuImage ShaderGpu::color_target(VkFormat format, uint32_t width, uint32_t height) {
+GpuImage ShaderGpu::color_target(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags extra_usage) {
   auto mt = [this](uint32_t bits, VkMemoryPropertyFlags f) { return memory_type(bits, f); };
   return make_image(*this, device_, format, width, height, 1,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, mt);
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | extra_usage, mt);
 }
 
 GpuImage ShaderGpu::depth_target(uint32_t width, uint32_t height) {
@@ -366,6 +367,11 @@ void ShaderGpu::write_buffer_range(VkDescriptorSet set, uint32_t binding, VkDesc
                                    VkDeviceSize offset, VkDeviceSize range) {
   VkDescriptorBufferInfo info{b.buffer, offset, range};
   write_descriptor(set, binding, type, &info, nullptr);
+}
+
+void ShaderGpu::write_input_attachment(VkDescriptorSet set, uint32_t binding, VkImageView view) {
+  VkDescriptorImageInfo info{VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+  write_descriptor(set, binding, VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT, nullptr, &info);
 }
 
 void ShaderGpu::write_separate(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler s) {

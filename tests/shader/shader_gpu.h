@@ -49,7 +49,7 @@ class ShaderGpu {
   // Cube map of size x size texels per face: faces[f][level] tightly packed, +X -X +Y -Y
   // +Z -Z; viewed as VK_IMAGE_VIEW_TYPE_CUBE, sampled.
   GpuImage cube_texture(VkFormat format, uint32_t size, const std::vector<std::vector<std::vector<uint8_t>>>& faces);
-  GpuImage color_target(VkFormat format, uint32_t width, uint32_t height);
+  GpuImage color_target(VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags extra_usage = 0);
   // D32_SFLOAT depth attachment, readable by read_depth (left in DEPTH_ATTACHMENT_OPTIMAL).
   GpuImage depth_target(uint32_t width, uint32_t height);
   VkSampler sampler(VkFilter filter, VkSamplerMipmapMode mip_mode, VkSamplerAddressMode address);
@@ -66,6 +66,8 @@ class ShaderGpu {
   // Any buffer descriptor type (uniform, storage, dynamic ones) over [offset, offset + range).
   void write_buffer_range(VkDescriptorSet set, uint32_t binding, VkDescriptorType type, const GpuBuffer& buffer,
                           VkDeviceSize offset, VkDeviceSize range);
+  // An input attachment (VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT, SHADER_READ_ONLY_OPTIMAL).
+  void write_input_attachment(VkDescriptorSet set, uint32_t binding, VkImageView view);
   // Separate sampled image (view, no sampler) or separate sampler (sampler, no view).
   void write_separate(VkDescriptorSet set, uint32_t binding, VkImageView view, VkSampler sampler);
   // A uniform or storage texel buffer view over the whole buffer.

@@ -2,8 +2,6 @@
 // (never a wrong shader): one test per reason.
 #include <gtest/gtest.h>
 
-#include "fs_cube.frag.h"
-#include "fs_input_attachment.frag.h"
 #include "fs_query_lod.frag.h"
 #include "fs_sample_id.frag.h"
 #include "gs_passthrough.geom.h"
@@ -64,14 +62,6 @@ TEST(Unsupported, TextureQueryLodWithoutSamplerState) {
 }
 
 TEST(Unsupported, PerSampleShading) { expect_unsupported(fragment(fs_sample_id_frag_spv), "per-sample"); }
-
-TEST(Unsupported, InputAttachments) { expect_unsupported(fragment(fs_input_attachment_frag_spv), "input attachments"); }
-
-// Cube maps are translated with the samplers' state (FragmentImage.MatchesNative/CubeMap_*):
-// without a bias llvmpipe's level rounding depends on the sampler's mip mode.
-TEST(Unsupported, ImplicitLodOnCubeMapsWithoutSamplerState) {
-  expect_unsupported(fragment(fs_cube_frag_spv), "implicit-LOD sampling of cube maps needs the sampler's state");
-}
 
 TEST(Unsupported, LayerOutputBuiltin) { expect_unsupported(vertex(vs_layer_vert_spv), "builtin Layer"); }
 
