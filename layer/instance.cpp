@@ -37,10 +37,7 @@ bool extension_hidden(const char* name) {
 void announce_mode() {
   const Settings& s = settings();
   POM_LOG_INFO("mode %s, %u pipelines", mode_name(s.mode), s.pipelines);
-  if (!s.stats_path.empty()) {
-    log_once(LogLevel::warn, "stats", "POMEGRANATE_STATS=%s: statistics are not collected by this build yet",
-             s.stats_path.c_str());
-  }
+  if (!s.stats_path.empty()) POM_LOG_INFO("statistics go to %s", s.stats_path.c_str());
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* create_info,

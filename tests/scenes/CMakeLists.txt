@@ -12,21 +12,26 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/tinted_texture.frag
   shaders/vertex_color.frag)
 
-add_executable(pom_scene_tests
-  harness_self_test.cpp
-  layer_statistics.cpp
+# The scenes themselves, shared by the tests and the render benchmark.
+add_library(pom_scenes STATIC
   scene_common.cpp
-  scene_tests.cpp
+  scene_list.cpp
   scenes_blending.cpp
   scenes_commands.cpp
   scenes_depth_stencil.cpp
   scenes_dynamic.cpp
   scenes_geometry.cpp
   scenes_textures.cpp)
-add_dependencies(pom_scene_tests pom_scene_shaders)
-target_include_directories(pom_scene_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")
+add_dependencies(pom_scenes pom_scene_shaders)
+target_include_directories(pom_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")
+target_link_libraries(pom_scenes PUBLIC pom_harness)
+
+add_executable(pom_scene_tests
+  harness_self_test.cpp
+  layer_statistics.cpp
+  scene_tests.cpp)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(pom_scene_tests PRIVATE pom_harness nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(pom_scene_tests PRIVATE pom_scenes nlohmann_json::nlohmann_json GTest::gtest_main)
 # The layered runs load the layer from the build tree: build it (and its manifest) first.
 add_dependencies(pom_scene_tests VkLayer_pomegranate)
 
@@ -47,3 +52,10 @@ endforeach()
 pom_discover_tests(pom_scene_tests PREFIX "pomegranate-min-fifo/" FILTER "Scenes/Capture.*" LABELS scenes
                    ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_FIFO_PRIMITIVE=1
                                POMEGRANATE_FIFO_TEXTURE=1 POMEGRANATE_FIFO_FRAGMENT=1)
+
+# The render benchmark (tools/bench/render_bench.cpp; not a test): every scene natively and
+# through the layer in one run, median scene times and the layer / native ratio for
+# several pipeline counts. Built here because it reuses the harness and the scenes.
+add_executable(pom_render_bench ${CMAKE_SOURCE_DIR}/tools/bench/render_bench.cpp layer_statistics.cpp)
+target_link_libraries(pom_render_bench PRIVATE pom_scenes nlohmann_json::nlohmann_json)
+add_dependencies(pom_render_bench VkLayer_pomegranate)

@@ -16,25 +16,6 @@
 
 namespace pom::scenes {
 
-const std::vector<harness::Scene>& all_scenes() {
-  static const std::vector<harness::Scene> scenes = [] {
-    std::vector<harness::Scene> list;
-    for (auto group : {geometry_scenes, depth_stencil_scenes, blending_scenes, texture_scenes, command_scenes,
-                       dynamic_scenes}) {
-      std::vector<harness::Scene> more = group();
-      list.insert(list.end(), more.begin(), more.end());
-    }
-    return list;
-  }();
-  return scenes;
-}
-
-const harness::Scene& scene_named(const std::string& name) {
-  for (const harness::Scene& scene : all_scenes())
-    if (scene.name == name) return scene;
-  throw harness::HarnessError("no scene named " + name);
-}
-
 namespace {
 
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
