@@ -1,0 +1,147 @@
+// run_sample (sample_runner.h): the shared frame loop, the occlusion-query count and the
+// report.
+#include "sample_runner.h"
+
+#include "frame_timing.h"
+#include "offscreen_target.h"
+#include "png_writer.h"
+#include "vk_check.h"
+#include "vulkan_context.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+
+namespace pom::samples {
+namespace {
+
+class CommandBuffer {
+ public:
+  explicit CommandBuffer(const VulkanContext& context) : context_(context) {
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = context.command_pool();
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    SAMPLE_CHECK_VK(vkAllocateCommandBuffers(context.device(), &alloc, &cmd_));
+    VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+    const VkResult made = vkCreateFence(context.device(), &fence_info, nullptr, &fence_);
+    if (made != VK_SUCCESS) vkFreeCommandBuffers(context.device(), context.command_pool(), 1, &cmd_);
+    SAMPLE_CHECK_VK(made);
+  }
+  ~CommandBuffer() {
+    vkDeviceWaitIdle(context_.device());
+    vkDestroyFence(context_.device(), fence_, nullptr);
+    vkFreeCommandBuffers(context_.device(), context_.command_pool(), 1, &cmd_);
+  }
+  VkCommandBuffer get() const { return cmd_; }
+
+  void submit_and_wait() const {
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.commandBufferCount = 1;
+    submit.pCommandBuffers = &cmd_;
+    SAMPLE_CHECK_VK(vkResetFences(context_.device(), 1, &fence_));
+    SAMPLE_CHECK_VK(vkQueueSubmit(context_.queue(), 1, &submit, fence_));
+    SAMPLE_CHECK_VK(vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  }
+
+ private:
+  const VulkanContext& context_;
+  VkCommandBuffer cmd_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+};
+
+void begin(VkCommandBuffer cmd) {
+  VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  SAMPLE_CHECK_VK(vkBeginCommandBuffer(cmd, &info));
+}
+
+// One more frame with a precise occlusion query around the draws (no depth test in
+// counting mode, so every rasterized fragment passes). The query sits inside the render
+// pass: through the Pomegranate layer this pass goes to the driver.
+uint64_t count_with_query(const VulkanContext& context, const OffscreenTarget& target, const Scene& scene) {
+  SAMPLE_CHECK(context.precise_occlusion_queries(), "--count query: the device has no occlusionQueryPrecise");
+  VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+  info.queryType = VK_QUERY_TYPE_OCCLUSION;
+  info.queryCount = 1;
+  VkQueryPool pool = VK_NULL_HANDLE;
+  SAMPLE_CHECK_VK(vkCreateQueryPool(context.device(), &info, nullptr, &pool));
+  uint64_t samples = 0;
+  try {
+    CommandBuffer cmd(context);
+    begin(cmd.get());
+    vkCmdResetQueryPool(cmd.get(), pool, 0, 1);
+    target.begin(cmd.get(), scene.clear_color());
+    vkCmdBeginQuery(cmd.get(), pool, 0, VK_QUERY_CONTROL_PRECISE_BIT);
+    scene.record(cmd.get(), true);
+    vkCmdEndQuery(cmd.get(), pool, 0);
+    target.end(cmd.get());
+    SAMPLE_CHECK_VK(vkEndCommandBuffer(cmd.get()));
+    cmd.submit_and_wait();
+    SAMPLE_CHECK_VK(vkGetQueryPoolResults(context.device(), pool, 0, 1, sizeof samples, &samples, sizeof samples,
+                                          VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT));
+  } catch (...) {
+    vkDestroyQueryPool(context.device(), pool, nullptr);
+    throw;
+  }
+  vkDestroyQueryPool(context.device(), pool, nullptr);
+  return samples;
+}
+
+void report(const SceneFigures& f, const CommonOptions& options, const VulkanContext& context, const FrameTimes& times,
+            const uint64_t* query_fragments) {
+  const char* layers = std::getenv("VK_INSTANCE_LAYERS");
+  std::printf("scene      %s\n", f.scene.c_str());
+  std::printf("input      %s\n", f.input.c_str());
+  std::printf("output     %u x %u\n", options.width, options.height);
+  std::printf("triangles  %llu\n", static_cast<unsigned long long>(f.triangles));
+  std::printf("fragments  %llu  (CPU scan conversion, per frame)\n", static_cast<unsigned long long>(f.fragments));
+  if (query_fragments)
+    std::printf("query      %llu  (precise occlusion query, depth test off)\n",
+                static_cast<unsigned long long>(*query_fragments));
+  std::printf("frame      %.2f ms  (median of %zu; first %.2f ms, min %.2f ms)\n", times.median(), times.count(),
+              times.first(), times.min());
+  std::printf("device     %s%s%s\n", context.properties().deviceName, layers && *layers ? ", layers " : "",
+              layers && *layers ? layers : "");
+  std::printf("image      %s\n", options.out.c_str());
+  if (f.clipped_triangles)
+    std::printf("note       %llu triangles cross the near/far plane: the CPU count leaves them out\n",
+                static_cast<unsigned long long>(f.clipped_triangles));
+}
+
+}  // namespace
+
+int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& make_scene) {
+  try {
+    CommonOptions options;
+    if (!parser.parse(argc, argv, &options)) return 0;
+    VulkanContext context(argv[0]);
+    OffscreenTarget target(context, options.width, options.height);
+    const std::unique_ptr<Scene> scene = make_scene(context, target, options);
+
+    FrameTimes times;
+    {
+      CommandBuffer frame(context);
+      begin(frame.get());
+      target.begin(frame.get(), scene->clear_color());
+      scene->record(frame.get(), false);
+      target.end(frame.get());
+      SAMPLE_CHECK_VK(vkEndCommandBuffer(frame.get()));
+      for (uint32_t i = 0; i < options.frames; ++i) {
+        const FrameTimes::Clock::time_point start = FrameTimes::Clock::now();
+        frame.submit_and_wait();
+        times.add(start, FrameTimes::Clock::now());
+      }
+    }
+    write_png_rgba(options.out, options.width, options.height, target.read_back(context));
+
+    uint64_t query_fragments = 0;
+    if (options.count == FragmentCount::Query) query_fragments = count_with_query(context, target, *scene);
+    report(scene->figures(), options, context, times, options.count == FragmentCount::Query ? &query_fragments : nullptr);
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", argv[0], e.what());
+    return 1;
+  }
+}
+
+}  // namespace pom::samples
