@@ -1,38 +1,64 @@
-// The display pass of this slice (DESIGN.md section 6): one invocation per pixel moves
-// the pixel between the fragment processors' memory (records/fragment_records.h: owner by
-// the 2D quad interleave, slot per owned quad, component-major) and image-shaped buffers
-// of width * height words, row-major: colour as packed R8G8B8A8_UNORM, depth as fp32 bits.
-// direction 0 displays (memory -> images), direction 1 loads (images -> memory; a clear
-// is a load of a cleared image). Writing the app's VkImages is a later step.
+// The display pass (DESIGN.md section 6): moves one image between the fragment
+// processors' memory (records/fragment_records.h: owner by the 2D quad interleave, slot
+// per owned quad, component-major; the per-format words of records/
+// fragment_state_records.h) and an image-shaped region of the machine's image buffer laid
+// out as vkCmdCopyImageToBuffer writes the attachment (tightly packed rows,
+// bytes_per_pixel per texel, one aspect). One invocation per 32-bit word of the image
+// region, so that texels smaller than a word (R8, R8G8, D16, S8) are packed by one
+// invocation without races. direction 0 displays (memory -> image), direction 1 loads
+// (image -> memory; a clear is a load of a cleared image). The machine dispatches it once
+// per attachment image.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
 layout(local_size_x = 64) in;
 
 layout(std430, binding = 0) buffer Memory { uint words[]; } memory;
-layout(std430, binding = 1) buffer ColorImage { uint words[]; } color_image;
-layout(std430, binding = 2) buffer DepthImage { uint words[]; } depth_image;
+layout(std430, binding = 1) buffer Images { uint words[]; } images;
 
 layout(push_constant) uniform Params {
   uint units;
   uint width;
   uint height;
   uint direction;
+  uint slot_words;       // memory words per quad slot
+  uint component;        // first word of this image's component in a slot
+  uint image_word;       // first word of the image region in the image buffer
+  uint bytes_per_pixel;  // 1, 2, 4, 8 or 16
+  uint value_mask;       // bits of a texel that are loaded (0x00ffffff for X8_D24)
+  uint image_words;      // ceil(width * height * bytes_per_pixel / 4)
 } params;
 
 #include "records/fragment_records.h"
 
+uint pixel_word(uint pixel, uint words_per_pixel) {
+  uint x = pixel % params.width, y = pixel / params.width;
+  return pom_fragment_component_word(x, y, params.width, params.height, params.units, params.slot_words,
+                                     params.component, words_per_pixel);
+}
+
 void main() {
-  uint index = gl_GlobalInvocationID.x;
-  if (index >= params.width * params.height) return;
-  uint x = index % params.width, y = index / params.width;
-  uint c = pom_fragment_pixel_word(x, y, params.width, params.height, params.units, kFragmentWordColor);
-  uint d = pom_fragment_pixel_word(x, y, params.width, params.height, params.units, kFragmentWordDepth);
-  if (params.direction == 0u) {
-    color_image.words[index] = memory.words[c];
-    depth_image.words[index] = memory.words[d];
-  } else {
-    memory.words[c] = color_image.words[index];
-    memory.words[d] = depth_image.words[index];
+  uint w = gl_GlobalInvocationID.x;
+  uint pixels = params.width * params.height;
+  uint bpp = params.bytes_per_pixel;
+  if (w >= params.image_words) return;
+  if (bpp >= 4u) {
+    uint words_per_pixel = bpp / 4u;
+    uint m = pixel_word(w / words_per_pixel, words_per_pixel) + w % words_per_pixel;
+    if (params.direction == 0u) images.words[params.image_word + w] = memory.words[m] & params.value_mask;
+    else memory.words[m] = images.words[params.image_word + w] & params.value_mask;
+    return;
   }
+  uint per_word = 4u / bpp;
+  uint texel_mask = (1u << (8u * bpp)) - 1u;
+  uint packed = params.direction == 0u ? 0u : images.words[params.image_word + w];
+  for (uint i = 0u; i < per_word; ++i) {
+    uint pixel = w * per_word + i;
+    if (pixel >= pixels) break;
+    uint m = pixel_word(pixel, 1u);
+    uint shift = 8u * bpp * i;
+    if (params.direction == 0u) packed |= (memory.words[m] & texel_mask & params.value_mask) << shift;
+    else memory.words[m] = (packed >> shift) & texel_mask & params.value_mask;
+  }
+  if (params.direction == 0u) images.words[params.image_word + w] = packed;
 }

@@ -9,12 +9,14 @@
 // returns when the ring it needs is empty and resumes in the next round from the cursor
 // it keeps in device memory (records/fragment_records.h). No spinning.
 //
-// Per covered pixel of a shaded quad, in order: depth test (every VkCompareOp, D32_SFLOAT
-// compares fp32) with optional write, then the colour write to an R8G8B8A8_UNORM target
-// with optional blending, in lavapipe's arithmetic (LAVAPIPE-EXACTNESS.md "Colour output
-// and blending"): float to UNORM8 is clamp (NaN to 0) then round-to-nearest-even of x*255;
-// SRC_ALPHA / ONE_MINUS_SRC_ALPHA with ADD (colour and alpha alike) multiplies each term
-// in 8-bit normalized arithmetic and adds with saturation (see merge_pixel).
+// Per covered pixel of a shaded quad, in API order and as lavapipe does it: the window
+// depth clamped to the viewport's depth range and converted to the depth format (D16:
+// RNE(z*65535), D24: RNE(z*(2^24-1)), D32: fp32), the stencil test (front or back state
+// by the quad's facing; compare on (reference & mask) vs (stored & mask)), the depth test
+// (integers for UNORM formats, fp32 otherwise), the stencil fail / depth-fail / pass op
+// with the write mask, the depth write, then every colour attachment's blend / logic op /
+// write mask (fragment_color.glsl). The state buffer (records/fragment_state_records.h)
+// holds one run's state and the framebuffer's memory layout.
 // Framebuffer memory: unit f's slots, component-major per owned quad.
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -24,14 +26,13 @@ layout(local_size_x = 16) in;
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;  // (r, f) rings
 layout(std430, binding = 1) buffer Memory { uint words[]; } memory;     // all units' framebuffer memory
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;   // kFragmentCursorWords each
+layout(std430, binding = 3) readonly buffer State { uint words[]; } fs_state;  // kFsStateWords
 
 layout(push_constant) uniform Params {
   uint units;
   uint ring_words;
   uint width;
   uint height;
-  uint depth_flags;  // kDepthFlag*, compare op << kDepthCompareShift
-  uint blend;        // kBlend*
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -39,57 +40,102 @@ layout(push_constant) uniform Params {
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
+#include "records/fragment_state_records.h"
+
+uint fs_word(uint i) { return fs_state.words[i]; }
+
+#include "fragment_color.glsl"
 
 uint in_ring(uint r, uint f) { return (r * params.units + f) * params.ring_words; }
 
-bool depth_passes(float z, float stored) {
-  switch ((params.depth_flags >> kDepthCompareShift) & 7u) {
-    case 0u: return false;             // NEVER
-    case 1u: return z < stored;        // LESS
-    case 2u: return z == stored;       // EQUAL
-    case 3u: return z <= stored;       // LESS_OR_EQUAL
-    case 4u: return z > stored;        // GREATER
-    case 5u: return z != stored;       // NOT_EQUAL
-    case 6u: return z >= stored;       // GREATER_OR_EQUAL
-    default: return true;              // ALWAYS
+// VkCompareOp on a (the incoming value) and b (the stored one), as floats or integers.
+bool compare_passes(uint op, float a, float b) {
+  switch (op) {
+    case 0u: return false;      // NEVER
+    case 1u: return a < b;      // LESS
+    case 2u: return a == b;     // EQUAL
+    case 3u: return a <= b;     // LESS_OR_EQUAL
+    case 4u: return a > b;      // GREATER
+    case 5u: return a != b;     // NOT_EQUAL
+    case 6u: return a >= b;     // GREATER_OR_EQUAL
+    default: return true;       // ALWAYS
+  }
+}
+bool compare_passes_uint(uint op, uint a, uint b) {
+  switch (op) {
+    case 0u: return false;
+    case 1u: return a < b;
+    case 2u: return a == b;
+    case 3u: return a <= b;
+    case 4u: return a > b;
+    case 5u: return a != b;
+    case 6u: return a >= b;
+    default: return true;
   }
 }
 
-int to_unorm8(float v) {
-  precise float scaled = v * 255.0;
-  if (!(v > 0.0)) return 0;  // negative and NaN
-  if (v >= 1.0) return 255;
-  return int(roundEven(scaled));
+// VkStencilOp on an 8-bit stencil value.
+uint stencil_op(uint op, uint stored, uint reference) {
+  switch (op) {
+    case 0u: return stored;                            // KEEP
+    case 1u: return 0u;                                // ZERO
+    case 2u: return reference;                         // REPLACE
+    case 3u: return min(stored + 1u, 255u);            // INCREMENT_AND_CLAMP
+    case 4u: return stored > 0u ? stored - 1u : 0u;    // DECREMENT_AND_CLAMP
+    case 5u: return ~stored & 0xffu;                   // INVERT
+    case 6u: return (stored + 1u) & 0xffu;             // INCREMENT_AND_WRAP
+    default: return (stored + 255u) & 0xffu;           // DECREMENT_AND_WRAP
+  }
 }
 
-// x * y / 255 rounded, llvmpipe's 8-bit normalized multiply (lp_build_mul_norm).
-ivec4 mul_unorm8(ivec4 x, ivec4 y) {
-  ivec4 t = x * y;
-  return (t + (t >> 8) + 0x80) >> 8;
+// The window depth of a fragment in the depth format's words (after the viewport clamp).
+uint depth_value(float z, uint format) {
+  z = clamp(z, uintBitsToFloat(fs_word(kFsWordMinDepth)), uintBitsToFloat(fs_word(kFsWordMaxDepth)));
+  if (format == kDepthFormatD16) return float_to_unorm(z, 16u);
+  if (format == kDepthFormatD24) {
+    precise float scaled = z * 16777215.0;
+    return !(z > 0.0) ? 0u : z >= 1.0 ? 0xffffffu : uint(roundEven(scaled));
+  }
+  return floatBitsToUint(z);
 }
 
-// One covered pixel: memory word offsets of its colour and depth.
-// Returns whether it passed the depth test.
-bool merge_pixel(uint color_word, uint depth_word, float z, vec4 src) {
-  if ((params.depth_flags & kDepthFlagTest) != 0u) {
-    float stored = uintBitsToFloat(memory.words[depth_word]);
-    if (!depth_passes(z, stored)) return false;
-    if ((params.depth_flags & kDepthFlagWrite) != 0u) memory.words[depth_word] = floatBitsToUint(z);
+// Depth and stencil of one covered pixel (words of its depth and stencil); returns
+// whether the fragment survives them.
+bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
+  uint flags = fs_word(kFsWordFlags);
+  uint format = fs_word(kFsWordDepthFormat);
+  bool depth_test = (flags & kFsFlagDepthTest) != 0u && format != kDepthFormatNone;
+  bool stencil_test = (flags & kFsFlagStencilTest) != 0u && fs_word(kFsWordHasStencil) != 0u;
+  uint ops = 0u, masks = 0u, stored_stencil = 0u;
+  if (stencil_test) {
+    ops = fs_word(front ? kFsWordStencilFront : kFsWordStencilBack);
+    masks = fs_word(front ? kFsWordStencilFrontMasks : kFsWordStencilBackMasks);
+    stored_stencil = memory.words[stencil_word] & 0xffu;
   }
-  ivec4 s = ivec4(to_unorm8(src.r), to_unorm8(src.g), to_unorm8(src.b), to_unorm8(src.a));
-  ivec4 result = s;
-  if (params.blend == kBlendSrcAlphaOver) {
-    uint packed = memory.words[color_word];
-    ivec4 d = ivec4(int(packed & 0xffu), int((packed >> 8) & 0xffu), int((packed >> 16) & 0xffu), int(packed >> 24));
-    // Measured on this lavapipe (every channel of 4096 pixels over a depth-attached
-    // target): factor multiplies round(x*y/255) as `t = x*y; (t + (t >> 8) + 0x80) >> 8`,
-    // then a saturating add. The lerp form dst + ((a' * (src - dst) + 128) >> 8) of
-    // LAVAPIPE-EXACTNESS.md differs in about a quarter of the channels here.
-    ivec4 a = ivec4(s.a);
-    result = min(mul_unorm8(s, a) + mul_unorm8(d, 255 - a), ivec4(255));
+  uint compare_mask = masks & 0xffu, write_mask = (masks >> 8) & 0xffu, reference = (masks >> 16) & 0xffu;
+  uint stencil_result = stored_stencil;
+  bool alive = true;
+  if (stencil_test && !compare_passes_uint((ops >> 9) & 7u, reference & compare_mask, stored_stencil & compare_mask)) {
+    stencil_result = stencil_op(ops & 7u, stored_stencil, reference);  // fail op
+    alive = false;
   }
-  memory.words[color_word] = uint(result.r) | (uint(result.g) << 8) | (uint(result.b) << 16) | (uint(result.a) << 24);
-  return true;
+  if (alive && depth_test) {
+    uint value = depth_value(z, format);
+    uint stored = memory.words[depth_word];
+    uint op = (flags >> kFsDepthCompareShift) & 7u;
+    bool passes = format == kDepthFormatD32F ? compare_passes(op, uintBitsToFloat(value), uintBitsToFloat(stored))
+                                             : compare_passes_uint(op, value, stored);
+    if (!passes) {
+      if (stencil_test) stencil_result = stencil_op((ops >> 6) & 7u, stored_stencil, reference);  // depth fail
+      alive = false;
+    } else if ((flags & kFsFlagDepthWrite) != 0u) {
+      memory.words[depth_word] = value;
+    }
+  }
+  if (alive && stencil_test) stencil_result = stencil_op((ops >> 3) & 7u, stored_stencil, reference);  // pass
+  if (stencil_test && stencil_result != stored_stencil)
+    memory.words[stencil_word] = (stored_stencil & ~write_mask) | (stencil_result & write_mask);
+  return alive;
 }
 
 void merge_quad(uint f, uint cursor, uint e) {
@@ -97,19 +143,30 @@ void merge_quad(uint f, uint cursor, uint e) {
   uint coverage = pom_quad_coverage(header);
   uint position = in_rings.words[e + kShadedWordPosition];
   uint qx = pom_unpack_x(position) / 2u, qy = pom_unpack_y(position) / 2u;
-  if (pom_fragment_owner(qx, qy, params.units) != f || 2u * qy >= params.height || 2u * qx >= params.width) {
-    cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit
+  if (pom_fragment_owner(qx, qy, params.units) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
+      pom_header_size(header) < pom_shaded_quad_words(fs_word(kFsWordColorCount))) {
+    cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit, or too few colours
     return;
   }
+  uint slot_words = fs_word(kFsWordSlotWords);
   uint base = (f * pom_fragment_slots(params.width, params.height, params.units) +
-               pom_fragment_slot(qx, qy, params.width, params.units)) * kFragmentQuadWords;
+               pom_fragment_slot(qx, qy, params.width, params.units)) * slot_words;
+  bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
+  uint colors = fs_word(kFsWordColorCount);
   uint passed = 0u;
   for (uint p = 0u; p < 4u; ++p) {
     if ((coverage & (1u << p)) == 0u) continue;
     float z = uintBitsToFloat(in_rings.words[e + kShadedWordDepth + p]);
-    vec4 c;
-    for (uint k = 0u; k < 4u; ++k) c[k] = uintBitsToFloat(in_rings.words[e + kShadedWordColor + 4u * p + k]);
-    if (merge_pixel(base + kFragmentWordColor + p, base + kFragmentWordDepth + p, z, c)) passed += 1u;
+    if (!depth_stencil(base + fs_word(kFsWordDepthOffset) + p, base + fs_word(kFsWordStencilOffset) + p, z, front))
+      continue;
+    passed += 1u;
+    for (uint a = 0u; a < colors; ++a) {
+      uint at = kFsWordAttachments + kFsAttachmentWords * a;
+      uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(fs_word(at + kFsAttFormat));
+      uint src = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
+      merge_color(a, pixel, uvec4(in_rings.words[src], in_rings.words[src + 1u], in_rings.words[src + 2u],
+                                  in_rings.words[src + 3u]));
+    }
   }
   cursors.words[cursor + kFragWordQuads] += 1u;
   cursors.words[cursor + kFragWordFragments] += bitCount(coverage);

@@ -1,8 +1,9 @@
 // Texture stage, part 3 of 3 (records/texture_records.h): invocation i is texture
 // processor i, after the app's fragment shader has shaded its batch. On the first visit
 // after shading (batch state kBatchGathered) it turns every quad of the batch into a
-// shaded-quad record in place (records/fragment_records.h): colour of location 0 and
-// depth from the wrapper's output words of the quad's slot, coverage = the quad's coverage
+// shaded-quad record in place (records/fragment_records.h): the colour of every
+// attachment c from the shader's location c (zeros where the shader writes no such
+// location) and depth from the wrapper's output words of the quad's slot, coverage = the quad's coverage
 // AND, per lane, status bit 0 (covered and not discarded) AND bit 0 of gl_SampleMask when
 // the shader writes it (one sample). Then it clears the batch's wrapper slots (coverage 0)
 // so later dispatches shade nothing of it again.
@@ -43,13 +44,14 @@ layout(push_constant) uniform Params {
   uint depth_word;        // ::depth_word
   uint status_word;       // ::status_word
   uint sample_mask_word;  // ::sample_mask_word, kRouteNoWord when the shader does not write it
-  uint flags;             // kRouteFlag*
+  uint colors;            // pom_route_colors(attachments, shader locations)
 } params;
 
 #include "records/ring_records.h"
 #include "records/ring_layout.h"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
+#include "records/fragment_state_records.h"
 #include "records/texture_records.h"
 
 uint out_ring(uint i, uint f) { return (i * params.units + f) * params.out_ring_words; }
@@ -68,6 +70,8 @@ void out_commit(uint ring) {
 
 // Replaces the quad record at batch entry `e` (wrapper slot `slot`) by its shaded record.
 void shade_in_place(uint e, uint slot) {
+  uint attachments = min(params.colors & 0xffu, kMaxColorAttachments);
+  uint locations = (params.colors >> 8) & 0xffu;
   uint header = batches.words[e];
   uint sequence = batches.words[e + kQuadWordSequence];
   uint position = batches.words[e + kQuadWordPosition];
@@ -80,11 +84,12 @@ void shade_in_place(uint e, uint slot) {
     if (params.sample_mask_word != kRouteNoWord) alive = alive && (shaded.words[pixel + params.sample_mask_word] & 1u) != 0u;
     if (!alive) coverage &= ~(1u << p);
     batches.words[e + kShadedWordDepth + p] = shaded.words[pixel + params.depth_word];
-    uvec4 color = uvec4(shaded.words[pixel], shaded.words[pixel + 1u], shaded.words[pixel + 2u], shaded.words[pixel + 3u]);
-    if ((params.flags & kRouteFlagSwapRedBlue) != 0u) color = color.bgra;
-    for (uint c = 0u; c < 4u; ++c) batches.words[e + kShadedWordColor + 4u * p + c] = color[c];
+    for (uint a = 0u; a < attachments; ++a) {
+      uint dst = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
+      for (uint k = 0u; k < 4u; ++k) batches.words[dst + k] = a < locations ? shaded.words[pixel + 4u * a + k] : 0u;
+    }
   }
-  batches.words[e + kShadedWordHeader] = pom_shaded_quad_header(coverage | facing);
+  batches.words[e + kShadedWordHeader] = pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(attachments));
   batches.words[e + kShadedWordSequence] = sequence;
   batches.words[e + kShadedWordPosition] = position;
   batches.words[e + kShadedWordPrimitiveId] = primitive_id;
@@ -102,7 +107,8 @@ bool send_quad(uint i, uint cursor, uint e) {
   uint ring = out_ring(i, owner);
   if (!out_has_room(ring)) return false;
   uint dst = out_entry(ring);
-  for (uint k = 0u; k < kShadedQuadWords; ++k) out_rings.words[dst + k] = batches.words[e + k];
+  uint size = pom_header_size(batches.words[e]);  // fits: the machine sizes the entries for it
+  for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
   out_commit(ring);
   cursors.words[cursor + kTexWordRouted] += 1u;
   cursors.words[cursor + kTexWordRoutedFragments] += bitCount(coverage);

@@ -59,7 +59,8 @@ target_link_libraries(pom_gpu PUBLIC Vulkan::Headers)
 # The fragment side of the machine (runtime/machine): rings, texture stage around the
 # app's translated fragment shader, fragment processors and display, pumped in rounds.
 # Uses pom_shader's headers only (FragmentOutputLayout) and the stage kernels' headers.
-add_library(pom_machine STATIC machine/pass_work.cpp machine/fragment_machine.cpp machine/fragment_pump.cpp)
+add_library(pom_machine STATIC machine/pass_work.cpp machine/fragment_machine.cpp machine/fragment_pump.cpp
+            machine/fragment_state.cpp)
 target_include_directories(pom_machine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_BINARY_DIR}/compute_shaders/kernels)
 target_link_libraries(pom_machine PUBLIC pom_gpu pom_geometry pom_rings pom_runtime Vulkan::Headers)

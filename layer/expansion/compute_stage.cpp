@@ -37,6 +37,11 @@ void record_bind_app_resources(const gpu::DeviceContext& ctx, VkCommandBuffer cm
     ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, stage.layout, s.set, 1, &s.handle,
                                  static_cast<uint32_t>(s.dynamic_offsets.size()), s.dynamic_offsets.data());
   }
+  for (const CmdPushDescriptorSetKHR* push : app.push_descriptors) {
+    if (push->set >= stage.layer_set || !ctx.vk.CmdPushDescriptorSetKHR) continue;
+    ctx.vk.CmdPushDescriptorSetKHR(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, stage.layout, push->set,
+                                   push->descriptorWriteCount, push->pDescriptorWrites);
+  }
   const uint32_t bytes = std::min<uint32_t>(stage.push_bytes, static_cast<uint32_t>(app.push_constants.size()));
   if (bytes) ctx.vk.CmdPushConstants(cmd, stage.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, bytes, app.push_constants.data());
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "commands.gen.h"
 #include "vulkan/device_context.h"
 
 namespace pom::expansion {
@@ -23,6 +24,9 @@ struct AppDescriptorSet {
 
 struct AppResources {
   std::vector<AppDescriptorSet> sets;
+  // The app's vkCmdPushDescriptorSetKHR calls that define its push-descriptor sets, in
+  // order (captured commands: they live as long as the command buffer's list).
+  std::vector<const CmdPushDescriptorSetKHR*> push_descriptors;
   std::vector<uint8_t> push_constants;  // bytes [0, size) as the app pushed them
 };
 

@@ -48,6 +48,7 @@ void bind_descriptor_sets(const ObjectTracker& objects, const CmdBindDescriptorS
     bound.layout = c.layout;
     bound.dynamic_offsets.clear();
     grow_to(s.pushed_descriptor_sets, number) = false;
+    grow_to(s.push_descriptor_commands, number).clear();
     // Dynamic offsets are consumed set by set, in binding order of each set's layout.
     const DescriptorSetLayoutState* set_layout =
         layout && number < layout->set_layout_states.size() ? layout->set_layout_states[number].get() : nullptr;
@@ -144,9 +145,11 @@ StateCommandKind apply_state_command(const ObjectTracker& objects, const Command
       auto& c = static_cast<const CmdPushDescriptorSetKHR&>(cmd);
       if (c.pipelineBindPoint != VK_PIPELINE_BIND_POINT_GRAPHICS) return StateCommandKind::other_bind_point;
       mark_pushed_descriptors(c.set, s);
+      grow_to(s.push_descriptor_commands, c.set).push_back(&c);
       return StateCommandKind::graphics;
     }
     case CmdType::CmdPushDescriptorSetWithTemplateKHR: {
+      s.template_push_descriptors = true;
       // The bind point is in the template; taken as graphics, which can only make a pass
       // fall back, never render wrongly.
       mark_pushed_descriptors(static_cast<const CmdPushDescriptorSetWithTemplateKHR&>(cmd).set, s);

@@ -23,6 +23,10 @@ struct GraphicsState {
   std::shared_ptr<const GraphicsPipelineState> pipeline;  // nullptr: none, or not tracked
   std::vector<BoundDescriptorSet> descriptor_sets;         // index = set number
   std::vector<bool> pushed_descriptor_sets;                // set numbers last given push descriptors
+  // Per set number: the pushes since that set was last bound (a later push may write only
+  // some bindings, so all of them are kept).
+  std::vector<std::vector<const CmdPushDescriptorSetKHR*>> push_descriptor_commands;
+  bool template_push_descriptors = false;  // a set holds descriptors pushed with a template
   PushConstantState push_constants;
   std::vector<BoundVertexBuffer> vertex_buffers;  // index = binding
   BoundIndexBuffer index_buffer;

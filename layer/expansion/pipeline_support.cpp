@@ -36,7 +36,6 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN: break;
     default: return "primitive topology " + number(p.input_assembly.topology) + " (only triangles)";
   }
-  if (p.input_assembly.primitive_restart) return "primitive restart";
   const RasterizationState& r = p.rasterization;
   if (r.rasterizer_discard) return "rasterizer discard";
   if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
@@ -51,32 +50,48 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
   return "";
 }
 
+// The fragment machine blends every core factor and op per attachment, with write masks,
+// blend constants and logic ops (machine/fragment_state.h); dual-source factors need a
+// second shader output it does not route.
 std::string blend_reason(const ColorBlendState& b) {
-  if (!b.present || b.attachments.size() != 1) return "no colour blend state for one attachment";
-  if (b.logic_op_enable) return "a logic op";
+  if (!b.present || b.attachments.empty() || b.attachments.size() > 8)
+    return "no colour blend state for 1 to 8 attachments";
   if (b.has_extensions) return "a colour blend state extension (advanced blend, colour write enable)";
-  const VkPipelineColorBlendAttachmentState& a = b.attachments[0];
-  constexpr VkColorComponentFlags kRgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT |
-                                          VK_COLOR_COMPONENT_B_BIT | VK_COLOR_COMPONENT_A_BIT;
-  if (a.colorWriteMask != kRgba) return "a colour write mask other than RGBA";
-  if (!a.blendEnable) return "";
-  const bool alpha_blend = a.srcColorBlendFactor == VK_BLEND_FACTOR_SRC_ALPHA &&
-                           a.dstColorBlendFactor == VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA &&
-                           a.colorBlendOp == VK_BLEND_OP_ADD && a.srcAlphaBlendFactor == VK_BLEND_FACTOR_SRC_ALPHA &&
-                           a.dstAlphaBlendFactor == VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA &&
-                           a.alphaBlendOp == VK_BLEND_OP_ADD;
-  return alpha_blend ? "" : "blending other than SRC_ALPHA, ONE_MINUS_SRC_ALPHA, ADD";
+  for (const VkPipelineColorBlendAttachmentState& a : b.attachments) {
+    if (!a.blendEnable) continue;
+    for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor})
+      if (f >= VK_BLEND_FACTOR_SRC1_COLOR) return "a dual-source blend factor";
+    if (a.colorBlendOp > VK_BLEND_OP_MAX || a.alphaBlendOp > VK_BLEND_OP_MAX)
+      return "an advanced blend op (only ADD, SUBTRACT, REVERSE_SUBTRACT, MIN, MAX)";
+  }
+  return "";
 }
 
 std::string depth_stencil_reason(const DepthStencilState& d) {
   if (!d.present) return "";
-  if (d.info.stencilTestEnable) return "the stencil test";
+  // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
   if (d.info.depthBoundsTestEnable) return "the depth bounds test";
   if (d.info.flags != 0) return "depth/stencil state flags (rasterization order attachment access)";
   return "";
 }
 
 }  // namespace
+
+std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& p, const RenderPassPlan& plan) {
+  // The fragment machine's own limits that depend on the attachments (machine/fragment_state.h).
+  const ColorBlendState& b = p.color_blend;
+  for (size_t c = 0; c < b.attachments.size() && c < plan.color_attachments.size(); ++c) {
+    const VkPipelineColorBlendAttachmentState& a = b.attachments[c];
+    const VkFormat f = plan.color_attachments[c].format;
+    if (!a.blendEnable || b.logic_op_enable || (f != VK_FORMAT_R8G8B8A8_SRGB && f != VK_FORMAT_B8G8R8A8_SRGB)) continue;
+    for (VkBlendFactor factor : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor})
+      if (factor == VK_BLEND_FACTOR_DST_COLOR || factor == VK_BLEND_FACTOR_ONE_MINUS_DST_COLOR ||
+          factor == VK_BLEND_FACTOR_DST_ALPHA || factor == VK_BLEND_FACTOR_ONE_MINUS_DST_ALPHA ||
+          factor == VK_BLEND_FACTOR_SRC_ALPHA_SATURATE)
+        return "a destination-dependent blend factor on an sRGB attachment";
+  }
+  return "";
+}
 
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
   if (!p.unsupported_reason.empty()) return p.unsupported_reason;

@@ -1,7 +1,8 @@
 // Attachments of a render pass or of dynamic rendering, resolved to image subresources
-// (plan_attachments.h). The limits here are those of the first executor: one colour
-// attachment of an 8-bit UNORM RGBA format, an optional D32_SFLOAT depth attachment, one
-// sample, one layer, one subpass, nothing resolved, read as input or preserved.
+// (plan_attachments.h). The limits here are those of the executor: 1 to 8 colour
+// attachments of the fragment machine's formats (machine/fragment_state.h), an optional
+// depth/stencil attachment (D16, D32, D24S8, D32S8, S8), one sample, one layer, one
+// subpass, nothing resolved, read as input or preserved.
 #include "expansion/plan_attachments.h"
 
 #include <algorithm>
@@ -15,7 +16,36 @@ namespace {
 
 constexpr uint32_t kMaxFramebufferSize = 4096;
 
-bool supported_color_format(VkFormat f) { return f == VK_FORMAT_R8G8B8A8_UNORM || f == VK_FORMAT_B8G8R8A8_UNORM; }
+bool supported_color_format(VkFormat f) {
+  switch (f) {
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R8_UNORM:
+    case VK_FORMAT_R8G8_UNORM:
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return true;
+    default: return false;
+  }
+}
+
+bool supported_depth_format(VkFormat f) {
+  return f == VK_FORMAT_D16_UNORM || f == VK_FORMAT_D32_SFLOAT || f == VK_FORMAT_D24_UNORM_S8_UINT ||
+         f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_S8_UINT;
+}
+
+// The aspects a depth/stencil attachment of format `f` has.
+VkImageAspectFlags depth_stencil_aspects(VkFormat f) {
+  VkImageAspectFlags aspects = 0;
+  if (format_has_depth(f)) aspects |= VK_IMAGE_ASPECT_DEPTH_BIT;
+  if (format_has_stencil(f)) aspects |= VK_IMAGE_ASPECT_STENCIL_BIT;
+  return aspects;
+}
 
 std::string number(uint64_t v) { return std::to_string(v); }
 
@@ -41,12 +71,11 @@ std::string resolve_view(const ObjectTracker& objects, VkImageView view, const c
 
 std::string check_color_format(VkFormat f) {
   if (supported_color_format(f)) return "";
-  return "colour attachment format " + number(f) + " (only R8G8B8A8_UNORM and B8G8R8A8_UNORM)";
+  return "colour attachment format " + number(f) + " (not one of the fragment machine's formats)";
 }
 
 std::string check_depth_format(VkFormat f) {
-  if (format_has_stencil(f)) return "a stencil attachment format (" + number(f) + ")";
-  if (f != VK_FORMAT_D32_SFLOAT) return "depth attachment format " + number(f) + " (only D32_SFLOAT)";
+  if (!supported_depth_format(f)) return "depth/stencil attachment format " + number(f) + " (only D16, D32, D24S8, D32S8, S8)";
   return "";
 }
 
@@ -67,7 +96,7 @@ std::string render_pass_attachment(const ObjectTracker& objects, const RenderPas
   std::string reason = depth ? check_depth_format(desc.format) : check_color_format(desc.format);
   if (reason.empty()) reason = resolve_view(objects, views[ref.attachment], depth ? "depth" : "colour", out);
   if (!reason.empty()) return reason;
-  out.aspect = depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+  out.aspect = depth ? depth_stencil_aspects(desc.format) : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT);
   out.load_op = desc.load_op;
   out.store_op = desc.store_op;
   // pClearValues only needs entries up to the last attachment that is cleared.
@@ -80,7 +109,9 @@ std::string render_pass_attachment(const ObjectTracker& objects, const RenderPas
 
 std::string plan_render_pass(const ObjectTracker& objects, const VkRenderPassBeginInfo& begin,
                              VkSubpassContents contents, RenderPassPlan& plan) {
-  if (contents != VK_SUBPASS_CONTENTS_INLINE) return "secondary command buffers (contents not INLINE)";
+  // Inline or secondary contents alike: the planner walks the secondaries' commands.
+  if (contents != VK_SUBPASS_CONTENTS_INLINE && contents != VK_SUBPASS_CONTENTS_SECONDARY_COMMAND_BUFFERS)
+    return "subpass contents other than inline or secondary command buffers";
   if (chain_has_other_than(begin.pNext, {VK_STRUCTURE_TYPE_RENDER_PASS_ATTACHMENT_BEGIN_INFO}))
     return "a render pass begin extension (device group, sample locations, ...)";
   auto pass = objects.render_passes.find(begin.renderPass);
@@ -102,8 +133,9 @@ std::string plan_render_pass(const ObjectTracker& objects, const VkRenderPassBeg
   for (const RenderPassState::Reference& r : sub.resolves)
     if (r.attachment != VK_ATTACHMENT_UNUSED) return "resolve attachments";
   if (!sub.preserves.empty()) return "preserve attachments";
-  if (sub.colors.size() != 1 || sub.colors[0].attachment == VK_ATTACHMENT_UNUSED)
-    return number(sub.colors.size()) + " colour attachments (only 1)";
+  if (sub.colors.empty() || sub.colors.size() > 8) return number(sub.colors.size()) + " colour attachments (1 to 8)";
+  for (const RenderPassState::Reference& r : sub.colors)
+    if (r.attachment == VK_ATTACHMENT_UNUSED) return "an unused colour attachment reference";
   std::string reason = check_extent(fb->width, fb->height);
   if (!reason.empty()) return reason;
   if (fb->layers != 1) return "a framebuffer of " + number(fb->layers) + " layers (only 1)";
@@ -115,10 +147,12 @@ std::string plan_render_pass(const ObjectTracker& objects, const VkRenderPassBeg
     if (!given) return "an imageless framebuffer begun without its attachments";
     views.assign(given->pAttachments, given->pAttachments + given->attachmentCount);
   }
-  PlannedAttachment color;
-  reason = render_pass_attachment(objects, *pass, sub.colors[0], views, begin, false, color);
-  if (!reason.empty()) return reason;
-  plan.color_attachments.push_back(color);
+  for (const RenderPassState::Reference& r : sub.colors) {
+    PlannedAttachment color;
+    reason = render_pass_attachment(objects, *pass, r, views, begin, false, color);
+    if (!reason.empty()) return reason;
+    plan.color_attachments.push_back(color);
+  }
   if (sub.depth_stencil.attachment != VK_ATTACHMENT_UNUSED) {
     PlannedAttachment depth;
     reason = render_pass_attachment(objects, *pass, sub.depth_stencil, views, begin, true, depth);
@@ -135,7 +169,7 @@ std::string rendering_attachment(const ObjectTracker& objects, const VkRendering
   std::string reason = resolve_view(objects, info.imageView, depth ? "depth" : "colour", out);
   if (reason.empty()) reason = depth ? check_depth_format(out.format) : check_color_format(out.format);
   if (!reason.empty()) return reason;
-  out.aspect = depth ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
+  out.aspect = depth ? depth_stencil_aspects(out.format) : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT);
   out.load_op = info.loadOp;
   out.store_op = info.storeOp;
   out.clear_value = info.clearValue;
@@ -146,26 +180,35 @@ std::string rendering_attachment(const ObjectTracker& objects, const VkRendering
 std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& info, RenderPassPlan& plan) {
   plan.dynamic_rendering = true;
   plan.render_area = info.renderArea;
-  if (info.flags & VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT)
-    return "secondary command buffers (VK_RENDERING_CONTENTS_SECONDARY_COMMAND_BUFFERS_BIT)";
   if (info.flags & (VK_RENDERING_SUSPENDING_BIT | VK_RENDERING_RESUMING_BIT)) return "suspended or resumed rendering";
   if (info.pNext) return "a rendering info extension (device group, shading rate or density map attachment, ...)";
   if (info.viewMask != 0) return "multiview";
   if (info.layerCount != 1) return "rendering " + number(info.layerCount) + " layers (only 1)";
-  if (info.colorAttachmentCount != 1 || info.pColorAttachments[0].imageView == VK_NULL_HANDLE)
-    return number(info.colorAttachmentCount) + " colour attachments (only 1)";
-  if (info.pStencilAttachment && info.pStencilAttachment->imageView != VK_NULL_HANDLE) return "a stencil attachment";
+  if (info.colorAttachmentCount < 1 || info.colorAttachmentCount > 8)
+    return number(info.colorAttachmentCount) + " colour attachments (1 to 8)";
+  const VkRenderingAttachmentInfo* depth_info =
+      info.pDepthAttachment && info.pDepthAttachment->imageView != VK_NULL_HANDLE ? info.pDepthAttachment : nullptr;
+  const VkRenderingAttachmentInfo* stencil_info =
+      info.pStencilAttachment && info.pStencilAttachment->imageView != VK_NULL_HANDLE ? info.pStencilAttachment : nullptr;
+  // One depth/stencil image: the machine keeps both aspects of one attachment.
+  if (depth_info && stencil_info && depth_info->imageView != stencil_info->imageView)
+    return "depth and stencil attachments of different views";
 
-  PlannedAttachment color;
-  std::string reason = rendering_attachment(objects, info.pColorAttachments[0], false, color);
-  if (!reason.empty()) return reason;
-  plan.color_attachments.push_back(color);
-  // Without a framebuffer, the extent rendering may reach is the smallest attachment's.
-  plan.framebuffer_width = color.mip_extent.width;
-  plan.framebuffer_height = color.mip_extent.height;
-  if (info.pDepthAttachment && info.pDepthAttachment->imageView != VK_NULL_HANDLE) {
+  std::string reason;
+  for (uint32_t c = 0; c < info.colorAttachmentCount; ++c) {
+    if (info.pColorAttachments[c].imageView == VK_NULL_HANDLE) return "an unused colour attachment";
+    PlannedAttachment color;
+    reason = rendering_attachment(objects, info.pColorAttachments[c], false, color);
+    if (!reason.empty()) return reason;
+    plan.color_attachments.push_back(color);
+    // Without a framebuffer, the extent rendering may reach is the smallest attachment's.
+    plan.framebuffer_width = c == 0 ? color.mip_extent.width : std::min(plan.framebuffer_width, color.mip_extent.width);
+    plan.framebuffer_height =
+        c == 0 ? color.mip_extent.height : std::min(plan.framebuffer_height, color.mip_extent.height);
+  }
+  if (depth_info || stencil_info) {
     PlannedAttachment depth;
-    reason = rendering_attachment(objects, *info.pDepthAttachment, true, depth);
+    reason = rendering_attachment(objects, depth_info ? *depth_info : *stencil_info, true, depth);
     if (!reason.empty()) return reason;
     plan.depth_attachment = depth;
     plan.framebuffer_width = std::min(plan.framebuffer_width, depth.mip_extent.width);

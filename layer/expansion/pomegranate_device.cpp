@@ -70,6 +70,7 @@ PomegranateDevice::~PomegranateDevice() {
     destroy_compute_stage(ctx_, &entry.second->fragment);
   }
   pipelines_.clear();
+  gpu::destroy_host_buffer(ctx_, &readback_);
   if (fragment_layer_set_layout_) ctx_.vk.DestroyDescriptorSetLayout(ctx_.device, fragment_layer_set_layout_, nullptr);
   runner_.destroy();
 }
@@ -92,6 +93,27 @@ VkResult PomegranateDevice::init(DeviceState& device) {
   VkResult r = create_fragment_layer_set_layout(ctx_, &fragment_layer_set_layout_);
   if (r != VK_SUCCESS) return r;
   return runner_.create(ctx_);
+}
+
+VkResult PomegranateDevice::read_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size,
+                                        std::vector<uint8_t>* out) {
+  out->clear();
+  if (size == 0) return VK_SUCCESS;
+  if (readback_.size < size) {
+    gpu::destroy_host_buffer(ctx_, &readback_);
+    VkResult r = gpu::create_host_buffer(ctx_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, &readback_);
+    if (r != VK_SUCCESS) return r;
+  }
+  VkResult r = runner_.begin();
+  if (r != VK_SUCCESS) return r;
+  VkBufferCopy region{offset, 0, size};
+  ctx_.vk.CmdCopyBuffer(runner_.cmd(), buffer, readback_.buffer, 1, &region);
+  gpu::record_host_barrier(ctx_, runner_.cmd());
+  r = runner_.submit_and_wait();
+  if (r != VK_SUCCESS) return r;
+  const auto* bytes = static_cast<const uint8_t*>(readback_.mapped);
+  out->assign(bytes, bytes + size);
+  return VK_SUCCESS;
 }
 
 VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,

@@ -51,6 +51,10 @@ class PomegranateDevice {
   gpu::DeviceContext& context() { return ctx_; }
   gpu::CommandRunner& runner() { return runner_; }
 
+  // Copies `size` bytes of `buffer` at `offset` to *out (the buffer needs TRANSFER_SRC,
+  // which the layer adds to index and indirect buffers), after all earlier queue work.
+  VkResult read_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size, std::vector<uint8_t>* out);
+
   // The fragment machine for a render-pass size (created on first use).
   VkResult machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,
                        machine::FragmentMachine** out);
@@ -68,6 +72,7 @@ class PomegranateDevice {
   std::mutex mutex_;
   gpu::DeviceContext ctx_;
   gpu::CommandRunner runner_;
+  gpu::HostBuffer readback_;  // read_buffer()'s staging, grown on demand
   VkDescriptorSetLayout fragment_layer_set_layout_ = VK_NULL_HANDLE;
   shader::ShaderTranslator translator_;
   stats::RenderStatistics statistics_;

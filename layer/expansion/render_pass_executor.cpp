@@ -2,15 +2,18 @@
 #include "expansion/render_pass_executor.h"
 
 #include <algorithm>
+#include <cstring>
 #include <memory>
 
 #include "capture/replay.h"
 #include "common/log.h"
 #include "common/settings.h"
 #include "distribution/distributor.h"
+#include "distribution/make_policy.h"
 #include "distribution/pomegranate_policy.h"
 #include "expansion/pomegranate_device.h"
 #include "geometry/geometry_stage.h"
+#include "stats/traffic_model.h"
 #include "layer_state.h"
 
 namespace pom::expansion {
@@ -59,7 +62,14 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   s.front_face = p.rasterization.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
                                                                        : geometry::FrontFace::counter_clockwise;
   s.depth_clip_enable = !p.rasterization.depth_clamp;
-  s.depth_format = plan.depth_attachment ? geometry::DepthFormat::float32 : geometry::DepthFormat::none;
+  s.depth_format = geometry::DepthFormat::none;
+  if (plan.depth_attachment) {
+    const VkFormat f = plan.depth_attachment->format;
+    s.depth_format = f == VK_FORMAT_D16_UNORM           ? geometry::DepthFormat::unorm16
+                     : f == VK_FORMAT_D24_UNORM_S8_UINT ? geometry::DepthFormat::unorm24
+                     : f == VK_FORMAT_S8_UINT           ? geometry::DepthFormat::none
+                                                        : geometry::DepthFormat::float32;
+  }
   s.line_width = p.rasterization.line_width;
   s.viewport = {draw.viewport.x,     draw.viewport.y,        draw.viewport.width,
                 draw.viewport.height, draw.viewport.minDepth, draw.viewport.maxDepth};
@@ -75,51 +85,134 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   return s;
 }
 
-machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const GraphicsPipelineState& p) {
+machine::StencilFace stencil_face_of(const VkStencilOpState& s) {
+  machine::StencilFace f;
+  f.fail_op = s.failOp;
+  f.pass_op = s.passOp;
+  f.depth_fail_op = s.depthFailOp;
+  f.compare_op = s.compareOp;
+  f.compare_mask = s.compareMask;
+  f.write_mask = s.writeMask;
+  f.reference = s.reference;
+  return f;
+}
+
+machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
+  const GraphicsPipelineState& p = *draw.pipeline;
   machine::FragmentState f;
   const VkPipelineDepthStencilStateCreateInfo& ds = p.depth_stencil.info;
-  if (plan.depth_attachment && p.depth_stencil.present && ds.depthTestEnable) {
-    f.depth_flags = records::kDepthFlagTest | (ds.depthWriteEnable ? records::kDepthFlagWrite : 0u) |
-                    (uint32_t(ds.depthCompareOp) << records::kDepthCompareShift);
+  if (plan.depth_attachment && p.depth_stencil.present) {
+    f.depth_test = ds.depthTestEnable;
+    f.depth_write = ds.depthWriteEnable;
+    f.depth_compare = ds.depthCompareOp;
+    f.stencil_test = ds.stencilTestEnable;
+    f.front = stencil_face_of(ds.front);
+    f.back = stencil_face_of(ds.back);
   }
-  if (!p.color_blend.attachments.empty() && p.color_blend.attachments[0].blendEnable)
-    f.blend = records::kBlendSrcAlphaOver;
-  f.swap_red_blue = plan.color_attachments[0].format == VK_FORMAT_B8G8R8A8_UNORM;
+  f.min_depth = draw.viewport.minDepth;
+  f.max_depth = draw.viewport.maxDepth;
+  const ColorBlendState& cb = p.color_blend;
+  for (size_t c = 0; c < cb.attachments.size() && c < f.attachments.size(); ++c) {
+    const VkPipelineColorBlendAttachmentState& a = cb.attachments[c];
+    machine::AttachmentBlend& b = f.attachments[c];
+    b.enable = a.blendEnable;
+    b.src_color = a.srcColorBlendFactor;
+    b.dst_color = a.dstColorBlendFactor;
+    b.color_op = a.colorBlendOp;
+    b.src_alpha = a.srcAlphaBlendFactor;
+    b.dst_alpha = a.dstAlphaBlendFactor;
+    b.alpha_op = a.alphaBlendOp;
+    b.write_mask = a.colorWriteMask;
+  }
+  f.logic_op_enable = cb.logic_op_enable;
+  f.logic_op = cb.logic_op;
+  for (int k = 0; k < 4; ++k) f.blend_constants[k] = cb.blend_constants[k];
   return f;
+}
+
+machine::FramebufferFormats framebuffer_formats_of(const RenderPassPlan& plan) {
+  machine::FramebufferFormats formats;
+  formats.colors.clear();
+  for (const PlannedAttachment& a : plan.color_attachments) formats.colors.push_back(a.format);
+  formats.depth_stencil = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
+  return formats;
 }
 
 AppResources app_resources_of(const PlannedDraw& draw) {
   AppResources app;
   for (uint32_t s = 0; s < draw.descriptor_sets.size(); ++s)
     if (draw.descriptor_sets[s].set) app.sets.push_back({s, draw.descriptor_sets[s].set, draw.descriptor_sets[s].dynamic_offsets});
+  app.push_descriptors = draw.push_descriptors;
   app.push_constants = draw.push_constants.bytes;
   return app;
 }
 
-VertexDraw vertex_draw_of(const PlannedDraw& draw, const AppResources& app) {
+VertexDraw vertex_draw_of(const PlannedDraw& draw, const DrawParameters& params, const AppResources& app) {
   VertexDraw v;
   v.app = app;
   for (const BoundVertexBuffer& b : draw.vertex_buffers) v.vertex_buffers.push_back({b.buffer, b.offset});
-  v.indexed = draw.params.indexed;
+  v.indexed = params.indexed;
   v.index_buffer = draw.index_buffer.buffer;
   v.index_offset = draw.index_buffer.offset;
   v.index_type = draw.index_buffer.type;
-  v.count = draw.params.count;
-  v.instance_count = draw.params.instance_count;
-  v.first = draw.params.first;
-  v.vertex_offset = draw.params.vertex_offset;
-  v.first_instance = draw.params.first_instance;
+  v.count = params.count;
+  v.instance_count = params.instance_count;
+  v.first = params.first;
+  v.vertex_offset = params.vertex_offset;
+  v.first_instance = params.first_instance;
   v.primitive_restart = draw.pipeline->input_assembly.primitive_restart;
   return v;
 }
 
+// The draw calls of one planned draw: itself, or the records of its indirect buffer as
+// they are now (after every earlier command of the submission has executed).
+VkResult resolve_draw_calls(PomegranateDevice& pd, const DrawParameters& params, std::vector<DrawParameters>* out) {
+  out->clear();
+  if (!params.indirect) {
+    out->push_back(params);
+    return VK_SUCCESS;
+  }
+  if (params.draw_count == 0) return VK_SUCCESS;
+  const VkDeviceSize record = params.indexed ? sizeof(VkDrawIndexedIndirectCommand) : sizeof(VkDrawIndirectCommand);
+  const VkDeviceSize stride = params.draw_count > 1 ? params.indirect_stride : record;
+  std::vector<uint8_t> bytes;
+  VkResult r = pd.read_buffer(params.indirect_buffer, params.indirect_offset, stride * (params.draw_count - 1) + record,
+                              &bytes);
+  if (r != VK_SUCCESS) return r;
+  for (uint32_t i = 0; i < params.draw_count; ++i) {
+    DrawParameters call = params;
+    call.indirect = false;
+    const uint8_t* at = bytes.data() + i * stride;
+    if (params.indexed) {
+      VkDrawIndexedIndirectCommand c;
+      std::memcpy(&c, at, sizeof c);
+      call.count = c.indexCount;
+      call.instance_count = c.instanceCount;
+      call.first = c.firstIndex;
+      call.vertex_offset = c.vertexOffset;
+      call.first_instance = c.firstInstance;
+    } else {
+      VkDrawIndirectCommand c;
+      std::memcpy(&c, at, sizeof c);
+      call.count = c.vertexCount;
+      call.instance_count = c.instanceCount;
+      call.first = c.firstVertex;
+      call.first_instance = c.firstInstance;
+    }
+    out->push_back(call);
+  }
+  return VK_SUCCESS;
+}
+
 // The attachment region the machine's image buffers mirror: the framebuffer from (0, 0),
 // within the attachment's mip level.
-VkBufferImageCopy attachment_region(const RenderPassPlan& plan, const PlannedAttachment& a) {
+VkBufferImageCopy attachment_region(const RenderPassPlan& plan, const PlannedAttachment& a, VkImageAspectFlags aspect,
+                                    VkDeviceSize buffer_offset) {
   VkBufferImageCopy region{};
+  region.bufferOffset = buffer_offset;
   region.bufferRowLength = plan.framebuffer_width;
   region.bufferImageHeight = plan.framebuffer_height;
-  region.imageSubresource = {a.aspect, a.mip_level, a.base_array_layer, 1};
+  region.imageSubresource = {aspect, a.mip_level, a.base_array_layer, 1};
   region.imageExtent = {std::min(plan.framebuffer_width, a.mip_extent.width),
                         std::min(plan.framebuffer_height, a.mip_extent.height), 1};
   return region;
@@ -149,15 +242,24 @@ VkImageLayout waiting_layout(const PlannedAttachment& a) {
   return a.initial_layout != VK_IMAGE_LAYOUT_UNDEFINED ? a.initial_layout : a.final_layout;
 }
 
-// Every attachment of the plan with the machine buffer that mirrors it.
+// Every aspect of every attachment of the plan with the region of the machine's image
+// buffer that mirrors it (depth and stencil are copied separately).
 struct MirroredAttachment {
   const PlannedAttachment* attachment;
-  VkBuffer buffer;
+  VkImageAspectFlags aspect;
+  VkDeviceSize offset;
 };
 
 std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machine::FragmentMachine& m) {
-  std::vector<MirroredAttachment> out{{&plan.color_attachments[0], m.color_image()}};
-  if (plan.depth_attachment) out.push_back({&*plan.depth_attachment, m.depth_image()});
+  std::vector<MirroredAttachment> out;
+  for (uint32_t c = 0; c < plan.color_attachments.size(); ++c)
+    out.push_back({&plan.color_attachments[c], VK_IMAGE_ASPECT_COLOR_BIT, m.color_image(c).offset});
+  if (plan.depth_attachment) {
+    if (plan.depth_attachment->aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
+      out.push_back({&*plan.depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT, m.depth_image().offset});
+    if (plan.depth_attachment->aspect & VK_IMAGE_ASPECT_STENCIL_BIT)
+      out.push_back({&*plan.depth_attachment, VK_IMAGE_ASPECT_STENCIL_BIT, m.stencil_image().offset});
+  }
   return out;
 }
 
@@ -194,12 +296,42 @@ void add_run(const machine::FragmentRunStats& run, stats::RenderPassRecord* reco
   record->submits += run.submits;
 }
 
+// Adds one distributor pass (one draw) to the pass's ordering counts and network traffic
+// in the paper's flits (stats/traffic_model.h, docs/statistics.md).
+void add_traffic(const distribution::Distributor& d, const machine::FragmentRunStats& run,
+                 const distribution::NetworkModel& network, stats::RenderPassRecord* record) {
+  const uint32_t n = d.rasterizer_count();
+  stats::TrafficWork& t = record->traffic;
+  uint64_t next_r = 0;
+  for (uint32_t r = 0; r < n; ++r) {
+    const distribution::RasterizerCounters& c = d.counters(r);
+    // Vertices stay in the pipeline where the architecture has no geometry network;
+    // ordering and state commands reach the other pipelines' rasterizers in every one.
+    t.geometry_flits += (network.geometry_to_rasterizer ? c.vertex_flits : 0) + c.next_r_flits + c.state_flits +
+                        c.barrier_flits + (network.pre_transform_vertices ? c.pre_transform_flits : 0);
+    t.geometry_ring_words += c.ring_words;
+    next_r += c.next_r;
+    record->chain_next_r += c.chain_next_r;
+    record->tile_copies += c.tile_copies;
+  }
+  t.sequencer_flits += stats::sequencer_flits(next_r, n);
+  for (const machine::UnitStats& u : run.units) {
+    if (network.texture_to_fragment) t.fragment_flits += uint64_t(u.routed_quads) * stats::kQuadPacketFlits;
+    // Ordering and state records a texture processor broadcasts reach all n fragment processors.
+    t.fragment_flits += uint64_t(u.texture_broadcasts) * n * stats::kOrderingPacketFlits;
+  }
+  record->barrier_r += d.barriers_r();
+  record->barrier_f += d.barriers_f();
+}
+
 }  // namespace
 
 std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& plan) {
   for (const PlannedDraw& d : plan.draws) {
     const TranslatedPipeline& t = pd.translate(d.pipeline);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
+    if (!d.push_descriptors.empty() && !pd.context().vk.CmdPushDescriptorSetKHR)
+      return "push descriptors without vkCmdPushDescriptorSetKHR";
   }
   return {};
 }
@@ -217,6 +349,11 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
                    std::to_string(plan.framebuffer_height) + " pass (" + std::to_string(r) + ")";
     return VK_SUCCESS;
   }
+  r = m->set_framebuffer(framebuffer_formats_of(plan));
+  if (r != VK_SUCCESS) {
+    *unsupported = "the fragment machine cannot hold the pass's attachments (" + std::to_string(r) + ")";
+    return VK_SUCCESS;
+  }
   const std::vector<MirroredAttachment> attachments = mirrored(plan, *m);
 
   // 1. The driver's load / clear / layout transitions, then the attachments into the machine.
@@ -229,11 +366,15 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     replay_command(*plan.end_command, replay);
     if (replay.result() != VK_SUCCESS) return replay.result();
   }
-  for (const MirroredAttachment& a : attachments) {
-    record_layout_change(ctx, cmd, *a.attachment, a.attachment->final_layout, VK_IMAGE_LAYOUT_GENERAL);
-    const VkBufferImageCopy region = attachment_region(plan, *a.attachment);
-    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, a.buffer, 1, &region);
-    record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
+  // Aspects of one attachment are adjacent: one layout change around all of them.
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const MirroredAttachment& a = attachments[i];
+    if (i == 0 || attachments[i - 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, a.attachment->final_layout, VK_IMAGE_LAYOUT_GENERAL);
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m->image_buffer(), 1, &region);
+    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
   }
   m->record_load(cmd);
   r = runner.submit_and_wait();
@@ -244,64 +385,71 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   geometry::GeometryConfig config;
   geometry::GeometryStage stage(config);
   distribution::Distributor distributor(settings_now.pipelines,
-                                        std::make_unique<distribution::PomegranatePolicy>(config));
+                                        distribution::make_policy(settings_now.architecture, config));
+  const distribution::NetworkModel network = distribution::network_model(settings_now.architecture);
   uint32_t draw_index = 0;
   stats::RenderPassRecord record;
   record.rasterizers.resize(settings_now.pipelines);
   record.textures.resize(settings_now.pipelines);
   record.fragments.resize(settings_now.pipelines);
   for (const PlannedDraw& d : plan.draws) {
-    const TranslatedPipeline& t = pd.translate(d.pipeline);
-    const AppResources app = app_resources_of(d);
-    VertexDraw vdraw = vertex_draw_of(d, app);
-    vdraw.draw_index = 0;  // gl_DrawID: no multi-draw here
-    r = t.vertex->shade(runner, vdraw);
+    std::vector<DrawParameters> calls;
+    r = resolve_draw_calls(pd, d.params, &calls);
     if (r != VK_SUCCESS) return r;
+    for (uint32_t call = 0; call < calls.size(); ++call) {
+      const TranslatedPipeline& t = pd.translate(d.pipeline);
+      const AppResources app = app_resources_of(d);
+      VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
+      vdraw.draw_index = call;  // gl_DrawID of indirect draws
+      r = t.vertex->shade(runner, vdraw);
+      if (r != VK_SUCCESS) return r;
 
-    const geometry::RasterState raster = raster_state_of(plan, d);
-    distributor.begin_pass();
-    for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
-      geometry::DrawInput input;
-      input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
-      input.vertex_count = vdraw.count;
-      input.layout = t.vertex_layout;
-      input.topology = topology_of(d.pipeline->input_assembly.topology);
-      if (vdraw.indexed) {
-        input.index_type = index_type_of(vdraw.index_type);
-        input.indices = t.vertex->indices();
-        input.index_count = vdraw.count;
-        input.index_positional = true;
-        input.primitive_restart = vdraw.primitive_restart;
+      const geometry::RasterState raster = raster_state_of(plan, d);
+      distributor.begin_pass();
+      for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
+        geometry::DrawInput input;
+        input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
+        input.vertex_count = vdraw.count;
+        input.layout = t.vertex_layout;
+        input.topology = topology_of(d.pipeline->input_assembly.topology);
+        if (vdraw.indexed) {
+          input.index_type = index_type_of(vdraw.index_type);
+          input.indices = t.vertex->indices();
+          input.index_count = vdraw.count;
+          input.index_positional = true;
+          input.primitive_restart = vdraw.primitive_restart;
+        }
+        const geometry::Status status = stage.run_draw(input, raster, distributor);
+        if (!status.ok()) {
+          *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
+          return VK_SUCCESS;
+        }
       }
-      const geometry::Status status = stage.run_draw(input, raster, distributor);
-      if (!status.ok()) {
-        *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
+      distributor.end_pass();
+
+      machine::TextureShader shader;
+      shader.pipeline = t.fragment.pipeline;
+      shader.layout = t.fragment.layout;
+      shader.layer_set = t.fragment.layer_set;
+      shader.output = t.fragment_layout;
+      const gpu::DeviceContext* ctx_ptr = &ctx;
+      const ComputeStage* fragment_stage = &t.fragment;
+      shader.bind_app_resources = [ctx_ptr, fragment_stage, &app](VkCommandBuffer c) {
+        record_bind_app_resources(*ctx_ptr, c, *fragment_stage, app);
+      };
+      machine::FragmentRunStats stats;
+      r = m->run(distributor, shader, fragment_state_of(plan, d), &stats);
+      if (r != VK_SUCCESS) {
+        *unsupported = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
         return VK_SUCCESS;
       }
+      add_run(stats, &record);
+      add_traffic(distributor, stats, network, &record);
+      record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+      POM_LOG_DEBUG("draw %u: %u primitives set up, %u rounds in %u submits", draw_index,
+                    static_cast<unsigned>(stage.counters().setup_primitives), stats.rounds, stats.submits);
+      ++draw_index;
     }
-    distributor.end_pass();
-
-    machine::TextureShader shader;
-    shader.pipeline = t.fragment.pipeline;
-    shader.layout = t.fragment.layout;
-    shader.layer_set = t.fragment.layer_set;
-    shader.output = t.fragment_layout;
-    const gpu::DeviceContext* ctx_ptr = &ctx;
-    const ComputeStage* fragment_stage = &t.fragment;
-    shader.bind_app_resources = [ctx_ptr, fragment_stage, &app](VkCommandBuffer c) {
-      record_bind_app_resources(*ctx_ptr, c, *fragment_stage, app);
-    };
-    machine::FragmentRunStats stats;
-    r = m->run(distributor, shader, fragment_state_of(plan, *d.pipeline), &stats);
-    if (r != VK_SUCCESS) {
-      *unsupported = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
-      return VK_SUCCESS;
-    }
-    add_run(stats, &record);
-    record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
-    POM_LOG_DEBUG("draw %u: %u primitives set up, %u rounds in %u submits", draw_index,
-                  static_cast<unsigned>(stage.counters().setup_primitives), stats.rounds, stats.submits);
-    ++draw_index;
   }
 
   const geometry::GeometryCounters& g = stage.counters();
@@ -313,17 +461,23 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   record.geometry.setup_primitives = g.setup_primitives;
   record.geometry.subdivided = g.subdivided;
   record.geometry.pieces = g.pieces;
+  record.traffic.display_flits +=
+      stats::display_flits(plan.framebuffer_width, plan.framebuffer_height, m->framebuffer().slot_words);
+  pd.statistics().set_architecture(distribution::architecture_name(settings_now.architecture));
 
   // 3. Display: the machine's memory back into the attachments.
   r = runner.begin();
   if (r != VK_SUCCESS) return r;
   cmd = runner.cmd();
   m->record_store(cmd);
-  for (const MirroredAttachment& a : attachments) {
-    const VkBufferImageCopy region = attachment_region(plan, *a.attachment);
-    record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
-    ctx.vk.CmdCopyBufferToImage(cmd, a.buffer, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
-    record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, a.attachment->final_layout);
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const MirroredAttachment& a = attachments[i];
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    if (i == 0 || attachments[i - 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
+    ctx.vk.CmdCopyBufferToImage(cmd, m->image_buffer(), a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, a.attachment->final_layout);
   }
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;

@@ -6,6 +6,7 @@
 #include "capture/command_recorder.h"
 #include "expansion/graphics_state.h"
 #include "expansion/plan_attachments.h"
+#include "layer_state.h"
 #include "tracking/object_tracker.h"
 
 namespace pom {
@@ -33,6 +34,8 @@ bool allowed_in_pass(CmdType t) {
     case CmdType::CmdSetViewport:
     case CmdType::CmdSetScissor:
     case CmdType::CmdBindVertexBuffers:
+    case CmdType::CmdBindVertexBuffers2:
+    case CmdType::CmdPushDescriptorSetKHR:
     case CmdType::CmdBindIndexBuffer:
     case CmdType::CmdBindDescriptorSets:
     case CmdType::CmdPushConstants: return true;
@@ -46,11 +49,19 @@ std::string target_mismatch(const GraphicsPipelineState& p, const RenderPassPlan
   const PipelineRenderingTarget& t = p.target;
   if (plan.dynamic_rendering != (t.render_pass == VK_NULL_HANDLE))
     return "a pipeline made for a render pass used with dynamic rendering, or the reverse";
-  if (t.color_formats.size() != 1 || t.color_formats[0] != plan.color_attachments[0].format)
+  if (t.color_formats.size() != plan.color_attachments.size())
     return "a pipeline whose colour formats differ from the pass's";
-  const VkFormat pass_depth = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
-  if (t.depth_format != pass_depth) return "a pipeline whose depth format differs from the pass's";
-  if (t.stencil_format != VK_FORMAT_UNDEFINED) return "a pipeline with a stencil attachment format";
+  for (size_t c = 0; c < t.color_formats.size(); ++c)
+    if (t.color_formats[c] != plan.color_attachments[c].format) return "a pipeline whose colour formats differ from the pass's";
+  // The depth/stencil attachment's format stands for both aspects; the pipeline names it
+  // per aspect it uses (a render pass pipeline both, dynamic rendering either).
+  const VkFormat pass_ds = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
+  if (t.depth_format != VK_FORMAT_UNDEFINED && t.depth_format != pass_ds)
+    return "a pipeline whose depth format differs from the pass's";
+  if (t.stencil_format != VK_FORMAT_UNDEFINED && t.stencil_format != pass_ds)
+    return "a pipeline whose stencil format differs from the pass's";
+  if (t.depth_format == VK_FORMAT_UNDEFINED && t.stencil_format == VK_FORMAT_UNDEFINED && pass_ds != VK_FORMAT_UNDEFINED)
+    return "a pipeline without the pass's depth/stencil attachment";
   if (!plan.dynamic_rendering && t.subpass != 0) return "a pipeline for another subpass";
   return "";
 }
@@ -63,9 +74,9 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
   const GraphicsPipelineState& p = *s.pipeline;
   std::string reason = pipeline_unsupported_reason(p);
   if (reason.empty()) reason = target_mismatch(p, plan);
+  if (reason.empty()) reason = pipeline_pass_unsupported_reason(p, plan);
   if (!reason.empty()) return reason;
-  for (bool pushed : s.pushed_descriptor_sets)
-    if (pushed) return "push descriptors";
+  if (s.template_push_descriptors) return "push descriptors with an update template";
 
   if (p.is_dynamic(VK_DYNAMIC_STATE_VIEWPORT)) {
     if (!s.viewport) return "a draw with a dynamic viewport that is not set";
@@ -89,14 +100,36 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
   draw.pipeline = s.pipeline;
   draw.pipeline_layout = p.layout;
   draw.descriptor_sets = s.descriptor_sets;
+  for (const std::vector<const CmdPushDescriptorSetKHR*>& pushes : s.push_descriptor_commands)
+    draw.push_descriptors.insert(draw.push_descriptors.end(), pushes.begin(), pushes.end());
   draw.push_constants = s.push_constants;
   draw.vertex_buffers = s.vertex_buffers;
   draw.index_buffer = s.index_buffer;
   return "";
 }
 
+bool is_draw(CmdType t) {
+  return t == CmdType::CmdDraw || t == CmdType::CmdDrawIndexed || t == CmdType::CmdDrawIndirect ||
+         t == CmdType::CmdDrawIndexedIndirect;
+}
+
+template <typename IndirectCommand>
+DrawParameters indirect_parameters(const IndirectCommand& c, bool indexed) {
+  DrawParameters d;
+  d.indirect = true;
+  d.indexed = indexed;
+  d.indirect_buffer = c.buffer;
+  d.indirect_offset = c.offset;
+  d.draw_count = c.drawCount;
+  d.indirect_stride = c.stride;
+  return d;
+}
+
 DrawParameters draw_parameters(const CommandHeader& cmd) {
   DrawParameters d;
+  if (cmd.type == CmdType::CmdDrawIndirect) return indirect_parameters(static_cast<const CmdDrawIndirect&>(cmd), false);
+  if (cmd.type == CmdType::CmdDrawIndexedIndirect)
+    return indirect_parameters(static_cast<const CmdDrawIndexedIndirect&>(cmd), true);
   if (cmd.type == CmdType::CmdDraw) {
     auto& c = static_cast<const CmdDraw&>(cmd);
     d.count = c.vertexCount;
@@ -113,6 +146,45 @@ DrawParameters draw_parameters(const CommandHeader& cmd) {
     d.first_instance = c.firstInstance;
   }
   return d;
+}
+
+// One command inside the pass (a draw or a state command): applied to `state`, draws
+// snapshotted into the plan. Returns the reason the pass cannot be planned, or "".
+std::string plan_pass_command(const ObjectTracker& objects, const CommandHeader& cmd, size_t index,
+                              GraphicsState& state, RenderPassPlan& plan) {
+  if (is_draw(cmd.type)) {
+    PlannedDraw draw;
+    draw.command = &cmd;
+    draw.command_index = index;
+    draw.params = draw_parameters(cmd);
+    std::string reason = snapshot_draw(state, plan, draw);
+    if (!reason.empty()) return reason;
+    plan.draws.push_back(std::move(draw));
+    return "";
+  }
+  if (!allowed_in_pass(cmd.type)) return std::string(cmd_type_name(cmd.type)) + " inside the render pass";
+  if (apply_state_command(objects, cmd, state) != StateCommandKind::graphics)
+    return std::string(cmd_type_name(cmd.type)) + " for another bind point inside the render pass";
+  return "";
+}
+
+// The secondaries of a vkCmdExecuteCommands inside the pass, walked as if their commands
+// were inline: each starts with undefined state (nothing is inherited) and its draws take
+// the position `index` of the vkCmdExecuteCommands in the primary list.
+std::string plan_secondaries(const ObjectTracker& objects, const CmdExecuteCommands& execute, size_t index,
+                             RenderPassPlan& plan) {
+  for (uint32_t i = 0; i < execute.commandBufferCount; ++i) {
+    const CommandBufferState* secondary = find_command_buffer(execute.pCommandBuffers[i]);
+    if (!secondary || secondary->state != RecordingState::executable)
+      return "a secondary command buffer that is not executable";
+    GraphicsState state;
+    for (const CommandHeader* c = secondary->recorder.first(); c; c = c->next) {
+      if (c->type == CmdType::CmdExecuteCommands) return "vkCmdExecuteCommands inside a secondary command buffer";
+      std::string reason = plan_pass_command(objects, *c, index, state, plan);
+      if (!reason.empty()) return reason + " (in a secondary command buffer)";
+    }
+  }
+  return "";
 }
 
 }  // namespace
@@ -139,21 +211,15 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
 
   for (cmd = begin->next, ++index; cmd; cmd = cmd->next, ++index) {
     if (ends(plan, cmd->type)) break;
-    if (cmd->type == CmdType::CmdDraw || cmd->type == CmdType::CmdDrawIndexed) {
-      PlannedDraw draw;
-      draw.command = cmd;
-      draw.command_index = index;
-      draw.params = draw_parameters(*cmd);
-      reason = snapshot_draw(state, plan, draw);
+    if (cmd->type == CmdType::CmdExecuteCommands) {
+      reason = plan_secondaries(objects, static_cast<const CmdExecuteCommands&>(*cmd), index, plan);
       if (!reason.empty()) return unsupported(reason);
-      plan.draws.push_back(std::move(draw));
+      state = GraphicsState{};  // the primary's state is undefined after vkCmdExecuteCommands
       continue;
     }
-    if (cmd->type == CmdType::CmdExecuteCommands) return unsupported("secondary command buffers (vkCmdExecuteCommands)");
-    if (!allowed_in_pass(cmd->type)) return unsupported(std::string(cmd_type_name(cmd->type)) + " inside the render pass");
-    if (apply_state_command(objects, *cmd, state) != StateCommandKind::graphics)
-      return unsupported(std::string(cmd_type_name(cmd->type)) + " for another bind point inside the render pass");
-    plan.state_commands.push_back(cmd);
+    reason = plan_pass_command(objects, *cmd, index, state, plan);
+    if (!reason.empty()) return unsupported(reason);
+    if (!is_draw(cmd->type)) plan.state_commands.push_back(cmd);
   }
   if (!cmd) return unsupported("a render pass that does not end in this command buffer");
   plan.end_command = cmd;

@@ -11,18 +11,23 @@
 // objects the layer tracks (tracking/object_tracker.h).
 //
 // Supported in this version (anything else is an unsupported reason):
-// - one subpass (or dynamic rendering), exactly one colour attachment of
-//   R8G8B8A8_UNORM or B8G8R8A8_UNORM, optionally a D32_SFLOAT depth attachment, 1
+// - one subpass (or dynamic rendering), 1 to 8 colour attachments of the fragment
+//   machine's formats (R8G8B8A8 / B8G8R8A8 UNORM and SRGB, R8 / R8G8 UNORM,
+//   R16G16B16A16_SFLOAT, R32 / R32G32 / R32G32B32A32 SFLOAT, R32_UINT,
+//   A2B10G10R10_UNORM), optionally a D16 / D32 / D24S8 / D32S8 / S8 attachment, 1
 //   sample, no resolve / input / preserve attachments, no multiview, one layer, a
-//   framebuffer of at most 4096 x 4096, inline contents only;
+//   framebuffer of at most 4096 x 4096, inline or secondary contents (the secondaries'
+//   commands are planned as if inline, each secondary starting with undefined state);
 // - inside the pass: vkCmdBindPipeline (graphics), vkCmdSetViewport, vkCmdSetScissor,
-//   vkCmdBindVertexBuffers, vkCmdBindIndexBuffer, vkCmdBindDescriptorSets,
-//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed;
+//   vkCmdBindVertexBuffers(2) (no strides), vkCmdBindIndexBuffer, vkCmdBindDescriptorSets,
+//   vkCmdPushDescriptorSetKHR (not with a template), vkCmdPushConstants, vkCmdDraw,
+//   vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect (read when the pass executes),
+//   vkCmdExecuteCommands; primitive restart;
 // - pipelines with vertex + fragment stages only, triangle list / strip / fan, polygon
 //   mode FILL, no depth bias, depth clamp or rasterizer discard, one viewport and one
-//   scissor, blending off or SRC_ALPHA / ONE_MINUS_SRC_ALPHA / ADD for colour and alpha,
-//   colour write mask RGBA, no logic op, depth test off or on with any compare op and
-//   write on or off, no stencil test, no depth bounds test; dynamic states VIEWPORT and
+//   scissor, any core blend factor (not the dual-source ones) and op per attachment,
+//   any colour write mask, logic ops, depth test with any compare op and write on or off,
+//   the stencil test with any ops, no depth bounds test; dynamic states VIEWPORT and
 //   SCISSOR only.
 #pragma once
 
@@ -48,7 +53,7 @@ struct PlannedAttachment {
   VkImage image = VK_NULL_HANDLE;
   VkImageView view = VK_NULL_HANDLE;
   VkFormat format = VK_FORMAT_UNDEFINED;      // the view's format
-  VkImageAspectFlags aspect = 0;              // COLOR, or DEPTH for the depth attachment
+  VkImageAspectFlags aspect = 0;              // COLOR, or the depth/stencil format's aspects
   uint32_t mip_level = 0;
   uint32_t base_array_layer = 0;
   uint32_t layer_count = 1;                   // always 1 in this version
@@ -104,6 +109,15 @@ struct BoundIndexBuffer {
 };
 
 struct DrawParameters {
+  // vkCmdDraw(Indexed)Indirect: the parameters are in `indirect_buffer` (read when the pass
+  // executes: earlier commands may write them), `draw_count` records `indirect_stride`
+  // apart; the fields below are then filled per record by the executor.
+  bool indirect = false;
+  VkBuffer indirect_buffer = VK_NULL_HANDLE;
+  VkDeviceSize indirect_offset = 0;
+  uint32_t draw_count = 0;
+  uint32_t indirect_stride = 0;
+
   bool indexed = false;
   uint32_t count = 0;  // vertexCount, or indexCount when indexed
   uint32_t instance_count = 0;
@@ -120,6 +134,9 @@ struct PlannedDraw {
   std::shared_ptr<const GraphicsPipelineState> pipeline;
   VkPipelineLayout pipeline_layout = VK_NULL_HANDLE;  // the pipeline's layout
   std::vector<BoundDescriptorSet> descriptor_sets;    // index = set number
+  // The vkCmdPushDescriptorSetKHR commands that define the sets given push descriptors
+  // (in recording order; the executor pushes them again at the compute bind point).
+  std::vector<const CmdPushDescriptorSetKHR*> push_descriptors;
   PushConstantState push_constants;
   std::vector<BoundVertexBuffer> vertex_buffers;      // index = binding number
   BoundIndexBuffer index_buffer;
@@ -144,7 +161,7 @@ struct RenderPassPlan {
   uint32_t framebuffer_width = 0;   // framebuffer extent; for dynamic rendering the
   uint32_t framebuffer_height = 0;  // smallest attachment mip extent
 
-  std::vector<PlannedAttachment> color_attachments;  // exactly one in this version
+  std::vector<PlannedAttachment> color_attachments;  // 1 to 8, in subpass order
   std::optional<PlannedAttachment> depth_attachment;
 
   std::vector<PlannedDraw> draws;  // in recording order
@@ -170,5 +187,7 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
 // Whether the plan can render a pipeline; empty when it can, else the reason. Cheap, so
 // the executor may also call it once per pipeline to log.
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
+// What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
+std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);
 
 }  // namespace pom

@@ -32,12 +32,18 @@ bool image_usage_supported(const DeviceState& device, VkFormat format, VkImageTy
 
 VkBufferUsageFlags patched_buffer_usage(const VkBufferCreateInfo& info) {
   constexpr VkBufferUsageFlags kPulled = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_INDEX_BUFFER_BIT;
-  if (!(info.usage & kPulled)) return info.usage;
+  constexpr VkBufferUsageFlags kRead = VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;
+  if (!(info.usage & (kPulled | kRead))) return info.usage;
   // External buffers: the usage is part of what vkGetPhysicalDeviceExternalBufferProperties
   // approved; changing it could make the import or export invalid.
   if (find_in_chain<VkExternalMemoryBufferCreateInfo>(info.pNext, VK_STRUCTURE_TYPE_EXTERNAL_MEMORY_BUFFER_CREATE_INFO))
     return info.usage;
-  return info.usage | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  // Vertex and index buffers are pulled as storage buffers; index and indirect buffers are
+  // also copied to the host (primitive restart, indirect draws expanded at execution).
+  VkBufferUsageFlags usage = info.usage;
+  if (usage & kPulled) usage |= VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+  if (usage & kRead) usage |= VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  return usage;
 }
 
 VkImageUsageFlags patched_image_usage(const DeviceState& device, const VkImageCreateInfo& info) {

@@ -70,6 +70,14 @@ const std::pair<const char*, Visualisation> kVisNames[] = {{"off", Visualisation
                                                            {"fragment", Visualisation::fragment},
                                                            {"texture", Visualisation::texture}};
 
+using distribution::Architecture;
+const std::pair<const char*, Architecture> kArchitectureNames[] = {
+    {"pomegranate", Architecture::pomegranate},
+    {"sort-first", Architecture::sort_first},
+    {"sort-middle-tiled", Architecture::sort_middle_tiled},
+    {"sort-middle-interleaved", Architecture::sort_middle_interleaved},
+    {"sort-last", Architecture::sort_last}};
+
 std::string executable_dir() {
   char path[PATH_MAX];
   ssize_t n = readlink("/proc/self/exe", path, sizeof(path) - 1);
@@ -99,6 +107,7 @@ Settings parse_settings(const SettingLookup& lookup, std::vector<std::string>* e
   parse_uint(lookup, "POMEGRANATE_FIFO_TEXTURE", 1, 1u << 20, &s.fifo_texture, errors);
   parse_uint(lookup, "POMEGRANATE_FIFO_FRAGMENT", 1, 1u << 20, &s.fifo_fragment, errors);
   parse_enum(lookup, "POMEGRANATE_VIS", kVisNames, &s.vis, errors);
+  parse_enum(lookup, "POMEGRANATE_ARCH", kArchitectureNames, &s.architecture, errors);
   return s;
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/log.h"
+#include "distribution/architecture.h"
 
 namespace pom {
 
@@ -37,6 +38,9 @@ struct Settings {
   uint32_t fifo_texture = kTextureFifoEntries;
   uint32_t fifo_fragment = kFragmentFifoEntries;
   Visualisation vis = Visualisation::off;
+  // POMEGRANATE_ARCH: the architecture whose work distribution the machine models
+  // (paper section 5.4; runtime/distribution/architecture.h).
+  distribution::Architecture architecture = distribution::Architecture::pomegranate;
 };
 
 // Returns the value of a setting, or nullptr when it is not set.

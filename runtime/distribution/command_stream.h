@@ -33,6 +33,8 @@ class CommandStream {
   }
 
   const uint32_t* data() const { return data_.get(); }
+  // For rewriting a record already appended (the distributor's tile split).
+  uint32_t* data_mutable() { return data_.get(); }
   size_t size() const { return size_; }
   size_t capacity() const { return capacity_; }
 

@@ -6,6 +6,18 @@
 //
 // A pass is begin_pass() ... end_pass(); end_pass() emits BarrierF(EndOfPass). Readers
 // start the pass in the stream of first_rasterizer().
+//
+// The ordering chain: the distributor tracks the stream the NextR chain is in (the
+// policy's end_block() moves it). A primitive emitted to another stream (a piece a policy
+// sends to several rasterizers) first gets NextR(that stream) in the chain's stream, so
+// the chain visits every copy, in emission order, and barriers resume where the chain is.
+//
+// The tile split: with a policy whose tile_size() is not 0, each emitted copy is cut to
+// the tiles its rasterizer owns once the caller has filled it (at the distributor's next
+// call): its box becomes the first such tile's part of the box and a copy (same setup,
+// new sequence number) is appended for every further tile. Tile edges are even, so no
+// 2x2 quad is split; the rasterizer only scans inside the box, so each pixel is
+// rasterized by one rasterizer exactly and the pixels do not change.
 #pragma once
 
 #include <cstdint>
@@ -29,11 +41,15 @@ struct RasterizerCounters {
   uint64_t next_r = 0;               // NextR commands received (blocks ended here)
   uint64_t state_commands = 0;
   uint64_t barriers = 0;
+  uint64_t chain_next_r = 0;  // of next_r: inserted to chain the copies of a multi-destination piece
+  uint64_t tile_copies = 0;   // extra packets of the tile split (not in `primitives`, no traffic)
+  uint64_t pre_transform_vertices = 0;  // sort-first: untransformed vertices received
 
   uint64_t vertex_flits = 0;
   uint64_t next_r_flits = 0;
   uint64_t state_flits = 0;
   uint64_t barrier_flits = 0;
+  uint64_t pre_transform_flits = 0;  // sort-first's pre-T&L vertex traffic (not in total_flits())
   uint64_t ring_words = 0;  // words of our ring records
 
   uint64_t total_flits() const { return vertex_flits + next_r_flits + state_flits + barrier_flits; }
@@ -59,7 +75,10 @@ class Distributor final : public RouteSink {
 
   // Hot path. Routes one primitive piece (may emit NextR first) and returns the
   // destination mask.
-  uint64_t route(const PrimitiveSummary& prim) { return policy_->route(prim, *this); }
+  uint64_t route(const PrimitiveSummary& prim) {
+    if (__builtin_expect(pending_split_, 0)) apply_tile_split();
+    return policy_->route(prim, *this);
+  }
   // Appends a primitive packet of `words` words to rasterizer `r`, writes its sequence
   // number, accounts for it and returns the packet for the caller to fill (header, id,
   // box and setup). `id0..id2` are the primitive's vertices (kNoVertex where a line or
@@ -68,6 +87,8 @@ class Distributor final : public RouteSink {
                                                           uint32_t estimated_fragments,
                                                           uint32_t id0, uint32_t id1,
                                                           uint32_t id2) {
+    if (__builtin_expect(pending_split_, 0)) apply_tile_split();
+    if (__builtin_expect(r != chain_, 0)) chain_to(r);
     RasterizerCounters& c = counters_[r];
     MeshState& mesh = mesh_[r];
     // A vertex sent with the previous primitive of this block is not sent again; every
@@ -83,6 +104,12 @@ class Distributor final : public RouteSink {
     c.vertex_packets += packets;
     c.vertex_flits += uint64_t(packets) * records::kVertexPacketFlits;
     c.ring_words += words;
+    if (split_tiles_) {
+      pending_split_ = true;
+      split_stream_ = r;
+      split_offset_ = streams_[r].size();
+      split_words_ = words;
+    }
     uint32_t* p = streams_[r].append(words);
     p[records::kPrimWordSequence] = sequence_++;
     return p;
@@ -99,12 +126,17 @@ class Distributor final : public RouteSink {
   // Emits BarrierR or BarrierF (records::kRecordBarrier*) with an action to every stream.
   void barrier(uint32_t record_type, uint32_t action, uint32_t arg0 = 0, uint32_t arg1 = 0);
 
-  // RouteSink: NextR(next) into `from`'s stream.
+  // RouteSink: NextR(next) into `from`'s stream; the chain is in `next`'s from now on.
   void end_block(uint32_t from, uint32_t next) override;
+  // RouteSink: counts sort-first's pre-transform vertices for every rasterizer in `mask`.
+  void charge_pre_transform(uint64_t mask, uint32_t vertices) override;
 
   const CommandStream& stream(uint32_t r) const { return streams_[r]; }
   const RasterizerCounters& counters(uint32_t r) const { return counters_[r]; }
   uint32_t packets_in_pass() const { return sequence_; }
+  // Barriers of this pass by type (each is one command, copied into every stream).
+  uint32_t barriers_r() const { return barriers_r_; }
+  uint32_t barriers_f() const { return barriers_f_; }
 
  private:
   struct MeshState {
@@ -114,14 +146,26 @@ class Distributor final : public RouteSink {
     return (id != m.ids[0]) & (id != m.ids[1]) & (id != m.ids[2]);
   }
 
+  // Cuts the last emitted packet to its rasterizer's tiles (see the header comment).
+  void apply_tile_split();
+  // NextR(r) from the chain's stream, for a copy going elsewhere.
+  void chain_to(uint32_t r);
+
   uint32_t count_;
   std::unique_ptr<DistributionPolicy> policy_;
+  uint32_t tile_ = 0;          // policy's tile_size()
+  bool split_tiles_ = false;   // tile_ != 0 and n > 1 (with one rasterizer it owns every tile)
+  bool pending_split_ = false;
+  uint32_t split_stream_ = 0, split_words_ = 0;
+  size_t split_offset_ = 0;
+  uint32_t chain_ = 0;  // the stream the NextR chain is in
   std::vector<CommandStream> streams_;
   std::vector<RasterizerCounters> counters_;
   std::vector<MeshState> mesh_;  // last primitive's vertices per rasterizer, this block
   uint32_t sequence_ = 0;
   uint32_t barrier_sequence_ = 0;
   uint32_t first_rasterizer_ = 0;
+  uint32_t barriers_r_ = 0, barriers_f_ = 0;
 };
 
 }  // namespace pom::distribution

@@ -1,6 +1,5 @@
-// The fragment machine (fragment_machine.h): its resources, the display pass, and the
-// pump that runs one distributor pass through rasterizers, texture processors and
-// fragment processors.
+// The fragment machine (fragment_machine.h): its resources, the framebuffer's memory and
+// image regions, and the display pass (the pump is fragment_pump.cpp).
 #include "machine/fragment_machine.h"
 
 #include <algorithm>
@@ -27,7 +26,8 @@ namespace {
 
 constexpr uint32_t kMaxPipelines = 64;
 constexpr uint32_t kMaxExtent = 16384;      // lavapipe's maxFramebufferWidth / Height
-constexpr uint32_t kDisplayGroupPixels = 64;  // display.comp's local size
+constexpr uint32_t kDisplayGroupPixels = 64;  // display.comp's local size (one image word each)
+constexpr uint32_t kDisplayPushWords = 10;
 
 void record_barrier(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, VkPipelineStageFlags src_stages,
                     VkAccessFlags src_access, VkPipelineStageFlags dst_stages, VkAccessFlags dst_access) {
@@ -68,6 +68,7 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
   VkResult r = create_buffers();
   if (r == VK_SUCCESS) r = create_kernels();
   if (r == VK_SUCCESS) r = runner_.create(ctx);
+  if (r == VK_SUCCESS) r = set_framebuffer(FramebufferFormats{});
   if (r != VK_SUCCESS) {
     POM_LOG_ERROR("fragment machine: creation failed (VkResult %d)", int(r));
     destroy();
@@ -77,10 +78,8 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
 
 VkResult FragmentMachine::create_buffers() {
   const uint32_t n = config_.pipelines;
-  const uint64_t pixels = uint64_t(config_.width) * config_.height;
   const uint64_t slots = uint64_t(n) * config_.batch_quads;
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  const VkBufferUsageFlags image = storage | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
   struct Want {
     gpu::HostBuffer* buffer;
     uint64_t words;
@@ -98,10 +97,7 @@ VkResult FragmentMachine::create_buffers() {
       {&wrapper_params_, 4, storage, "shader parameters"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
-      {&memory_, uint64_t(n) * rec::pom_fragment_slots(config_.width, config_.height, n) * rec::kFragmentQuadWords,
-       storage, "fragment memory"},
-      {&color_image_, pixels, image, "colour image"},
-      {&depth_image_, pixels, image, "depth image"},
+      {&state_, rec::kFsStateWords, storage, "fragment state"},
   };
   for (const Want& w : wants) {
     if (4 * w.words > config_.max_buffer_bytes) {
@@ -122,15 +118,14 @@ VkResult FragmentMachine::create_kernels() {
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 4, &gather_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 8, &route_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 3, 6, &fragment_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, 4, &display_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 4, &fragment_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_, {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer});
   gpu::bind_storage_buffers(ctx, gather_, {raster_rings_.buffer, batches_.buffer, texture_cursors_.buffer,
                                            wrapper_quads_.buffer, dispatch_.buffer});
-  gpu::bind_storage_buffers(ctx, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer});
-  gpu::bind_storage_buffers(ctx, display_, {memory_.buffer, color_image_.buffer, depth_image_.buffer});
-  // texture_route is bound once the shader's output buffer exists (ensure_shader_buffers).
+  // The fragment processor and display are bound by set_framebuffer (bind_kernels),
+  // texture_route once the shader's output buffer exists too.
 
   // The wrapper's own set (fragment_wrapper.h): four storage buffers.
   VkDescriptorSetLayoutBinding bindings[4];
@@ -166,8 +161,11 @@ void FragmentMachine::destroy() {
   layer_set_ = VK_NULL_HANDLE;
   for (gpu::HostBuffer* b : {&prim_rings_, &raster_rings_, &frag_rings_, &raster_cursors_, &texture_cursors_,
                              &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_,
-                             &wrapper_primitives_, &wrapper_output_, &memory_, &color_image_, &depth_image_})
+                             &wrapper_primitives_, &wrapper_output_, &memory_, &images_, &state_})
     gpu::destroy_host_buffer(ctx, b);
+  regions_.clear();
+  depth_region_ = stencil_region_ = -1;
+  layout_ = FramebufferLayout{};
   ctx_ = nullptr;
 }
 
@@ -194,12 +192,131 @@ VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32
     gpu::destroy_host_buffer(*ctx_, &wrapper_output_);
     const VkResult r = gpu::create_host_buffer(*ctx_, output_bytes, storage, &wrapper_output_);
     if (r != VK_SUCCESS) return r;
-    gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
-                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
     rebind = true;
   }
-  if (rebind) bind_layer_set();
+  if (rebind) {
+    bind_layer_set();
+    bind_kernels();
+  }
   return VK_SUCCESS;
+}
+
+void FragmentMachine::bind_kernels() {
+  gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer, state_.buffer});
+  gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer});
+  if (wrapper_output_.buffer)
+    gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
+                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
+}
+
+VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {
+  if (!ctx_) {
+    POM_LOG_ERROR("fragment machine: set_framebuffer() before create()");
+    return VK_ERROR_INITIALIZATION_FAILED;
+  }
+  FramebufferLayout layout;
+  std::string why;
+  if (!framebuffer_layout(formats, &layout, &why)) {
+    POM_LOG_ERROR("fragment machine: %s", why.c_str());
+    return VK_ERROR_FORMAT_NOT_SUPPORTED;
+  }
+  const uint32_t n = config_.pipelines;
+  const uint64_t memory_words = uint64_t(n) * rec::pom_fragment_slots(config_.width, config_.height, n) * layout.slot_words;
+  // Regions: colour attachments, depth, stencil, each 16-byte aligned.
+  std::vector<ImageRegion> regions;
+  uint64_t image_bytes = 0;
+  const uint64_t pixels = uint64_t(config_.width) * config_.height;
+  const auto add = [&](uint32_t bytes_per_pixel, uint32_t component, uint32_t value_mask) {
+    ImageRegion region;
+    region.word_offset = static_cast<uint32_t>(image_bytes / 4);
+    region.bytes_per_pixel = bytes_per_pixel;
+    region.component = component;
+    region.value_mask = value_mask;
+    region.bytes = pixels * bytes_per_pixel;
+    image_bytes += (region.bytes + 15) & ~uint64_t(15);
+    regions.push_back(region);
+  };
+  for (uint32_t c = 0; c < layout.color_count; ++c)
+    add(rec::pom_color_format_bytes(layout.color_format[c]), layout.color_offset[c], 0xffffffffu);
+  int32_t depth_region = -1, stencil_region = -1;
+  if (layout.depth_format != rec::kDepthFormatNone) {
+    depth_region = static_cast<int32_t>(regions.size());
+    const uint32_t bytes = rec::pom_depth_format_bytes(layout.depth_format);
+    add(bytes, layout.depth_offset, layout.depth_format == rec::kDepthFormatD24 ? 0x00ffffffu : 0xffffffffu);
+  }
+  if (layout.stencil) {
+    stencil_region = static_cast<int32_t>(regions.size());
+    add(1, layout.stencil_offset, 0xffu);
+  }
+  image_bytes = std::max<uint64_t>(image_bytes, 16);
+  const uint32_t entry_words = std::max(rec::kFragmentInputEntryWords, rec::pom_shaded_quad_words(layout.color_count));
+  for (uint64_t bytes : {4 * memory_words, image_bytes}) {
+    if (bytes > config_.max_buffer_bytes) {
+      POM_LOG_ERROR("fragment machine: the framebuffer needs %llu bytes, more than the %llu a storage buffer may hold",
+                    static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(config_.max_buffer_bytes));
+      return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+  }
+  // Nothing of ours is in flight between calls (run() and the caller's submits wait).
+  VkResult r = VK_SUCCESS;
+  if (frag_net_.spec().entry_words != entry_words) {
+    rings::RingNetwork net;
+    // Wider entries (more attachments) may not fit the configured FIFO depth in one storage
+    // buffer: halve the depth until they do. The rings stay correct at any depth (one entry
+    // per ring is tested); only the buffering between the stages shrinks.
+    uint32_t fifo = config_.fragment_fifo;
+    for (;;) {
+      if (!rings::RingNetwork::create({n, n, fifo, entry_words}, &net, &why)) {
+        POM_LOG_ERROR("fragment machine: %s", why.c_str());
+        return VK_ERROR_INITIALIZATION_FAILED;
+      }
+      if (4 * net.total_words() <= config_.max_buffer_bytes || fifo <= 1) break;
+      fifo /= 2;
+    }
+    if (fifo != config_.fragment_fifo)
+      POM_LOG_DEBUG("fragment machine: fragment FIFO %u instead of %u for %u-word entries", fifo,
+                    config_.fragment_fifo, entry_words);
+    if (4 * net.total_words() > config_.max_buffer_bytes) {
+      POM_LOG_ERROR("fragment machine: fragment rings of %llu bytes exceed a storage buffer",
+                    static_cast<unsigned long long>(4 * net.total_words()));
+      return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+    gpu::destroy_host_buffer(*ctx_, &frag_rings_);
+    r = gpu::create_host_buffer(*ctx_, 4 * net.total_words(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &frag_rings_);
+    if (r != VK_SUCCESS) return r;
+    frag_net_ = net;
+  }
+  const VkBufferUsageFlags image_usage =
+      VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+  if (memory_.size != 4 * memory_words) {
+    gpu::destroy_host_buffer(*ctx_, &memory_);
+    r = gpu::create_host_buffer(*ctx_, 4 * memory_words, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &memory_);
+    if (r != VK_SUCCESS) return r;
+  }
+  if (images_.size != image_bytes) {
+    gpu::destroy_host_buffer(*ctx_, &images_);
+    r = gpu::create_host_buffer(*ctx_, image_bytes, image_usage, &images_);
+    if (r != VK_SUCCESS) return r;
+  }
+  layout_ = layout;
+  regions_ = std::move(regions);
+  depth_region_ = depth_region;
+  stencil_region_ = stencil_region;
+  bind_kernels();
+  return VK_SUCCESS;
+}
+
+ImageSpan FragmentMachine::color_image(uint32_t attachment) const {
+  if (attachment >= layout_.color_count) return {};
+  return {VkDeviceSize(4) * regions_[attachment].word_offset, regions_[attachment].bytes};
+}
+ImageSpan FragmentMachine::depth_image() const {
+  if (depth_region_ < 0) return {};
+  return {VkDeviceSize(4) * regions_[depth_region_].word_offset, regions_[depth_region_].bytes};
+}
+ImageSpan FragmentMachine::stencil_image() const {
+  if (stencil_region_ < 0) return {};
+  return {VkDeviceSize(4) * regions_[stencil_region_].word_offset, regions_[stencil_region_].bytes};
 }
 
 void FragmentMachine::bind_layer_set() {
@@ -226,9 +343,14 @@ void FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t direction) co
       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT;
   record_barrier(*ctx_, cmd, stages, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-  const uint32_t push[4] = {config_.pipelines, config_.width, config_.height, direction};
-  const uint32_t pixels = config_.width * config_.height;
-  gpu::record_dispatch(*ctx_, cmd, display_, push, (pixels + kDisplayGroupPixels - 1) / kDisplayGroupPixels);
+  for (const ImageRegion& region : regions_) {
+    const uint32_t words = static_cast<uint32_t>((region.bytes + 3) / 4);
+    const uint32_t push[kDisplayPushWords] = {config_.pipelines, config_.width,  config_.height,
+                                              direction,         layout_.slot_words, region.component,
+                                              region.word_offset, region.bytes_per_pixel, region.value_mask,
+                                              words};
+    gpu::record_dispatch(*ctx_, cmd, display_, push, (words + kDisplayGroupPixels - 1) / kDisplayGroupPixels);
+  }
   record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);
 }
 

@@ -11,19 +11,24 @@
 //   // The translated fragment shader's pipeline: layout = the app's set layouts plus
 //   // machine.fragment_layer_set_layout() at index layer_set (what the translation's
 //   // FragmentWrapperOptions::layer_set said).
-//   // Load: fill machine.color_words()/depth_words() (a clear), or copy the attachments
-//   // into machine.color_image()/depth_image() with vkCmdCopyImageToBuffer, then
-//   machine.record_load(cmd);                     // image buffers -> fragment memory; submit it
+//   machine.set_framebuffer(formats);            // optional: the default is one R8G8B8A8_UNORM
+//                                                 // colour attachment and D32_SFLOAT depth
+//   // Load: write the image regions (image_data() at color_image(c).offset, depth_image(),
+//   // stencil_image(): a clear), or copy the attachments into image_buffer() at those
+//   // offsets with vkCmdCopyImageToBuffer (one aspect per region), then
+//   machine.record_load(cmd);                     // image regions -> fragment memory; submit it
 //   machine.run(distributor, shader, state, &stats);  // one distributor pass, synchronous
 //   ...                                            // more passes (other shaders / state)
-//   machine.record_store(cmd);                    // fragment memory -> image buffers; submit,
-//   // then read the words or copy the buffers back into the attachments.
+//   machine.record_store(cmd);                    // fragment memory -> image regions; submit,
+//   // then read the regions or copy them back into the attachments.
 //
-// Image buffers: width * height 32-bit words each, row-major: colour packed R8G8B8A8 in
-// the attachment's memory byte order (byte 0 = first component), depth as fp32 bits
-// (D32_SFLOAT). For a B8G8R8A8 attachment set FragmentState::swap_red_blue: the shader's
-// R and B are swapped before the fragment processor, which is exact because the supported
-// blends treat R and B alike.
+// Image regions: one per colour attachment, then depth, then stencil, each laid out as
+// vkCmdCopyImageToBuffer writes a width x height image of that aspect (tightly packed,
+// row-major; D24_UNORM_S8_UINT's depth aspect as 4-byte X8_D24 texels, stencil 1 byte),
+// each starting 16-byte aligned in image_buffer(). The framebuffer memory's words per
+// format are in records/fragment_state_records.h; FragmentState (fragment_state.h) is the
+// per-run state of the fragment processors: depth / stencil tests and ops, per-attachment
+// blending, write masks, logic op and blend constants, in lavapipe's arithmetic.
 //
 // run() takes the per-rasterizer command streams of ONE pass of the distributor
 // (begin_pass() .. end_pass(): one or several draws with the same fragment shader and
@@ -53,6 +58,7 @@
 #include <vector>
 
 #include "distribution/distributor.h"
+#include "machine/fragment_state.h"
 #include "machine/pass_work.h"
 #include "records/fragment_records.h"
 #include "records/ring_records.h"
@@ -92,11 +98,9 @@ struct TextureShader {
   std::function<void(VkCommandBuffer)> bind_app_resources;
 };
 
-// What fragment_processor.comp supports today.
-struct FragmentState {
-  uint32_t depth_flags = 0;  // records::kDepthFlag*, VkCompareOp << kDepthCompareShift
-  uint32_t blend = records::kBlendNone;
-  bool swap_red_blue = false;  // B8G8R8A8 attachment
+// A byte range of image_buffer().
+struct ImageSpan {
+  VkDeviceSize offset = 0, size = 0;
 };
 
 // Per pipeline, from the kernels' cursors after a run.
@@ -128,13 +132,22 @@ class FragmentMachine {
   void destroy();
   const FragmentMachineConfig& config() const { return config_; }
 
-  VkBuffer color_image() const { return color_image_.buffer; }
-  VkBuffer depth_image() const { return depth_image_.buffer; }
-  uint32_t* color_words() const { return color_image_.words(); }
-  uint32_t* depth_words() const { return depth_image_.words(); }
-  VkDeviceSize image_bytes() const { return VkDeviceSize(4) * config_.width * config_.height; }
+  // Replaces the framebuffer's attachments (the memory's contents are then undefined until
+  // the next load). VK_ERROR_FORMAT_NOT_SUPPORTED (and a log line) for formats or counts
+  // the machine does not support, VK_ERROR_OUT_OF_DEVICE_MEMORY beyond max_buffer_bytes.
+  VkResult set_framebuffer(const FramebufferFormats& formats);
+  const FramebufferLayout& framebuffer() const { return layout_; }
 
-  // display.comp: image buffers -> fragment memory (load) and back (store). Each records
+  VkBuffer image_buffer() const { return images_.buffer; }
+  uint8_t* image_data() const { return static_cast<uint8_t*>(images_.mapped); }
+  ImageSpan color_image(uint32_t attachment) const;  // size 0 past the last attachment
+  ImageSpan depth_image() const;                     // size 0 without a depth aspect
+  ImageSpan stencil_image() const;                   // size 0 without a stencil aspect
+  // Colour attachment 0's and the depth's regions as words (4-byte formats).
+  uint32_t* color_words() const { return reinterpret_cast<uint32_t*>(image_data() + color_image(0).offset); }
+  uint32_t* depth_words() const { return reinterpret_cast<uint32_t*>(image_data() + depth_image().offset); }
+
+  // display.comp: image regions -> fragment memory (load) and back (store). Each records
   // a barrier before (host, transfer and compute writes -> its reads) and after (its
   // writes -> compute, transfer and host access).
   void record_load(VkCommandBuffer cmd) const;
@@ -143,7 +156,8 @@ class FragmentMachine {
   // The fragment wrapper's own set (params, quads, primitives, output; COMPUTE stage).
   VkDescriptorSetLayout fragment_layer_set_layout() const { return layer_set_layout_; }
 
-  // VK_ERROR_UNKNOWN for bad input, an unsupported shader output, no progress, damaged
+  // VK_ERROR_UNKNOWN for bad input, an unsupported shader output or state (a colour
+  // location the framebuffer's format cannot take, dual-source blending), no progress, damaged
   // canaries or protocol errors (each with a log line); VK_ERROR_OUT_OF_DEVICE_MEMORY for
   // shader buffers beyond max_buffer_bytes; otherwise the failing Vulkan call's result.
   // `stats` may be null.
@@ -154,12 +168,18 @@ class FragmentMachine {
   std::vector<std::string> check_rings() const;
 
  private:
+  // One image region: where it is, how display.comp moves it.
+  struct ImageRegion {
+    uint32_t word_offset = 0, bytes_per_pixel = 0, component = 0, value_mask = 0;
+    VkDeviceSize bytes = 0;
+  };
   VkResult create_buffers();
+  void bind_kernels();
   VkResult create_kernels();
   VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
-  void record_round(VkCommandBuffer cmd, const TextureShader& shader, const FragmentState& state) const;
+  void record_round(VkCommandBuffer cmd, const TextureShader& shader) const;
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
                     uint64_t* pushed) const;
@@ -176,7 +196,10 @@ class FragmentMachine {
   gpu::HostBuffer raster_cursors_, texture_cursors_, fragment_cursors_;
   gpu::HostBuffer batches_, wrapper_params_, wrapper_quads_, dispatch_;
   gpu::HostBuffer wrapper_primitives_, wrapper_output_;  // sized per run
-  gpu::HostBuffer memory_, color_image_, depth_image_;
+  gpu::HostBuffer memory_, images_, state_;
+  FramebufferLayout layout_;
+  std::vector<ImageRegion> regions_;  // colour attachments, then depth, then stencil
+  int32_t depth_region_ = -1, stencil_region_ = -1;
 
   gpu::StorageKernel raster_, gather_, route_, fragment_, display_;
   VkDescriptorSetLayout layer_set_layout_ = VK_NULL_HANDLE;

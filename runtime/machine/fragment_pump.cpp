@@ -51,14 +51,21 @@ void append_cursors(const uint32_t* words, uint32_t units, uint32_t block, uint3
       if (w != stall_word) out->push_back(words[u * block + w]);
 }
 
-// What texture_route and the fragment processor need of a shader's outputs.
-std::string unsupported_output(const shader::FragmentOutputLayout& out) {
-  if (out.color_locations < 1) return "the shader writes no colour output at location 0";
-  if (out.color_locations > 1) return "the shader writes several colour locations (one attachment supported)";
-  if (out.color_kind[0] != shader::ScalarKind::f32) return "colour location 0 is not a float output (UNORM target)";
-  if (out.pixel_words < 4 || out.depth_word >= out.pixel_words || out.status_word >= out.pixel_words ||
-      out.sample_mask_word >= out.pixel_words)
+// What texture_route and the fragment processor need of a shader's outputs: every
+// attachment the shader writes takes that kind of value (floats for UNORM, sRGB and float
+// formats, integers for R32_UINT); a location the shader does not write leaves zeros.
+std::string unsupported_output(const shader::FragmentOutputLayout& out, const FramebufferLayout& fb) {
+  if (out.pixel_words < 4 * out.color_locations + 1 || out.depth_word >= out.pixel_words ||
+      out.status_word >= out.pixel_words || out.sample_mask_word >= out.pixel_words)
     return "inconsistent FragmentOutputLayout";
+  if (fb.color_count >= 1 && out.color_locations < 1) return "the shader writes no colour output at location 0";
+  for (uint32_t c = 0; c < fb.color_count && c < out.color_locations; ++c) {
+    const bool integer = fb.color_format[c] == rec::kColorFormatR32UI;
+    const shader::ScalarKind kind = out.color_kind[c];
+    if (integer ? (kind != shader::ScalarKind::u32 && kind != shader::ScalarKind::i32) : kind != shader::ScalarKind::f32)
+      return "colour location " + std::to_string(c) + " does not match its attachment's format (" +
+             (integer ? "an integer" : "a float") + " output needed)";
+  }
   return "";
 }
 
@@ -78,7 +85,7 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   d[2] = 1;
 }
 
-void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader, const FragmentState& state) const {
+void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader) const {
   const gpu::DeviceContext& ctx = *ctx_;
   const uint32_t n = config_.pipelines;
   const uint32_t raster_push[6] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height};
@@ -104,12 +111,11 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                   out.depth_word,
                                   out.status_word,
                                   out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
-                                  state.swap_red_blue ? rec::kRouteFlagSwapRedBlue : 0u};
+                                  rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u))};
   gpu::record_dispatch(ctx, cmd, route_, route_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
 
-  const uint32_t fragment_push[6] = {n, frag_net_.ring_words(), config_.width, config_.height, state.depth_flags,
-                                     state.blend};
+  const uint32_t fragment_push[4] = {n, frag_net_.ring_words(), config_.width, config_.height};
   gpu::record_dispatch(ctx, cmd, fragment_, fragment_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
 }
@@ -225,7 +231,8 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
   } else if (!shader.pipeline || !shader.layout) {
     problem = "no shader pipeline or layout";
   } else {
-    problem = unsupported_output(shader.output);
+    problem = unsupported_output(shader.output, layout_);
+    if (problem.empty()) problem = fragment_state_unsupported(state, layout_);
   }
   if (problem.empty() && scan_pass(work, config_.max_primitive_words, &out.pass, &problem) &&
       out.pass.end_of_pass != 1) {
@@ -250,6 +257,8 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     return VK_ERROR_UNKNOWN;
   }
   packet_count_ = pass.packets;
+  const std::vector<uint32_t> state_words = encode_fragment_state(state, layout_);
+  std::memcpy(state_.mapped, state_words.data(), 4 * state_words.size());  // read by this run's submits only
   reset_pass(work.first_rasterizer());
 
   std::vector<size_t> next(n, 0);
@@ -272,7 +281,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     before = std::move(now);
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
-    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader, state);
+    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
     if (r != VK_SUCCESS) return r;

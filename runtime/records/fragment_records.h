@@ -9,7 +9,8 @@
 //     component-major (all colours of the quad, then all depths), as in paper 3.5;
 //   - the cursor words that the router (texture stand-in) and fragment kernels keep in
 //     device memory between rounds.
-// This slice carries one colour attachment (RGBA, fp32 from the shader) and fp32 depth.
+// A shaded quad carries 1..8 colour attachments (RGBA, the shader's 32-bit words); the
+// memory's per-slot layout depends on the framebuffer's formats (fragment_state_records.h).
 #ifndef POM_FRAGMENT_RECORDS_H
 #define POM_FRAGMENT_RECORDS_H
 
@@ -31,15 +32,24 @@ POM_CONST uint kShadedWordSequence = 1u;     // packet sequence (API order) of t
 POM_CONST uint kShadedWordPosition = 2u;     // x | y << 16 of the top-left pixel, both even
 POM_CONST uint kShadedWordPrimitiveId = 3u;  // gl_PrimitiveID
 POM_CONST uint kShadedWordDepth = 4u;        // 4 x fp32 window depth, pixel order
-POM_CONST uint kShadedWordColor = 8u;        // 4 pixels x RGBA fp32, pixel-major
-POM_CONST uint kShadedQuadWords = 24u;
+// Colour of attachment c, pixel p, channel k at kShadedWordColor + 16 c + 4 p + k: the
+// shader's output words for that location (fp32 bits, or the integer for UINT targets).
+POM_CONST uint kShadedWordColor = 8u;
+POM_CONST uint kShadedColorWords = 16u;      // per attachment: 4 pixels x RGBA
+POM_FN uint pom_shaded_quad_words(uint color_count) { return kShadedWordColor + kShadedColorWords * color_count; }
+POM_CONST uint kShadedQuadWords = 24u;       // the record with one colour attachment
+POM_CONST uint kShadedQuadMaxWords = 136u;   // with eight
 
-// Fragment input ring entries hold a shaded quad; NextR, barriers and small state
-// commands fit too (state records larger than an entry are dropped and counted).
+// Fragment input ring entries hold a shaded quad of the framebuffer's attachment count
+// and never fewer than kFragmentInputEntryWords words, so that NextR, barriers and small
+// state commands fit too (state records larger than an entry are dropped and counted).
 POM_CONST uint kFragmentInputEntryWords = kShadedQuadWords;
 
+POM_FN uint pom_shaded_quad_header_sized(uint coverage_and_facing, uint words) {
+  return (kRecordShadedQuad & 0xffu) | ((words & 0xffu) << 8) | ((coverage_and_facing & 0xffu) << 24);
+}
 POM_FN uint pom_shaded_quad_header(uint coverage_and_facing) {
-  return (kRecordShadedQuad & 0xffu) | (kShadedQuadWords << 8) | ((coverage_and_facing & 0xffu) << 24);
+  return pom_shaded_quad_header_sized(coverage_and_facing, kShadedQuadWords);
 }
 
 // ---- Ownership: a fixed 2D interleave of quads over n fragment processors --------------
@@ -61,12 +71,13 @@ POM_FN uint pom_fragment_owner(uint qx, uint qy, uint n) {
 // Every unit has the same number of quad slots, `pom_fragment_slots`; unit f's memory
 // starts at word f * slots * kFragmentQuadWords of one buffer. Quad (qx, qy) of its owner
 // is slot qy * ceil(quads_per_row / n) + qx / n: the quads one unit owns in a row are n
-// apart, so qx / n tells them apart. Per slot, component-major:
-//   words 0..3  colour of the 4 pixels (pixel order), R8G8B8A8_UNORM packed R | G << 8 |
-//               B << 16 | A << 24 (the attachment's byte order in memory)
-//   words 4..7  depth of the 4 pixels, fp32 bits (D32_SFLOAT)
+// apart, so qx / n tells them apart. A slot has `slot_words` words, component-major (all
+// colour attachments, then depth, then stencil: fragment_state_records.h). The default
+// framebuffer (one R8G8B8A8_UNORM attachment and D32_SFLOAT depth) has 8 words per slot:
+//   words 0..3  colour of the 4 pixels (pixel order), packed R | G << 8 | B << 16 | A << 24
+//   words 4..7  depth of the 4 pixels, fp32 bits
 // Slots of pixels outside the framebuffer (odd sizes) exist and are never displayed.
-POM_CONST uint kFragmentQuadWords = 8u;
+POM_CONST uint kFragmentQuadWords = 8u;  // slot words of the default framebuffer
 POM_CONST uint kFragmentWordColor = 0u;
 POM_CONST uint kFragmentWordDepth = 4u;
 
@@ -78,12 +89,18 @@ POM_FN uint pom_fragment_slots(uint width, uint height, uint n) {
 POM_FN uint pom_fragment_slot(uint qx, uint qy, uint width, uint n) {
   return qy * pom_fragment_slots_per_row(width, n) + qx / n;
 }
-// Word offset of pixel (x, y)'s `component` word (kFragmentWordColor / kFragmentWordDepth)
-// in the buffer of all units' memories.
-POM_FN uint pom_fragment_pixel_word(uint x, uint y, uint width, uint height, uint n, uint component) {
+// First word of pixel (x, y)'s component that starts at word `component` of a slot of
+// `slot_words` words and has `words_per_pixel` words per pixel, in the buffer of all
+// units' memories.
+POM_FN uint pom_fragment_component_word(uint x, uint y, uint width, uint height, uint n, uint slot_words,
+                                        uint component, uint words_per_pixel) {
   return (pom_fragment_owner(x / 2u, y / 2u, n) * pom_fragment_slots(width, height, n) +
-          pom_fragment_slot(x / 2u, y / 2u, width, n)) * kFragmentQuadWords +
-         component + (x & 1u) + 2u * (y & 1u);
+          pom_fragment_slot(x / 2u, y / 2u, width, n)) * slot_words +
+         component + ((x & 1u) + 2u * (y & 1u)) * words_per_pixel;
+}
+// The same for the default framebuffer (kFragmentQuadWords, one word per pixel).
+POM_FN uint pom_fragment_pixel_word(uint x, uint y, uint width, uint height, uint n, uint component) {
+  return pom_fragment_component_word(x, y, width, height, n, kFragmentQuadWords, component, 1u);
 }
 
 // ---- Router (texture stand-in) cursor: kRouterCursorWords per unit ------------------------
@@ -121,16 +138,9 @@ POM_CONST uint kFragWordEndOfPass = 13u;      // barriers with kBarrierActionEnd
 POM_CONST uint kFragWordStalls = 14u;         // rounds that ended on an empty ring
 POM_CONST uint kFragWordOrderErrors = 15u;    // records that break the ordering protocol
 
-// ---- Fragment state (push constants of the fragment kernel in this slice) -----------------
-POM_CONST uint kDepthFlagTest = 1u;   // depth test enabled (else: no test, no write)
-POM_CONST uint kDepthFlagWrite = 2u;  // depth writes enabled
-POM_CONST uint kDepthCompareShift = 4u;  // VkCompareOp (NEVER 0 .. ALWAYS 7) in bits 4-6
-POM_CONST uint kBlendNone = 0u;
-// SRC_ALPHA / ONE_MINUS_SRC_ALPHA with ADD for colour and alpha alike (8-bit arithmetic)
-POM_CONST uint kBlendSrcAlphaOver = 1u;
-
 #ifdef __cplusplus
-static_assert(kShadedWordColor + 16u == kShadedQuadWords, "shaded quad layout");
+static_assert(pom_shaded_quad_words(1) == kShadedQuadWords && pom_shaded_quad_words(8) == kShadedQuadMaxWords,
+              "shaded quad layout");
 static_assert(pom_fragment_interleave_stride(1) == 1 && pom_fragment_interleave_stride(4) == 2 &&
                   pom_fragment_interleave_stride(16) == 4 && pom_fragment_interleave_stride(64) == 8,
               "");

@@ -32,8 +32,9 @@
 namespace pom::records {
 #endif
 
-// A batch entry holds a raster-output record or the shaded quad that replaces it.
-POM_CONST uint kBatchEntryWords = kShadedQuadWords;
+// A batch entry holds a raster-output record or the shaded quad that replaces it (up to
+// eight colour attachments).
+POM_CONST uint kBatchEntryWords = kShadedQuadMaxWords;
 
 // One wrapper quad (uvec4) and the shader's invocations per workgroup
 // (shader::kFragmentWrapperLocalSize; checked on the C++ side).
@@ -70,8 +71,9 @@ POM_CONST uint kTexWordBadPacket = 12u;       // quads naming no packet of the p
 POM_CONST uint kTexWordBatches = 13u;         // batches gathered
 POM_CONST uint kTexWordStalls = 14u;          // rounds that ended on a full fragment ring
 
-// Flags of texture_route.
-POM_CONST uint kRouteFlagSwapRedBlue = 1u;  // B8G8R8A8 target: swap colour words 0 and 2
+// texture_route's `colors` push constant: attachments in the shaded quad (bits 0-7) and
+// colour locations the shader writes (bits 8-15; attachments beyond them get zeros).
+POM_FN uint pom_route_colors(uint attachments, uint shader_locations) { return attachments | (shader_locations << 8); }
 POM_CONST uint kRouteNoWord = 0xffffffffu;  // "the shader has no such output word"
 
 #ifdef __cplusplus

@@ -1,6 +1,8 @@
 // Statistics records and their JSON form (render_statistics.h, docs/statistics.md).
 #include "stats/render_statistics.h"
 
+#include "stats/traffic_model.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -61,6 +63,22 @@ void write_units(std::ostringstream& o, const RenderPassRecord& p) {
   o << "]";
 }
 
+template <typename Work>
+uint64_t stall_total(const std::vector<Work>& units) {
+  uint64_t t = 0;
+  for (const Work& w : units) t += w.stalls;
+  return t;
+}
+
+// Bytes of each traffic type; "total_bytes" is their sum.
+void write_traffic(std::ostringstream& o, const TrafficWork& t) {
+  o << "\"traffic\": {\"bytes_per_flit\": " << kFlitBytes << ", \"geometry_bytes\": " << t.geometry_flits * kFlitBytes
+    << ", \"sequencer_bytes\": " << t.sequencer_flits * kFlitBytes << ", \"texture_bytes\": " << t.texture_flits * kFlitBytes
+    << ", \"fragment_bytes\": " << t.fragment_flits * kFlitBytes << ", \"display_bytes\": " << t.display_flits * kFlitBytes
+    << ", \"total_bytes\": " << t.total_flits() * kFlitBytes << ", \"geometry_ring_bytes\": " << t.geometry_ring_words * 4
+    << "}";
+}
+
 }  // namespace
 
 Balance balance_of(const std::vector<uint64_t>& per_unit) {
@@ -108,8 +126,17 @@ std::string RenderStatistics::to_json() const {
   std::ostringstream o;
   uint64_t layer_passes = 0, driver_passes = 0;
   std::vector<uint64_t> raster_total(pipelines_), texture_total(pipelines_), fragment_total(pipelines_);
+  TrafficWork traffic_total;
   for (const RenderPassRecord& p : passes_) {
     (p.rendered_by_layer ? layer_passes : driver_passes)++;
+    if (p.rendered_by_layer) {
+      traffic_total.geometry_flits += p.traffic.geometry_flits;
+      traffic_total.sequencer_flits += p.traffic.sequencer_flits;
+      traffic_total.texture_flits += p.traffic.texture_flits;
+      traffic_total.fragment_flits += p.traffic.fragment_flits;
+      traffic_total.display_flits += p.traffic.display_flits;
+      traffic_total.geometry_ring_words += p.traffic.geometry_ring_words;
+    }
     for (uint32_t i = 0; i < pipelines_ && p.rendered_by_layer; ++i) {
       raster_total[i] += p.rasterizers[i].fragments;
       texture_total[i] += p.textures[i].fragments;
@@ -117,13 +144,15 @@ std::string RenderStatistics::to_json() const {
     }
   }
   o << "{\n  \"schema\": \"pomegranate-stats/1\",\n  \"pipelines\": " << pipelines_
-    << ",\n  \"architecture\": \"pomegranate\",\n  \"summary\": {\"render_passes\": " << passes_.size()
+    << ",\n  \"architecture\": \"" << escaped(architecture_) << "\",\n  \"summary\": {\"render_passes\": " << passes_.size()
     << ", \"rendered_by_layer\": " << layer_passes << ", \"rendered_by_driver\": " << driver_passes << ", ";
   write_balance(o, "rasterizer_fragments", raster_total);
   o << ", ";
   write_balance(o, "texture_fragments", texture_total);
   o << ", ";
   write_balance(o, "fragment_fragments", fragment_total);
+  o << ", ";
+  write_traffic(o, traffic_total);
   o << "},\n  \"render_passes\": [";
   for (size_t k = 0; k < passes_.size(); ++k) {
     const RenderPassRecord& p = passes_[k];
@@ -139,8 +168,14 @@ std::string RenderStatistics::to_json() const {
       << ", \"input_primitives\": " << g.input_primitives << ", \"clipped\": " << g.clipped << ", \"culled\": " << g.culled
       << ", \"setup_primitives\": " << g.setup_primitives << ", \"subdivided\": " << g.subdivided
       << ", \"pieces\": " << g.pieces << "},\n      \"ordering\": {\"next_r\": " << p.next_r
-      << ", \"barriers\": " << p.barriers << ", \"state_copies\": " << p.state_copies << "}, \"rounds\": " << p.rounds
-      << ", \"submits\": " << p.submits << ",\n      \"balance\": {";
+      << ", \"barriers\": " << p.barriers << ", \"barrier_r\": " << p.barrier_r << ", \"barrier_f\": " << p.barrier_f
+      << ", \"chain_next_r\": " << p.chain_next_r << ", \"state_copies\": " << p.state_copies
+      << ", \"tile_copies\": " << p.tile_copies << "}, \"rounds\": " << p.rounds
+      << ", \"submits\": " << p.submits << ",\n      ";
+    write_traffic(o, p.traffic);
+    o << ",\n      \"rings\": {\"raster_stalls\": " << stall_total(p.rasterizers)
+      << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments)
+      << "},\n      \"balance\": {";
     write_balance(o, "rasterizer_fragments", column(p.rasterizers, &RasterizerWork::fragments));
     o << ", ";
     write_balance(o, "texture_fragments", column(p.textures, &TextureWork::fragments));

@@ -28,6 +28,16 @@ struct GeometryWork {
            subdivided = 0, pieces = 0;
 };
 
+// Network traffic of a pass in the paper's flits (traffic_model.h), by type, and what the
+// architecture's ordering cost.
+struct TrafficWork {
+  uint64_t geometry_flits = 0, sequencer_flits = 0, texture_flits = 0, fragment_flits = 0, display_flits = 0;
+  uint64_t geometry_ring_words = 0;  // the words our own ring records took (not the paper's)
+  uint64_t total_flits() const {
+    return geometry_flits + sequencer_flits + texture_flits + fragment_flits + display_flits;
+  }
+};
+
 struct RenderPassRecord {
   uint32_t index = 0;  // in the device's order of execution
   uint32_t frame = 0;
@@ -39,7 +49,11 @@ struct RenderPassRecord {
   std::vector<TextureWork> textures;
   std::vector<FragmentWork> fragments;
   uint64_t next_r = 0, barriers = 0, state_copies = 0;
+  uint64_t barrier_r = 0, barrier_f = 0;  // barrier commands by type (`barriers`: as the machine saw them)
+  uint64_t chain_next_r = 0;              // of the NextR: chaining the copies of multi-destination pieces
+  uint64_t tile_copies = 0;               // extra packets of the tile split (screen-partitioned architectures)
   uint64_t rounds = 0, submits = 0;
+  TrafficWork traffic;
 };
 
 // min/max over average of one per-unit quantity (1.0 = perfect balance); 0 when the
@@ -59,6 +73,9 @@ class RenderStatistics {
   // A pass the driver rendered.
   void record_fallback(uint32_t width, uint32_t height, const std::string& reason);
   void next_frame() { ++frame_; }
+  // The architecture named in the document (POMEGRANATE_ARCH); "pomegranate" by default.
+  void set_architecture(const std::string& name) { architecture_ = name; }
+  const std::string& architecture() const { return architecture_; }
 
   const std::vector<RenderPassRecord>& passes() const { return passes_; }
   uint32_t pipelines() const { return pipelines_; }
@@ -72,6 +89,7 @@ class RenderStatistics {
  private:
   uint32_t pipelines_;
   uint32_t frame_ = 0;
+  std::string architecture_ = "pomegranate";
   std::vector<RenderPassRecord> passes_;
 };
 

@@ -12,6 +12,7 @@ bool DeviceFunctions::load(PFN_vkGetDeviceProcAddr get, VkDevice device, const c
   }
   POM_GPU_DEVICE_FUNCTIONS(POM_GPU_LOAD)
 #undef POM_GPU_LOAD
+  CmdPushDescriptorSetKHR = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(get(device, "vkCmdPushDescriptorSetKHR"));
   return true;
 }
 

@@ -57,6 +57,9 @@ struct DeviceFunctions {
 #define POM_GPU_MEMBER(name) PFN_vk##name name = nullptr;
   POM_GPU_DEVICE_FUNCTIONS(POM_GPU_MEMBER)
 #undef POM_GPU_MEMBER
+  // Optional (null unless the application enabled VK_KHR_push_descriptor, which it then
+  // uses): the layer pushes the app's push descriptors again at the compute bind point.
+  PFN_vkCmdPushDescriptorSetKHR CmdPushDescriptorSetKHR = nullptr;
 
   // Loads every member; false (and the missing name in *missing) if one is absent.
   bool load(PFN_vkGetDeviceProcAddr get, VkDevice device, const char** missing);

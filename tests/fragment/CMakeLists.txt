@@ -15,7 +15,9 @@ pomegranate_compile_shaders(pom_fragment_test_shaders "${CMAKE_CURRENT_BINARY_DI
   flat_varying.frag
   discard_color.frag
   frag_coord.frag
-  tinted_color.frag)
+  tinted_color.frag
+  mrt_color.frag
+  uint_color.frag)
 # The test builds clip-space vertices whose window positions it relies on: no contraction.
 add_library(pom_fragment_scenes STATIC random_triangles.cpp)
 target_compile_options(pom_fragment_scenes PRIVATE -ffp-contract=off)
@@ -23,13 +25,14 @@ target_compile_options(pom_fragment_scenes PRIVATE -ffp-contract=off)
 add_executable(pom_fragment_tests fragment_test.cpp)
 add_dependencies(pom_fragment_tests pom_fragment_test_shaders)
 target_include_directories(pom_fragment_tests PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/shaders")
-target_link_libraries(pom_fragment_tests PRIVATE pom_fragment_scenes pom_geometry pom_rings pom_harness GTest::gtest_main)
+target_link_libraries(pom_fragment_tests PRIVATE pom_fragment_scenes pom_machine pom_geometry pom_rings pom_harness
+                      GTest::gtest_main)
 target_compile_options(pom_fragment_tests PRIVATE -ffp-contract=off)
 pom_discover_tests(pom_fragment_tests LABELS fragment ENVIRONMENT ${POMEGRANATE_TEST_ENV})
 
 # The fragment machine (runtime/machine) with the real texture stage: the app's fragment
 # shader translated by pom_shader, compared with native lavapipe.
-add_executable(pom_texture_stage_tests texture_stage_test.cpp texture_stage_scene.cpp)
+add_executable(pom_texture_stage_tests texture_stage_test.cpp texture_stage_scene.cpp fragment_ops_test.cpp)
 add_dependencies(pom_texture_stage_tests pom_fragment_test_shaders)
 target_include_directories(pom_texture_stage_tests PRIVATE "${CMAKE_CURRENT_BINARY_DIR}/shaders")
 target_link_libraries(pom_texture_stage_tests PRIVATE pom_fragment_scenes pom_machine pom_shader pom_harness

@@ -40,6 +40,7 @@
 #include "flat_color.frag.h"
 #include "flat_color.vert.h"
 #include "fragment_processor.comp.h"
+#include "machine/fragment_state.h"
 #include "geometry/geometry_stage.h"
 #include "gpu_context.h"
 #include "pipeline.h"
@@ -159,10 +160,7 @@ CpuPass run_geometry(const SceneData& scene, uint32_t width, uint32_t height, ui
 
 // ---- GPU pipeline ---------------------------------------------------------------------------
 
-struct FragmentState {
-  uint32_t depth_flags = 0;  // rec::kDepthFlag*, compare op << kDepthCompareShift
-  uint32_t blend = rec::kBlendNone;
-};
+using pom::machine::FragmentState;
 
 struct PumpResult {
   std::vector<uint32_t> color, depth;  // width * height, displayed
@@ -196,8 +194,12 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   Buffer packets = create_buffer_from(ctx, usage, table);
   Buffer colors = create_buffer_from(ctx, usage, scene.colors);
   Buffer memory = create_buffer(ctx, 4ull * memory_words, usage);
-  Buffer color_image = create_buffer(ctx, 4ull * pixels, usage);
-  Buffer depth_image = create_buffer(ctx, 4ull * pixels, usage);
+  // The image regions display.comp moves: colour words at 0, depth words after them.
+  Buffer images = create_buffer(ctx, 8ull * pixels, usage);
+  pom::machine::FramebufferLayout layout;
+  std::string layout_error;
+  EXPECT_TRUE(pom::machine::framebuffer_layout(pom::machine::FramebufferFormats{}, &layout, &layout_error));
+  Buffer state = create_buffer_from(ctx, usage, pom::machine::encode_fragment_state(fs, layout));
   auto* prim_words = static_cast<uint32_t*>(prim_rings.mapped);
   auto* raster_words = static_cast<uint32_t*>(raster_rings.mapped);
   auto* frag_words = static_cast<uint32_t*>(frag_rings.mapped);
@@ -208,8 +210,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   for (uint32_t f = 0; f < n; ++f)
     fragment_cursor_words[f * rec::kFragmentCursorWords + rec::kFragWordListen] = pass.first_rasterizer;
   // The clear: image-shaped buffers holding the clear values, loaded by the display kernel.
-  auto* color_words = static_cast<uint32_t*>(color_image.mapped);
-  auto* depth_words = static_cast<uint32_t*>(depth_image.mapped);
+  auto* color_words = static_cast<uint32_t*>(images.mapped);
+  uint32_t* depth_words = color_words + pixels;
   uint32_t clear_depth_bits;
   std::memcpy(&clear_depth_bits, &kClearDepth, 4);
   std::fill(color_words, color_words + pixels, kClearColorPacked);
@@ -224,10 +226,20 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},
       {n, raster_net.ring_words(), frag_net.ring_words(), pass.packets, uint32_t(scene.colors.size() / 4)});
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
-                                      {frag_rings.buffer, memory.buffer, fragment_cursors.buffer},
-                                      {n, frag_net.ring_words(), width, height, fs.depth_flags, fs.blend});
-  StorageKernel display = create_storage_kernel(ctx, pool, display_comp_spv, {memory.buffer, color_image.buffer, depth_image.buffer},
-                               {n, width, height, 1u});
+                                      {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer},
+                                      {n, frag_net.ring_words(), width, height});
+  // One display dispatch per region: {units, width, height, direction, slot words,
+  // component, first image word, bytes per pixel, value mask, image words}.
+  StorageKernel display_color = create_storage_kernel(
+      ctx, pool, display_comp_spv, {memory.buffer, images.buffer},
+      {n, width, height, 1u, rec::kFragmentQuadWords, rec::kFragmentWordColor, 0u, 4u, 0xffffffffu, pixels});
+  StorageKernel display_depth = create_storage_kernel(
+      ctx, pool, display_comp_spv, {memory.buffer, images.buffer},
+      {n, width, height, 1u, rec::kFragmentQuadWords, rec::kFragmentWordDepth, pixels, 4u, 0xffffffffu, pixels});
+  const auto display = [&display_color, &display_depth](VkCommandBuffer c, uint32_t groups) {
+    display_color.record(c, groups);
+    display_depth.record(c, groups);
+  };
   const uint32_t unit_groups = (n + 15) / 16, pixel_groups = (pixels + 63) / 64;
 
   const VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
@@ -242,7 +254,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
 
   // Load (clear) the fragment memory.
   begin_command_buffer(cmd);
-  display.record(cmd, pixel_groups);
+  display(cmd, pixel_groups);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);
@@ -308,9 +320,9 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   }
 
   // Display.
-  display.push[3] = 0u;
+  display_color.push[3] = display_depth.push[3] = 0u;
   begin_command_buffer(cmd);
-  display.record(cmd, pixel_groups);
+  display(cmd, pixel_groups);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);
@@ -437,11 +449,13 @@ TEST_P(FragmentPipeline, MatchesNativeLavapipe) {
   ASSERT_GT(pass.packets, fc.triangles / 2) << "the scene should draw most of its triangles";
 
   FragmentState fs;
-  if (fc.state.depth_test) {
-    fs.depth_flags = rec::kDepthFlagTest | (fc.state.depth_write ? rec::kDepthFlagWrite : 0u) |
-                     (uint32_t(fc.state.compare) << rec::kDepthCompareShift);
-  }
-  fs.blend = fc.state.blend ? rec::kBlendSrcAlphaOver : rec::kBlendNone;
+  fs.depth_test = fc.state.depth_test;
+  fs.depth_write = fc.state.depth_write;
+  fs.depth_compare = fc.state.compare;
+  pom::machine::AttachmentBlend& blend = fs.attachments[0];
+  blend.enable = fc.state.blend;
+  blend.src_color = blend.src_alpha = VK_BLEND_FACTOR_SRC_ALPHA;
+  blend.dst_color = blend.dst_alpha = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
 
   GpuContext ctx{ContextOptions{}};
   const PumpResult got = pump(ctx, pass, scene, fc.width, fc.height, fc.prim_fifo, fc.raster_fifo, fc.frag_fifo, fs);

@@ -25,6 +25,8 @@
 #include "shader/translator.h"
 #include "smooth_color.frag.h"
 #include "tinted_color.frag.h"
+#include "mrt_color.frag.h"
+#include "uint_color.frag.h"
 #include "varying_color.vert.h"
 
 namespace pom::texture_test {
@@ -53,6 +55,8 @@ std::vector<uint32_t> fragment_spirv(Shader s) {
     case Shader::flat: return {std::begin(flat_varying_frag_spv), std::end(flat_varying_frag_spv)};
     case Shader::discard: return {std::begin(discard_color_frag_spv), std::end(discard_color_frag_spv)};
     case Shader::frag_coord: return {std::begin(frag_coord_frag_spv), std::end(frag_coord_frag_spv)};
+    case Shader::mrt: return {std::begin(mrt_color_frag_spv), std::end(mrt_color_frag_spv)};
+    case Shader::uint_color: return {std::begin(uint_color_frag_spv), std::end(uint_color_frag_spv)};
     default: return {std::begin(tinted_color_frag_spv), std::end(tinted_color_frag_spv)};
   }
 }
@@ -248,6 +252,8 @@ AppResources make_app_resources(GpuContext& ctx) {
   return app;
 }
 
+std::vector<uint32_t> fragment_shader_spirv(Shader which) { return fragment_spirv(which); }
+
 pom::machine::TextureShader make_shader(GpuContext& ctx, const pom::gpu::DeviceContext& dc,
                                         const FragmentMachine& machine, Shader which, const AppResources* app) {
   EXPECT_TRUE(which != Shader::tinted || app) << "the tinted shader reads the app's resources";
@@ -286,13 +292,15 @@ std::vector<float> scene_vertices(const TexCase& tc) {
 
 namespace {
 
-pom::machine::FragmentState fragment_state(const NativeState& native, bool bgra) {
+pom::machine::FragmentState fragment_state(const NativeState& native) {
   pom::machine::FragmentState state;
-  if (native.depth_test)
-    state.depth_flags = rec::kDepthFlagTest | (native.depth_write ? rec::kDepthFlagWrite : 0u) |
-                        (uint32_t(native.compare) << rec::kDepthCompareShift);
-  state.blend = native.blend ? rec::kBlendSrcAlphaOver : rec::kBlendNone;
-  state.swap_red_blue = bgra;
+  state.depth_test = native.depth_test;
+  state.depth_write = native.depth_write;
+  state.depth_compare = native.compare;
+  pom::machine::AttachmentBlend& blend = state.attachments[0];
+  blend.enable = native.blend;
+  blend.src_color = blend.src_alpha = VK_BLEND_FACTOR_SRC_ALPHA;
+  blend.dst_color = blend.dst_alpha = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
   return state;
 }
 
@@ -314,7 +322,12 @@ namespace {
 
 // The clear: the image buffers hold the clear values and are loaded.
 void load_clear(GpuContext& ctx, FragmentMachine& machine, bool bgra) {
-  const size_t pixels = machine.image_bytes() / 4;
+  if (bgra) {
+    pom::machine::FramebufferFormats formats;
+    formats.colors = {VK_FORMAT_B8G8R8A8_UNORM};
+    ASSERT_EQ(machine.set_framebuffer(formats), VK_SUCCESS);
+  }
+  const size_t pixels = size_t(machine.config().width) * machine.config().height;
   uint32_t clear_depth_bits;
   std::memcpy(&clear_depth_bits, &kClearDepth, 4);
   std::fill(machine.color_words(), machine.color_words() + pixels, packed_clear(bgra));
@@ -335,7 +348,7 @@ void run_pass(FragmentMachine& machine, const pom::machine::TextureShader& shade
                                 vertices.begin() + size_t(pass.first_vertex + pass.vertex_count) * kFloatsPerVertex);
   run_geometry(data, shader.output, tc.width, tc.height, d);
   FragmentRunStats stats;
-  ASSERT_EQ(machine.run(d, shader, fragment_state(pass.state, tc.bgra), &stats), VK_SUCCESS);
+  ASSERT_EQ(machine.run(d, shader, fragment_state(pass.state), &stats), VK_SUCCESS);
   EXPECT_EQ(machine.check_rings(), std::vector<std::string>{});
   uint64_t shaded = 0, shaded_fragments = 0, routed = 0, routed_fragments = 0, killed = 0, merged = 0,
            merged_fragments = 0, raster_quads = 0, raster_fragments = 0;

@@ -22,6 +22,8 @@ enum class Shader {
   discard,     // discards where the green varying is high
   frag_coord,  // gl_FragCoord and gl_FrontFacing
   tinted,      // the app's own resources: a uniform buffer (set 0) and push constants
+  mrt,         // eight colour outputs (mrt_color.frag)
+  uint_color,  // an integer output at location 0 (uint_color.frag)
 };
 
 struct NativeState {
@@ -74,6 +76,7 @@ machine::TextureShader make_shader(harness::GpuContext& ctx, const gpu::DeviceCo
                                    const machine::FragmentMachine& machine, Shader which,
                                    const AppResources* app = nullptr);
 std::vector<float> scene_vertices(const TexCase& tc);
+std::vector<uint32_t> fragment_shader_spirv(Shader which);  // the shader's SPIR-V
 // Two draws of `vertices` (BarrierR and a state broadcast between) in one distributor pass.
 void run_geometry(const std::vector<float>& vertices, const shader::FragmentOutputLayout& out, uint32_t width,
                   uint32_t height, distribution::Distributor& d);

@@ -9,7 +9,7 @@
 //     and the colour target cleared to fixed values), for a smooth varying, a flat one,
 //     discard, gl_FragCoord / gl_FrontFacing, and the app's own uniform buffer and push
 //     constants (bound through TextureShader::bind_app_resources, the machine's set at 1),
-//     on R8G8B8A8 and B8G8R8A8 targets, one pass or several on one machine;
+//     on R8G8B8A8 and B8G8R8A8 targets (the fragment processor reads B8G8R8A8 memory), one pass or several on one machine;
 //   - ring canaries intact; every quad the rasterizers made shaded once, sent once or
 //     dropped for having lost every pixel to discard, and merged once; every fragment
 //     processor followed every NextR and completed every barrier.
@@ -97,7 +97,7 @@ INSTANTIATE_TEST_SUITE_P(
         TexCase{64, 129, 97, 120, 19, Shader::frag_coord, kLess},
         // The app's uniform buffer and push constants, the machine's set after the app's.
         TexCase{4, 67, 45, 90, 67, Shader::tinted, kBlend}, TexCase{64, 129, 97, 120, 67, Shader::tinted, kLess},
-        // B8G8R8A8 target: red and blue swapped before the fragment processors.
+        // B8G8R8A8 target: the fragment processors convert the attachment's byte order.
         bgra(TexCase{4, 67, 45, 90, 29, Shader::smooth, kBlend}),
         // Minimum FIFOs (one entry per ring) and batches of one record.
         tiny(TexCase{1, 67, 45, 40, 31, Shader::smooth, kBlendOnly}, 1, 1, 1, 1),

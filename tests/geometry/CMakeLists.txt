@@ -4,6 +4,7 @@ add_executable(pom_geometry_tests
   test_support.cpp
   assembly_test.cpp
   clipper_test.cpp
+  architecture_test.cpp
   distribution_test.cpp
   line_point_test.cpp
   records_test.cpp

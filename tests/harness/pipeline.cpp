@@ -245,6 +245,12 @@ PipelineBuilder& PipelineBuilder::blend(const VkPipelineColorBlendAttachmentStat
   return *this;
 }
 
+PipelineBuilder& PipelineBuilder::logic_op(bool enable, VkLogicOp op) {
+  logic_op_enable_ = enable;
+  logic_op_ = op;
+  return *this;
+}
+
 PipelineBuilder& PipelineBuilder::blend_constants(float r, float g, float b, float a) {
   blend_constants_[0] = r;
   blend_constants_[1] = g;
@@ -340,6 +346,8 @@ VkPipeline PipelineBuilder::build(GpuContext& ctx) const {
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = static_cast<uint32_t>(blends.size());
   blend.pAttachments = blends.data();
+  blend.logicOpEnable = logic_op_enable_ ? VK_TRUE : VK_FALSE;
+  blend.logicOp = logic_op_;
   std::copy(std::begin(blend_constants_), std::end(blend_constants_), blend.blendConstants);
 
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};

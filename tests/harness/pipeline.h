@@ -79,6 +79,7 @@ class PipelineBuilder {
   // (default: one opaque attachment).
   PipelineBuilder& blend(const VkPipelineColorBlendAttachmentState& attachment);
   PipelineBuilder& blend_constants(float r, float g, float b, float a);
+  PipelineBuilder& logic_op(bool enable, VkLogicOp op);  // default: off
   PipelineBuilder& dynamic_state(VkDynamicState state);
   // Static viewport and scissor covering the target (ignored when they are dynamic).
   PipelineBuilder& viewport(uint32_t width, uint32_t height);
@@ -109,6 +110,8 @@ class PipelineBuilder {
   VkStencilOpState stencil_back_{};
   std::vector<VkPipelineColorBlendAttachmentState> blends_;
   float blend_constants_[4] = {0, 0, 0, 0};
+  bool logic_op_enable_ = false;
+  VkLogicOp logic_op_ = VK_LOGIC_OP_COPY;
   std::vector<VkDynamicState> dynamic_states_;
   uint32_t width_ = 1;
   uint32_t height_ = 1;

@@ -91,6 +91,7 @@ namespace pomtest {
   X(CmdBeginRendering)              \
   X(CmdEndRendering)                \
   X(CmdExecuteCommands)             \
+  X(CmdSetLineWidth)                \
   X(CmdClearAttachments)
 
 struct VulkanFunctions {

@@ -63,6 +63,7 @@ class RenderPassPlan : public PlanFixture {
   }
 
   // The reason a one-draw pass with this render pass and pipeline gets.
+  // The planner's reason for the pass, "" when it plans it.
   std::string reason_for(const RenderPassDesc& pass_desc, PipelineDesc pipe_desc,
                          VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT) {
     Bindings b = make_bindings();
@@ -83,7 +84,7 @@ class RenderPassPlan : public PlanFixture {
     vk().CmdEndRenderPass(cb);
     POMTEST_VK(vk().EndCommandBuffer(cb));
     pom::RenderPassPlanResult result = plan(cb);
-    EXPECT_FALSE(result.supported());
+    EXPECT_EQ(result.supported(), result.unsupported_reason.empty());
     return result.unsupported_reason;
   }
 };
@@ -383,17 +384,24 @@ TEST_F(RenderPassPlan, RenderPass2IsPlannedLikeRenderPass) {
   EXPECT_FALSE(tracked().render_passes.find(pass));
 }
 
-TEST_F(RenderPassPlan, SecondColourAttachmentIsUnsupported) {
+// Several colour attachments and depth/stencil formats are planned (the fragment machine
+// has them); a colour format it has no converter for is a reason.
+TEST_F(RenderPassPlan, TwoColourAttachmentsArePlanned) {
   PipelineDesc desc;
   desc.colors = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM};
-  EXPECT_EQ(reason_for({{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM}}, desc), "2 colour attachments (only 1)");
+  EXPECT_EQ(reason_for({{VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R8G8B8A8_UNORM}}, desc), "");
 }
 
-TEST_F(RenderPassPlan, StencilFormatIsUnsupported) {
+TEST_F(RenderPassPlan, ColourFormatWithoutConverterIsUnsupported) {
+  PipelineDesc desc;
+  desc.colors = {VK_FORMAT_R16G16_UNORM};
+  EXPECT_NE(reason_for({{VK_FORMAT_R16G16_UNORM}}, desc).find("colour attachment format"), std::string::npos);
+}
+
+TEST_F(RenderPassPlan, StencilFormatIsPlanned) {
   PipelineDesc desc;
   desc.depth = VK_FORMAT_D32_SFLOAT_S8_UINT;
-  EXPECT_NE(reason_for({{VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_D32_SFLOAT_S8_UINT}, desc).find("stencil"),
-            std::string::npos);
+  EXPECT_EQ(reason_for({{VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_D32_SFLOAT_S8_UINT}, desc), "");
 }
 
 TEST_F(RenderPassPlan, DepthBiasIsUnsupported) {
@@ -425,7 +433,9 @@ TEST_F(RenderPassPlan, MultisampledPipelineIsUnsupported) {
   EXPECT_EQ(pom::pipeline_unsupported_reason(*state), "multisampling");
 }
 
-TEST_F(RenderPassPlan, SecondaryCommandBuffersAreUnsupported) {
+// Secondaries are planned as if their commands were inline; each starts with undefined
+// state, and what they may not contain is reported with where it was found.
+TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
   VkFramebuffer fb = objects_->framebuffer(
@@ -446,6 +456,12 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersAreUnsupported) {
   bind_basics(secondary, pipeline, b);
   vk().CmdDraw(secondary, 3, 1, 0, 0);
   POMTEST_VK(vk().EndCommandBuffer(secondary));
+  VkCommandBuffer bad_secondary = objects_->command_buffer(VK_COMMAND_BUFFER_LEVEL_SECONDARY);
+  POMTEST_VK(vk().BeginCommandBuffer(bad_secondary, &secondary_begin));
+  bind_basics(bad_secondary, pipeline, b);
+  vk().CmdSetLineWidth(bad_secondary, 1.0f);
+  vk().CmdDraw(bad_secondary, 3, 1, 0, 0);
+  POMTEST_VK(vk().EndCommandBuffer(bad_secondary));
 
   VkCommandBuffer cb = objects_->command_buffer();
   begin(cb);
@@ -454,8 +470,21 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersAreUnsupported) {
   vk().CmdEndRenderPass(cb);
   POMTEST_VK(vk().EndCommandBuffer(cb));
   pom::RenderPassPlanResult result = plan(cb);
+  ASSERT_TRUE(result.supported()) << result.unsupported_reason;
+  ASSERT_EQ(result.plan->draws.size(), 1u);
+  EXPECT_EQ(result.plan->draws[0].pipeline_handle, pipeline);
+  EXPECT_EQ(result.plan->draws[0].params.count, 3u);
+
+  VkCommandBuffer bad = objects_->command_buffer();
+  begin(bad);
+  begin_pass(bad, pass, fb, 1, VK_SUBPASS_CONTENTS_SECONDARY_COMMAND_BUFFERS);
+  vk().CmdExecuteCommands(bad, 1, &bad_secondary);
+  vk().CmdEndRenderPass(bad);
+  POMTEST_VK(vk().EndCommandBuffer(bad));
+  result = plan(bad);
   ASSERT_FALSE(result.supported());
-  EXPECT_NE(result.unsupported_reason.find("secondary command buffers"), std::string::npos) << result.unsupported_reason;
+  EXPECT_NE(result.unsupported_reason.find("(in a secondary command buffer)"), std::string::npos)
+      << result.unsupported_reason;
 }
 
 TEST_F(RenderPassPlan, UnsupportedCommandInsideThePass) {

@@ -21,6 +21,7 @@ add_library(pom_scenes STATIC
   scenes_depth_stencil.cpp
   scenes_dynamic.cpp
   scenes_geometry.cpp
+  scenes_segments.cpp
   scenes_textures.cpp)
 add_dependencies(pom_scenes pom_scene_shaders)
 target_include_directories(pom_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")
@@ -29,7 +30,8 @@ target_link_libraries(pom_scenes PUBLIC pom_harness)
 add_executable(pom_scene_tests
   harness_self_test.cpp
   layer_statistics.cpp
-  scene_tests.cpp)
+  scene_tests.cpp
+  statistics_tests.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(pom_scene_tests PRIVATE pom_scenes nlohmann_json::nlohmann_json GTest::gtest_main)
 # The layered runs load the layer from the build tree: build it (and its manifest) first.
@@ -48,6 +50,12 @@ pom_discover_tests(pom_scene_tests PREFIX "pomegranate-mode/" LABELS scenes
 foreach(n 1 2 16 64)
   pom_discover_tests(pom_scene_tests PREFIX "pomegranate-n${n}/" FILTER "Scenes/Capture.*" LABELS scenes
                      ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_PIPELINES=${n})
+endforeach()
+# The paper's comparison architectures (section 5.4, docs/statistics.md): they distribute
+# the work differently and must render the same pixels.
+foreach(arch sort-first sort-middle-tiled sort-middle-interleaved sort-last)
+  pom_discover_tests(pom_scene_tests PREFIX "pomegranate-arch-${arch}/" FILTER "Scenes/Capture.*" LABELS scenes
+                     ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_ARCH=${arch})
 endforeach()
 pom_discover_tests(pom_scene_tests PREFIX "pomegranate-min-fifo/" FILTER "Scenes/Capture.*" LABELS scenes
                    ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_FIFO_PRIMITIVE=1

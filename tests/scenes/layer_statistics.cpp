@@ -76,6 +76,13 @@ LayerRunSummary read_layer_statistics() {
         s.invariant_failures.push_back(where + std::to_string(shaded_quads) + " quads shaded, " +
                                        std::to_string(merged_quads) + " merged + " + std::to_string(killed) +
                                        " fully discarded");
+      const nlohmann::json& traffic = pass.at("traffic");
+      uint64_t by_type = 0;
+      for (const char* type : {"geometry_bytes", "sequencer_bytes", "texture_bytes", "fragment_bytes", "display_bytes"})
+        by_type += traffic.at(type).get<uint64_t>();
+      if (traffic.at("total_bytes").get<uint64_t>() != by_type)
+        s.invariant_failures.push_back(where + "traffic total " + std::to_string(traffic.at("total_bytes").get<uint64_t>()) +
+                                       " bytes, the types sum to " + std::to_string(by_type));
       if (pass.at("rasterizers").size() != doc.at("pipelines").get<size_t>())
         s.invariant_failures.push_back(where + "unit count differs from the pipeline count");
     }

@@ -21,19 +21,10 @@ namespace {
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
-    {"indexed_strip_restart", "primitive restart"},
-    {"indirect_draw", "vkCmdDrawIndirect inside the render pass"},
-    {"stencil", "stencil attachment format"},
+    {"stencil", "vkCmdSetStencilReference inside the render pass"},
     {"clear_attachments", "vkCmdClearAttachments inside the render pass"},
-    {"alpha_blending", "blending other than"},
-    {"multiple_render_targets", "2 colour attachments"},
-    {"push_descriptor", "vkCmdPushDescriptorSetKHR inside the render pass"},
-    {"push_constants", "blending other than"},
-    {"secondary_command_buffers", "secondary command buffers"},
-    {"rerecorded_command_buffer", "blending other than"},
-    {"submit_batches", "blending other than"},
-    {"extended_dynamic_state", "vkCmdBindVertexBuffers2 inside the render pass"},
-    {"synchronization2", "blending other than"},
+    {"extended_dynamic_state", "vkCmdSetViewportWithCount inside the render pass"},
+    {"segmented_clear_passes", "0 colour attachments"},  // its depth-only pass
 };
 
 class LayerStatisticsEnvironment : public testing::Environment {

@@ -1,0 +1,354 @@
+// Colour formats and blending of the fragment processor (included by
+// fragment_processor.comp, which defines fs_word(i) reading the state buffer of
+// records/fragment_state_records.h). Arithmetic as llvmpipe (Mesa 22.3.6) does it, read
+// from lp_state_fs.c (generate_unswizzled_blend, convert_to/from_blend_type, scale_bits),
+// lp_bld_blend_aos.c and lp_bld_blend.c, and measured against native lavapipe
+// (tests/fragment/fragment_ops_test.cpp):
+//   - UNORM8 targets (R8G8B8A8, B8G8R8A8, R8, R8G8) blend in 8-bit integers: the source
+//     is clamp + round-to-nearest-even of x*255, each term a normalized multiply
+//     `t = a*b; (t + (t >> 8) + 0x80) >> 8`, the ops saturate. A2B10G10R10 blends the same
+//     way in 16 bits: its channels widen by bit replication, the source is RNE(x*65535),
+//     and the result narrows by a plain shift (10 bits) or llvmpipe's rounded rescale
+//     (2 bits of alpha). Blend constants convert like the source.
+//   - sRGB and float targets blend in fp32; sRGB clamps source and constants to [0, 1]
+//     and converts with the exact sRGB curves (llvmpipe's own approximations differ by
+//     1 LSB for opaque writes and SRC_ALPHA blending, more where a destination-dependent
+//     factor amplifies the decode's error: the layer refuses blending on sRGB);
+//     R16G16B16A16_SFLOAT rounds to half toward zero.
+//   - lp_build_blend's rewrites, which change the rounding, are taken when llvmpipe
+//     takes them (the C++ side decides and passes the "path", fragment_state.cpp):
+//     complementary factors with ADD become a lerp, float targets whose source and
+//     destination factors are equal compute (s op d) * f.
+//   - The write mask selects per channel between the result and the destination; a
+//     logic op replaces blending on UNORM and UINT targets and passes float ones through.
+
+#include "exact_fma.glsl"
+
+// ---- Format conversions ------------------------------------------------------------------
+bool format_is_unorm8(uint f) {
+  return f == kColorFormatRGBA8 || f == kColorFormatBGRA8 || f == kColorFormatR8 || f == kColorFormatRG8;
+}
+bool format_is_srgb(uint f) { return f == kColorFormatRGBA8Srgb || f == kColorFormatBGRA8Srgb; }
+bool format_is_bgra(uint f) { return f == kColorFormatBGRA8 || f == kColorFormatBGRA8Srgb; }
+bool format_is_integer_blend(uint f) { return format_is_unorm8(f) || f == kColorFormatA2B10G10R10; }
+
+// Clamp (NaN to 0) and round to nearest even, as lp_build_clamped_float_to_unsigned_norm's
+// magic-number path computes it for up to 23 bits.
+uint float_to_unorm(float v, uint bits) {
+  float one = float((1u << bits) - 1u);
+  precise float scaled = v * one;
+  if (!(v > 0.0)) return 0u;
+  if (v >= 1.0) return (1u << bits) - 1u;
+  return uint(roundEven(scaled));
+}
+
+float half_bits_to_float(uint h) {
+  uint sign = (h & 0x8000u) << 16;
+  uint e = (h >> 10) & 31u, m = h & 0x3ffu;
+  if (e == 0u) return uintBitsToFloat(sign | floatBitsToUint(float(m) * exp2(-24.0)));  // exact
+  if (e == 31u) return uintBitsToFloat(sign | 0x7f800000u | (m << 13));
+  return uintBitsToFloat(sign | ((e + 112u) << 23) | (m << 13));
+}
+
+// fp32 to half rounded toward zero, as llvmpipe's lp_build_float_to_half does it (F16C
+// vcvtps2ph with rounding mode 3; measured: round-to-nearest-even differs in the last bit
+// of about half the channels), in integer arithmetic so that the device's packHalf2x16
+// rounding plays no part. Finite values beyond the half range become the largest half.
+uint float_to_half_bits(float v) {
+  uint x = floatBitsToUint(v);
+  uint sign = (x >> 16) & 0x8000u;
+  uint e = (x >> 23) & 0xffu, m = x & 0x7fffffu;
+  if (e == 255u) return sign | 0x7c00u | (m != 0u ? 0x200u | (m >> 13) : 0u);
+  int exponent = int(e) - 112;  // half exponent field
+  if (exponent >= 31) return sign | 0x7bffu;
+  if (exponent <= 0) {
+    if (exponent < -10) return sign;
+    return sign | ((m | 0x800000u) >> uint(14 - exponent));
+  }
+  return sign | (uint(exponent) << 10) | (m >> 13);
+}
+
+float srgb8_to_linear(uint v) {
+  float c = float(v) / 255.0;
+  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+uint linear_to_srgb8(float x) {
+  x = clamp(x, 0.0, 1.0);
+  float y = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+  return float_to_unorm(y, 8u);
+}
+
+// 10 and 2 bit channels to 16 and back (scale_bits of lp_state_fs.c).
+uint widen_to_16(uint v, uint bits) {
+  if (bits == 10u) return (v << 6) | (v >> 4);
+  uint r = v << 14;  // 2 bits: replicate
+  for (uint n = 2u; n < 16u; n *= 2u) r |= r >> n;
+  return r & 0xffffu;
+}
+uint narrow_from_16(uint v, uint bits) {
+  if (bits == 10u) return v >> 6;  // "a single shift", llvmpipe's own rounding
+  return ((v >> 2) * 3u + (1u << 13)) >> 14;
+}
+
+// Destination channels in the integer domain (RGBA order; absent channels 0, alpha one).
+uvec4 decode_integer(uint f, uint w) {
+  if (f == kColorFormatA2B10G10R10)
+    return uvec4(widen_to_16(w & 0x3ffu, 10u), widen_to_16((w >> 10) & 0x3ffu, 10u),
+                 widen_to_16((w >> 20) & 0x3ffu, 10u), widen_to_16(w >> 30, 2u));
+  uvec4 b = uvec4(w & 0xffu, (w >> 8) & 0xffu, (w >> 16) & 0xffu, w >> 24);
+  if (f == kColorFormatBGRA8) return b.bgra;
+  if (f == kColorFormatR8) return uvec4(b.x, 0u, 0u, 255u);
+  if (f == kColorFormatRG8) return uvec4(b.x, b.y, 0u, 255u);
+  return b;
+}
+uint encode_integer(uint f, uvec4 c) {
+  if (f == kColorFormatA2B10G10R10)
+    return narrow_from_16(c.r, 10u) | (narrow_from_16(c.g, 10u) << 10) | (narrow_from_16(c.b, 10u) << 20) |
+           (narrow_from_16(c.a, 2u) << 30);
+  if (f == kColorFormatBGRA8) c = c.bgra;
+  if (f == kColorFormatR8) return c.r;
+  if (f == kColorFormatRG8) return c.r | (c.g << 8);
+  return c.r | (c.g << 8) | (c.b << 16) | (c.a << 24);
+}
+
+// Destination in the float domain from the pixel's words (w0..w3).
+vec4 decode_float(uint f, uvec4 w) {
+  if (format_is_srgb(f)) {
+    uvec4 b = uvec4(w.x & 0xffu, (w.x >> 8) & 0xffu, (w.x >> 16) & 0xffu, w.x >> 24);
+    if (f == kColorFormatBGRA8Srgb) b = b.bgra;
+    return vec4(srgb8_to_linear(b.r), srgb8_to_linear(b.g), srgb8_to_linear(b.b), float(b.a) / 255.0);
+  }
+  if (f == kColorFormatRGBA16F)
+    return vec4(half_bits_to_float(w.x & 0xffffu), half_bits_to_float(w.x >> 16), half_bits_to_float(w.y & 0xffffu),
+                half_bits_to_float(w.y >> 16));
+  if (f == kColorFormatR32F) return vec4(uintBitsToFloat(w.x), 0.0, 0.0, 1.0);
+  if (f == kColorFormatRG32F) return vec4(uintBitsToFloat(w.x), uintBitsToFloat(w.y), 0.0, 1.0);
+  return uintBitsToFloat(w);
+}
+uvec4 encode_float(uint f, vec4 c) {
+  if (format_is_srgb(f)) {
+    uvec4 b = uvec4(linear_to_srgb8(c.r), linear_to_srgb8(c.g), linear_to_srgb8(c.b), float_to_unorm(c.a, 8u));
+    if (f == kColorFormatBGRA8Srgb) b = b.bgra;
+    return uvec4(b.r | (b.g << 8) | (b.b << 16) | (b.a << 24), 0u, 0u, 0u);
+  }
+  if (f == kColorFormatRGBA16F)
+    return uvec4(float_to_half_bits(c.r) | (float_to_half_bits(c.g) << 16),
+                 float_to_half_bits(c.b) | (float_to_half_bits(c.a) << 16), 0u, 0u);
+  return floatBitsToUint(c);
+}
+
+// ---- Logic ops (VkLogicOp) -----------------------------------------------------------------
+uint logic_op(uint op, uint s, uint d) {
+  switch (op) {
+    case 0u: return 0u;            // CLEAR
+    case 1u: return s & d;         // AND
+    case 2u: return s & ~d;        // AND_REVERSE
+    case 3u: return s;             // COPY
+    case 4u: return ~s & d;        // AND_INVERTED
+    case 5u: return d;             // NO_OP
+    case 6u: return s ^ d;         // XOR
+    case 7u: return s | d;         // OR
+    case 8u: return ~(s | d);      // NOR
+    case 9u: return ~(s ^ d);      // EQUIVALENT
+    case 10u: return ~d;           // INVERT
+    case 11u: return s | ~d;       // OR_REVERSE
+    case 12u: return ~s;           // COPY_INVERTED
+    case 13u: return ~s | d;       // OR_INVERTED
+    case 14u: return ~(s & d);     // NAND
+    default: return 0xffffffffu;   // SET
+  }
+}
+
+// ---- Blending ------------------------------------------------------------------------------
+// Paths (kFsAttWriteMask bits 8-10 for colour, 12-14 for alpha; fragment_state.cpp).
+const uint kPathGeneral = 0u;    // s * sf op d * df
+const uint kPathLerpSrc = 1u;    // ADD, complementary factors, source factor first: lerp(sf, d, s)
+const uint kPathLerpDst = 2u;    // the same with the destination factor first: lerp(df, s, d)
+const uint kPathComplSrc = 3u;   // float SUB / REVERSE_SUBTRACT, complementary, source factor first
+const uint kPathComplDst = 4u;   // the same, destination factor first
+const uint kPathSameFactor = 5u; // float, equal factors: (s op d) * sf
+
+// Factor of one channel (VkBlendFactor; SRC1 factors are refused on the C++ side).
+uint integer_factor(uint factor, uint k, uvec4 s, uvec4 d, uvec4 c, uint one) {
+  switch (factor) {
+    case 0u: return 0u;
+    case 1u: return one;
+    case 2u: return s[k];
+    case 3u: return one - s[k];
+    case 4u: return d[k];
+    case 5u: return one - d[k];
+    case 6u: return s.a;
+    case 7u: return one - s.a;
+    case 8u: return d.a;
+    case 9u: return one - d.a;
+    case 10u: return c[k];
+    case 11u: return one - c[k];
+    case 12u: return c.a;
+    case 13u: return one - c.a;
+    default: return k == 3u ? one : min(s.a, one - d.a);  // SRC_ALPHA_SATURATE
+  }
+}
+float float_factor(uint factor, uint k, vec4 s, vec4 d, vec4 c, bool has_dst_alpha) {
+  switch (factor) {
+    case 0u: return 0.0;
+    case 1u: return 1.0;
+    case 2u: return s[k];
+    case 3u: return 1.0 - s[k];
+    case 4u: return d[k];
+    case 5u: return 1.0 - d[k];
+    case 6u: return s.a;
+    case 7u: return 1.0 - s.a;
+    case 8u: return d.a;
+    case 9u: return 1.0 - d.a;
+    case 10u: return c[k];
+    case 11u: return 1.0 - c[k];
+    case 12u: return c.a;
+    case 13u: return 1.0 - c.a;
+    default: return k == 3u ? 1.0 : (has_dst_alpha ? min(s.a, 1.0 - d.a) : min(s.a, 0.0));
+  }
+}
+
+// x * y / one rounded (lp_build_mul_norm), exact for one and zero factors.
+uint mul_norm(uint x, uint y, uint bits) {
+  uint t = x * y;
+  return (t + (t >> bits) + (1u << (bits - 1u))) >> bits;
+}
+uint integer_op(uint op, uint a, uint b, uint one) {
+  switch (op) {
+    case 0u: return min(a + b, one);     // ADD, saturating
+    case 1u: return a > b ? a - b : 0u;  // SUBTRACT
+    case 2u: return b > a ? b - a : 0u;  // REVERSE_SUBTRACT
+    case 3u: return min(a, b);
+    default: return max(a, b);
+  }
+}
+// lp_build_lerp of 8-bit normalized values in 16 bits on SSSE3/AVX2 hosts: the weight
+// scaled to [0, 256] (w + (w >> 7)) and a pmulhrsw-rounded product,
+// v0 + ((w' * (v1 - v0) + 128) >> 8) (measured on R8_UNORM; the truncating form differs
+// by 1 in many pixels). Only one-channel UNORM8 targets (R8) take this path.
+uint integer_lerp(uint w, uint v0, uint v1, uint bits) {
+  int weight = int(w + (w >> (bits - 1u)));
+  int delta = int(v1) - int(v0);
+  return uint(int(v0) + ((weight * delta + (1 << (bits - 1u))) >> bits)) & ((1u << bits) - 1u);
+}
+
+uvec4 blend_integer(uint word, uint paths, uvec4 s, uvec4 d, uvec4 c, uint bits) {
+  uint one = (1u << bits) - 1u;
+  uvec4 r;
+  for (uint k = 0u; k < 4u; ++k) {
+    bool alpha = k == 3u;
+    uint sf_code = alpha ? pom_blend_src_alpha(word) : pom_blend_src_color(word);
+    uint df_code = alpha ? pom_blend_dst_alpha(word) : pom_blend_dst_color(word);
+    uint op = alpha ? pom_blend_alpha_op(word) : pom_blend_color_op(word);
+    uint path = alpha ? (paths >> 12) & 7u : (paths >> 8) & 7u;
+    uint sf = integer_factor(sf_code, k, s, d, c, one), df = integer_factor(df_code, k, s, d, c, one);
+    if (path == kPathLerpSrc) r[k] = integer_lerp(sf, d[k], s[k], bits);
+    else if (path == kPathLerpDst) r[k] = integer_lerp(df, s[k], d[k], bits);
+    else r[k] = integer_op(op, mul_norm(s[k], sf, bits), mul_norm(d[k], df, bits), one);
+  }
+  return r;
+}
+
+// lp_build_mul / add / sub with their shortcuts for the constant factors ZERO and ONE.
+float term(float x, float f, uint code) { return code == 0u ? 0.0 : code == 1u ? x : x * f; }
+float float_op(uint op, float a, float b, bool a_zero, bool b_zero) {
+  switch (op) {
+    case 0u: return a_zero ? b : b_zero ? a : a + b;
+    case 1u: return b_zero ? a : a - b;
+    case 2u: return a_zero ? b : b - a;
+    case 3u: return min(a, b);
+    default: return max(a, b);
+  }
+}
+
+// lp_build_lerp in fp32: v0 + w * (v1 - v0) with a fused multiply-add (LLVM's fmuladd
+// on FMA hosts; measured on R32_SFLOAT; exact_fma.glsl, as lavapipe splits GLSL fma()).
+float fused_lerp(float w, float v0, float v1) {
+  precise float delta = v1 - v0;
+  return exact_fma(w, delta, v0);
+}
+
+vec4 blend_float(uint word, uint paths, vec4 s, vec4 d, vec4 c, bool has_dst_alpha) {
+  vec4 r;
+  for (uint k = 0u; k < 4u; ++k) {
+    bool alpha = k == 3u;
+    uint sf_code = alpha ? pom_blend_src_alpha(word) : pom_blend_src_color(word);
+    uint df_code = alpha ? pom_blend_dst_alpha(word) : pom_blend_dst_color(word);
+    uint op = alpha ? pom_blend_alpha_op(word) : pom_blend_color_op(word);
+    uint path = alpha ? (paths >> 12) & 7u : (paths >> 8) & 7u;
+    float sf = float_factor(sf_code, k, s, d, c, has_dst_alpha), df = float_factor(df_code, k, s, d, c, has_dst_alpha);
+    precise float v;
+    if (path == kPathLerpSrc) {
+      v = fused_lerp(sf, d[k], s[k]);
+    } else if (path == kPathLerpDst) {
+      v = fused_lerp(df, s[k], d[k]);
+    } else if (path == kPathComplSrc) {
+      precise float sum = s[k] + d[k];
+      v = op == 1u ? sum * sf - d[k] : d[k] - sum * sf;
+    } else if (path == kPathComplDst) {
+      precise float sum = s[k] + d[k];
+      v = op == 1u ? s[k] - sum * df : sum * df - s[k];
+    } else if (path == kPathSameFactor) {
+      v = term(float_op(op, s[k], d[k], false, false), sf, sf_code);
+    } else {
+      v = float_op(op, term(s[k], sf, sf_code), term(d[k], df, df_code), sf_code == 0u, df_code == 0u);
+    }
+    r[k] = v;
+  }
+  return r;
+}
+
+// The colour of one covered pixel that passed the tests into attachment `a`, whose pixel
+// words start at memory word `at`; `src` is the shader's output (32-bit words).
+void merge_color(uint a, uint at, uvec4 src) {
+  uint base = kFsWordAttachments + kFsAttachmentWords * a;
+  uint f = fs_word(base + kFsAttFormat);
+  uint word = fs_word(base + kFsAttBlend);
+  uint paths = fs_word(base + kFsAttWriteMask);
+  uint mask = paths & 15u;
+  if (mask == 0u) return;
+  bool logic = (fs_word(kFsWordFlags) & kFsFlagLogicOp) != 0u;
+  uint op = (fs_word(kFsWordFlags) >> kFsLogicOpShift) & 15u;
+  if (f == kColorFormatR32UI) {
+    memory.words[at] = logic ? logic_op(op, src.x, memory.words[at]) : src.x;
+    return;
+  }
+  vec4 constant = vec4(uintBitsToFloat(fs_word(kFsWordBlendConstant)), uintBitsToFloat(fs_word(kFsWordBlendConstant + 1u)),
+                       uintBitsToFloat(fs_word(kFsWordBlendConstant + 2u)),
+                       uintBitsToFloat(fs_word(kFsWordBlendConstant + 3u)));
+  vec4 color = uintBitsToFloat(src);
+  if (format_is_integer_blend(f)) {
+    uint bits = f == kColorFormatA2B10G10R10 ? 16u : 8u;
+    uvec4 s = uvec4(float_to_unorm(color.r, bits), float_to_unorm(color.g, bits), float_to_unorm(color.b, bits),
+                    float_to_unorm(color.a, bits));
+    uvec4 d = decode_integer(f, memory.words[at]);
+    uvec4 r = s;
+    if (logic) {
+      uint one = (1u << bits) - 1u;
+      for (uint k = 0u; k < 4u; ++k) r[k] = logic_op(op, s[k], d[k]) & one;
+    } else if ((word & kBlendEnable) != 0u) {
+      uvec4 c = uvec4(float_to_unorm(constant.r, bits), float_to_unorm(constant.g, bits),
+                      float_to_unorm(constant.b, bits), float_to_unorm(constant.a, bits));
+      r = blend_integer(word, paths, s, d, c, bits);
+    }
+    for (uint k = 0u; k < 4u; ++k)
+      if ((mask & (1u << k)) == 0u) r[k] = d[k];
+    memory.words[at] = encode_integer(f, r);
+    return;
+  }
+  uint words = pom_color_format_words(f);
+  uvec4 stored = uvec4(0u);
+  for (uint k = 0u; k < words; ++k) stored[k] = memory.words[at + k];
+  vec4 d = decode_float(f, stored);
+  vec4 s = color;
+  if (format_is_srgb(f)) {
+    s = clamp(s, 0.0, 1.0);
+    constant = clamp(constant, 0.0, 1.0);
+  }
+  vec4 r = s;
+  if (!logic && (word & kBlendEnable) != 0u) r = blend_float(word, paths, s, d, constant, pom_color_format_channels(f) == 4u);
+  for (uint k = 0u; k < 4u; ++k)
+    if ((mask & (1u << k)) == 0u) r[k] = d[k];
+  uvec4 packed = encode_float(f, r);
+  for (uint k = 0u; k < words; ++k) memory.words[at + k] = packed[k];
+}

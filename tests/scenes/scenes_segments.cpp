@@ -1,0 +1,99 @@
+// Scenes whose command buffer the layer must cut into segments: render passes it renders
+// itself between passes that go to the driver, with state set once at the start of the
+// command buffer and used after the cut (the frame structure of vkd3d's gears: a clear
+// pass for colour, a clear pass for depth alone, then the draws with both loaded).
+#include "scene_common.h"
+#include "vertex_color.frag.h"
+
+namespace pom::scenes {
+namespace {
+
+SceneOutput render_segmented_clear_passes(GpuContext& ctx) {
+  const uint32_t width = 83, height = 61;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+
+  // Pass A: colour only, cleared (no draw: the layer renders it).
+  RenderPassBuilder color_clear;
+  AttachmentDesc color;
+  color.load_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color_clear.color(color);
+  VkRenderPass pass_a = color_clear.build(ctx);
+  VkFramebuffer framebuffer_a = create_framebuffer(ctx, pass_a, {target.color.view}, width, height);
+  // Pass B: depth only, cleared (no colour attachment: the driver renders it).
+  RenderPassBuilder depth_clear;
+  AttachmentDesc depth;
+  depth.format = VK_FORMAT_D32_SFLOAT;
+  depth.final_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  depth_clear.depth(depth);
+  VkRenderPass pass_b = depth_clear.build(ctx);
+  VkFramebuffer framebuffer_b = create_framebuffer(ctx, pass_b, {target.depth->view}, width, height);
+  // Pass C: both loaded, the draws.
+  RenderPassBuilder draws;
+  AttachmentDesc color_load = color, depth_load = depth;
+  color_load.load_op = depth_load.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color_load.initial_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  depth_load.initial_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  draws.color(color_load).depth(depth_load);
+  VkRenderPass pass_c = draws.build(ctx);
+  VkFramebuffer framebuffer_c =
+      create_framebuffer(ctx, pass_c, {target.color.view, target.depth->view}, width, height);
+
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(7);
+  for (int triangle = 0; triangle < 12; ++triangle) {
+    const float c[4] = {random.next(), random.next(), random.next(), 1.0f};
+    for (int corner = 0; corner < 3; ++corner)
+      vertices.push_back({random.next() * 2 - 1, random.next() * 2 - 1, random.next(), c[0], c[1], c[2], c[3]});
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .dynamic_state(VK_DYNAMIC_STATE_VIEWPORT)
+                            .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                            .render_pass(pass_c)
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    set_viewport_and_scissor(cmd, width, height);  // before every pass, used by the last
+    const VkClearValue clears[2] = {{{{0.3f, 0.1f, 0.2f, 1.0f}}}, {}};
+    VkClearValue depth_clear_value{};
+    depth_clear_value.depthStencil = {0.9f, 0};
+    VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+    begin.renderArea = {{0, 0}, {width, height}};
+    begin.clearValueCount = 1;
+    begin.renderPass = pass_a;
+    begin.framebuffer = framebuffer_a;
+    begin.pClearValues = clears;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdEndRenderPass(cmd);
+    begin.renderPass = pass_b;
+    begin.framebuffer = framebuffer_b;
+    begin.pClearValues = &depth_clear_value;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdEndRenderPass(cmd);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    begin.renderPass = pass_c;
+    begin.framebuffer = framebuffer_c;
+    begin.clearValueCount = 0;
+    begin.pClearValues = nullptr;
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+}  // namespace
+
+std::vector<Scene> segment_scenes() {
+  return {
+      {"segmented_clear_passes",
+       "colour clear pass, depth-only clear pass, then draws loading both; state set before the first pass",
+       render_segmented_clear_passes},
+  };
+}
+
+}  // namespace pom::scenes

@@ -1,0 +1,83 @@
+// Statistics.CountsIndependentOfFifoSizes: the work counts and the traffic of a scene
+// rendered in pomegranate mode must not depend on the ring sizes; only the rounds, the
+// submits and the stalls (back-pressure) may. The test runs this executable twice more as
+// child processes (the layer reads its settings once per process): one scene with the
+// default FIFOs and with every FIFO at one entry, for Pomegranate and for a
+// screen-partitioned architecture (tile split and chained copies), and compares the two
+// statistics documents with those fields removed.
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "layer_statistics.h"
+
+namespace pom::scenes {
+namespace {
+
+// A scene with blending (ordering-sensitive), several draws and a state change.
+constexpr const char* kScene = "alpha_blending";
+
+std::string self_path() {
+  char path[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", path, sizeof(path) - 1);
+  return n > 0 ? std::string(path, size_t(n)) : std::string();
+}
+
+// Runs the scene's Capture test in a child with `environment`; returns its statistics.
+nlohmann::json run_child(const std::string& environment, const std::string& stats_path) {
+  std::remove(stats_path.c_str());
+  const std::string command = "env POMEGRANATE_MODE=pomegranate POMEGRANATE_STATS='" + stats_path + "' " +
+                              environment + " '" + self_path() + "' --gtest_filter='Scenes/Capture.Identical/" +
+                              kScene + "' > '" + stats_path + ".log' 2>&1";
+  const int status = std::system(command.c_str());
+  EXPECT_EQ(status, 0) << command << " failed; output in " << stats_path << ".log";
+  std::ifstream file(stats_path);
+  if (!file) {
+    ADD_FAILURE() << "no statistics at " << stats_path;
+    return {};
+  }
+  return nlohmann::json::parse(file);
+}
+
+// Drops the fields that legitimately depend on the FIFO sizes.
+void drop_fifo_dependent(nlohmann::json& j) {
+  if (j.is_object()) {
+    for (const char* key : {"rounds", "submits", "stalls", "rings"}) j.erase(key);
+    for (auto& [key, value] : j.items()) drop_fifo_dependent(value);
+  } else if (j.is_array()) {
+    for (auto& value : j) drop_fifo_dependent(value);
+  }
+}
+
+TEST(Statistics, CountsIndependentOfFifoSizes) {
+  // Once per build: the children set their own mode, the pomegranate-mode registrations
+  // would only repeat it.
+  if (pomegranate_mode_run()) GTEST_SKIP() << "runs in the default registration only";
+  const char* artifacts = std::getenv("POMEGRANATE_TEST_ARTIFACTS");
+  const std::string dir = artifacts ? artifacts : "/tmp";
+  for (const char* arch : {"pomegranate", "sort-middle-tiled"}) {
+    SCOPED_TRACE(arch);
+    const std::string base = dir + "/fifo-independence-" + std::to_string(getpid()) + "-" + arch;
+    const std::string env = std::string("POMEGRANATE_ARCH=") + arch;
+    nlohmann::json wide = run_child(env, base + "-default.json");
+    nlohmann::json narrow = run_child(
+        env + " POMEGRANATE_FIFO_PRIMITIVE=1 POMEGRANATE_FIFO_TEXTURE=1 POMEGRANATE_FIFO_FRAGMENT=1",
+        base + "-min.json");
+    ASSERT_FALSE(wide.is_null());
+    ASSERT_FALSE(narrow.is_null());
+    ASSERT_EQ(wide.at("architecture"), arch);
+    ASSERT_GE(wide.at("summary").at("rendered_by_layer").get<int>(), 1);
+    drop_fifo_dependent(wide);
+    drop_fifo_dependent(narrow);
+    EXPECT_EQ(wide.dump(1), narrow.dump(1));
+  }
+}
+
+}  // namespace
+}  // namespace pom::scenes
