@@ -3,7 +3,10 @@
 # and through the layer, side by side. Today that is the capture-and-replay layer
 # under three gfxreconstruct traces of real programs (vkcube, a textured Sascha Willems
 # sample, vkmark's six scenes); the frames of both runs land in out/demo/ and the
-# summary says whether they are identical.
+# summary says whether they are identical. Then the paper's three scenes
+# (samples/: March, Nurbs, Tex3D) natively and on the Pomegranate model at n = 4, 16, 64,
+# with statistics, and tools/report turns them into out/report.html (the paper's tables,
+# plots, a scalability model, pixel comparisons).
 #   BUILD_DIR=build   where to build (default: build)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +20,8 @@ step "installing missing packages"
 bash scripts/install-deps.sh
 step "building into $build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build_dir" -j "$(nproc)" --target VkLayer_pomegranate pom_apps_test_deps
+cmake --build "$build_dir" -j "$(nproc)" --target VkLayer_pomegranate pom_apps_test_deps \
+  pom_sample_march pom_sample_nurbs pom_sample_tex3d
 
 traces_dir="$(sed -n 's/^POMEGRANATE_TRACES_DIR:[A-Z]*=//p' "$build_dir/CMakeCache.txt")"
 [ -d "$traces_dir" ] || { echo "demo: error: traces not found in '$traces_dir' (configure with -DPOMEGRANATE_TRACES_DIR=...)" >&2; exit 1; }
@@ -49,6 +53,74 @@ for trace in vkcube_50f sw_texture vkmark_6scenes; do
   grep -E "identical|differ|FAIL" "$out/$trace.log" | sed 's/^/  /' | head -10 || true
 done
 
-step "summary (mode: ${POMEGRANATE_MODE:-capture})"
+# The samples: natively, then through the layer in pomegranate mode at each n. The sizes
+# are the samples' defaults (256 x 256; March 64^3 volume, Nurbs 128 patches x 4 passes,
+# Tex3D 64 slices): about a minute for all nine layer runs on two cores.
+samples_out="$out/samples"
+mkdir -p "$samples_out"
+notes="$samples_out/notes.txt"
+: >"$notes"
+layer_env=(VK_ADD_LAYER_PATH="$root/$build_dir/icd_json" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere
+           POMEGRANATE_MODE=pomegranate)
+run_sample() {  # run_sample <sample> <basename> [VAR=value...]: one run, PNG + stdout log (+ stats)
+  local sample="$1" base="$2"
+  shift 2
+  local start=$SECONDS
+  if env "$@" timeout 900 "$build_dir/samples/pom_sample_$sample" --out "$samples_out/$base.png" \
+      >"$samples_out/$base.log" 2>&1; then
+    printf '  %-34s %3ds\n' "$base" $((SECONDS - start))
+  else
+    printf '  %-34s FAILED after %ds (see %s)\n' "$base" $((SECONDS - start)) "$samples_out/$base.log"
+    echo "$base: the run failed (exit status), see its log" >>"$notes"
+  fi
+  grep -h "pomegranate: \(error\|warn\)" "$samples_out/$base.log" | sort -u | head -3 | sed 's/^/    /' || true
+}
+samples_start=$SECONDS
+for sample in march nurbs tex3d; do
+  step "sample $sample: natively, then on the Pomegranate model at n = 4, 16, 64"
+  run_sample "$sample" "$sample-native"
+  for n in 4 16 64; do
+    run_sample "$sample" "$sample-n$n" "${layer_env[@]}" POMEGRANATE_PIPELINES=$n \
+      POMEGRANATE_STATS="$samples_out/$sample-n$n.json"
+  done
+done
+
+# Comparison architectures (paper 5.4), when this layer build has POMEGRANATE_ARCH: an
+# invalid value makes the layer log the valid ones.
+step "comparison architectures (POMEGRANATE_ARCH)"
+probe="$(env "${layer_env[@]}" POMEGRANATE_ARCH=not-an-architecture POMEGRANATE_PIPELINES=2 \
+  "$build_dir/samples/pom_sample_march" --volume 12 --width 16 --height 16 --out "$samples_out/probe.png" 2>&1 || true)"
+rm -f "$samples_out/probe.png"
+archs="$(printf '%s\n' "$probe" | sed -n "s/.*POMEGRANATE_ARCH='not-an-architecture' is invalid (expected \([^)]*\)).*/\1/p" |
+  head -1 | tr -d ' ' | tr '|' ' ')"
+if [ -n "$archs" ]; then
+  for arch in $archs; do
+    [ "$arch" = pomegranate ] && continue
+    run_sample march "march-n64-$arch" "${layer_env[@]}" POMEGRANATE_PIPELINES=64 POMEGRANATE_ARCH="$arch" \
+      POMEGRANATE_STATS="$samples_out/march-n64-$arch.json"
+  done
+else
+  echo "  this layer build has no POMEGRANATE_ARCH setting: comparison architectures not run"
+  echo "POMEGRANATE_ARCH is not supported by this layer build (an invalid value is not reported), so the comparison architectures were not run." >>"$notes"
+fi
+
+# The visualisation (POMEGRANATE_VIS tints pixels by unit), kept if it changes the image.
+step "visualisation (POMEGRANATE_VIS=rasterizer, March at n = 16)"
+run_sample march march-vis-rasterizer "${layer_env[@]}" POMEGRANATE_PIPELINES=16 POMEGRANATE_VIS=rasterizer
+if cmp -s "$samples_out/march-vis-rasterizer.png" "$samples_out/march-native.png"; then
+  rm -f "$samples_out/march-vis-rasterizer.png"
+  echo "  POMEGRANATE_VIS had no effect (not implemented in this build)"
+  echo "POMEGRANATE_VIS=rasterizer left the image unchanged in this build, so no visualisation is shown." >>"$notes"
+fi
+samples_seconds=$((SECONDS - samples_start))
+echo "The samples ran at their default sizes (256 x 256) in ${samples_seconds}s in all." >>"$notes"
+
+step "report"
+python3 tools/report/report.py --dir "$samples_out" --out "$root/out/report.html" --notes "$notes" \
+  | tee "$samples_out/report-summary.txt"
+
+step "summary (traces in mode: ${POMEGRANATE_MODE:-capture}; samples in pomegranate mode)"
 printf '%s\n' "${summary[@]}"
-echo "demo: frames (native and layer PNGs) are under $out/"
+sed -n 's/^report: *//p' "$samples_out/report-summary.txt" | grep -v '^wrote' | sed 's/^/  samples: /'
+echo "demo: samples took ${samples_seconds}s; trace frames are under $out/, sample images and statistics under $samples_out/"
+echo "demo: report: $root/out/report.html"

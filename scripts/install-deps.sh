@@ -9,7 +9,7 @@ packages=(
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools spirv-headers
   libglm-dev libgtest-dev libpng-dev nlohmann-json3-dev
-  xvfb xauth gfxreconstruct imagemagick
+  xvfb xauth gfxreconstruct imagemagick python3
 )
 
 missing=()
