@@ -30,6 +30,16 @@ void destroy_compute_stage(const gpu::DeviceContext& ctx, ComputeStage* stage) {
   *stage = {};
 }
 
+bool operator==(const AppResources& a, const AppResources& b) {
+  if (a.sets.size() != b.sets.size() || a.push_descriptors != b.push_descriptors || a.push_constants != b.push_constants)
+    return false;
+  for (size_t i = 0; i < a.sets.size(); ++i)
+    if (a.sets[i].set != b.sets[i].set || a.sets[i].handle != b.sets[i].handle ||
+        a.sets[i].dynamic_offsets != b.sets[i].dynamic_offsets)
+      return false;
+  return true;
+}
+
 void record_bind_app_resources(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const ComputeStage& stage,
                                const AppResources& app) {
   for (const AppDescriptorSet& s : app.sets) {

@@ -22,6 +22,11 @@ struct AppDescriptorSet {
   std::vector<uint32_t> dynamic_offsets;
 };
 
+// Equal resources bind the same things: draws with equal resources (and the same
+// pipeline and fragment state) can share one machine run.
+struct AppResources;
+bool operator==(const AppResources& a, const AppResources& b);
+
 struct AppResources {
   std::vector<AppDescriptorSet> sets;
   // The app's vkCmdPushDescriptorSetKHR calls that define its push-descriptor sets, in

@@ -387,25 +387,80 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   distribution::Distributor distributor(settings_now.pipelines,
                                         distribution::make_policy(settings_now.architecture, config));
   const distribution::NetworkModel network = distribution::network_model(settings_now.architecture);
-  uint32_t draw_index = 0;
   stats::RenderPassRecord record;
   record.rasterizers.resize(settings_now.pipelines);
   record.textures.resize(settings_now.pipelines);
   record.fragments.resize(settings_now.pipelines);
+
+  // Consecutive draw calls with the same pipeline, resources and fragment state share one
+  // distributor pass and one machine run (the paper's geometry stream does not stop
+  // between draws; the NextR chain keeps them in order).
+  struct PendingRun {
+    const TranslatedPipeline* pipeline = nullptr;
+    AppResources app;
+    machine::FragmentState fragment_state;
+    std::vector<uint32_t> fragment_words;  // the encoded state, to compare
+    uint32_t draws = 0;
+  } pending;
+  uint32_t run_index = 0;
+  auto flush = [&]() -> VkResult {
+    if (pending.draws == 0) return VK_SUCCESS;
+    distributor.end_pass();
+    machine::TextureShader shader;
+    const TranslatedPipeline& t = *pending.pipeline;
+    shader.pipeline = t.fragment.pipeline;
+    shader.layout = t.fragment.layout;
+    shader.layer_set = t.fragment.layer_set;
+    shader.output = t.fragment_layout;
+    const gpu::DeviceContext* ctx_ptr = &ctx;
+    const ComputeStage* fragment_stage = &t.fragment;
+    const AppResources* app = &pending.app;
+    shader.bind_app_resources = [ctx_ptr, fragment_stage, app](VkCommandBuffer c) {
+      record_bind_app_resources(*ctx_ptr, c, *fragment_stage, *app);
+    };
+    machine::FragmentRunStats stats;
+    VkResult run_result = m->run(distributor, shader, pending.fragment_state, &stats);
+    if (run_result != VK_SUCCESS) {
+      *unsupported = "the fragment machine failed (" + std::to_string(run_result) + ", see the log above)";
+      return VK_SUCCESS;
+    }
+    add_run(stats, &record);
+    add_traffic(distributor, stats, network, &record);
+    POM_LOG_DEBUG("machine run %u: %u draws, %u primitives set up so far, %u rounds in %u submits", run_index,
+                  pending.draws, static_cast<unsigned>(stage.counters().setup_primitives), stats.rounds,
+                  stats.submits);
+    ++run_index;
+    pending.draws = 0;
+    return VK_SUCCESS;
+  };
+
   for (const PlannedDraw& d : plan.draws) {
     std::vector<DrawParameters> calls;
     r = resolve_draw_calls(pd, d.params, &calls);
     if (r != VK_SUCCESS) return r;
     for (uint32_t call = 0; call < calls.size(); ++call) {
       const TranslatedPipeline& t = pd.translate(d.pipeline);
-      const AppResources app = app_resources_of(d);
+      AppResources app = app_resources_of(d);
+      const machine::FragmentState fragment_state = fragment_state_of(plan, d);
+      std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
+      if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
+        r = flush();
+        if (r != VK_SUCCESS || !unsupported->empty()) return r;
+      }
       VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
       vdraw.draw_index = call;  // gl_DrawID of indirect draws
       r = t.vertex->shade(runner, vdraw);
       if (r != VK_SUCCESS) return r;
+      if (pending.draws == 0) {
+        distributor.begin_pass();
+        pending.pipeline = &t;
+        pending.app = std::move(app);
+        pending.fragment_state = fragment_state;
+        pending.fragment_words = std::move(fragment_words);
+      }
+      ++pending.draws;
 
       const geometry::RasterState raster = raster_state_of(plan, d);
-      distributor.begin_pass();
       for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
         geometry::DrawInput input;
         input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
@@ -425,32 +480,11 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
           return VK_SUCCESS;
         }
       }
-      distributor.end_pass();
-
-      machine::TextureShader shader;
-      shader.pipeline = t.fragment.pipeline;
-      shader.layout = t.fragment.layout;
-      shader.layer_set = t.fragment.layer_set;
-      shader.output = t.fragment_layout;
-      const gpu::DeviceContext* ctx_ptr = &ctx;
-      const ComputeStage* fragment_stage = &t.fragment;
-      shader.bind_app_resources = [ctx_ptr, fragment_stage, &app](VkCommandBuffer c) {
-        record_bind_app_resources(*ctx_ptr, c, *fragment_stage, app);
-      };
-      machine::FragmentRunStats stats;
-      r = m->run(distributor, shader, fragment_state_of(plan, d), &stats);
-      if (r != VK_SUCCESS) {
-        *unsupported = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
-        return VK_SUCCESS;
-      }
-      add_run(stats, &record);
-      add_traffic(distributor, stats, network, &record);
       record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
-      POM_LOG_DEBUG("draw %u: %u primitives set up, %u rounds in %u submits", draw_index,
-                    static_cast<unsigned>(stage.counters().setup_primitives), stats.rounds, stats.submits);
-      ++draw_index;
     }
   }
+  r = flush();
+  if (r != VK_SUCCESS || !unsupported->empty()) return r;
 
   const geometry::GeometryCounters& g = stage.counters();
   record.geometry.draws = plan.draws.size();
