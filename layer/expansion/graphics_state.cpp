@@ -112,6 +112,37 @@ StateCommandKind apply_state_command(const ObjectTracker& objects, const Command
       if (c.firstScissor == 0 && c.scissorCount > 0) s.scissor = c.pScissors[0];
       return StateCommandKind::graphics;
     }
+    case CmdType::CmdSetStencilReference:
+    case CmdType::CmdSetStencilCompareMask:
+    case CmdType::CmdSetStencilWriteMask: {
+      // The three commands have the same parameters (faceMask, value).
+      uint32_t face_mask = 0, value = 0;
+      bool* has = nullptr;
+      uint32_t* values = nullptr;
+      DynamicFragmentState& f = s.fragment;
+      if (cmd.type == CmdType::CmdSetStencilReference) {
+        auto& c = static_cast<const CmdSetStencilReference&>(cmd);
+        face_mask = c.faceMask, value = c.reference, has = f.has_reference, values = f.reference;
+      } else if (cmd.type == CmdType::CmdSetStencilCompareMask) {
+        auto& c = static_cast<const CmdSetStencilCompareMask&>(cmd);
+        face_mask = c.faceMask, value = c.compareMask, has = f.has_compare_mask, values = f.compare_mask;
+      } else {
+        auto& c = static_cast<const CmdSetStencilWriteMask&>(cmd);
+        face_mask = c.faceMask, value = c.writeMask, has = f.has_write_mask, values = f.write_mask;
+      }
+      for (int face = 0; face < 2; ++face) {
+        if (!(face_mask & (face == 0 ? VK_STENCIL_FACE_FRONT_BIT : VK_STENCIL_FACE_BACK_BIT))) continue;
+        has[face] = true;
+        values[face] = value;
+      }
+      return StateCommandKind::graphics;
+    }
+    case CmdType::CmdSetBlendConstants: {
+      auto& c = static_cast<const CmdSetBlendConstants&>(cmd);
+      s.fragment.has_blend_constants = true;
+      for (int k = 0; k < 4; ++k) s.fragment.blend_constants[k] = c.blendConstants[k];
+      return StateCommandKind::graphics;
+    }
     case CmdType::CmdBindVertexBuffers: {
       auto& c = static_cast<const CmdBindVertexBuffers&>(cmd);
       bind_vertex_buffers(c.firstBinding, c.bindingCount, c.pBuffers, c.pOffsets, nullptr, s);

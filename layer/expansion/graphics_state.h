@@ -32,6 +32,7 @@ struct GraphicsState {
   BoundIndexBuffer index_buffer;
   std::optional<VkViewport> viewport;  // dynamic viewport 0
   std::optional<VkRect2D> scissor;     // dynamic scissor 0
+  DynamicFragmentState fragment;       // stencil masks and references, blend constants
   // Set when a state command could not be represented (its draws must not be planned).
   std::string unrepresentable;
 };

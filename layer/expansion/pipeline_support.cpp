@@ -26,7 +26,11 @@ std::string stages_reason(const GraphicsPipelineState& p) {
 
 std::string fixed_function_reason(const GraphicsPipelineState& p) {
   for (VkDynamicState d : p.dynamic_states) {
-    if (d != VK_DYNAMIC_STATE_VIEWPORT && d != VK_DYNAMIC_STATE_SCISSOR) return "dynamic state " + number(d);
+    // Viewport and scissor go to the geometry stage, the others into the fragment state.
+    if (d != VK_DYNAMIC_STATE_VIEWPORT && d != VK_DYNAMIC_STATE_SCISSOR && d != VK_DYNAMIC_STATE_STENCIL_REFERENCE &&
+        d != VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK && d != VK_DYNAMIC_STATE_STENCIL_WRITE_MASK &&
+        d != VK_DYNAMIC_STATE_BLEND_CONSTANTS)
+      return "dynamic state " + number(d);
   }
   for (const VkVertexInputBindingDivisorDescriptionEXT& d : p.vertex_input.divisors)
     if (d.divisor != 1) return "a vertex attribute divisor";

@@ -127,6 +127,16 @@ machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const Plann
   f.logic_op_enable = cb.logic_op_enable;
   f.logic_op = cb.logic_op;
   for (int k = 0; k < 4; ++k) f.blend_constants[k] = cb.blend_constants[k];
+  // Dynamic state replaces the pipeline's values (the planner checked each is set).
+  const DynamicFragmentState& d = draw.dynamic_fragment;
+  machine::StencilFace* faces[2] = {&f.front, &f.back};
+  for (int face = 0; face < 2; ++face) {
+    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_REFERENCE)) faces[face]->reference = d.reference[face];
+    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK)) faces[face]->compare_mask = d.compare_mask[face];
+    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_WRITE_MASK)) faces[face]->write_mask = d.write_mask[face];
+  }
+  if (p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS))
+    for (int k = 0; k < 4; ++k) f.blend_constants[k] = d.blend_constants[k];
   return f;
 }
 

@@ -33,6 +33,10 @@ bool allowed_in_pass(CmdType t) {
     case CmdType::CmdBindPipeline:
     case CmdType::CmdSetViewport:
     case CmdType::CmdSetScissor:
+    case CmdType::CmdSetStencilReference:
+    case CmdType::CmdSetStencilCompareMask:
+    case CmdType::CmdSetStencilWriteMask:
+    case CmdType::CmdSetBlendConstants:
     case CmdType::CmdBindVertexBuffers:
     case CmdType::CmdBindVertexBuffers2:
     case CmdType::CmdPushDescriptorSetKHR:
@@ -90,6 +94,16 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
   } else {
     draw.scissor = p.viewport.scissors.at(0);
   }
+  const DynamicFragmentState& f = s.fragment;
+  for (int face = 0; face < 2; ++face) {
+    if ((p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_REFERENCE) && !f.has_reference[face]) ||
+        (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK) && !f.has_compare_mask[face]) ||
+        (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_WRITE_MASK) && !f.has_write_mask[face]))
+      return "a draw with a dynamic stencil value that is not set";
+  }
+  if (p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS) && !f.has_blend_constants)
+    return "a draw with dynamic blend constants that are not set";
+  draw.dynamic_fragment = f;
   for (const VkVertexInputBindingDescription& b : p.vertex_input.bindings) {
     if (b.binding >= s.vertex_buffers.size() || s.vertex_buffers[b.binding].buffer == VK_NULL_HANDLE)
       return "a draw with vertex binding " + std::to_string(b.binding) + " not bound";

@@ -126,6 +126,15 @@ struct DrawParameters {
   uint32_t first_instance = 0;
 };
 
+// Fragment state an application may set dynamically; each value is set (has_*) only once
+// a command set it. Front and back faces: index 0 and 1.
+struct DynamicFragmentState {
+  bool has_reference[2] = {false, false}, has_compare_mask[2] = {false, false}, has_write_mask[2] = {false, false};
+  uint32_t reference[2] = {0, 0}, compare_mask[2] = {0, 0}, write_mask[2] = {0, 0};
+  bool has_blend_constants = false;
+  float blend_constants[4] = {0, 0, 0, 0};
+};
+
 // The full state one draw executes with.
 struct PlannedDraw {
   const CommandHeader* command = nullptr;  // the CmdDraw / CmdDrawIndexed in the list
@@ -142,6 +151,7 @@ struct PlannedDraw {
   BoundIndexBuffer index_buffer;
   VkViewport viewport{};  // viewport 0: the pipeline's static one, or the last vkCmdSetViewport
   VkRect2D scissor{};     // scissor 0, likewise
+  DynamicFragmentState dynamic_fragment;  // what the pipeline takes from dynamic state
   DrawParameters params;
 };
 
