@@ -37,8 +37,11 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
   switch (p.input_assembly.topology) {
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST:
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP:
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN: break;
-    default: return "primitive topology " + number(p.input_assembly.topology) + " (only triangles)";
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN:
+    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST:
+    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP:
+    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: break;
+    default: return "primitive topology " + number(p.input_assembly.topology) + " (adjacency, patches)";
   }
   const RasterizationState& r = p.rasterization;
   if (r.rasterizer_discard) return "rasterizer discard";

@@ -193,7 +193,8 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, VkDe
   for (uint32_t s = 0; s < out->vertex_layout.varying_count && s < fl.input_slots && s < records::kMaxVaryingSlots; ++s)
     out->vertex_layout.interpolation[s] = interpolation_mode(fl.interpolation[s]);
   out->fragment_layout = fl;
-  out->max_primitive_words = records::pom_prim_packet_words(records::kPrimKindTriangle, out->vertex_layout.varying_count);
+  // Point packets are the largest (point-coordinate planes after the varyings).
+  out->max_primitive_words = records::pom_prim_packet_words(records::kPrimKindPoint, out->vertex_layout.varying_count);
 
   out->vertex = std::make_unique<VertexStage>();
   VkResult r = out->vertex->create(ctx_, vertex.spirv, set_layouts, push_bytes, vreq.input, out->vertex_layout);

@@ -4,6 +4,7 @@
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
   shaders/instanced.vert
   shaders/mrt.frag
+  shaders/points.vert
   shaders/pos_color.vert
   shaders/push_constants.frag
   shaders/push_constants.vert

@@ -3,6 +3,9 @@
 // command buffer and used after the cut (the frame structure of vkd3d's gears: a clear
 // pass for colour, a clear pass for depth alone, then the draws with both loaded).
 #include "scene_common.h"
+
+#include <cmath>
+#include "points.vert.h"
 #include "vertex_color.frag.h"
 
 namespace pom::scenes {
@@ -86,6 +89,79 @@ SceneOutput render_segmented_clear_passes(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// Lines: a list of random segments (some steep, some shallow, some sub-pixel) and a
+// closed strip, with colours interpolated along them; width 1 (rectangular lines).
+SceneOutput render_lines(GpuContext& ctx) {
+  const uint32_t width = 77, height = 59;
+  RenderTarget target = create_render_target(ctx, width, height);
+  std::vector<ColorVertex> list;
+  SceneRandom random(31);
+  for (int segment = 0; segment < 24; ++segment)
+    for (int end = 0; end < 2; ++end)
+      list.push_back({random.next() * 2.2f - 1.1f, random.next() * 2.2f - 1.1f, 0.5f, random.next(), random.next(),
+                      random.next(), 1.0f});
+  std::vector<ColorVertex> strip;
+  for (int k = 0; k <= 9; ++k) {
+    const float a = 6.2831853f * float(k % 9) / 9.0f;
+    strip.push_back({0.6f * std::cos(a), 0.5f * std::sin(a), 0.5f, 1.0f, float(k) / 9.0f, 0.2f, 1.0f});
+  }
+  Buffer list_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, list);
+  Buffer strip_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, strip);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline lines = color_vertex_pipeline(ctx, layout, width, height)
+                         .topology(VK_PRIMITIVE_TOPOLOGY_LINE_LIST)
+                         .render_pass(target.render_pass)
+                         .build(ctx);
+  VkPipeline line_strip = color_vertex_pipeline(ctx, layout, width, height)
+                              .topology(VK_PRIMITIVE_TOPOLOGY_LINE_STRIP)
+                              .render_pass(target.render_pass)
+                              .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &list_buffer.buffer, &zero);
+    vkCmdDraw(cmd, static_cast<uint32_t>(list.size()), 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, line_strip);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &strip_buffer.buffer, &zero);
+    vkCmdDraw(cmd, static_cast<uint32_t>(strip.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Points of sizes 1 to 7.5 pixels (fractional too) at random positions, some partly
+// outside the framebuffer.
+SceneOutput render_points(GpuContext& ctx) {
+  const uint32_t width = 71, height = 53;
+  RenderTarget target = create_render_target(ctx, width, height);
+  std::vector<ColorVertex> points;
+  SceneRandom random(57);
+  for (int k = 0; k < 60; ++k)
+    points.push_back({random.next() * 2.1f - 1.05f, random.next() * 2.1f - 1.05f, 0.5f, random.next(), random.next(),
+                      random.next(), 1.0f});
+  Buffer buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, points);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline =
+      PipelineBuilder(layout, create_shader(ctx, points_vert_spv), create_shader(ctx, vertex_color_frag_spv))
+          .vertex_binding(0, sizeof(ColorVertex))
+          .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+          .vertex_attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 3 * sizeof(float))
+          .topology(VK_PRIMITIVE_TOPOLOGY_POINT_LIST)
+          .viewport(width, height)
+          .render_pass(target.render_pass)
+          .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer.buffer, &zero);
+    vkCmdDraw(cmd, static_cast<uint32_t>(points.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> segment_scenes() {
@@ -93,6 +169,8 @@ std::vector<Scene> segment_scenes() {
       {"segmented_clear_passes",
        "colour clear pass, depth-only clear pass, then draws loading both; state set before the first pass",
        render_segmented_clear_passes},
+      {"lines", "line list and line strip, width 1, colours interpolated along the lines", render_lines},
+      {"points", "point list with gl_PointSize 1 to 7.5 (fractional), some across the edges", render_points},
   };
 }
 

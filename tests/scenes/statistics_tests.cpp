@@ -11,6 +11,7 @@
 
 #include <climits>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -61,6 +62,8 @@ TEST(Statistics, CountsIndependentOfFifoSizes) {
   if (pomegranate_mode_run()) GTEST_SKIP() << "runs in the default registration only";
   const char* artifacts = std::getenv("POMEGRANATE_TEST_ARTIFACTS");
   const std::string dir = artifacts ? artifacts : "/tmp";
+  std::error_code ignored;  // a missing directory shows up as the children's failure
+  std::filesystem::create_directories(dir, ignored);
   for (const char* arch : {"pomegranate", "sort-middle-tiled"}) {
     SCOPED_TRACE(arch);
     const std::string base = dir + "/fifo-independence-" + std::to_string(getpid()) + "-" + arch;
