@@ -46,7 +46,6 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
   const RasterizationState& r = p.rasterization;
   if (r.rasterizer_discard) return "rasterizer discard";
   if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
-  if (r.depth_bias) return "depth bias";
   if (r.depth_clamp) return "depth clamp";
   if (r.has_extensions) return "a rasterization state extension";
   if (p.viewport.viewport_count != 1 || p.viewport.scissor_count != 1) return "more than one viewport or scissor";

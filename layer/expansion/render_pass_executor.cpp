@@ -70,6 +70,12 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
                      : f == VK_FORMAT_S8_UINT           ? geometry::DepthFormat::none
                                                         : geometry::DepthFormat::float32;
   }
+  // Depth bias (static; lavapipe scales the constant by the format's minimum resolvable
+  // difference, geometry/draw_region.cpp).
+  s.depth_bias_enable = p.rasterization.depth_bias;
+  s.depth_bias_constant = p.rasterization.depth_bias_constant;
+  s.depth_bias_slope = p.rasterization.depth_bias_slope;
+  s.depth_bias_clamp = p.rasterization.depth_bias_clamp;
   s.line_width = p.rasterization.line_width;
   s.viewport = {draw.viewport.x,     draw.viewport.y,        draw.viewport.width,
                 draw.viewport.height, draw.viewport.minDepth, draw.viewport.maxDepth};

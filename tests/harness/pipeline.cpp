@@ -226,6 +226,14 @@ PipelineBuilder& PipelineBuilder::polygon_mode(VkPolygonMode mode) {
   return *this;
 }
 
+PipelineBuilder& PipelineBuilder::depth_bias(float constant, float slope, float clamp) {
+  depth_bias_ = true;
+  depth_bias_constant_ = constant;
+  depth_bias_slope_ = slope;
+  depth_bias_clamp_ = clamp;
+  return *this;
+}
+
 PipelineBuilder& PipelineBuilder::depth(bool test, bool write, VkCompareOp compare) {
   depth_test_ = test;
   depth_write_ = write;
@@ -327,6 +335,10 @@ VkPipeline PipelineBuilder::build(GpuContext& ctx) const {
   raster.cullMode = cull_mode_;
   raster.frontFace = front_face_;
   raster.lineWidth = 1.0f;
+  raster.depthBiasEnable = depth_bias_ ? VK_TRUE : VK_FALSE;
+  raster.depthBiasConstantFactor = depth_bias_constant_;
+  raster.depthBiasSlopeFactor = depth_bias_slope_;
+  raster.depthBiasClamp = depth_bias_clamp_;
 
   VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
   multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;

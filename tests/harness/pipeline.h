@@ -73,6 +73,8 @@ class PipelineBuilder {
   PipelineBuilder& topology(VkPrimitiveTopology topology, bool primitive_restart = false);
   PipelineBuilder& cull(VkCullModeFlags mode, VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE);
   PipelineBuilder& polygon_mode(VkPolygonMode mode);
+  // Static depth bias (depthBiasEnable with these factors).
+  PipelineBuilder& depth_bias(float constant, float slope, float clamp = 0.0f);
   PipelineBuilder& depth(bool test, bool write, VkCompareOp compare = VK_COMPARE_OP_LESS);
   PipelineBuilder& stencil(const VkStencilOpState& front, const VkStencilOpState& back);
   // Blend state per colour attachment; the number of calls sets the attachment count
@@ -102,6 +104,8 @@ class PipelineBuilder {
   VkCullModeFlags cull_mode_ = VK_CULL_MODE_NONE;
   VkFrontFace front_face_ = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   VkPolygonMode polygon_mode_ = VK_POLYGON_MODE_FILL;
+  bool depth_bias_ = false;
+  float depth_bias_constant_ = 0.0f, depth_bias_slope_ = 0.0f, depth_bias_clamp_ = 0.0f;
   bool depth_test_ = false;
   bool depth_write_ = false;
   VkCompareOp depth_compare_ = VK_COMPARE_OP_LESS;

@@ -404,10 +404,10 @@ TEST_F(RenderPassPlan, StencilFormatIsPlanned) {
   EXPECT_EQ(reason_for({{VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_D32_SFLOAT_S8_UINT}, desc), "");
 }
 
-TEST_F(RenderPassPlan, DepthBiasIsUnsupported) {
+TEST_F(RenderPassPlan, DepthBiasIsPlanned) {
   PipelineDesc desc;
   desc.depth_bias = true;
-  EXPECT_EQ(reason_for({}, desc), "depth bias");
+  EXPECT_EQ(reason_for({}, desc), "");
 }
 
 TEST_F(RenderPassPlan, MultisamplingIsUnsupported) {

@@ -162,6 +162,59 @@ SceneOutput render_points(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// Depth bias: a floor drawn with depth LESS_OR_EQUAL, then coplanar decals drawn again
+// with constant and slope-scaled bias (with and without a clamp) so that only the bias
+// decides which wins; on D32_SFLOAT and D16_UNORM (the bias units differ per format).
+SceneOutput render_depth_bias(GpuContext& ctx, VkFormat depth_format) {
+  const uint32_t width = 69, height = 51;
+  RenderTarget target = create_render_target(ctx, width, height, depth_format);
+  std::vector<ColorVertex> vertices;
+  const float floor_color[4] = {0.3f, 0.3f, 0.35f, 1};
+  // A sloped floor (depth varies across it) as two triangles.
+  vertices.push_back({-1, -1, 0.2f, floor_color[0], floor_color[1], floor_color[2], 1});
+  vertices.push_back({1, -1, 0.6f, floor_color[0], floor_color[1], floor_color[2], 1});
+  vertices.push_back({1, 1, 0.8f, floor_color[0], floor_color[1], floor_color[2], 1});
+  vertices.push_back({-1, -1, 0.2f, floor_color[0], floor_color[1], floor_color[2], 1});
+  vertices.push_back({1, 1, 0.8f, floor_color[0], floor_color[1], floor_color[2], 1});
+  vertices.push_back({-1, 1, 0.4f, floor_color[0], floor_color[1], floor_color[2], 1});
+  const uint32_t floor_count = static_cast<uint32_t>(vertices.size());
+  // The same floor again in another colour: without bias it loses the LESS test.
+  for (uint32_t k = 0; k < floor_count; ++k) {
+    ColorVertex v = vertices[k];
+    v.r = 0.9f, v.g = 0.6f, v.b = 0.1f;
+    vertices.push_back(v);
+  }
+  Buffer buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline floor = color_vertex_pipeline(ctx, layout, width, height)
+                         .depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL)
+                         .render_pass(target.render_pass)
+                         .build(ctx);
+  VkPipeline pulled = color_vertex_pipeline(ctx, layout, width, height)
+                          .depth(true, false, VK_COMPARE_OP_LESS)
+                          .depth_bias(-2.0f, -1.5f)
+                          .render_pass(target.render_pass)
+                          .build(ctx);
+  VkPipeline clamped = color_vertex_pipeline(ctx, layout, width, height)
+                           .depth(true, false, VK_COMPARE_OP_LESS)
+                           .depth_bias(-40.0f, -3.0f, -0.0005f)
+                           .render_pass(target.render_pass)
+                           .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer.buffer, &zero);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, floor);
+    vkCmdDraw(cmd, floor_count, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pulled);
+    vkCmdDraw(cmd, 3, 1, floor_count, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clamped);
+    vkCmdDraw(cmd, 3, 1, floor_count + 3, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> segment_scenes() {
@@ -171,6 +224,10 @@ std::vector<Scene> segment_scenes() {
        render_segmented_clear_passes},
       {"lines", "line list and line strip, width 1, colours interpolated along the lines", render_lines},
       {"points", "point list with gl_PointSize 1 to 7.5 (fractional), some across the edges", render_points},
+      {"depth_bias_d32", "constant and slope depth bias, with and without clamp, on D32_SFLOAT",
+       [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D32_SFLOAT); }},
+      {"depth_bias_d16", "constant and slope depth bias, with and without clamp, on D16_UNORM",
+       [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D16_UNORM); }},
   };
 }
 
