@@ -279,6 +279,135 @@ std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machi
   return out;
 }
 
+// The attachments into the machine: copied out of the images (which leave `from` and
+// wait in waiting_layout()) into the image buffer, then loaded into fragment memory.
+void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
+                                   const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
+                                   bool from_final_layout) {
+  // Aspects of one attachment are adjacent: one layout change around all of them.
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const MirroredAttachment& a = attachments[i];
+    const VkImageLayout from = from_final_layout ? a.attachment->final_layout : waiting_layout(*a.attachment);
+    if (i == 0 || attachments[i - 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, from, VK_IMAGE_LAYOUT_GENERAL);
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m.image_buffer(), 1, &region);
+    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
+  }
+  m.record_load(cmd);
+}
+
+// Fragment memory back into the attachments, which end in `final_layout`s (the pass's
+// end) or in waiting_layout() (a clear in the middle of the pass).
+void record_machine_to_attachments(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
+                                   const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
+                                   bool to_final_layout) {
+  m.record_store(cmd);
+  for (size_t i = 0; i < attachments.size(); ++i) {
+    const MirroredAttachment& a = attachments[i];
+    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    if (i == 0 || attachments[i - 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
+    ctx.vk.CmdCopyBufferToImage(cmd, m.image_buffer(), a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
+      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL,
+                           to_final_layout ? a.attachment->final_layout : waiting_layout(*a.attachment));
+  }
+}
+
+// The objects of a driver render pass that only runs a vkCmdClearAttachments on the
+// plan's attachments: LOAD / STORE, waiting_layout() before and after, GENERAL inside.
+struct ClearPass {
+  VkRenderPass render_pass = VK_NULL_HANDLE;
+  VkFramebuffer framebuffer = VK_NULL_HANDLE;
+  void destroy(DeviceState& device) {
+    if (framebuffer) device.dispatch.DestroyFramebuffer(device.handle, framebuffer, nullptr);
+    if (render_pass) device.dispatch.DestroyRenderPass(device.handle, render_pass, nullptr);
+    *this = {};
+  }
+};
+
+VkResult create_clear_pass(DeviceState& device, const RenderPassPlan& plan, ClearPass* out) {
+  std::vector<const PlannedAttachment*> all;
+  for (const PlannedAttachment& c : plan.color_attachments) all.push_back(&c);
+  if (plan.depth_attachment) all.push_back(&*plan.depth_attachment);
+  std::vector<VkAttachmentDescription> descriptions;
+  std::vector<VkImageView> views;
+  for (const PlannedAttachment* a : all) {
+    VkAttachmentDescription d{};
+    d.format = a->format;
+    d.samples = VK_SAMPLE_COUNT_1_BIT;
+    d.loadOp = d.stencilLoadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    d.storeOp = d.stencilStoreOp = VK_ATTACHMENT_STORE_OP_STORE;
+    d.initialLayout = d.finalLayout = waiting_layout(*a);
+    descriptions.push_back(d);
+    views.push_back(a->view);
+  }
+  std::vector<VkAttachmentReference> colors;
+  for (uint32_t c = 0; c < plan.color_attachments.size(); ++c) colors.push_back({c, VK_IMAGE_LAYOUT_GENERAL});
+  VkAttachmentReference depth{static_cast<uint32_t>(colors.size()), VK_IMAGE_LAYOUT_GENERAL};
+  VkSubpassDescription subpass{};
+  subpass.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  subpass.colorAttachmentCount = static_cast<uint32_t>(colors.size());
+  subpass.pColorAttachments = colors.data();
+  subpass.pDepthStencilAttachment = plan.depth_attachment ? &depth : nullptr;
+  // The copies before and after are separated from the pass by the barriers around them;
+  // these dependencies order the pass's attachment access against them too.
+  VkSubpassDependency dependencies[2]{};
+  dependencies[0] = {VK_SUBPASS_EXTERNAL, 0, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT, VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT,
+                     VK_ACCESS_MEMORY_WRITE_BIT, VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT, 0};
+  dependencies[1] = {0, VK_SUBPASS_EXTERNAL, VK_PIPELINE_STAGE_ALL_GRAPHICS_BIT, VK_PIPELINE_STAGE_ALL_COMMANDS_BIT,
+                     VK_ACCESS_MEMORY_WRITE_BIT, VK_ACCESS_MEMORY_READ_BIT | VK_ACCESS_MEMORY_WRITE_BIT, 0};
+  VkRenderPassCreateInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_CREATE_INFO};
+  info.attachmentCount = static_cast<uint32_t>(descriptions.size());
+  info.pAttachments = descriptions.data();
+  info.subpassCount = 1;
+  info.pSubpasses = &subpass;
+  info.dependencyCount = 2;
+  info.pDependencies = dependencies;
+  VkResult r = device.dispatch.CreateRenderPass(device.handle, &info, nullptr, &out->render_pass);
+  if (r != VK_SUCCESS) return r;
+  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+  fb.renderPass = out->render_pass;
+  fb.attachmentCount = static_cast<uint32_t>(views.size());
+  fb.pAttachments = views.data();
+  fb.width = plan.framebuffer_width;
+  fb.height = plan.framebuffer_height;
+  fb.layers = 1;
+  return device.dispatch.CreateFramebuffer(device.handle, &fb, nullptr, &out->framebuffer);
+}
+
+// vkCmdClearAttachments in the middle of a layer-rendered pass: the driver clears the
+// attachments themselves (its arithmetic, exactly), between a store of fragment memory
+// into them and a load back.
+VkResult run_clear(DeviceState& device, PomegranateDevice& pd, const RenderPassPlan& plan,
+                   const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
+                   const CmdClearAttachments& clear) {
+  gpu::DeviceContext& ctx = pd.context();
+  ClearPass pass;
+  VkResult r = create_clear_pass(device, plan, &pass);
+  if (r == VK_SUCCESS) r = pd.runner().begin();
+  if (r != VK_SUCCESS) {
+    pass.destroy(device);
+    return r;
+  }
+  VkCommandBuffer cmd = pd.runner().cmd();
+  record_machine_to_attachments(ctx, cmd, plan, attachments, m, false);
+  VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  begin.renderPass = pass.render_pass;
+  begin.framebuffer = pass.framebuffer;
+  begin.renderArea = plan.render_area;
+  device.dispatch.commands.CmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+  device.dispatch.commands.CmdClearAttachments(cmd, clear.attachmentCount, clear.pAttachments, clear.rectCount,
+                                               clear.pRects);
+  device.dispatch.commands.CmdEndRenderPass(cmd);
+  record_attachments_to_machine(ctx, cmd, plan, attachments, m, false);
+  r = pd.runner().submit_and_wait();
+  pass.destroy(device);
+  return r;
+}
+
 uint32_t max_primitive_words(PomegranateDevice& pd, const RenderPassPlan& plan) {
   uint32_t words = records::pom_prim_packet_words(records::kPrimKindTriangle, 0);
   for (const PlannedDraw& d : plan.draws) words = std::max(words, pd.translate(d.pipeline).max_primitive_words);
@@ -382,17 +511,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     replay_command(*plan.end_command, replay);
     if (replay.result() != VK_SUCCESS) return replay.result();
   }
-  // Aspects of one attachment are adjacent: one layout change around all of them.
-  for (size_t i = 0; i < attachments.size(); ++i) {
-    const MirroredAttachment& a = attachments[i];
-    if (i == 0 || attachments[i - 1].attachment != a.attachment)
-      record_layout_change(ctx, cmd, *a.attachment, a.attachment->final_layout, VK_IMAGE_LAYOUT_GENERAL);
-    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
-    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m->image_buffer(), 1, &region);
-    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
-      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
-  }
-  m->record_load(cmd);
+  record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true);
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
 
@@ -450,56 +569,86 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     return VK_SUCCESS;
   };
 
-  for (const PlannedDraw& d : plan.draws) {
-    std::vector<DrawParameters> calls;
-    r = resolve_draw_calls(pd, d.params, &calls);
-    if (r != VK_SUCCESS) return r;
-    for (uint32_t call = 0; call < calls.size(); ++call) {
-      const TranslatedPipeline& t = pd.translate(d.pipeline);
-      AppResources app = app_resources_of(d);
-      const machine::FragmentState fragment_state = fragment_state_of(plan, d);
-      std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
-      if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
-        r = flush();
-        if (r != VK_SUCCESS || !unsupported->empty()) return r;
-      }
-      VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
-      vdraw.draw_index = call;  // gl_DrawID of indirect draws
-      r = t.vertex->shade(runner, vdraw);
-      if (r != VK_SUCCESS) return r;
-      if (pending.draws == 0) {
-        distributor.begin_pass();
-        pending.pipeline = &t;
-        pending.app = std::move(app);
-        pending.fragment_state = fragment_state;
-        pending.fragment_words = std::move(fragment_words);
-      }
-      ++pending.draws;
-
-      const geometry::RasterState raster = raster_state_of(plan, d);
-      for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
-        geometry::DrawInput input;
-        input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
-        input.vertex_count = vdraw.count;
-        input.layout = t.vertex_layout;
-        input.topology = topology_of(d.pipeline->input_assembly.topology);
-        if (vdraw.indexed) {
-          input.index_type = index_type_of(vdraw.index_type);
-          input.indices = t.vertex->indices();
-          input.index_count = vdraw.count;
-          input.index_positional = true;
-          input.primitive_restart = vdraw.primitive_restart;
-        }
-        const geometry::Status status = stage.run_draw(input, raster, distributor);
-        if (!status.ok()) {
-          *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
-          return VK_SUCCESS;
-        }
-      }
-      record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+  // Clears recorded before draw k: the pending run goes first (API order), then the clear.
+  size_t next_clear = 0;
+  bool attachments_written = false;  // a mid-pass clear stored into them: no fallback now
+  auto clears_before = [&](size_t k) -> VkResult {
+    for (; next_clear < plan.clears.size() && plan.clears[next_clear].before_draw <= k; ++next_clear) {
+      VkResult clear_result = flush();
+      if (clear_result != VK_SUCCESS || !unsupported->empty()) return clear_result;
+      clear_result = run_clear(device, pd, plan, attachments, *m, *plan.clears[next_clear].command);
+      if (clear_result != VK_SUCCESS) return clear_result;
+      attachments_written = true;
     }
+    return VK_SUCCESS;
+  };
+
+  // Returns with *unsupported set when the pass must go to the driver.
+  auto run_draws = [&]() -> VkResult {
+    for (size_t k = 0; k < plan.draws.size(); ++k) {
+      const PlannedDraw& d = plan.draws[k];
+      r = clears_before(k);
+      if (r != VK_SUCCESS || !unsupported->empty()) return r;
+      std::vector<DrawParameters> calls;
+      r = resolve_draw_calls(pd, d.params, &calls);
+      if (r != VK_SUCCESS) return r;
+      for (uint32_t call = 0; call < calls.size(); ++call) {
+        const TranslatedPipeline& t = pd.translate(d.pipeline);
+        AppResources app = app_resources_of(d);
+        const machine::FragmentState fragment_state = fragment_state_of(plan, d);
+        std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
+        if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
+          r = flush();
+          if (r != VK_SUCCESS || !unsupported->empty()) return r;
+        }
+        VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
+        vdraw.draw_index = call;  // gl_DrawID of indirect draws
+        r = t.vertex->shade(runner, vdraw);
+        if (r != VK_SUCCESS) return r;
+        if (pending.draws == 0) {
+          distributor.begin_pass();
+          pending.pipeline = &t;
+          pending.app = std::move(app);
+          pending.fragment_state = fragment_state;
+          pending.fragment_words = std::move(fragment_words);
+        }
+        ++pending.draws;
+
+        const geometry::RasterState raster = raster_state_of(plan, d);
+        for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
+          geometry::DrawInput input;
+          input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
+          input.vertex_count = vdraw.count;
+          input.layout = t.vertex_layout;
+          input.topology = topology_of(d.pipeline->input_assembly.topology);
+          if (vdraw.indexed) {
+            input.index_type = index_type_of(vdraw.index_type);
+            input.indices = t.vertex->indices();
+            input.index_count = vdraw.count;
+            input.index_positional = true;
+            input.primitive_restart = vdraw.primitive_restart;
+          }
+          const geometry::Status status = stage.run_draw(input, raster, distributor);
+          if (!status.ok()) {
+            *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
+            return VK_SUCCESS;
+          }
+        }
+        record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+      }
+    }
+    return VK_SUCCESS;
+  };
+  r = run_draws();
+  if (r == VK_SUCCESS && unsupported->empty()) r = flush();
+  if (r == VK_SUCCESS && unsupported->empty()) r = clears_before(plan.draws.size());
+  if (r == VK_SUCCESS && !unsupported->empty() && attachments_written) {
+    // The attachments hold part of the pass already: replaying it through the driver
+    // would apply that part twice.
+    POM_LOG_ERROR("render pass cannot be finished after a mid-pass clear: %s", unsupported->c_str());
+    unsupported->clear();
+    return VK_ERROR_UNKNOWN;
   }
-  r = flush();
   if (r != VK_SUCCESS || !unsupported->empty()) return r;
 
   const geometry::GeometryCounters& g = stage.counters();
@@ -519,16 +668,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   r = runner.begin();
   if (r != VK_SUCCESS) return r;
   cmd = runner.cmd();
-  m->record_store(cmd);
-  for (size_t i = 0; i < attachments.size(); ++i) {
-    const MirroredAttachment& a = attachments[i];
-    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
-    if (i == 0 || attachments[i - 1].attachment != a.attachment)
-      record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
-    ctx.vk.CmdCopyBufferToImage(cmd, m->image_buffer(), a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
-    if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
-      record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, a.attachment->final_layout);
-  }
+  record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
   stats::RenderPassRecord& kept = pd.statistics().begin_pass(plan.framebuffer_width, plan.framebuffer_height);

@@ -176,6 +176,10 @@ std::string plan_pass_command(const ObjectTracker& objects, const CommandHeader&
     plan.draws.push_back(std::move(draw));
     return "";
   }
+  if (cmd.type == CmdType::CmdClearAttachments) {
+    plan.clears.push_back({static_cast<const CmdClearAttachments*>(&cmd), plan.draws.size()});
+    return "";
+  }
   if (!allowed_in_pass(cmd.type)) return std::string(cmd_type_name(cmd.type)) + " inside the render pass";
   if (apply_state_command(objects, cmd, state) != StateCommandKind::graphics)
     return std::string(cmd_type_name(cmd.type)) + " for another bind point inside the render pass";
@@ -233,7 +237,7 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
     }
     reason = plan_pass_command(objects, *cmd, index, state, plan);
     if (!reason.empty()) return unsupported(reason);
-    if (!is_draw(cmd->type)) plan.state_commands.push_back(cmd);
+    if (!is_draw(cmd->type) && cmd->type != CmdType::CmdClearAttachments) plan.state_commands.push_back(cmd);
   }
   if (!cmd) return unsupported("a render pass that does not end in this command buffer");
   plan.end_command = cmd;

@@ -176,6 +176,14 @@ struct RenderPassPlan {
 
   std::vector<PlannedDraw> draws;  // in recording order
 
+  // vkCmdClearAttachments inside the pass, each before draws[before_draw] (== draws.size():
+  // after the last draw).
+  struct PlannedClear {
+    const CmdClearAttachments* command = nullptr;
+    size_t before_draw = 0;
+  };
+  std::vector<PlannedClear> clears;
+
   // The state commands inside the pass (binds, viewport/scissor, push constants), in
   // order. Draws carry their own snapshots, so these are not needed to render; but state
   // set inside a pass persists after it, so the executor replays them after the end

@@ -504,11 +504,41 @@ TEST_F(RenderPassPlan, UnsupportedCommandInsideThePass) {
   VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
   VkClearRect rect{{{0, 0}, {8, 8}}, 0, 1};
   vk().CmdClearAttachments(cb, 1, &clear, 1, &rect);
+  vk().CmdSetLineWidth(cb, 1.0f);
   vk().CmdEndRenderPass(cb);
   POMTEST_VK(vk().EndCommandBuffer(cb));
   pom::RenderPassPlanResult result = plan(cb);
   ASSERT_FALSE(result.supported());
-  EXPECT_EQ(result.unsupported_reason, "vkCmdClearAttachments inside the render pass");
+  EXPECT_EQ(result.unsupported_reason, "vkCmdSetLineWidth inside the render pass");
+}
+
+// A clear inside the pass is planned at its place between the draws.
+TEST_F(RenderPassPlan, ClearAttachmentsArePlannedBetweenDraws) {
+  Bindings b = make_bindings();
+  VkRenderPass pass = objects_->render_pass({});
+  VkFramebuffer fb = objects_->framebuffer(
+      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  PipelineDesc desc;
+  desc.layout = b.layout;
+  desc.render_pass = pass;
+  VkPipeline pipeline = objects_->pipeline(desc);
+  VkCommandBuffer cb = objects_->command_buffer();
+  begin(cb);
+  bind_basics(cb, pipeline, b);
+  begin_pass(cb, pass, fb, 1);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
+  VkClearRect rect{{{0, 0}, {8, 8}}, 0, 1};
+  vk().CmdClearAttachments(cb, 1, &clear, 1, &rect);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdEndRenderPass(cb);
+  POMTEST_VK(vk().EndCommandBuffer(cb));
+  pom::RenderPassPlanResult result = plan(cb);
+  ASSERT_TRUE(result.supported()) << result.unsupported_reason;
+  ASSERT_EQ(result.plan->draws.size(), 2u);
+  ASSERT_EQ(result.plan->clears.size(), 1u);
+  EXPECT_EQ(result.plan->clears[0].before_draw, 1u);
+  EXPECT_EQ(result.plan->clears[0].command->rectCount, 1u);
 }
 
 TEST_F(RenderPassPlan, StateAfterExecuteCommandsIsUndefined) {

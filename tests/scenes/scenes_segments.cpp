@@ -163,8 +163,9 @@ SceneOutput render_points(GpuContext& ctx) {
 }
 
 // Depth bias: a floor drawn with depth LESS_OR_EQUAL, then coplanar decals drawn again
-// with constant and slope-scaled bias (with and without a clamp) so that only the bias
-// decides which wins; on D32_SFLOAT and D16_UNORM (the bias units differ per format).
+// with constant and slope-scaled bias so that only the bias decides which wins; on
+// D32_SFLOAT and D16_UNORM (the bias units differ per format). (A bias clamp needs the
+// depthBiasClamp feature, which the harness does not enable.)
 SceneOutput render_depth_bias(GpuContext& ctx, VkFormat depth_format) {
   const uint32_t width = 69, height = 51;
   RenderTarget target = create_render_target(ctx, width, height, depth_format);
@@ -197,7 +198,7 @@ SceneOutput render_depth_bias(GpuContext& ctx, VkFormat depth_format) {
                           .build(ctx);
   VkPipeline clamped = color_vertex_pipeline(ctx, layout, width, height)
                            .depth(true, false, VK_COMPARE_OP_LESS)
-                           .depth_bias(-40.0f, -3.0f, -0.0005f)
+                           .depth_bias(-40.0f, -3.0f)
                            .render_pass(target.render_pass)
                            .build(ctx);
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
@@ -224,9 +225,9 @@ std::vector<Scene> segment_scenes() {
        render_segmented_clear_passes},
       {"lines", "line list and line strip, width 1, colours interpolated along the lines", render_lines},
       {"points", "point list with gl_PointSize 1 to 7.5 (fractional), some across the edges", render_points},
-      {"depth_bias_d32", "constant and slope depth bias, with and without clamp, on D32_SFLOAT",
+      {"depth_bias_d32", "constant and slope depth bias on D32_SFLOAT",
        [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D32_SFLOAT); }},
-      {"depth_bias_d16", "constant and slope depth bias, with and without clamp, on D16_UNORM",
+      {"depth_bias_d16", "constant and slope depth bias on D16_UNORM",
        [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D16_UNORM); }},
   };
 }
