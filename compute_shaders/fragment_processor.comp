@@ -33,7 +33,21 @@ layout(push_constant) uniform Params {
   uint ring_words;
   uint width;
   uint height;
+  uint visualisation;  // kVisualise* (POMEGRANATE_VIS): tint colours by the unit that made them
 } params;
+
+// POMEGRANATE_VIS: 0 off; 1 the rasterizer (= texture processor: texture unit i shades
+// rasterizer i's quads) whose stream the quad came in; 2 the fragment processor.
+const uint kVisualiseOff = 0u;
+const uint kVisualiseRasterizer = 1u;
+const uint kVisualiseFragment = 2u;
+
+// A colour per unit, hues spread by the golden ratio so neighbours differ.
+vec3 unit_color(uint unit) {
+  float h = fract(float(unit) * 0.618034);
+  vec3 k = clamp(abs(fract(vec3(h) + vec3(0.0, 2.0 / 3.0, 1.0 / 3.0)) * 6.0 - 3.0) - 1.0, 0.0, 1.0);
+  return mix(vec3(0.25), k, 0.85);
+}
 
 #define POM_RING_WORDS in_rings.words
 #include "ring_access.glsl"
@@ -164,8 +178,20 @@ void merge_quad(uint f, uint cursor, uint e) {
       uint at = kFsWordAttachments + kFsAttachmentWords * a;
       uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(fs_word(at + kFsAttFormat));
       uint src = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
-      merge_color(a, pixel, uvec4(in_rings.words[src], in_rings.words[src + 1u], in_rings.words[src + 2u],
-                                  in_rings.words[src + 3u]));
+      uvec4 color = uvec4(in_rings.words[src], in_rings.words[src + 1u], in_rings.words[src + 2u],
+                          in_rings.words[src + 3u]);
+      if (params.visualisation != kVisualiseOff) {
+        // The picture of the work distribution (not the app's image): the shaded colour,
+        // as floats, mixed with the unit's colour; integer formats keep their values.
+        uint unit = params.visualisation == kVisualiseFragment ? f : cursors.words[cursor + kFragWordListen];
+        uint format = fs_word(kFsWordAttachments + kFsAttachmentWords * a + kFsAttFormat);
+        if (format != kColorFormatR32UI) {
+          vec4 c = uintBitsToFloat(color);
+          c.rgb = mix(clamp(c.rgb, 0.0, 1.0), unit_color(unit), 0.65);
+          color = floatBitsToUint(c);
+        }
+      }
+      merge_color(a, pixel, color);
     }
   }
   cursors.words[cursor + kFragWordQuads] += 1u;

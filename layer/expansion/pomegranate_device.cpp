@@ -134,6 +134,8 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
   config.raster_fifo = s.fifo_texture;
   config.fragment_fifo = s.fifo_fragment;
   config.max_primitive_words = max_primitive_words;
+  // The texture processor i shades rasterizer i's quads, so both pictures are the same.
+  config.visualisation = s.vis == Visualisation::fragment ? 2u : s.vis == Visualisation::off ? 0u : 1u;
   auto m = std::make_unique<machine::FragmentMachine>();
   VkResult r = m->create(ctx_, config);
   if (r != VK_SUCCESS) return r;

@@ -118,7 +118,7 @@ VkResult FragmentMachine::create_kernels() {
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 4, &gather_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 8, &route_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 4, &fragment_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 5, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_, {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer});

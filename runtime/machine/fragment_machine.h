@@ -83,6 +83,9 @@ struct FragmentMachineConfig {
   uint32_t batch_quads = 32;         // B: records a texture processor gathers per batch
   uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
   uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
+  // POMEGRANATE_VIS: 0 off, 1 tint by rasterizer (= texture processor), 2 by fragment
+  // processor (fragment_processor.comp). Not the app's image: for pictures only.
+  uint32_t visualisation = 0;
 };
 
 // The app's translated fragment shader, created by the caller.

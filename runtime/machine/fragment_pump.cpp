@@ -115,7 +115,7 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   gpu::record_dispatch(ctx, cmd, route_, route_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
 
-  const uint32_t fragment_push[4] = {n, frag_net_.ring_words(), config_.width, config_.height};
+  const uint32_t fragment_push[5] = {n, frag_net_.ring_words(), config_.width, config_.height, config_.visualisation};
   gpu::record_dispatch(ctx, cmd, fragment_, fragment_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
 }

@@ -32,6 +32,7 @@ add_executable(pom_scene_tests
   harness_self_test.cpp
   layer_statistics.cpp
   scene_tests.cpp
+  visualisation_tests.cpp
   statistics_tests.cpp)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(pom_scene_tests PRIVATE pom_scenes nlohmann_json::nlohmann_json GTest::gtest_main)
