@@ -87,6 +87,38 @@ class RenderPassPlan : public PlanFixture {
     EXPECT_EQ(result.supported(), result.unsupported_reason.empty());
     return result.unsupported_reason;
   }
+
+  // A one-colour-attachment pass with a pipeline for it, and a command buffer recording
+  // inside it (the basics bound, the pass begun with inline contents).
+  struct SimplePass {
+    Bindings bindings;
+    VkRenderPass pass = VK_NULL_HANDLE;
+    VkFramebuffer framebuffer = VK_NULL_HANDLE;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    VkCommandBuffer cb = VK_NULL_HANDLE;
+  };
+  SimplePass begin_simple_pass() {
+    SimplePass p;
+    p.bindings = make_bindings();
+    p.pass = objects_->render_pass({});
+    p.framebuffer = objects_->framebuffer(
+        p.pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+    PipelineDesc desc;
+    desc.layout = p.bindings.layout;
+    desc.render_pass = p.pass;
+    p.pipeline = objects_->pipeline(desc);
+    p.cb = objects_->command_buffer();
+    begin(p.cb);
+    bind_basics(p.cb, p.pipeline, p.bindings);
+    begin_pass(p.cb, p.pass, p.framebuffer, 1);
+    return p;
+  }
+  // Ends the pass and the command buffer, and plans the pass.
+  pom::RenderPassPlanResult end_and_plan(const SimplePass& p) {
+    vk().CmdEndRenderPass(p.cb);
+    POMTEST_VK(vk().EndCommandBuffer(p.cb));
+    return plan(p.cb);
+  }
 };
 
 TEST_F(RenderPassPlan, SupportedPassSnapshotsTheStateOfEachDraw) {
@@ -488,52 +520,23 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
 }
 
 TEST_F(RenderPassPlan, UnsupportedCommandInsideThePass) {
-  Bindings b = make_bindings();
-  VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
-  PipelineDesc desc;
-  desc.layout = b.layout;
-  desc.render_pass = pass;
-  VkPipeline pipeline = objects_->pipeline(desc);
-  VkCommandBuffer cb = objects_->command_buffer();
-  begin(cb);
-  bind_basics(cb, pipeline, b);
-  begin_pass(cb, pass, fb, 1);
-  vk().CmdDraw(cb, 3, 1, 0, 0);
-  VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
-  VkClearRect rect{{{0, 0}, {8, 8}}, 0, 1};
-  vk().CmdClearAttachments(cb, 1, &clear, 1, &rect);
-  vk().CmdSetLineWidth(cb, 1.0f);
-  vk().CmdEndRenderPass(cb);
-  POMTEST_VK(vk().EndCommandBuffer(cb));
-  pom::RenderPassPlanResult result = plan(cb);
+  SimplePass p = begin_simple_pass();
+  vk().CmdDraw(p.cb, 3, 1, 0, 0);
+  vk().CmdSetLineWidth(p.cb, 1.0f);
+  pom::RenderPassPlanResult result = end_and_plan(p);
   ASSERT_FALSE(result.supported());
   EXPECT_EQ(result.unsupported_reason, "vkCmdSetLineWidth inside the render pass");
 }
 
 // A clear inside the pass is planned at its place between the draws.
 TEST_F(RenderPassPlan, ClearAttachmentsArePlannedBetweenDraws) {
-  Bindings b = make_bindings();
-  VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
-  PipelineDesc desc;
-  desc.layout = b.layout;
-  desc.render_pass = pass;
-  VkPipeline pipeline = objects_->pipeline(desc);
-  VkCommandBuffer cb = objects_->command_buffer();
-  begin(cb);
-  bind_basics(cb, pipeline, b);
-  begin_pass(cb, pass, fb, 1);
-  vk().CmdDraw(cb, 3, 1, 0, 0);
+  SimplePass p = begin_simple_pass();
+  vk().CmdDraw(p.cb, 3, 1, 0, 0);
   VkClearAttachment clear{VK_IMAGE_ASPECT_COLOR_BIT, 0, {}};
   VkClearRect rect{{{0, 0}, {8, 8}}, 0, 1};
-  vk().CmdClearAttachments(cb, 1, &clear, 1, &rect);
-  vk().CmdDraw(cb, 3, 1, 0, 0);
-  vk().CmdEndRenderPass(cb);
-  POMTEST_VK(vk().EndCommandBuffer(cb));
-  pom::RenderPassPlanResult result = plan(cb);
+  vk().CmdClearAttachments(p.cb, 1, &clear, 1, &rect);
+  vk().CmdDraw(p.cb, 3, 1, 0, 0);
+  pom::RenderPassPlanResult result = end_and_plan(p);
   ASSERT_TRUE(result.supported()) << result.unsupported_reason;
   ASSERT_EQ(result.plan->draws.size(), 2u);
   ASSERT_EQ(result.plan->clears.size(), 1u);
