@@ -42,16 +42,6 @@ shader::ShaderSource source_of(const ShaderStageState& stage, Specialization* sp
   return s;
 }
 
-// The fragment wrapper's own set (shader/fragment_wrapper.h: params, quads, primitives,
-// output), defined exactly as FragmentMachine defines it.
-VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescriptorSetLayout* out) {
-  VkDescriptorSetLayoutBinding bindings[4];
-  for (uint32_t b = 0; b < 4; ++b) bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  info.bindingCount = 4;
-  info.pBindings = bindings;
-  return ctx.vk.CreateDescriptorSetLayout(ctx.device, &info, nullptr, out);
-}
 
 }  // namespace
 
@@ -90,7 +80,7 @@ VkResult PomegranateDevice::init(DeviceState& device) {
   ctx_.init_command_buffer = [set_loader_data, handle](VkCommandBuffer cb) {
     return set_loader_data ? set_loader_data(handle, cb) : VK_SUCCESS;
   };
-  VkResult r = create_fragment_layer_set_layout(ctx_, &fragment_layer_set_layout_);
+  VkResult r = machine::create_fragment_layer_set_layout(ctx_, &fragment_layer_set_layout_);
   if (r != VK_SUCCESS) return r;
   return runner_.create(ctx_);
 }
@@ -99,12 +89,8 @@ VkResult PomegranateDevice::read_buffer(VkBuffer buffer, VkDeviceSize offset, Vk
                                         std::vector<uint8_t>* out) {
   out->clear();
   if (size == 0) return VK_SUCCESS;
-  if (readback_.size < size) {
-    gpu::destroy_host_buffer(ctx_, &readback_);
-    VkResult r = gpu::create_host_buffer(ctx_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, &readback_);
-    if (r != VK_SUCCESS) return r;
-  }
-  VkResult r = runner_.begin();
+  VkResult r = gpu::ensure_host_buffer(ctx_, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, &readback_);
+  if (r == VK_SUCCESS) r = runner_.begin();
   if (r != VK_SUCCESS) return r;
   VkBufferCopy region{offset, 0, size};
   ctx_.vk.CmdCopyBuffer(runner_.cmd(), buffer, readback_.buffer, 1, &region);

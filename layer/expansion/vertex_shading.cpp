@@ -28,13 +28,7 @@ VkResult VertexStage::create(const gpu::DeviceContext& ctx, const std::vector<ui
   layout_ = layout;
   for (const VkVertexInputBindingDescription& b : input.bindings) binding_slots_ = std::max(binding_slots_, b.binding + 1);
   const uint32_t binding_count = kFixedBindings + binding_slots_;
-  std::vector<VkDescriptorSetLayoutBinding> bindings(binding_count);
-  for (uint32_t b = 0; b < binding_count; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = binding_count;
-  set_info.pBindings = bindings.data();
-  VkResult r = ctx.vk.CreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &layer_layout_);
+  VkResult r = gpu::create_storage_set_layout(ctx, binding_count, &layer_layout_);
   if (r != VK_SUCCESS) return r;
   r = create_compute_stage(ctx, app_set_layouts, app_push_bytes, layer_layout_, spirv, &stage_);
   if (r != VK_SUCCESS) return r;
@@ -61,14 +55,6 @@ void VertexStage::destroy() {
   ctx_ = nullptr;
 }
 
-VkResult VertexStage::ensure_capacity(gpu::HostBuffer* buffer, VkDeviceSize bytes, VkBufferUsageFlags usage) {
-  if (buffer->buffer && buffer->size >= bytes) return VK_SUCCESS;
-  const VkDeviceSize old_size = buffer->size;
-  gpu::destroy_host_buffer(*ctx_, buffer);
-  // Grow geometrically so a frame of similar draws allocates once.
-  return gpu::create_host_buffer(*ctx_, std::max<VkDeviceSize>(bytes, 2 * old_size), usage, buffer);
-}
-
 VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) {
   const gpu::DeviceContext& ctx = *ctx_;
   const uint64_t invocations = uint64_t(draw.count) * draw.instance_count;
@@ -78,12 +64,12 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
                   static_cast<unsigned long long>(invocations));
     return VK_ERROR_OUT_OF_HOST_MEMORY;
   }
-  VkResult r = ensure_capacity(&output_, 4ull * invocations * layout_.stride(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  VkResult r = gpu::ensure_host_buffer(ctx, 4ull * invocations * layout_.stride(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &output_);
   if (r != VK_SUCCESS) return r;
   const uint32_t isize = index_size(draw.index_type);
   if (draw.indexed) {
-    r = ensure_capacity(&indices_, uint64_t(isize) * draw.count,
-                        VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+    r = gpu::ensure_host_buffer(ctx, uint64_t(isize) * draw.count,
+                                VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &indices_);
     if (r != VK_SUCCESS) return r;
   }
 
@@ -112,21 +98,15 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
   r = ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &set);
   if (r != VK_SUCCESS) return r;
   const uint32_t binding_count = kFixedBindings + binding_slots_;
-  std::vector<VkDescriptorBufferInfo> infos(binding_count, {params_.buffer, 0, VK_WHOLE_SIZE});
-  if (draw.indexed) infos[1].buffer = draw.index_buffer;
-  infos[2].buffer = output_.buffer;
+  // Unused slots (non-indexed draws, binding numbers the pipeline skips) get the params
+  // buffer: every binding needs a valid descriptor.
+  std::vector<VkBuffer> buffers(binding_count, params_.buffer);
+  if (draw.indexed) buffers[1] = draw.index_buffer;
+  buffers[2] = output_.buffer;
   for (uint32_t b = 0; b < binding_slots_; ++b)
     if (b < draw.vertex_buffers.size() && draw.vertex_buffers[b].buffer)
-      infos[kFixedBindings + b].buffer = draw.vertex_buffers[b].buffer;
-  std::vector<VkWriteDescriptorSet> writes(binding_count, {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET});
-  for (uint32_t b = 0; b < binding_count; ++b) {
-    writes[b].dstSet = set;
-    writes[b].dstBinding = b;
-    writes[b].descriptorCount = 1;
-    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[b].pBufferInfo = &infos[b];
-  }
-  ctx.vk.UpdateDescriptorSets(ctx.device, binding_count, writes.data(), 0, nullptr);
+      buffers[kFixedBindings + b] = draw.vertex_buffers[b].buffer;
+  gpu::write_storage_descriptors(ctx, set, buffers);
 
   r = runner.begin();
   if (r != VK_SUCCESS) return r;

@@ -60,8 +60,6 @@ class VertexStage {
   const void* indices() const { return indices_.mapped; }
 
  private:
-  VkResult ensure_capacity(gpu::HostBuffer* buffer, VkDeviceSize bytes, VkBufferUsageFlags usage);
-
   const gpu::DeviceContext* ctx_ = nullptr;
   ComputeStage stage_;
   VkDescriptorSetLayout layer_layout_ = VK_NULL_HANDLE;

@@ -113,6 +113,11 @@ VkResult FragmentMachine::create_buffers() {
   return VK_SUCCESS;
 }
 
+VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescriptorSetLayout* out) {
+  // The wrapper's own set (fragment_wrapper.h): params, quads, primitives, output.
+  return gpu::create_storage_set_layout(ctx, 4, out);
+}
+
 VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
@@ -127,13 +132,7 @@ VkResult FragmentMachine::create_kernels() {
   // The fragment processor and display are bound by set_framebuffer (bind_kernels),
   // texture_route once the shader's output buffer exists too.
 
-  // The wrapper's own set (fragment_wrapper.h): four storage buffers.
-  VkDescriptorSetLayoutBinding bindings[4];
-  for (uint32_t b = 0; b < 4; ++b) bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 4;
-  set_info.pBindings = bindings;
-  r = ctx.vk.CreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &layer_set_layout_);
+  r = create_fragment_layer_set_layout(ctx, &layer_set_layout_);
   if (r != VK_SUCCESS) return r;
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};

@@ -121,6 +121,11 @@ struct FragmentRunStats {
   std::vector<UnitStats> units;
 };
 
+// The set layout of the fragment wrapper's own set (params, quads, primitives, output;
+// COMPUTE), as every machine's fragment_layer_set_layout() is defined: pipelines made with
+// it can bind any machine's set (identically defined set layouts are compatible).
+VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescriptorSetLayout* out);
+
 class FragmentMachine {
  public:
   FragmentMachine() = default;

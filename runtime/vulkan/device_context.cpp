@@ -49,6 +49,23 @@ void destroy_host_buffer(const DeviceContext& ctx, HostBuffer* buffer) {
   *buffer = {};
 }
 
+VkResult ensure_host_buffer(const DeviceContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, HostBuffer* buffer) {
+  if (buffer->buffer && buffer->size >= bytes) return VK_SUCCESS;
+  const VkDeviceSize old_size = buffer->size;
+  destroy_host_buffer(ctx, buffer);
+  return create_host_buffer(ctx, bytes > 2 * old_size ? bytes : 2 * old_size, usage, buffer);
+}
+
+VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out) {
+  std::vector<VkDescriptorSetLayoutBinding> bindings(count);
+  for (uint32_t b = 0; b < count; ++b)
+    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.bindingCount = count;
+  info.pBindings = bindings.data();
+  return ctx.vk.CreateDescriptorSetLayout(ctx.device, &info, nullptr, out);
+}
+
 VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layout, const uint32_t* code,
                                  size_t code_bytes, VkPipeline* out) {
   VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -73,13 +90,7 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
   *out = {};
   out->binding_count = binding_count;
   out->push_words = push_words;
-  std::vector<VkDescriptorSetLayoutBinding> bindings(binding_count);
-  for (uint32_t b = 0; b < binding_count; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = binding_count;
-  set_info.pBindings = bindings.data();
-  VkResult r = ctx.vk.CreateDescriptorSetLayout(ctx.device, &set_info, nullptr, &out->set_layout);
+  VkResult r = create_storage_set_layout(ctx, binding_count, &out->set_layout);
   if (r != VK_SUCCESS) return r;
   VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 4 * push_words};
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -105,19 +116,23 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
   return ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &out->set);
 }
 
-void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel, const std::vector<VkBuffer>& buffers) {
+void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers) {
   std::vector<VkDescriptorBufferInfo> infos(buffers.size());
   std::vector<VkWriteDescriptorSet> writes(buffers.size());
   for (uint32_t b = 0; b < buffers.size(); ++b) {
     infos[b] = {buffers[b], 0, VK_WHOLE_SIZE};
     writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[b].dstSet = kernel.set;
+    writes[b].dstSet = set;
     writes[b].dstBinding = b;
     writes[b].descriptorCount = 1;
     writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
     writes[b].pBufferInfo = &infos[b];
   }
   ctx.vk.UpdateDescriptorSets(ctx.device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
+}
+
+void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel, const std::vector<VkBuffer>& buffers) {
+  write_storage_descriptors(ctx, kernel.set, buffers);
 }
 
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,

@@ -37,6 +37,14 @@ struct HostBuffer {
 };
 VkResult create_host_buffer(const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, HostBuffer* out);
 void destroy_host_buffer(const DeviceContext& ctx, HostBuffer* buffer);
+// Makes `buffer` hold at least `bytes` (a new, zero-filled buffer when it is smaller; the
+// size at least doubles, so a run of similar requests allocates once).
+VkResult ensure_host_buffer(const DeviceContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, HostBuffer* buffer);
+
+// A set layout of `count` storage buffers at bindings 0..count-1, COMPUTE stage.
+VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out);
+// Points binding i of `set` at buffers[i] (whole buffer; all storage buffers).
+void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers);
 
 // A compute pipeline whose set 0 bindings 0..binding_count-1 are storage buffers, with
 // `push_words` words of push constants; one descriptor set from its own pool.
