@@ -6,8 +6,9 @@
 // quads it merges arrive in API order per pixel. A barrier met in the followed ring is
 // completed by consuming its copy (same barrier_sequence) from every other ring, with only
 // state records allowed before it; then the kernel resumes with rasterizer `resume`. It
-// returns when the ring it needs is empty and resumes in the next round from the cursor
-// it keeps in device memory (records/fragment_records.h). No spinning.
+// returns when the ring it needs is empty, or its loop budget is spent (loop_budget.glsl),
+// and resumes in the next round from the cursor it keeps in device memory
+// (records/fragment_records.h). No spinning.
 //
 // Per covered pixel of a shaded quad, in API order and as lavapipe does it: the window
 // depth clamped to the viewport's depth range and converted to the depth format (D16:
@@ -51,6 +52,7 @@ vec3 unit_color(uint unit) {
 
 #define POM_RING_WORDS in_rings.words
 #include "ring_access.glsl"
+#include "loop_budget.glsl"
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
@@ -152,12 +154,28 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
   return alive;
 }
 
+// The uniform charge of one pass of main's loop (loop_budget.glsl): the pass itself, a
+// merge_quad (per pixel per attachment merge_color, whose component loops and the
+// widening loops of integer blending take at most 48 iterations) and a collect_barrier
+// call (one entry per ring at most), since the lanes of a group may take both paths.
+const uint kMergeColorIterations = 48u;
+uint pass_iterations() {
+  uint merge = 4u * (1u + fs_word(kFsWordColorCount) * (1u + kMergeColorIterations));
+  uint barrier = 2u * params.units;
+  return 1u + merge + barrier;
+}
+
+// pom_fragment_owner with the interleave stride computed once (its loop would otherwise
+// run for every quad and count against the loop budget).
+uint g_stride;
+uint owner_of(uint qx, uint qy) { return (qx + g_stride * qy) % params.units; }
+
 void merge_quad(uint f, uint cursor, uint e) {
   uint header = in_rings.words[e];
   uint coverage = pom_quad_coverage(header);
   uint position = in_rings.words[e + kShadedWordPosition];
   uint qx = pom_unpack_x(position) / 2u, qy = pom_unpack_y(position) / 2u;
-  if (pom_fragment_owner(qx, qy, params.units) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
+  if (owner_of(qx, qy) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
       pom_header_size(header) < pom_shaded_quad_words(fs_word(kFsWordColorCount))) {
     cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit, or too few colours
     return;
@@ -200,17 +218,22 @@ void merge_quad(uint f, uint cursor, uint e) {
 }
 
 // Collects the copies of the pending barrier from the rings that have not delivered
-// theirs; true when it is complete (and the kernel may go on), false to stop this round.
-bool collect_barrier(uint f, uint cursor) {
+// theirs, taking at most one entry from each ring per call (the loop budget).
+const uint kBarrierComplete = 0u;  // the kernel goes on after the barrier
+const uint kBarrierProgress = 1u;  // entries were taken: call again
+const uint kBarrierWaiting = 2u;   // nothing to take: stop this round
+uint collect_barrier(uint f, uint cursor) {
   uvec2 mask = uvec2(cursors.words[cursor + kFragWordBarrierLo], cursors.words[cursor + kFragWordBarrierHi]);
   uint sequence = cursors.words[cursor + kFragWordBarrierSeq];
   bool complete = true;
+  bool took = false;
   for (uint r = 0u; r < params.units; ++r) {
     uint bit = 1u << (r & 31u);
     if (((r < 32u ? mask.x : mask.y) & bit) != 0u) continue;
     uint ring = in_ring(r, f);
     bool found = false;
-    while (!found && pom_ring_used(ring) > 0u) {
+    if (pom_ring_used(ring) > 0u) {
+      took = true;
       uint e = pom_ring_read_entry(ring);
       uint header = in_rings.words[e];
       uint type = pom_header_type(header);
@@ -232,7 +255,7 @@ bool collect_barrier(uint f, uint cursor) {
   }
   cursors.words[cursor + kFragWordBarrierLo] = mask.x;
   cursors.words[cursor + kFragWordBarrierHi] = mask.y;
-  if (!complete) return false;
+  if (!complete) return took ? kBarrierProgress : kBarrierWaiting;
   uint action = cursors.words[cursor + kFragWordBarrier] - 1u;
   cursors.words[cursor + kFragWordBarrier] = 0u;
   cursors.words[cursor + kFragWordBarriers] += 1u;
@@ -241,16 +264,19 @@ bool collect_barrier(uint f, uint cursor) {
   uint resume = cursors.words[cursor + kFragWordBarrierResume];
   if (resume < params.units) cursors.words[cursor + kFragWordListen] = resume;
   else cursors.words[cursor + kFragWordOrderErrors] += 1u;
-  return true;
+  return kBarrierComplete;
 }
 
 void main() {
   uint f = gl_GlobalInvocationID.x;
   if (f >= params.units) return;
   uint cursor = f * kFragmentCursorWords;
+  g_stride = pom_fragment_interleave_stride(params.units);
+  uint iterations = pass_iterations();
   for (;;) {
+    if (!pom_loop_charge(iterations)) return;  // resumes in the next round
     if (cursors.words[cursor + kFragWordBarrier] != 0u) {
-      if (!collect_barrier(f, cursor)) return;
+      if (collect_barrier(f, cursor) == kBarrierWaiting) return;
       continue;
     }
     uint ring = in_ring(cursors.words[cursor + kFragWordListen], f);

@@ -6,7 +6,7 @@
 // commands on unchanged into its output ring, so the records downstream keep the order of
 // the input. It stops when the output ring is full and resumes in the next round from the
 // cursor it keeps in device memory (mid-primitive included). No spinning: it returns when
-// its input is empty or its output full.
+// its input is empty, its output full or its loop budget spent (loop_budget.glsl).
 //
 // Coverage follows llvmpipe exactly because the packet carries llvmpipe's setup: a pixel
 // (x, y) is covered when it lies in the packet's box (already the primitive's bounding
@@ -40,6 +40,7 @@ layout(push_constant) uniform Params {
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "rasterizer_edge.glsl"
+#include "loop_budget.glsl"
 
 const uint kLanes = 64u;
 const uint kActionStop = 0u;
@@ -69,8 +70,17 @@ uint out_entry(uint ring, uint position) {
 
 uint in_ring_of(uint source, uint r) { return (source * params.rasterizers + r) * params.in_ring_words; }
 
+// Upper bound of the loop iterations of one pass of main's loop in any lane's invocation
+// group (loop_budget.glsl; the loop is uniform, lane 0 decides): decide's search of the
+// sources, plane copy and record copy, quad_mask's loops, emit's loop over the chunk.
+uint round_iterations(uint out_ring) {
+  return 1u + params.sources + kPrimPlaneCount + out_rings.words[out_ring + kRingWordEntryWords] +
+         4u * (1u + kPrimPlaneCount) + kLanes;
+}
+
 // Lane 0: look at the next input record and decide what the workgroup does.
 uint decide(uint r, uint cursor, uint out_ring) {
+  if (!pom_loop_charge(round_iterations(out_ring))) return kActionStop;  // resumes in the next round
   uint source = cursors.words[cursor + kCursorWordSource];
   uint ring = in_ring_of(source, r);
   if (pom_ring_used(ring) == 0u) {

@@ -35,6 +35,7 @@ layout(push_constant) uniform Params {
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/texture_records.h"
+#include "loop_budget.glsl"
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
@@ -53,6 +54,7 @@ void main() {
     uint header = in_rings.words[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
+    if (!pom_loop_charge_lane(1u + max(size, kQuadWords))) break;  // the rest waits for the next batch
     uint dst = (first_slot + count) * kBatchEntryWords;
     if (type == kRecordQuad) {
       uint sequence = in_rings.words[e + kQuadWordSequence];

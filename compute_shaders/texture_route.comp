@@ -53,6 +53,7 @@ layout(push_constant) uniform Params {
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
 #include "records/texture_records.h"
+#include "loop_budget.glsl"
 
 uint out_ring(uint i, uint f) { return (i * params.units + f) * params.out_ring_words; }
 uint out_capacity(uint ring) { return out_rings.words[ring + kRingWordCapacity]; }
@@ -68,9 +69,11 @@ void out_commit(uint ring) {
   out_rings.words[ring + kRingWordWrite] = pom_ring_advance(out_rings.words[ring + kRingWordWrite], out_capacity(ring));
 }
 
+uint attachment_count() { return min(params.colors & 0xffu, kMaxColorAttachments); }
+
 // Replaces the quad record at batch entry `e` (wrapper slot `slot`) by its shaded record.
 void shade_in_place(uint e, uint slot) {
-  uint attachments = min(params.colors & 0xffu, kMaxColorAttachments);
+  uint attachments = attachment_count();
   uint locations = (params.colors >> 8) & 0xffu;
   uint header = batches.words[e];
   uint sequence = batches.words[e + kQuadWordSequence];
@@ -149,6 +152,12 @@ void main() {
   uint first_slot = i * params.batch_quads;
   uint count = cursors.words[cursor + kTexWordBatchCount];
   uint entry_words = out_rings.words[out_ring(i, 0u) + kRingWordEntryWords];
+  // Loop budget (loop_budget.glsl): the shading of a batch is charged uniformly, for a
+  // full batch, and fits half the budget (the machine keeps B <= kMaxBatchQuads); the
+  // sends are charged per lane from what is left.
+  uint shade_iterations = params.batch_quads * (1u + 4u * (1u + attachment_count() * 5u));
+  pom_loop_spent = shade_iterations;
+  uint send_budget = shade_iterations + (kLoopBudget - shade_iterations) / kLoopLanes;
   if (state == kBatchGathered) {
     for (uint k = 0u; k < count; ++k) {
       uint e = (first_slot + k) * kBatchEntryWords;
@@ -165,6 +174,12 @@ void main() {
     uint header = batches.words[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
+    // A quad is copied once, anything else to every fragment processor.
+    uint iterations = type == kRecordShadedQuad ? 1u + size : 1u + params.units * (1u + size);
+    if (!pom_loop_charge_within(iterations, send_budget)) {
+      cursors.words[cursor + kTexWordBatchNext] = next;
+      return;  // resumes in the next round
+    }
     bool done;
     if (type == kRecordShadedQuad) {
       done = send_quad(i, cursor, e);

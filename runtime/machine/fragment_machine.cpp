@@ -46,7 +46,8 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
   if (c.pipelines < 1 || c.pipelines > kMaxPipelines) bad << "pipelines " << c.pipelines << " outside 1.." << kMaxPipelines;
   else if (c.width < 1 || c.height < 1 || c.width > kMaxExtent || c.height > kMaxExtent)
     bad << "render area " << c.width << "x" << c.height << " outside 1.." << kMaxExtent;
-  else if (c.batch_quads < 1 || c.batch_quads > 4096) bad << "batch of " << c.batch_quads << " quads outside 1..4096";
+  else if (c.batch_quads < 1 || c.batch_quads > kMaxBatchQuads)
+    bad << "batch of " << c.batch_quads << " quads outside 1.." << kMaxBatchQuads;
   else if (c.rounds_per_submit < 1) bad << "no rounds per submit";
   else if (c.max_primitive_words < rec::kPrimFixedWords)
     bad << "primitive entries of " << c.max_primitive_words << " words cannot hold a packet";

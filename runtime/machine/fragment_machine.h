@@ -69,6 +69,10 @@
 
 namespace pom::machine {
 
+// The largest batch: texture_route shades a whole batch in one dispatch, within half the
+// loop budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl).
+constexpr uint32_t kMaxBatchQuads = 128;
+
 struct FragmentMachineConfig {
   uint32_t pipelines = 4;  // n, 1..64
   uint32_t width = 0, height = 0;
@@ -80,7 +84,7 @@ struct FragmentMachineConfig {
   // Largest primitive record a pass may carry (words of a primitive-ring entry).
   uint32_t max_primitive_words =
       records::pom_prim_packet_words(records::kPrimKindPoint, records::kMaxVaryingSlots);
-  uint32_t batch_quads = 32;         // B: records a texture processor gathers per batch
+  uint32_t batch_quads = 32;         // B: records a texture processor gathers per batch (<= kMaxBatchQuads)
   uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
   uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
   // POMEGRANATE_VIS: 0 off, 1 tint by rasterizer (= texture processor), 2 by fragment

@@ -30,6 +30,10 @@ const std::vector<SampleCase>& samples() {
       {"nurbs", POM_SAMPLE_NURBS_PATH,
        {"--width", "96", "--height", "96", "--ring", "8", "--tube", "4", "--tess", "4", "--passes", "2"}},
       {"tex3d", POM_SAMPLE_TEX3D_PATH, {"--width", "64", "--height", "64", "--volume", "16", "--slices", "8"}},
+      // Fill-bound enough that at n = 16 one round hands a fragment processor more quads
+      // than lavapipe lets a kernel loop over (compute_shaders/loop_budget.glsl): without
+      // the loop budget its quads went to the wrong units and the pass fell back.
+      {"tex3d_fill", POM_SAMPLE_TEX3D_PATH, {"--width", "384", "--height", "384", "--volume", "16", "--slices", "8"}},
   };
   return cases;
 }
@@ -138,8 +142,13 @@ TEST_P(LayerRun, IdenticalToNative) {
 
 std::vector<std::tuple<std::string, unsigned>> layer_cases() {
   std::vector<std::tuple<std::string, unsigned>> cases;
-  for (const SampleCase& s : samples())
+  for (const SampleCase& s : samples()) {
+    if (s.name == "tex3d_fill") {
+      cases.emplace_back(s.name, 16u);
+      continue;
+    }
     for (unsigned n : {1u, 4u, 16u}) cases.emplace_back(s.name, n);
+  }
   return cases;
 }
 
