@@ -64,6 +64,12 @@ uint out_free(uint ring) {
   uint cap = out_capacity(ring);
   return cap - pom_ring_occupancy(out_rings.words[ring + kRingWordWrite], out_rings.words[ring + kRingWordRead], cap);
 }
+// Publishes the write position and raises the ring's high-water mark.
+void out_publish(uint ring, uint position) {
+  out_rings.words[ring + kRingWordWrite] = position;
+  out_rings.words[ring + kRingWordHighWater] = pom_ring_high_water(
+      out_rings.words[ring + kRingWordHighWater], position, out_rings.words[ring + kRingWordRead], out_capacity(ring));
+}
 uint out_entry(uint ring, uint position) {
   return ring + kRingWordEntries + pom_ring_slot(position, out_capacity(ring)) * out_rings.words[ring + kRingWordEntryWords];
 }
@@ -143,7 +149,7 @@ uint decide(uint r, uint cursor, uint out_ring) {
     uint position = out_rings.words[out_ring + kRingWordWrite];
     uint dst = out_entry(out_ring, position);
     for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = in_rings.words[entry + k];
-    out_rings.words[out_ring + kRingWordWrite] = pom_ring_advance(position, out_capacity(out_ring));
+    out_publish(out_ring, pom_ring_advance(position, out_capacity(out_ring)));
     cursors.words[cursor + kCursorWordForwarded] += 1u;
   } else {
     cursors.words[cursor + kCursorWordDropped] += 1u;
@@ -202,7 +208,7 @@ void emit(uint r, uint cursor, uint out_ring) {
     ++quads;
     fragments += bitCount(mask);
   }
-  out_rings.words[out_ring + kRingWordWrite] = position;
+  out_publish(out_ring, position);
   cursors.words[cursor + kCursorWordQuads] += quads;
   cursors.words[cursor + kCursorWordFragments] += fragments;
   if (next >= s_total) {

@@ -27,8 +27,11 @@ uint pom_ring_write_entry(uint ring) {
 }
 
 void pom_ring_commit_write(uint ring) {
-  POM_RING_WORDS[ring + kRingWordWrite] = pom_ring_advance(POM_RING_WORDS[ring + kRingWordWrite],
-                                                           pom_ring_capacity(ring));
+  uint capacity = pom_ring_capacity(ring);
+  uint write = pom_ring_advance(POM_RING_WORDS[ring + kRingWordWrite], capacity);
+  POM_RING_WORDS[ring + kRingWordWrite] = write;
+  POM_RING_WORDS[ring + kRingWordHighWater] =
+      pom_ring_high_water(POM_RING_WORDS[ring + kRingWordHighWater], write, POM_RING_WORDS[ring + kRingWordRead], capacity);
 }
 
 // Word offset of the entry at the read position (the caller checked pom_ring_used > 0).

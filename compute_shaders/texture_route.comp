@@ -66,7 +66,11 @@ uint out_entry(uint ring) {
          pom_ring_slot(out_rings.words[ring + kRingWordWrite], out_capacity(ring)) * out_rings.words[ring + kRingWordEntryWords];
 }
 void out_commit(uint ring) {
-  out_rings.words[ring + kRingWordWrite] = pom_ring_advance(out_rings.words[ring + kRingWordWrite], out_capacity(ring));
+  uint capacity = out_capacity(ring);
+  uint write = pom_ring_advance(out_rings.words[ring + kRingWordWrite], capacity);
+  out_rings.words[ring + kRingWordWrite] = write;
+  out_rings.words[ring + kRingWordHighWater] =
+      pom_ring_high_water(out_rings.words[ring + kRingWordHighWater], write, out_rings.words[ring + kRingWordRead], capacity);
 }
 
 uint attachment_count() { return min(params.colors & 0xffu, kMaxColorAttachments); }

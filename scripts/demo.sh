@@ -55,18 +55,23 @@ done
 
 # The samples: natively, then through the layer in pomegranate mode at each n. The sizes
 # are the samples' defaults (256 x 256; March 64^3 volume, Nurbs 128 patches x 4 passes,
-# Tex3D 64 slices): about a minute for all nine layer runs on two cores.
+# Tex3D 64 slices), except Tex3D's frame, 512 x 512: at 256 x 256 each slice is cut into
+# 32 stamp pieces, so at n = 64 round robin gives every rasterizer the same stamp slice
+# after slice and the balance says more about that than about the architecture. About
+# two minutes for all nine layer runs on two cores.
 samples_out="$out/samples"
 mkdir -p "$samples_out"
 notes="$samples_out/notes.txt"
 : >"$notes"
 layer_env=(VK_ADD_LAYER_PATH="$root/$build_dir/icd_json" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere
            POMEGRANATE_MODE=pomegranate)
+declare -A sample_args=([march]="" [nurbs]="" [tex3d]="--width 512 --height 512")
 run_sample() {  # run_sample <sample> <basename> [VAR=value...]: one run, PNG + stdout log (+ stats)
   local sample="$1" base="$2"
   shift 2
   local start=$SECONDS
-  if env "$@" timeout 900 "$build_dir/samples/pom_sample_$sample" --out "$samples_out/$base.png" \
+  # shellcheck disable=SC2086  # the sample's arguments are words
+  if env "$@" timeout 900 "$build_dir/samples/pom_sample_$sample" ${sample_args[$sample]} --out "$samples_out/$base.png" \
       >"$samples_out/$base.log" 2>&1; then
     printf '  %-34s %3ds\n' "$base" $((SECONDS - start))
   else
@@ -113,7 +118,7 @@ if cmp -s "$samples_out/march-vis-rasterizer.png" "$samples_out/march-native.png
   echo "POMEGRANATE_VIS=rasterizer left the image unchanged in this build, so no visualisation is shown." >>"$notes"
 fi
 samples_seconds=$((SECONDS - samples_start))
-echo "The samples ran at their default sizes (256 x 256) in ${samples_seconds}s in all." >>"$notes"
+echo "The samples ran at 256 x 256 (Tex3D at 512 x 512) in ${samples_seconds}s in all." >>"$notes"
 
 step "report"
 python3 tools/report/report.py --dir "$samples_out" --out "$root/out/report.html" --notes "$notes" \

@@ -439,6 +439,15 @@ void add_run(const machine::FragmentRunStats& run, stats::RenderPassRecord* reco
   record->state_copies += run.pass.state_copies;
   record->rounds += run.rounds;
   record->submits += run.submits;
+  const auto fuller = [](const machine::RingFill& fill, stats::RingFillWork* work) {
+    work->rings = fill.rings;
+    work->capacity = fill.capacity;
+    work->high_water = std::max<uint64_t>(work->high_water, fill.high_water);
+    work->mean_high_water = std::max(work->mean_high_water, fill.mean_high_water);
+  };
+  fuller(run.primitive_rings, &record->primitive_rings);
+  fuller(run.texture_rings, &record->texture_rings);
+  fuller(run.fragment_rings, &record->fragment_rings);
 }
 
 // Adds one distributor pass (one draw) to the pass's ordering counts and network traffic

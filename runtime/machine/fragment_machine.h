@@ -119,8 +119,17 @@ struct UnitStats {
   uint32_t next_r = 0, barriers = 0, states = 0, fragment_stalls = 0;
 };
 
+// How full one network's rings got in a run: the high-water marks the producers keep
+// (records/ring_layout.h), over all (source, destination) rings.
+struct RingFill {
+  uint32_t rings = 0, capacity = 0;  // per ring, entries
+  uint32_t high_water = 0;           // the fullest ring
+  double mean_high_water = 0;        // the rings' marks on average
+};
+
 struct FragmentRunStats {
   uint32_t rounds = 0, submits = 0;
+  RingFill primitive_rings, texture_rings, fragment_rings;  // geometry->raster, raster->texture, texture->fragment
   PassWork pass;  // what the streams held (packets, NextR, barriers, state copies)
   std::vector<UnitStats> units;
 };

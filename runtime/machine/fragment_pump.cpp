@@ -36,6 +36,21 @@ void append_positions(const rings::RingNetwork& net, const uint32_t* words, std:
     }
 }
 
+RingFill ring_fill(const rings::RingNetwork& net, const uint32_t* words) {
+  RingFill fill;
+  fill.capacity = net.capacity();
+  uint64_t sum = 0;
+  for (uint32_t s = 0; s < net.spec().sources; ++s)
+    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
+      const uint32_t mark = words[net.ring_offset(s, d) + rec::kRingWordHighWater];
+      fill.high_water = std::max(fill.high_water, mark);
+      sum += mark;
+      ++fill.rings;
+    }
+  fill.mean_high_water = fill.rings ? double(sum) / fill.rings : 0.0;
+  return fill;
+}
+
 bool network_empty(const rings::RingNetwork& net, const uint32_t* words) {
   for (uint32_t s = 0; s < net.spec().sources; ++s)
     for (uint32_t d = 0; d < net.spec().destinations; ++d)
@@ -185,6 +200,9 @@ std::string FragmentMachine::protocol_errors() const {
 }
 
 void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
+  stats->primitive_rings = ring_fill(prim_net_, prim_rings_.words());
+  stats->texture_rings = ring_fill(raster_net_, raster_rings_.words());
+  stats->fragment_rings = ring_fill(frag_net_, frag_rings_.words());
   stats->units.assign(config_.pipelines, UnitStats{});
   for (uint32_t u = 0; u < config_.pipelines; ++u) {
     const uint32_t* rc = raster_cursors_.words() + u * rec::kRasterCursorWords;

@@ -9,7 +9,9 @@
 //   base + 5        read position      consumer-owned, in [0, 2 * capacity)
 //   base + 6        capacity           entries
 //   base + 7        entry words        words per entry
-//   base + 8 ..     entries            capacity * entry words
+//   base + 8        high-water mark    producer-owned: the most entries the ring has held
+//   base + 9 .. 11  reserved (0)
+//   base + 12 ..    entries            capacity * entry words
 //   then            tail canary        kRingCanaryTail x 4
 // The ring's size is rounded up to 4 words so every ring starts 16-byte aligned.
 // Positions run over twice the capacity, so that a full ring (write = read + capacity)
@@ -32,7 +34,8 @@ POM_CONST uint kRingWordWrite = 4u;
 POM_CONST uint kRingWordRead = 5u;
 POM_CONST uint kRingWordCapacity = 6u;
 POM_CONST uint kRingWordEntryWords = 7u;
-POM_CONST uint kRingWordEntries = 8u;
+POM_CONST uint kRingWordHighWater = 8u;
+POM_CONST uint kRingWordEntries = 12u;
 
 POM_FN uint pom_ring_words(uint capacity, uint entry_words) {
   return (kRingWordEntries + capacity * entry_words + kRingCanaryWords + 3u) & ~3u;
@@ -50,12 +53,17 @@ POM_FN uint pom_ring_slot(uint position, uint capacity) {
 POM_FN uint pom_ring_advance(uint position, uint capacity) {
   return position + 1u == 2u * capacity ? 0u : position + 1u;
 }
+// The high-water mark after a producer's write: what the statistics report per network.
+POM_FN uint pom_ring_high_water(uint high_water, uint write, uint read, uint capacity) {
+  uint used = pom_ring_occupancy(write, read, capacity);
+  return used > high_water ? used : high_water;
+}
 
 #ifdef __cplusplus
-static_assert(pom_ring_words(1, 1) == 16, "");
+static_assert(pom_ring_words(1, 1) == 20, "");
 static_assert(pom_ring_occupancy(0, 0, 3) == 0 && pom_ring_occupancy(3, 0, 3) == 3, "");
 static_assert(pom_ring_occupancy(1, 4, 3) == 3 && pom_ring_advance(5, 3) == 0, "");
-static_assert(pom_ring_words(4, 3) == 24, "");
+static_assert(pom_ring_words(4, 3) == 28, "");
 }  // namespace pom::records
 #endif
 

@@ -92,6 +92,8 @@ bool RingNetwork::push_record(uint32_t* words, uint32_t source, uint32_t destina
   std::memcpy(entry, record, sizeof(uint32_t) * record_words);
   std::memset(entry + record_words, 0, sizeof(uint32_t) * (spec_.entry_words - record_words));
   ring[kRingWordWrite] = pom_ring_advance(write, capacity_);
+  ring[kRingWordHighWater] =
+      pom_ring_high_water(ring[kRingWordHighWater], ring[kRingWordWrite], ring[kRingWordRead], capacity_);
   return true;
 }
 

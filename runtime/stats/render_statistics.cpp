@@ -28,6 +28,11 @@ std::string escaped(const std::string& s) {
   return out;
 }
 
+void write_ring_fill(std::ostringstream& o, const char* network, const RingFillWork& f) {
+  o << ", \"" << network << "\": {\"rings\": " << f.rings << ", \"capacity\": " << f.capacity
+    << ", \"high_water\": " << f.high_water << ", \"mean_high_water\": " << f.mean_high_water << "}";
+}
+
 void write_balance(std::ostringstream& o, const char* name, const std::vector<uint64_t>& values) {
   const Balance b = balance_of(values);
   o << "\"" << name << "\": {\"total\": " << b.total << ", \"min_over_average\": " << b.min_over_average
@@ -174,8 +179,11 @@ std::string RenderStatistics::to_json() const {
       << ", \"submits\": " << p.submits << ",\n      ";
     write_traffic(o, p.traffic);
     o << ",\n      \"rings\": {\"raster_stalls\": " << stall_total(p.rasterizers)
-      << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments)
-      << "},\n      \"balance\": {";
+      << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments);
+    write_ring_fill(o, "primitive", p.primitive_rings);
+    write_ring_fill(o, "texture", p.texture_rings);
+    write_ring_fill(o, "fragment", p.fragment_rings);
+    o << "},\n      \"balance\": {";
     write_balance(o, "rasterizer_fragments", column(p.rasterizers, &RasterizerWork::fragments));
     o << ", ";
     write_balance(o, "texture_fragments", column(p.textures, &TextureWork::fragments));

@@ -38,6 +38,12 @@ struct TrafficWork {
   }
 };
 
+// How full a network's rings got over the pass (the fullest of its machine runs).
+struct RingFillWork {
+  uint64_t rings = 0, capacity = 0, high_water = 0;
+  double mean_high_water = 0;
+};
+
 struct RenderPassRecord {
   uint32_t index = 0;  // in the device's order of execution
   uint32_t frame = 0;
@@ -53,6 +59,7 @@ struct RenderPassRecord {
   uint64_t chain_next_r = 0;              // of the NextR: chaining the copies of multi-destination pieces
   uint64_t tile_copies = 0;               // extra packets of the tile split (screen-partitioned architectures)
   uint64_t rounds = 0, submits = 0;
+  RingFillWork primitive_rings, texture_rings, fragment_rings;
   TrafficWork traffic;
 };
 

@@ -61,7 +61,7 @@ TEST(RingNetwork, CanaryDamageIsReportedPerRing) {
   net.initialize(words.data());
   words[net.ring_offset(1, 0) + 2] = 0;  // head canary of ring 1->0
   // One word past ring 2->1's last entry: its tail canary.
-  words[net.ring_offset(2, 1) + 8 + net.capacity() * 3] = 7;
+  words[net.ring_offset(2, 1) + pom::records::kRingWordEntries + net.capacity() * 3] = 7;
   std::vector<std::string> problems = net.check(words.data());
   ASSERT_EQ(problems.size(), 2u);
   EXPECT_NE(problems[0].find("ring 1->0"), std::string::npos) << problems[0];

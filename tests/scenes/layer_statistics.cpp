@@ -83,6 +83,18 @@ LayerRunSummary read_layer_statistics() {
       if (traffic.at("total_bytes").get<uint64_t>() != by_type)
         s.invariant_failures.push_back(where + "traffic total " + std::to_string(traffic.at("total_bytes").get<uint64_t>()) +
                                        " bytes, the types sum to " + std::to_string(by_type));
+      // Every network's high-water mark lies within its capacity, and a ring that carried
+      // quads held at least one.
+      for (const char* network : {"primitive", "texture", "fragment"}) {
+        const nlohmann::json& fill = pass.at("rings").at(network);
+        const uint64_t high_water = fill.at("high_water").get<uint64_t>(), capacity = fill.at("capacity").get<uint64_t>();
+        if (high_water > capacity || fill.at("mean_high_water").get<double>() > double(high_water))
+          s.invariant_failures.push_back(where + network + " rings: high-water mark " + std::to_string(high_water) +
+                                         " (mean " + std::to_string(fill.at("mean_high_water").get<double>()) +
+                                         ") beyond the capacity " + std::to_string(capacity));
+        if (raster_quads > 0 && high_water == 0)
+          s.invariant_failures.push_back(where + network + " rings carried quads but their high-water mark is 0");
+      }
       if (pass.at("rasterizers").size() != doc.at("pipelines").get<size_t>())
         s.invariant_failures.push_back(where + "unit count differs from the pipeline count");
     }

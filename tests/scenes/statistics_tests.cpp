@@ -4,7 +4,8 @@
 // child processes (the layer reads its settings once per process): one scene with the
 // default FIFOs and with every FIFO at one entry, for Pomegranate and for a
 // screen-partitioned architecture (tile split and chained copies), and compares the two
-// statistics documents with those fields removed.
+// statistics documents with those fields removed. It also checks the rings' high-water
+// marks in both runs.
 #include <unistd.h>
 
 #include <gtest/gtest.h>
@@ -76,6 +77,24 @@ TEST(Statistics, CountsIndependentOfFifoSizes) {
     ASSERT_FALSE(narrow.is_null());
     ASSERT_EQ(wide.at("architecture"), arch);
     ASSERT_GE(wide.at("summary").at("rendered_by_layer").get<int>(), 1);
+    // The rings' high-water marks: one-entry rings that carried the scene were full, the
+    // default ones have room to spare.
+    for (const nlohmann::json& pass : narrow.at("render_passes")) {
+      if (pass.at("rendered_by") != "layer") continue;
+      for (const char* network : {"primitive", "texture", "fragment"}) {
+        const nlohmann::json& fill = pass.at("rings").at(network);
+        EXPECT_EQ(fill.at("capacity").get<int>(), 1) << network;
+        EXPECT_EQ(fill.at("high_water").get<int>(), 1) << network;
+      }
+    }
+    for (const nlohmann::json& pass : wide.at("render_passes")) {
+      if (pass.at("rendered_by") != "layer") continue;
+      for (const char* network : {"primitive", "texture", "fragment"}) {
+        const nlohmann::json& fill = pass.at("rings").at(network);
+        EXPECT_GT(fill.at("capacity").get<int>(), 1) << network;
+        EXPECT_GE(fill.at("high_water").get<int>(), 1) << network;
+      }
+    }
     drop_fifo_dependent(wide);
     drop_fifo_dependent(narrow);
     EXPECT_EQ(wide.dump(1), narrow.dump(1));

@@ -2,6 +2,7 @@
 Tables 3 and 4 (load balance against the paper), Table 5 (traffic by type), and the
 reasons the report can see when our balance is worse than the paper's."""
 
+import math
 from html import escape
 
 import paper
@@ -47,7 +48,7 @@ def scene_counts(run):
     frags = sum(run.column("rasterizers", "fragments"))
     return {"triangles": g.get("input_primitives"), "fragments": frags, "quads": quads,
             "pieces": g.get("pieces", g.get("setup_primitives")), "vertices": g.get("vertices"),
-            "next_r": run.ordering.get("next_r")}
+            "next_r": run.ordering.get("next_r"), "draws": g.get("draws")}
 
 
 def table1(runs, scenes, sample_logs):
@@ -161,6 +162,13 @@ def balance_verdict(runs, scene, n=64):
         if c["pieces"] and c["triangles"] and c["pieces"] > 1.5 * c["triangles"]:
             reasons.append("large primitives are cut into 64x64-stamp pieces of very different sizes (%d pieces "
                            "from %d triangles), each a block of its own" % (c["pieces"], c["triangles"]))
+            draws = c.get("draws") or 0
+            if draws > 1 and c["pieces"] % draws == 0 and math.gcd(c["pieces"] // draws, n) > 1:
+                per_draw = c["pieces"] // draws
+                reasons.append("every draw is cut into the same %d pieces, and %d and n = %d have the common factor "
+                               "%d, so round robin hands a rasterizer the same few screen stamps draw after draw and "
+                               "their different coverage never averages out (a larger frame gives each rasterizer "
+                               "more, different stamps per draw)" % (per_draw, per_draw, n, math.gcd(per_draw, n)))
     if "fragment" in worse:
         reasons.append("the fragment processors own interleaved 2x2 quads of the screen; with %s quads per "
                        "fragment processor, the covered region's edges are a larger part of each one's share"
