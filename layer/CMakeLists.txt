@@ -32,6 +32,7 @@ add_library(pom_layer_core STATIC
   expansion/plan_attachments.cpp
   expansion/pipeline_support.cpp
   expansion/graphics_state.cpp
+  expansion/dynamic_state.cpp
   expansion/compute_stage.cpp
   expansion/vertex_shading.cpp
   expansion/pomegranate_device.cpp

@@ -21,10 +21,7 @@ typename std::vector<T>::reference grow_to(std::vector<T>& v, size_t index) {
 void bind_pipeline(const ObjectTracker& objects, const CmdBindPipeline& c, GraphicsState& s) {
   s.pipeline_handle = c.pipeline;
   s.pipeline = objects.graphics_pipelines.find(c.pipeline);
-  // Static state of the pipeline replaces the command buffer's: a later pipeline with
-  // that state dynamic sees it undefined until it is set again.
-  if (!s.pipeline || !s.pipeline->is_dynamic(VK_DYNAMIC_STATE_VIEWPORT)) s.viewport.reset();
-  if (!s.pipeline || !s.pipeline->is_dynamic(VK_DYNAMIC_STATE_SCISSOR)) s.scissor.reset();
+  forget_static_states(s.pipeline.get(), s.dynamic);
 }
 
 // How many of pDynamicOffsets a set layout consumes: one per dynamic descriptor.
@@ -95,52 +92,15 @@ void mark_pushed_descriptors(uint32_t set, GraphicsState& s) {
 }  // namespace
 
 StateCommandKind apply_state_command(const ObjectTracker& objects, const CommandHeader& cmd, GraphicsState& s) {
+  if (is_dynamic_state_command(cmd.type)) {
+    apply_dynamic_state_command(cmd, s.dynamic);
+    return StateCommandKind::graphics;
+  }
   switch (cmd.type) {
     case CmdType::CmdBindPipeline: {
       auto& c = static_cast<const CmdBindPipeline&>(cmd);
       if (c.pipelineBindPoint != VK_PIPELINE_BIND_POINT_GRAPHICS) return StateCommandKind::other_bind_point;
       bind_pipeline(objects, c, s);
-      return StateCommandKind::graphics;
-    }
-    case CmdType::CmdSetViewport: {
-      auto& c = static_cast<const CmdSetViewport&>(cmd);
-      if (c.firstViewport == 0 && c.viewportCount > 0) s.viewport = c.pViewports[0];
-      return StateCommandKind::graphics;
-    }
-    case CmdType::CmdSetScissor: {
-      auto& c = static_cast<const CmdSetScissor&>(cmd);
-      if (c.firstScissor == 0 && c.scissorCount > 0) s.scissor = c.pScissors[0];
-      return StateCommandKind::graphics;
-    }
-    case CmdType::CmdSetStencilReference:
-    case CmdType::CmdSetStencilCompareMask:
-    case CmdType::CmdSetStencilWriteMask: {
-      // The three commands have the same parameters (faceMask, value).
-      uint32_t face_mask = 0, value = 0;
-      bool* has = nullptr;
-      uint32_t* values = nullptr;
-      DynamicFragmentState& f = s.fragment;
-      if (cmd.type == CmdType::CmdSetStencilReference) {
-        auto& c = static_cast<const CmdSetStencilReference&>(cmd);
-        face_mask = c.faceMask, value = c.reference, has = f.has_reference, values = f.reference;
-      } else if (cmd.type == CmdType::CmdSetStencilCompareMask) {
-        auto& c = static_cast<const CmdSetStencilCompareMask&>(cmd);
-        face_mask = c.faceMask, value = c.compareMask, has = f.has_compare_mask, values = f.compare_mask;
-      } else {
-        auto& c = static_cast<const CmdSetStencilWriteMask&>(cmd);
-        face_mask = c.faceMask, value = c.writeMask, has = f.has_write_mask, values = f.write_mask;
-      }
-      for (int face = 0; face < 2; ++face) {
-        if (!(face_mask & (face == 0 ? VK_STENCIL_FACE_FRONT_BIT : VK_STENCIL_FACE_BACK_BIT))) continue;
-        has[face] = true;
-        values[face] = value;
-      }
-      return StateCommandKind::graphics;
-    }
-    case CmdType::CmdSetBlendConstants: {
-      auto& c = static_cast<const CmdSetBlendConstants&>(cmd);
-      s.fragment.has_blend_constants = true;
-      for (int k = 0; k < 4; ++k) s.fragment.blend_constants[k] = c.blendConstants[k];
       return StateCommandKind::graphics;
     }
     case CmdType::CmdBindVertexBuffers: {
@@ -151,8 +111,7 @@ StateCommandKind apply_state_command(const ObjectTracker& objects, const Command
     case CmdType::CmdBindVertexBuffers2: {
       auto& c = static_cast<const CmdBindVertexBuffers2&>(cmd);
       bind_vertex_buffers(c.firstBinding, c.bindingCount, c.pBuffers, c.pOffsets, c.pSizes, s);
-      // Strides are dynamic state (VERTEX_INPUT_BINDING_STRIDE), which no plannable pipeline has.
-      if (c.pStrides) s.unrepresentable = "vertex binding strides given to vkCmdBindVertexBuffers2";
+      set_vertex_strides(c.firstBinding, c.bindingCount, c.pStrides, s.dynamic);
       return StateCommandKind::graphics;
     }
     case CmdType::CmdBindIndexBuffer: {

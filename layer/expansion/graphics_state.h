@@ -1,7 +1,7 @@
 // The graphics-bind-point state that a command buffer's state commands build up, applied
 // as Vulkan defines it: bindings and dynamic state persist until replaced, binding a
-// pipeline whose viewport (scissor) is static makes the dynamic viewport (scissor)
-// undefined, and vkCmdExecuteCommands makes everything undefined. Used by the
+// pipeline makes the dynamic values of the states it has static undefined
+// (dynamic_state.h), and vkCmdExecuteCommands makes everything undefined. Used by the
 // render-pass planner, which snapshots it at every draw.
 #pragma once
 
@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "expansion/dynamic_state.h"
 #include "expansion/render_pass_plan.h"
 
 namespace pom {
@@ -30,9 +31,7 @@ struct GraphicsState {
   PushConstantState push_constants;
   std::vector<BoundVertexBuffer> vertex_buffers;  // index = binding
   BoundIndexBuffer index_buffer;
-  std::optional<VkViewport> viewport;  // dynamic viewport 0
-  std::optional<VkRect2D> scissor;     // dynamic scissor 0
-  DynamicFragmentState fragment;       // stencil masks and references, blend constants
+  DynamicState dynamic;
   // Set when a state command could not be represented (its draws must not be planned).
   std::string unrepresentable;
 };

@@ -1,6 +1,7 @@
-// pipeline_unsupported_reason (render_pass_plan.h): which tracked graphics pipelines the
-// first executor can render. Each check names the one thing the executor does not do
-// yet, so the log line tells what to implement next.
+// pipeline_unsupported_reason and draw_state_unsupported_reason (render_pass_plan.h):
+// which tracked graphics pipelines, and which of the states a draw resolves them to, the
+// executor can render. Each check names the one thing the executor does not do yet, so
+// the log line tells what to implement next.
 #include <string>
 
 #include "expansion/render_pass_plan.h"
@@ -24,31 +25,48 @@ std::string stages_reason(const GraphicsPipelineState& p) {
   return "";
 }
 
-std::string fixed_function_reason(const GraphicsPipelineState& p) {
-  for (VkDynamicState d : p.dynamic_states) {
-    // Viewport and scissor go to the geometry stage, the others into the fragment state.
-    if (d != VK_DYNAMIC_STATE_VIEWPORT && d != VK_DYNAMIC_STATE_SCISSOR && d != VK_DYNAMIC_STATE_STENCIL_REFERENCE &&
-        d != VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK && d != VK_DYNAMIC_STATE_STENCIL_WRITE_MASK &&
-        d != VK_DYNAMIC_STATE_BLEND_CONSTANTS)
-      return "dynamic state " + number(d);
+// The dynamic states resolve_draw_state (dynamic_state.h) resolves.
+bool dynamic_state_resolved(VkDynamicState d) {
+  switch (d) {
+    case VK_DYNAMIC_STATE_VIEWPORT:
+    case VK_DYNAMIC_STATE_SCISSOR:
+    case VK_DYNAMIC_STATE_LINE_WIDTH:
+    case VK_DYNAMIC_STATE_DEPTH_BIAS:
+    case VK_DYNAMIC_STATE_BLEND_CONSTANTS:
+    case VK_DYNAMIC_STATE_DEPTH_BOUNDS:
+    case VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK:
+    case VK_DYNAMIC_STATE_STENCIL_WRITE_MASK:
+    case VK_DYNAMIC_STATE_STENCIL_REFERENCE:
+    case VK_DYNAMIC_STATE_CULL_MODE:
+    case VK_DYNAMIC_STATE_FRONT_FACE:
+    case VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY:
+    case VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT:
+    case VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT:
+    case VK_DYNAMIC_STATE_VERTEX_INPUT_BINDING_STRIDE:
+    case VK_DYNAMIC_STATE_DEPTH_TEST_ENABLE:
+    case VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE:
+    case VK_DYNAMIC_STATE_DEPTH_COMPARE_OP:
+    case VK_DYNAMIC_STATE_DEPTH_BOUNDS_TEST_ENABLE:
+    case VK_DYNAMIC_STATE_STENCIL_TEST_ENABLE:
+    case VK_DYNAMIC_STATE_STENCIL_OP:
+    case VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE:
+    case VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE:
+    case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE:
+    case VK_DYNAMIC_STATE_VERTEX_INPUT_EXT: return true;
+    default: return false;
   }
+}
+
+// What the pipeline fixes that no dynamic state changes (the values that dynamic state may
+// replace are checked per draw, draw_state_unsupported_reason).
+std::string fixed_function_reason(const GraphicsPipelineState& p) {
+  for (VkDynamicState d : p.dynamic_states)
+    if (!dynamic_state_resolved(d)) return "dynamic state " + number(d);
   for (const VkVertexInputBindingDivisorDescriptionEXT& d : p.vertex_input.divisors)
     if (d.divisor != 1) return "a vertex attribute divisor";
-  switch (p.input_assembly.topology) {
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST:
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP:
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN:
-    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST:
-    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP:
-    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: break;
-    default: return "primitive topology " + number(p.input_assembly.topology) + " (adjacency, patches)";
-  }
-  const RasterizationState& r = p.rasterization;
-  if (r.rasterizer_discard) return "rasterizer discard";
-  if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
-  if (r.depth_clamp) return "depth clamp";
-  if (r.has_extensions) return "a rasterization state extension";
-  if (p.viewport.viewport_count != 1 || p.viewport.scissor_count != 1) return "more than one viewport or scissor";
+  if (p.rasterization.has_extensions) return "a rasterization state extension";
+  // With static rasterizer discard the remaining state is ignored (and was not copied).
+  if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return "";
   const MultisampleState& m = p.multisample;
   if (m.samples != VK_SAMPLE_COUNT_1_BIT) return "multisampling";
   if (m.sample_shading || m.alpha_to_coverage || m.alpha_to_one) return "sample shading or alpha to coverage/one";
@@ -75,8 +93,6 @@ std::string blend_reason(const ColorBlendState& b) {
 
 std::string depth_stencil_reason(const DepthStencilState& d) {
   if (!d.present) return "";
-  // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
-  if (d.info.depthBoundsTestEnable) return "the depth bounds test";
   if (d.info.flags != 0) return "depth/stencil state flags (rasterization order attachment access)";
   return "";
 }
@@ -103,9 +119,31 @@ std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
   if (!p.unsupported_reason.empty()) return p.unsupported_reason;
   std::string reason = stages_reason(p);
   if (reason.empty()) reason = fixed_function_reason(p);
-  if (reason.empty()) reason = blend_reason(p.color_blend);
-  if (reason.empty()) reason = depth_stencil_reason(p.depth_stencil);
+  const bool static_discard =
+      p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE);
+  if (reason.empty() && !static_discard) reason = blend_reason(p.color_blend);
+  if (reason.empty() && !static_discard) reason = depth_stencil_reason(p.depth_stencil);
   return reason;
+}
+
+std::string draw_state_unsupported_reason(const DrawState& s) {
+  switch (s.topology) {
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST:
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP:
+    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN:
+    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST:
+    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP:
+    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: break;
+    default: return "primitive topology " + number(s.topology) + " (adjacency, patches)";
+  }
+  const RasterizationState& r = s.rasterization;
+  if (r.rasterizer_discard) return "";  // nothing is rasterized: the rest does not matter
+  if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
+  if (r.depth_clamp) return "depth clamp";
+  if (s.viewport_count != 1 || s.scissor_count != 1) return "more than one viewport or scissor";
+  // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
+  if (s.depth_stencil_present && s.depth_stencil.depthBoundsTestEnable) return "the depth bounds test";
+  return "";
 }
 
 }  // namespace pom

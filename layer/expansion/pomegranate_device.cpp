@@ -42,6 +42,22 @@ shader::ShaderSource source_of(const ShaderStageState& stage, Specialization* sp
   return s;
 }
 
+// What of a vertex-input state the vertex wrapper is generated from (strides excluded).
+std::vector<uint32_t> vertex_input_signature(const shader::VertexInputState& input) {
+  std::vector<uint32_t> key;
+  for (const VkVertexInputBindingDescription& b : input.bindings) {
+    key.push_back(b.binding);
+    key.push_back(uint32_t(b.inputRate));
+  }
+  key.push_back(~0u);  // bindings end
+  for (const VkVertexInputAttributeDescription& a : input.attributes) {
+    key.push_back(a.location);
+    key.push_back(a.binding);
+    key.push_back(uint32_t(a.format));
+    key.push_back(a.offset);
+  }
+  return key;
+}
 
 }  // namespace
 
@@ -130,21 +146,23 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
   return VK_SUCCESS;
 }
 
-const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline) {
-  auto it = pipelines_.find(pipeline.get());
+const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline,
+                                                       const shader::VertexInputState& input) {
+  auto key = std::make_pair(pipeline.get(), vertex_input_signature(input));
+  auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return *it->second;
   auto t = std::make_unique<TranslatedPipeline>();
   t->pipeline = pipeline;
-  t->unsupported_reason = build(*pipeline, fragment_layer_set_layout_, t.get());
+  t->unsupported_reason = build(*pipeline, input, fragment_layer_set_layout_, t.get());
   if (!t->unsupported_reason.empty()) {
     t->vertex.reset();
     destroy_compute_stage(ctx_, &t->fragment);
   }
-  return *(pipelines_[pipeline.get()] = std::move(t));
+  return *(pipelines_[std::move(key)] = std::move(t));
 }
 
-std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, VkDescriptorSetLayout layer_set_layout,
-                                     TranslatedPipeline* out) {
+std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, const shader::VertexInputState& input,
+                                     VkDescriptorSetLayout layer_set_layout, TranslatedPipeline* out) {
   const ShaderStageState* vs = pipeline.stage(VK_SHADER_STAGE_VERTEX_BIT);
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
   if (!vs || !fs || !vs->spirv || !fs->spirv) return "the pipeline lacks a vertex or fragment shader";
@@ -171,8 +189,7 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, VkDe
 
   shader::VertexRequest vreq;
   vreq.source = source_of(*vs, &vs_spec);
-  vreq.input.bindings = pipeline.vertex_input.bindings;
-  vreq.input.attributes = pipeline.vertex_input.attributes;
+  vreq.input = input;
   vreq.layer_set = layer_set;
   shader::TranslationResult vertex = translator_.translate_vertex(vreq);
   if (!vertex.ok) return "vertex shader: " + vertex.message;

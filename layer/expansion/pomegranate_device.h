@@ -13,7 +13,8 @@
 #include <mutex>
 #include <string>
 #include <tuple>
-#include <unordered_map>
+#include <utility>
+#include <vector>
 
 #include "expansion/compute_stage.h"
 #include "expansion/vertex_shading.h"
@@ -59,14 +60,18 @@ class PomegranateDevice {
   VkResult machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,
                        machine::FragmentMachine** out);
 
-  // The pipeline's compute stages (failures are cached too). The fragment stage's layer
-  // set layout is defined exactly as every fragment machine's, so the machines' sets can
-  // be bound with it (Vulkan: identically defined set layouts are compatible).
-  const TranslatedPipeline& translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline);
+  // The pipeline's compute stages for a draw's vertex input (the pipeline's own, or
+  // vkCmdSetVertexInputEXT's), cached per pipeline and input signature: the vertex
+  // wrapper depends on bindings, input rates, formats and offsets, not on strides (a
+  // runtime value). Failures are cached too. The fragment stage's layer set layout is
+  // defined exactly as every fragment machine's, so the machines' sets can be bound with
+  // it (Vulkan: identically defined set layouts are compatible).
+  const TranslatedPipeline& translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline,
+                                      const shader::VertexInputState& input);
 
  private:
-  std::string build(const GraphicsPipelineState& pipeline, VkDescriptorSetLayout layer_set_layout,
-                    TranslatedPipeline* out);
+  std::string build(const GraphicsPipelineState& pipeline, const shader::VertexInputState& input,
+                    VkDescriptorSetLayout layer_set_layout, TranslatedPipeline* out);
 
   DeviceState* device_ = nullptr;
   std::mutex mutex_;
@@ -76,7 +81,9 @@ class PomegranateDevice {
   VkDescriptorSetLayout fragment_layer_set_layout_ = VK_NULL_HANDLE;
   shader::ShaderTranslator translator_;
   stats::RenderStatistics statistics_;
-  std::unordered_map<const GraphicsPipelineState*, std::unique_ptr<TranslatedPipeline>> pipelines_;
+  // Key: the pipeline and its vertex-input signature (vertex_input_signature()).
+  std::map<std::pair<const GraphicsPipelineState*, std::vector<uint32_t>>, std::unique_ptr<TranslatedPipeline>>
+      pipelines_;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::unique_ptr<machine::FragmentMachine>> machines_;
 };
 

@@ -56,12 +56,14 @@ geometry::IndexType index_type_of(VkIndexType type) {
 }
 
 geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
-  const GraphicsPipelineState& p = *draw.pipeline;
+  const DrawState& d = draw.state;
+  const RasterizationState& r = d.rasterization;
   geometry::RasterState s;
-  s.cull_mode = cull_mode_of(p.rasterization.cull_mode);
-  s.front_face = p.rasterization.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
-                                                                       : geometry::FrontFace::counter_clockwise;
-  s.depth_clip_enable = !p.rasterization.depth_clamp;
+  s.rasterizer_discard = r.rasterizer_discard;
+  s.cull_mode = cull_mode_of(r.cull_mode);
+  s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
+                                                         : geometry::FrontFace::counter_clockwise;
+  s.depth_clip_enable = !r.depth_clamp;
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;
@@ -70,19 +72,18 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
                      : f == VK_FORMAT_S8_UINT           ? geometry::DepthFormat::none
                                                         : geometry::DepthFormat::float32;
   }
-  // Depth bias (static; lavapipe scales the constant by the format's minimum resolvable
+  // Depth bias (lavapipe scales the constant by the format's minimum resolvable
   // difference, geometry/draw_region.cpp).
-  s.depth_bias_enable = p.rasterization.depth_bias;
-  s.depth_bias_constant = p.rasterization.depth_bias_constant;
-  s.depth_bias_slope = p.rasterization.depth_bias_slope;
-  s.depth_bias_clamp = p.rasterization.depth_bias_clamp;
-  s.line_width = p.rasterization.line_width;
-  s.viewport = {draw.viewport.x,     draw.viewport.y,        draw.viewport.width,
-                draw.viewport.height, draw.viewport.minDepth, draw.viewport.maxDepth};
-  s.scissor_x = draw.scissor.offset.x;
-  s.scissor_y = draw.scissor.offset.y;
-  s.scissor_width = draw.scissor.extent.width;
-  s.scissor_height = draw.scissor.extent.height;
+  s.depth_bias_enable = r.depth_bias;
+  s.depth_bias_constant = r.depth_bias_constant;
+  s.depth_bias_slope = r.depth_bias_slope;
+  s.depth_bias_clamp = r.depth_bias_clamp;
+  s.line_width = r.line_width;
+  s.viewport = {d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height, d.viewport.minDepth, d.viewport.maxDepth};
+  s.scissor_x = d.scissor.offset.x;
+  s.scissor_y = d.scissor.offset.y;
+  s.scissor_width = d.scissor.extent.width;
+  s.scissor_height = d.scissor.extent.height;
   // lavapipe renders into the render area's far corner (its framebuffer state).
   s.framebuffer_width = std::min<uint32_t>(plan.framebuffer_width,
                                            uint32_t(plan.render_area.offset.x) + plan.render_area.extent.width);
@@ -105,9 +106,10 @@ machine::StencilFace stencil_face_of(const VkStencilOpState& s) {
 
 machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
   const GraphicsPipelineState& p = *draw.pipeline;
+  const DrawState& d = draw.state;
   machine::FragmentState f;
-  const VkPipelineDepthStencilStateCreateInfo& ds = p.depth_stencil.info;
-  if (plan.depth_attachment && p.depth_stencil.present) {
+  const VkPipelineDepthStencilStateCreateInfo& ds = d.depth_stencil;
+  if (plan.depth_attachment && d.depth_stencil_present) {
     f.depth_test = ds.depthTestEnable;
     f.depth_write = ds.depthWriteEnable;
     f.depth_compare = ds.depthCompareOp;
@@ -115,8 +117,8 @@ machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const Plann
     f.front = stencil_face_of(ds.front);
     f.back = stencil_face_of(ds.back);
   }
-  f.min_depth = draw.viewport.minDepth;
-  f.max_depth = draw.viewport.maxDepth;
+  f.min_depth = d.viewport.minDepth;
+  f.max_depth = d.viewport.maxDepth;
   const ColorBlendState& cb = p.color_blend;
   for (size_t c = 0; c < cb.attachments.size() && c < f.attachments.size(); ++c) {
     const VkPipelineColorBlendAttachmentState& a = cb.attachments[c];
@@ -132,17 +134,7 @@ machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const Plann
   }
   f.logic_op_enable = cb.logic_op_enable;
   f.logic_op = cb.logic_op;
-  for (int k = 0; k < 4; ++k) f.blend_constants[k] = cb.blend_constants[k];
-  // Dynamic state replaces the pipeline's values (the planner checked each is set).
-  const DynamicFragmentState& d = draw.dynamic_fragment;
-  machine::StencilFace* faces[2] = {&f.front, &f.back};
-  for (int face = 0; face < 2; ++face) {
-    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_REFERENCE)) faces[face]->reference = d.reference[face];
-    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK)) faces[face]->compare_mask = d.compare_mask[face];
-    if (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_WRITE_MASK)) faces[face]->write_mask = d.write_mask[face];
-  }
-  if (p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS))
-    for (int k = 0; k < 4; ++k) f.blend_constants[k] = d.blend_constants[k];
+  for (int k = 0; k < 4; ++k) f.blend_constants[k] = d.blend_constants[k];
   return f;
 }
 
@@ -166,7 +158,9 @@ AppResources app_resources_of(const PlannedDraw& draw) {
 VertexDraw vertex_draw_of(const PlannedDraw& draw, const DrawParameters& params, const AppResources& app) {
   VertexDraw v;
   v.app = app;
-  for (const BoundVertexBuffer& b : draw.vertex_buffers) v.vertex_buffers.push_back({b.buffer, b.offset});
+  for (const BoundVertexBuffer& b : draw.vertex_buffers) v.vertex_buffers.push_back({b.buffer, b.offset, 0});
+  for (const VkVertexInputBindingDescription& b : draw.state.vertex_bindings)
+    if (b.binding < v.vertex_buffers.size()) v.vertex_buffers[b.binding].stride = b.stride;
   v.indexed = params.indexed;
   v.index_buffer = draw.index_buffer.buffer;
   v.index_offset = draw.index_buffer.offset;
@@ -176,7 +170,7 @@ VertexDraw vertex_draw_of(const PlannedDraw& draw, const DrawParameters& params,
   v.first = params.first;
   v.vertex_offset = params.vertex_offset;
   v.first_instance = params.first_instance;
-  v.primitive_restart = draw.pipeline->input_assembly.primitive_restart;
+  v.primitive_restart = draw.state.primitive_restart;
   return v;
 }
 
@@ -408,9 +402,14 @@ VkResult run_clear(DeviceState& device, PomegranateDevice& pd, const RenderPassP
   return r;
 }
 
+// The draw's pipeline translated for its vertex input.
+const TranslatedPipeline& translated(PomegranateDevice& pd, const PlannedDraw& d) {
+  return pd.translate(d.pipeline, shader::VertexInputState{d.state.vertex_bindings, d.state.vertex_attributes});
+}
+
 uint32_t max_primitive_words(PomegranateDevice& pd, const RenderPassPlan& plan) {
   uint32_t words = records::pom_prim_packet_words(records::kPrimKindTriangle, 0);
-  for (const PlannedDraw& d : plan.draws) words = std::max(words, pd.translate(d.pipeline).max_primitive_words);
+  for (const PlannedDraw& d : plan.draws) words = std::max(words, translated(pd, d).max_primitive_words);
   return words;
 }
 
@@ -473,7 +472,7 @@ void add_traffic(const distribution::Distributor& d, const machine::FragmentRunS
 
 std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& plan) {
   for (const PlannedDraw& d : plan.draws) {
-    const TranslatedPipeline& t = pd.translate(d.pipeline);
+    const TranslatedPipeline& t = translated(pd, d);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
     if (!d.push_descriptors.empty() && !pd.context().vk.CmdPushDescriptorSetKHR)
       return "push descriptors without vkCmdPushDescriptorSetKHR";
@@ -593,7 +592,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       r = resolve_draw_calls(pd, d.params, &calls);
       if (r != VK_SUCCESS) return r;
       for (uint32_t call = 0; call < calls.size(); ++call) {
-        const TranslatedPipeline& t = pd.translate(d.pipeline);
+        const TranslatedPipeline& t = translated(pd, d);
         AppResources app = app_resources_of(d);
         const machine::FragmentState fragment_state = fragment_state_of(plan, d);
         std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
@@ -620,7 +619,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
           input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
           input.vertex_count = vdraw.count;
           input.layout = t.vertex_layout;
-          input.topology = topology_of(d.pipeline->input_assembly.topology);
+          input.topology = topology_of(d.state.topology);
           if (vdraw.indexed) {
             input.index_type = index_type_of(vdraw.index_type);
             input.indices = t.vertex->indices();

@@ -29,14 +29,9 @@ bool ends(const RenderPassPlan& plan, CmdType t) {
 
 // The state commands the executor handles inside a pass (render_pass_plan.h).
 bool allowed_in_pass(CmdType t) {
+  if (is_dynamic_state_command(t)) return true;
   switch (t) {
     case CmdType::CmdBindPipeline:
-    case CmdType::CmdSetViewport:
-    case CmdType::CmdSetScissor:
-    case CmdType::CmdSetStencilReference:
-    case CmdType::CmdSetStencilCompareMask:
-    case CmdType::CmdSetStencilWriteMask:
-    case CmdType::CmdSetBlendConstants:
     case CmdType::CmdBindVertexBuffers:
     case CmdType::CmdBindVertexBuffers2:
     case CmdType::CmdPushDescriptorSetKHR:
@@ -82,29 +77,10 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
   if (!reason.empty()) return reason;
   if (s.template_push_descriptors) return "push descriptors with an update template";
 
-  if (p.is_dynamic(VK_DYNAMIC_STATE_VIEWPORT)) {
-    if (!s.viewport) return "a draw with a dynamic viewport that is not set";
-    draw.viewport = *s.viewport;
-  } else {
-    draw.viewport = p.viewport.viewports.at(0);
-  }
-  if (p.is_dynamic(VK_DYNAMIC_STATE_SCISSOR)) {
-    if (!s.scissor) return "a draw with a dynamic scissor that is not set";
-    draw.scissor = *s.scissor;
-  } else {
-    draw.scissor = p.viewport.scissors.at(0);
-  }
-  const DynamicFragmentState& f = s.fragment;
-  for (int face = 0; face < 2; ++face) {
-    if ((p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_REFERENCE) && !f.has_reference[face]) ||
-        (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK) && !f.has_compare_mask[face]) ||
-        (p.is_dynamic(VK_DYNAMIC_STATE_STENCIL_WRITE_MASK) && !f.has_write_mask[face]))
-      return "a draw with a dynamic stencil value that is not set";
-  }
-  if (p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS) && !f.has_blend_constants)
-    return "a draw with dynamic blend constants that are not set";
-  draw.dynamic_fragment = f;
-  for (const VkVertexInputBindingDescription& b : p.vertex_input.bindings) {
+  reason = resolve_draw_state(p, s.dynamic, &draw.state);
+  if (reason.empty()) reason = draw_state_unsupported_reason(draw.state);
+  if (!reason.empty()) return reason;
+  for (const VkVertexInputBindingDescription& b : draw.state.vertex_bindings) {
     if (b.binding >= s.vertex_buffers.size() || s.vertex_buffers[b.binding].buffer == VK_NULL_HANDLE)
       return "a draw with vertex binding " + std::to_string(b.binding) + " not bound";
   }

@@ -18,17 +18,22 @@
 //   sample, no resolve / input / preserve attachments, no multiview, one layer, a
 //   framebuffer of at most 4096 x 4096, inline or secondary contents (the secondaries'
 //   commands are planned as if inline, each secondary starting with undefined state);
-// - inside the pass: vkCmdBindPipeline (graphics), vkCmdSetViewport, vkCmdSetScissor,
-//   vkCmdBindVertexBuffers(2) (no strides), vkCmdBindIndexBuffer, vkCmdBindDescriptorSets,
-//   vkCmdPushDescriptorSetKHR (not with a template), vkCmdPushConstants, vkCmdDraw,
-//   vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect (read when the pass executes),
-//   vkCmdExecuteCommands; primitive restart;
-// - pipelines with vertex + fragment stages only, triangle list / strip / fan, polygon
-//   mode FILL, no depth bias, depth clamp or rasterizer discard, one viewport and one
-//   scissor, any core blend factor (not the dual-source ones) and op per attachment,
-//   any colour write mask, logic ops, depth test with any compare op and write on or off,
-//   the stencil test with any ops, no depth bounds test; dynamic states VIEWPORT and
-//   SCISSOR only.
+// - inside the pass: vkCmdBindPipeline (graphics), every dynamic-state command of
+//   dynamic_state.h (viewport / scissor, also with count; cull mode, front face,
+//   topology, primitive restart, rasterizer discard, depth bias and its enable, line
+//   width, depth test / write / compare / bounds-test enable, stencil test / ops /
+//   masks / reference, blend constants, vkCmdSetVertexInputEXT),
+//   vkCmdBindVertexBuffers(2) (with strides), vkCmdBindIndexBuffer,
+//   vkCmdBindDescriptorSets, vkCmdPushDescriptorSetKHR (not with a template),
+//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect (read when
+//   the pass executes), vkCmdExecuteCommands, vkCmdClearAttachments;
+// - pipelines with vertex + fragment stages only; per draw, after dynamic state
+//   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
+//   restart, polygon mode FILL, no depth clamp, one viewport and one scissor, depth bias,
+//   rasterizer discard, depth test with any compare op and write on or off, the stencil
+//   test with any ops, no depth bounds test; any core blend factor (not the dual-source
+//   ones) and op per attachment, any colour write mask, logic ops; dynamic states: those
+//   of the commands above.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -126,13 +131,26 @@ struct DrawParameters {
   uint32_t first_instance = 0;
 };
 
-// Fragment state an application may set dynamically; each value is set (has_*) only once
-// a command set it. Front and back faces: index 0 and 1.
-struct DynamicFragmentState {
-  bool has_reference[2] = {false, false}, has_compare_mask[2] = {false, false}, has_write_mask[2] = {false, false};
-  uint32_t reference[2] = {0, 0}, compare_mask[2] = {0, 0}, write_mask[2] = {0, 0};
-  bool has_blend_constants = false;
+// The fixed-function state one draw executes with: the bound pipeline's static state,
+// with every state the pipeline makes dynamic replaced by the command buffer's value
+// (dynamic_state.h). The executor reads these, never the pipeline's own copies.
+struct DrawState {
+  VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+  bool primitive_restart = false;
+  // Cull mode, front face, rasterizer discard, depth bias (enable and factors), line width;
+  // polygon mode and depth clamp as the pipeline has them.
+  RasterizationState rasterization;
+  // Depth test/write/compare, depth bounds test, stencil test, ops, masks and references.
+  bool depth_stencil_present = false;
+  VkPipelineDepthStencilStateCreateInfo depth_stencil{};
   float blend_constants[4] = {0, 0, 0, 0};
+  uint32_t viewport_count = 0, scissor_count = 0;
+  // Viewport and scissor 0: the ones every primitive uses (no ViewportIndex output).
+  VkViewport viewport{};
+  VkRect2D scissor{};
+  // The vertex input: the pipeline's or vkCmdSetVertexInputEXT's, with dynamic strides in.
+  std::vector<VkVertexInputBindingDescription> vertex_bindings;
+  std::vector<VkVertexInputAttributeDescription> vertex_attributes;
 };
 
 // The full state one draw executes with.
@@ -149,9 +167,7 @@ struct PlannedDraw {
   PushConstantState push_constants;
   std::vector<BoundVertexBuffer> vertex_buffers;      // index = binding number
   BoundIndexBuffer index_buffer;
-  VkViewport viewport{};  // viewport 0: the pipeline's static one, or the last vkCmdSetViewport
-  VkRect2D scissor{};     // scissor 0, likewise
-  DynamicFragmentState dynamic_fragment;  // what the pipeline takes from dynamic state
+  DrawState state;
   DrawParameters params;
 };
 
@@ -205,6 +221,9 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
 // Whether the plan can render a pipeline; empty when it can, else the reason. Cheap, so
 // the executor may also call it once per pipeline to log.
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
+// Whether the executor can render a draw's resolved state (topology, polygon mode, depth
+// clamp, viewport count, depth bounds); empty when it can, else the reason.
+std::string draw_state_unsupported_reason(const DrawState& state);
 // What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
 std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);
 

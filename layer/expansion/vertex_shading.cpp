@@ -67,8 +67,10 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
   VkResult r = gpu::ensure_host_buffer(ctx, 4ull * invocations * layout_.stride(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &output_);
   if (r != VK_SUCCESS) return r;
   const uint32_t isize = index_size(draw.index_type);
+  const uint64_t index_bytes = uint64_t(isize) * draw.count;
   if (draw.indexed) {
-    r = gpu::ensure_host_buffer(ctx, uint64_t(isize) * draw.count,
+    // Whole words: the wrapper reads indices as uints.
+    r = gpu::ensure_host_buffer(ctx, (index_bytes + 3) & ~uint64_t(3),
                                 VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &indices_);
     if (r != VK_SUCCESS) return r;
   }
@@ -81,11 +83,13 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
   params.first_instance = draw.first_instance;
   params.draw_index = draw.draw_index;
   params.index_size = draw.indexed ? isize : 0;
-  params.index_byte_offset = draw.indexed ? static_cast<uint32_t>(draw.index_offset + uint64_t(draw.first) * isize) : 0;
+  params.index_byte_offset = 0;  // the wrapper reads the draw's index range copied to indices_
   params.primitive_restart = draw.primitive_restart ? 1 : 0;
   params.output_word_offset = 0;
-  for (uint32_t b = 0; b < binding_slots_ && b < draw.vertex_buffers.size(); ++b)
+  for (uint32_t b = 0; b < binding_slots_ && b < draw.vertex_buffers.size(); ++b) {
     params.binding_byte_offset[b] = static_cast<uint32_t>(draw.vertex_buffers[b].offset);
+    params.binding_stride[b] = draw.vertex_buffers[b].stride;
+  }
   std::memcpy(params_.mapped, &params, sizeof(params));
 
   r = ctx.vk.ResetDescriptorPool(ctx.device, pool_, 0);
@@ -101,7 +105,7 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
   // Unused slots (non-indexed draws, binding numbers the pipeline skips) get the params
   // buffer: every binding needs a valid descriptor.
   std::vector<VkBuffer> buffers(binding_count, params_.buffer);
-  if (draw.indexed) buffers[1] = draw.index_buffer;
+  if (draw.indexed) buffers[1] = indices_.buffer;
   buffers[2] = output_.buffer;
   for (uint32_t b = 0; b < binding_slots_; ++b)
     if (b < draw.vertex_buffers.size() && draw.vertex_buffers[b].buffer)
@@ -111,14 +115,18 @@ VkResult VertexStage::shade(gpu::CommandRunner& runner, const VertexDraw& draw) 
   r = runner.begin();
   if (r != VK_SUCCESS) return r;
   VkCommandBuffer cmd = runner.cmd();
+  if (draw.indexed) {
+    // The draw's index range into the layer's buffer, for the wrapper and the geometry
+    // stage: reading the application's buffer as words would run past its end when its
+    // size is not a multiple of 4 (the last index would read as 0).
+    VkBufferCopy copy{draw.index_offset + uint64_t(draw.first) * isize, 0, index_bytes};
+    ctx.vk.CmdCopyBuffer(cmd, draw.index_buffer, indices_.buffer, 1, &copy);
+    gpu::record_compute_barrier(ctx, cmd);
+  }
   record_bind_stage(ctx, cmd, stage_, draw.app, set);
   const uint32_t groups = static_cast<uint32_t>((invocations + shader::kVertexWrapperLocalSize - 1) /
                                                 shader::kVertexWrapperLocalSize);
   ctx.vk.CmdDispatch(cmd, groups, 1, 1);
-  if (draw.indexed) {
-    VkBufferCopy copy{params.index_byte_offset, 0, uint64_t(isize) * draw.count};
-    ctx.vk.CmdCopyBuffer(cmd, draw.index_buffer, indices_.buffer, 1, &copy);
-  }
   gpu::record_host_barrier(ctx, cmd);
   return runner.submit_and_wait();
 }

@@ -22,6 +22,7 @@ namespace pom::expansion {
 struct VertexBufferBinding {
   VkBuffer buffer = VK_NULL_HANDLE;
   VkDeviceSize offset = 0;
+  uint32_t stride = 0;  // the draw's stride (the pipeline's, or dynamic state)
 };
 
 struct VertexDraw {

@@ -90,7 +90,7 @@ bool generate_vertex_wrapper(const ShaderInterface& iface, const VertexInputStat
        "  uint first_instance; uint draw_index; uint index_size; uint index_byte_offset;\n"
        "  uint primitive_restart; uint output_word_offset; uint reserved0; uint reserved1;\n"
        "  uint binding_byte_offset["
-    << kMaxVertexBindings << "];\n} pom_draw;\n";
+    << kMaxVertexBindings << "];\n  uint binding_stride[" << kMaxVertexBindings << "];\n} pom_draw;\n";
   g << "layout(set = " << layer_set << ", binding = 1, std430) readonly buffer PomIndices { uint words[]; } pom_indices;\n";
   g << "layout(set = " << layer_set << ", binding = 2, std430) writeonly buffer PomOut { uint words[]; } pom_out;\n";
   for (const VkVertexInputBindingDescription& b : input.bindings) {
@@ -174,8 +174,8 @@ bool generate_vertex_wrapper(const ShaderInterface& iface, const VertexInputStat
       std::string n = std::to_string(binding->binding);
       std::string element = binding->inputRate == VK_VERTEX_INPUT_RATE_INSTANCE ? "uint(instance_index)"
                                                                                  : "uint(vertex_index)";
-      std::string address = "(pom_draw.binding_byte_offset[" + n + "] + " + element + " * " +
-                            std::to_string(binding->stride) + "u + " + std::to_string(attr->offset) + "u)";
+      std::string address = "(pom_draw.binding_byte_offset[" + n + "] + " + element + " * pom_draw.binding_stride[" +
+                            n + "] + " + std::to_string(attr->offset) + "u)";
       std::string fetch = vertex_fetch_expression(attr->format, "pom_load" + n, address);
       g << "  { " << vec_type(info.kind) << " a = " << fetch << ";\n    " << target << " = "
         << reinterpret("a", info.kind, leaf.kind) << "." << swizzle << "; }\n";

@@ -9,7 +9,9 @@
 //   binding 2   output buffer as uint words: vertex i = invocation i, at
 //               output_word_offset + i * stride; i = local_vertex + local_instance * vertex_count
 //   binding 3+b vertex buffer bound at vertex-input binding b, as uint words (whole buffer;
-//               the bind offset goes into binding_byte_offset[b])
+//               the bind offset goes into binding_byte_offset[b], the stride into
+//               binding_stride[b]: a runtime value, so one wrapper serves every stride,
+//               static or dynamic)
 // Dispatch ceil(vertex_count * instance_count / 64) workgroups of 64 invocations in x.
 #pragma once
 
@@ -41,8 +43,9 @@ struct VertexDrawParams {
   uint32_t output_word_offset = 0;
   uint32_t reserved[2] = {};
   uint32_t binding_byte_offset[kMaxVertexBindings] = {};
+  uint32_t binding_stride[kMaxVertexBindings] = {};
 };
-static_assert(sizeof(VertexDrawParams) == 48 + 4 * kMaxVertexBindings, "std430 mirror");
+static_assert(sizeof(VertexDrawParams) == 48 + 8 * kMaxVertexBindings, "std430 mirror");
 
 struct VertexInputState {
   std::vector<VkVertexInputBindingDescription> bindings;

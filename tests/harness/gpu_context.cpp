@@ -6,6 +6,8 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
+#include <string>
 #include <sstream>
 
 namespace pom::harness {
@@ -137,27 +139,51 @@ void GpuContext::pick_physical_device() {
 }
 
 void GpuContext::create_device() {
-  POM_CHECK(has_device_extension(physical_device_, VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME),
-            "VK_KHR_push_descriptor is not offered by the device");
+  const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME, VK_EXT_VERTEX_INPUT_DYNAMIC_STATE_EXTENSION_NAME,
+                              VK_EXT_MULTI_DRAW_EXTENSION_NAME};
+  for (const char* extension : extensions)
+    POM_CHECK(has_device_extension(physical_device_, extension), std::string(extension) + " is not offered by the device");
 
   // Enable only what is supported (validation rejects anything else), and require the
   // Vulkan 1.3 features the scenes use.
+  VkPhysicalDeviceMultiDrawFeaturesEXT supported_multi_draw{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MULTI_DRAW_FEATURES_EXT};
+  VkPhysicalDeviceVertexInputDynamicStateFeaturesEXT supported_vertex_input{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_INPUT_DYNAMIC_STATE_FEATURES_EXT};
+  supported_vertex_input.pNext = &supported_multi_draw;
+  VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  supported12.pNext = &supported_vertex_input;
   VkPhysicalDeviceVulkan13Features supported13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
+  supported13.pNext = &supported12;
   VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   supported.pNext = &supported13;
   vkGetPhysicalDeviceFeatures2(physical_device_, &supported);
   POM_CHECK(supported13.dynamicRendering && supported13.synchronization2,
             "dynamicRendering and synchronization2 are required");
+  POM_CHECK(supported_vertex_input.vertexInputDynamicState && supported_multi_draw.multiDraw &&
+                supported12.drawIndirectCount,
+            "vertexInputDynamicState, multiDraw and drawIndirectCount are required");
 
+  VkPhysicalDeviceMultiDrawFeaturesEXT enabled_multi_draw{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MULTI_DRAW_FEATURES_EXT};
+  enabled_multi_draw.multiDraw = VK_TRUE;
+  VkPhysicalDeviceVertexInputDynamicStateFeaturesEXT enabled_vertex_input{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_INPUT_DYNAMIC_STATE_FEATURES_EXT};
+  enabled_vertex_input.vertexInputDynamicState = VK_TRUE;
+  enabled_vertex_input.pNext = &enabled_multi_draw;
+  VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  enabled12.drawIndirectCount = VK_TRUE;
+  enabled12.pNext = &enabled_vertex_input;
   VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   enabled13.dynamicRendering = VK_TRUE;
   enabled13.synchronization2 = VK_TRUE;
+  enabled13.pNext = &enabled12;
   VkPhysicalDeviceFeatures2 enabled{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   enabled.pNext = &enabled13;
   enabled.features.independentBlend = supported.features.independentBlend;
   enabled.features.multiDrawIndirect = supported.features.multiDrawIndirect;
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
+  enabled.features.depthClamp = supported.features.depthClamp;
+  enabled.features.multiViewport = supported.features.multiViewport;
   // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.
   enabled.features.shaderFloat64 = supported.features.shaderFloat64;
   enabled.features.shaderInt64 = supported.features.shaderInt64;
@@ -168,12 +194,11 @@ void GpuContext::create_device() {
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
-  const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME};
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.pNext = &enabled;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
-  info.enabledExtensionCount = 1;
+  info.enabledExtensionCount = static_cast<uint32_t>(std::size(extensions));
   info.ppEnabledExtensionNames = extensions;
   POM_CHECK_VK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
@@ -181,6 +206,13 @@ void GpuContext::create_device() {
   cmd_push_descriptor_set = reinterpret_cast<PFN_vkCmdPushDescriptorSetKHR>(
       vkGetDeviceProcAddr(device_, "vkCmdPushDescriptorSetKHR"));
   POM_CHECK(cmd_push_descriptor_set != nullptr, "vkCmdPushDescriptorSetKHR not found");
+  cmd_set_vertex_input =
+      reinterpret_cast<PFN_vkCmdSetVertexInputEXT>(vkGetDeviceProcAddr(device_, "vkCmdSetVertexInputEXT"));
+  cmd_draw_multi = reinterpret_cast<PFN_vkCmdDrawMultiEXT>(vkGetDeviceProcAddr(device_, "vkCmdDrawMultiEXT"));
+  cmd_draw_multi_indexed =
+      reinterpret_cast<PFN_vkCmdDrawMultiIndexedEXT>(vkGetDeviceProcAddr(device_, "vkCmdDrawMultiIndexedEXT"));
+  POM_CHECK(cmd_set_vertex_input && cmd_draw_multi && cmd_draw_multi_indexed,
+            "vkCmdSetVertexInputEXT or vkCmdDrawMulti(Indexed)EXT not found");
 
   VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   pool_info.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;

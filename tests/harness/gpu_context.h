@@ -55,6 +55,10 @@ class GpuContext {
 
   // VK_KHR_push_descriptor's command (the device is created with the extension enabled).
   PFN_vkCmdPushDescriptorSetKHR cmd_push_descriptor_set = nullptr;
+  // VK_EXT_vertex_input_dynamic_state's and VK_EXT_multi_draw's (likewise enabled).
+  PFN_vkCmdSetVertexInputEXT cmd_set_vertex_input = nullptr;
+  PFN_vkCmdDrawMultiEXT cmd_draw_multi = nullptr;
+  PFN_vkCmdDrawMultiIndexedEXT cmd_draw_multi_indexed = nullptr;
 
   // Memory type index with all of `required` properties among `type_bits`; throws if none.
   uint32_t find_memory_type(uint32_t type_bits, VkMemoryPropertyFlags required) const;

@@ -91,7 +91,11 @@ namespace pomtest {
   X(CmdBeginRendering)              \
   X(CmdEndRendering)                \
   X(CmdExecuteCommands)             \
-  X(CmdSetLineWidth)                \
+  X(CmdSetDeviceMask)               \
+  X(CmdSetCullMode)                 \
+  X(CmdSetPrimitiveTopology)        \
+  X(CmdSetDepthBoundsTestEnable)    \
+  X(CmdBindVertexBuffers2)          \
   X(CmdClearAttachments)
 
 struct VulkanFunctions {

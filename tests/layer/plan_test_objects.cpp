@@ -235,10 +235,12 @@ VkPipeline TestObjects::pipeline(const PipelineDesc& d) {
   VkPipelineColorBlendStateCreateInfo blend{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
   blend.attachmentCount = uint32_t(blends.size());
   blend.pAttachments = blends.data();
-  VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  std::vector<VkDynamicState> dynamic_states;
+  if (d.dynamic_viewport_scissor) dynamic_states = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+  dynamic_states.insert(dynamic_states.end(), d.more_dynamic_states.begin(), d.more_dynamic_states.end());
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = d.dynamic_viewport_scissor ? 2 : 0;
-  dynamic.pDynamicStates = dynamic_states;
+  dynamic.dynamicStateCount = uint32_t(dynamic_states.size());
+  dynamic.pDynamicStates = dynamic_states.data();
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
   rendering.colorAttachmentCount = uint32_t(d.colors.size());
   rendering.pColorAttachmentFormats = d.colors.data();

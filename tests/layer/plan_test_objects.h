@@ -31,6 +31,7 @@ struct PipelineDesc {
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool dynamic_viewport_scissor = true;
+  std::vector<VkDynamicState> more_dynamic_states;  // after VIEWPORT and SCISSOR
   VkViewport static_viewport{0, 0, 64, 48, 0, 1};
   VkRect2D static_scissor{{0, 0}, {64, 48}};
   bool alpha_blend = false;

@@ -231,9 +231,9 @@ TEST_F(RenderPassPlan, SupportedPassSnapshotsTheStateOfEachDraw) {
   EXPECT_EQ(d0.vertex_buffers[0].buffer, b.vertices0);
   EXPECT_EQ(d0.vertex_buffers[0].offset, 16u);
   EXPECT_EQ(d0.index_buffer.buffer, VkBuffer(VK_NULL_HANDLE));
-  EXPECT_EQ(d0.viewport.width, 64.0f);
-  EXPECT_EQ(d0.scissor.offset.x, 5);
-  EXPECT_EQ(d0.scissor.extent.width, 40u);
+  EXPECT_EQ(d0.state.viewport.width, 64.0f);
+  EXPECT_EQ(d0.state.scissor.offset.x, 5);
+  EXPECT_EQ(d0.state.scissor.extent.width, 40u);
   EXPECT_FALSE(d0.params.indexed);
   EXPECT_EQ(d0.params.count, 3u);
   EXPECT_EQ(d0.params.instance_count, 1u);
@@ -256,10 +256,10 @@ TEST_F(RenderPassPlan, SupportedPassSnapshotsTheStateOfEachDraw) {
   EXPECT_EQ(d1.index_buffer.offset, 8u);
   EXPECT_EQ(d1.index_buffer.type, VK_INDEX_TYPE_UINT16);
   // The static pipeline's viewport and scissor, not the dynamic ones set earlier.
-  EXPECT_EQ(d1.viewport.x, 1.0f);
-  EXPECT_EQ(d1.viewport.minDepth, 0.25f);
-  EXPECT_EQ(d1.scissor.offset.y, 4);
-  EXPECT_EQ(d1.scissor.extent.height, 11u);
+  EXPECT_EQ(d1.state.viewport.x, 1.0f);
+  EXPECT_EQ(d1.state.viewport.minDepth, 0.25f);
+  EXPECT_EQ(d1.state.scissor.offset.y, 4);
+  EXPECT_EQ(d1.state.scissor.extent.height, 11u);
   EXPECT_TRUE(d1.params.indexed);
   EXPECT_EQ(d1.params.count, 6u);
   EXPECT_EQ(d1.params.instance_count, 2u);
@@ -491,7 +491,7 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
   VkCommandBuffer bad_secondary = objects_->command_buffer(VK_COMMAND_BUFFER_LEVEL_SECONDARY);
   POMTEST_VK(vk().BeginCommandBuffer(bad_secondary, &secondary_begin));
   bind_basics(bad_secondary, pipeline, b);
-  vk().CmdSetLineWidth(bad_secondary, 1.0f);
+  vk().CmdSetDeviceMask(bad_secondary, 1);
   vk().CmdDraw(bad_secondary, 3, 1, 0, 0);
   POMTEST_VK(vk().EndCommandBuffer(bad_secondary));
 
@@ -519,13 +519,108 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
       << result.unsupported_reason;
 }
 
+// Extended dynamic state: the draw's resolved state takes the values set by commands
+// (with dynamic strides in its vertex bindings) and the pipeline's for the rest.
+TEST_F(RenderPassPlan, ExtendedDynamicStateIsResolvedPerDraw) {
+  Bindings b = make_bindings();
+  VkRenderPass pass = objects_->render_pass({});
+  VkFramebuffer fb = objects_->framebuffer(
+      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  PipelineDesc desc;
+  desc.layout = b.layout;
+  desc.render_pass = pass;
+  desc.more_dynamic_states = {VK_DYNAMIC_STATE_CULL_MODE, VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY,
+                              VK_DYNAMIC_STATE_VERTEX_INPUT_BINDING_STRIDE};
+  VkPipeline pipeline = objects_->pipeline(desc);
+  VkCommandBuffer cb = objects_->command_buffer();
+  begin(cb);
+  bind_basics(cb, pipeline, b);
+  const VkDeviceSize offset = 4, stride = 24;
+  vk().CmdBindVertexBuffers2(cb, 0, 1, &b.vertices1, &offset, nullptr, &stride);
+  vk().CmdSetCullMode(cb, VK_CULL_MODE_FRONT_BIT);
+  vk().CmdSetPrimitiveTopology(cb, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP);
+  begin_pass(cb, pass, fb, 1);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdSetCullMode(cb, VK_CULL_MODE_NONE);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdEndRenderPass(cb);
+  POMTEST_VK(vk().EndCommandBuffer(cb));
+  pom::RenderPassPlanResult result = plan(cb);
+  ASSERT_TRUE(result.supported()) << result.unsupported_reason;
+  ASSERT_EQ(result.plan->draws.size(), 2u);
+  const pom::DrawState& first = result.plan->draws[0].state;
+  EXPECT_EQ(first.rasterization.cull_mode, VkCullModeFlags(VK_CULL_MODE_FRONT_BIT));
+  EXPECT_EQ(first.rasterization.front_face, VK_FRONT_FACE_CLOCKWISE);  // the pipeline's
+  EXPECT_EQ(first.topology, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP);
+  ASSERT_EQ(first.vertex_bindings.size(), 1u);
+  EXPECT_EQ(first.vertex_bindings[0].stride, 24u);
+  EXPECT_EQ(result.plan->draws[0].vertex_buffers.at(0).offset, 4u);
+  EXPECT_EQ(result.plan->draws[1].state.rasterization.cull_mode, VkCullModeFlags(VK_CULL_MODE_NONE));
+}
+
+// A state the pipeline makes dynamic must be set before the draw; binding a pipeline with
+// the state static makes an earlier value undefined.
+TEST_F(RenderPassPlan, DynamicStateNotSetIsAReason) {
+  Bindings b = make_bindings();
+  VkRenderPass pass = objects_->render_pass({});
+  VkFramebuffer fb = objects_->framebuffer(
+      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  PipelineDesc desc;
+  desc.layout = b.layout;
+  desc.render_pass = pass;
+  VkPipeline static_cull = objects_->pipeline(desc);
+  desc.more_dynamic_states = {VK_DYNAMIC_STATE_CULL_MODE};
+  VkPipeline dynamic_cull = objects_->pipeline(desc);
+  VkCommandBuffer cb = objects_->command_buffer();
+  begin(cb);
+  bind_basics(cb, dynamic_cull, b);
+  vk().CmdSetCullMode(cb, VK_CULL_MODE_FRONT_BIT);
+  vk().CmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, static_cull);  // the cull mode is undefined now
+  vk().CmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, dynamic_cull);
+  begin_pass(cb, pass, fb, 1);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdEndRenderPass(cb);
+  POMTEST_VK(vk().EndCommandBuffer(cb));
+  expect_clean_validation_ = false;  // drawing with an unset dynamic state is an application error
+  EXPECT_EQ(plan(cb).unsupported_reason, "a draw whose dynamic cull mode is not set");
+}
+
+// lavapipe has no depthBounds feature, so an enabled depth bounds test has nothing native
+// to match (only a dynamic enable can reach a draw; it is an application error).
+TEST_F(RenderPassPlan, DepthBoundsTestIsUnsupported) {
+  Bindings b = make_bindings();
+  RenderPassDesc pass_desc;
+  pass_desc.depth = VK_FORMAT_D32_SFLOAT;
+  VkRenderPass pass = objects_->render_pass(pass_desc);
+  VkFramebuffer fb = objects_->framebuffer(pass,
+                                           {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view,
+                                            objects_->image(VK_FORMAT_D32_SFLOAT, 64, 48, kDepthUsage).view},
+                                           64, 48);
+  PipelineDesc desc;
+  desc.layout = b.layout;
+  desc.render_pass = pass;
+  desc.depth = VK_FORMAT_D32_SFLOAT;
+  desc.more_dynamic_states = {VK_DYNAMIC_STATE_DEPTH_BOUNDS_TEST_ENABLE};
+  VkPipeline pipeline = objects_->pipeline(desc);
+  VkCommandBuffer cb = objects_->command_buffer();
+  begin(cb);
+  bind_basics(cb, pipeline, b);
+  expect_clean_validation_ = false;
+  vk().CmdSetDepthBoundsTestEnable(cb, VK_TRUE);
+  begin_pass(cb, pass, fb, 2);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdEndRenderPass(cb);
+  POMTEST_VK(vk().EndCommandBuffer(cb));
+  EXPECT_EQ(plan(cb).unsupported_reason, "the depth bounds test");
+}
+
 TEST_F(RenderPassPlan, UnsupportedCommandInsideThePass) {
   SimplePass p = begin_simple_pass();
   vk().CmdDraw(p.cb, 3, 1, 0, 0);
-  vk().CmdSetLineWidth(p.cb, 1.0f);
+  vk().CmdSetDeviceMask(p.cb, 1);
   pom::RenderPassPlanResult result = end_and_plan(p);
   ASSERT_FALSE(result.supported());
-  EXPECT_EQ(result.unsupported_reason, "vkCmdSetLineWidth inside the render pass");
+  EXPECT_EQ(result.unsupported_reason, "vkCmdSetDeviceMask inside the render pass");
 }
 
 // A clear inside the pass is planned at its place between the draws.

@@ -21,7 +21,6 @@ namespace {
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
-    {"extended_dynamic_state", "vkCmdSetViewportWithCount inside the render pass"},
     {"segmented_clear_passes", "0 colour attachments"},  // its depth-only pass
 };
 

@@ -1,7 +1,8 @@
 // Scenes for the Vulkan 1.3 paths: dynamic rendering (vkCmdBeginRendering, two instances with
 // LOAD and a smaller render area), extended dynamic state (cull mode, front face, topology,
-// depth state, viewport/scissor with count, vertex stride, primitive restart), and
-// synchronization2 barriers around blits and copies between rendered images.
+// depth state, viewport/scissor with count, vertex stride, primitive restart) and extended
+// dynamic state 2 (stencil, depth bias, rasterizer discard), and synchronization2 barriers
+// around blits and copies between rendered images.
 #include "scene_common.h"
 
 namespace pom::scenes {
@@ -162,6 +163,171 @@ SceneOutput render_extended_dynamic_state(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// One pipeline on D24_UNORM_S8_UINT whose stencil test and ops, depth bias (enable and
+// factors), rasterizer discard, primitive restart, depth bounds test (off: lavapipe has no
+// depthBounds feature) and depth state are set by commands between draws.
+SceneOutput render_extended_dynamic_state2(GpuContext& ctx) {
+  const uint32_t width = 96, height = 80;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D24_UNORM_S8_UINT);
+
+  std::vector<ColorVertex> vertices = random_triangles(4242, 8, 0.3f, 0.4f, 1.0f);  // 0-23: marked
+  const float grey[4] = {0.5f, 0.5f, 0.5f, 1.0f};
+  const float red[4] = {0.9f, 0.1f, 0.1f, 1.0f};
+  const float cyan[4] = {0.1f, 0.8f, 0.9f, 1.0f};
+  add_rectangle(vertices, -1.0f, -1.0f, 1.0f, 1.0f, 0.05f, red);     // 24-29: discarded
+  add_rectangle(vertices, -0.8f, -0.2f, 0.7f, 0.6f, 0.6f, grey);     // 30-35: no bias
+  add_rectangle(vertices, -0.8f, -0.2f, 0.7f, 0.6f, 0.6f, cyan);     // 36-41: biased toward the viewer
+  add_rectangle(vertices, -1.0f, -1.0f, 1.0f, 1.0f, 0.02f, grey);    // 42-47: only where marked
+  // 48-55: a strip of two quads cut by a restart index.
+  for (int i = 0; i < 8; ++i)
+    vertices.push_back({-0.9f + 0.25f * float(i % 4) + (i >= 4 ? 1.0f : 0.0f), (i % 2 == 0) ? -0.9f : -0.5f, 0.01f,
+                        0.2f, 0.9f, 0.1f * float(i), 1});
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  const std::vector<uint16_t> strip_indices = {48, 49, 50, 51, 0xFFFF, 52, 53, 54, 55};
+  Buffer index_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, strip_indices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  PipelineBuilder builder = color_vertex_pipeline(ctx, layout, width, height);
+  for (VkDynamicState state :
+       {VK_DYNAMIC_STATE_STENCIL_TEST_ENABLE, VK_DYNAMIC_STATE_STENCIL_OP, VK_DYNAMIC_STATE_STENCIL_REFERENCE,
+        VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE, VK_DYNAMIC_STATE_DEPTH_BIAS, VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE,
+        VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE, VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY,
+        VK_DYNAMIC_STATE_DEPTH_BOUNDS_TEST_ENABLE, VK_DYNAMIC_STATE_DEPTH_TEST_ENABLE,
+        VK_DYNAMIC_STATE_DEPTH_WRITE_ENABLE, VK_DYNAMIC_STATE_DEPTH_COMPARE_OP})
+    builder.dynamic_state(state);
+  VkPipeline pipeline = builder.render_pass(target.render_pass).build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, index_buffer.buffer, 0, VK_INDEX_TYPE_UINT16);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_FALSE);
+    vkCmdSetRasterizerDiscardEnable(cmd, VK_FALSE);
+    vkCmdSetDepthBoundsTestEnable(cmd, VK_FALSE);
+    vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
+    vkCmdSetDepthTestEnable(cmd, VK_TRUE);
+    vkCmdSetDepthWriteEnable(cmd, VK_TRUE);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_LESS);
+    // Mark what the random triangles cover with stencil 1.
+    vkCmdSetStencilTestEnable(cmd, VK_TRUE);
+    vkCmdSetStencilOp(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_REPLACE,
+                      VK_STENCIL_OP_KEEP, VK_COMPARE_OP_ALWAYS);
+    vkCmdSetStencilReference(cmd, VK_STENCIL_FACE_FRONT_AND_BACK, 1);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+
+    vkCmdSetRasterizerDiscardEnable(cmd, VK_TRUE);  // nothing of the red rectangle lands
+    vkCmdDraw(cmd, 6, 1, 24, 0);
+    vkCmdSetRasterizerDiscardEnable(cmd, VK_FALSE);
+
+    // The same rectangle twice at the same depth: the second passes LESS only by its bias.
+    vkCmdSetStencilTestEnable(cmd, VK_FALSE);
+    vkCmdDraw(cmd, 6, 1, 30, 0);
+    vkCmdSetDepthBiasEnable(cmd, VK_TRUE);
+    vkCmdSetDepthBias(cmd, -3.0f, 0.0f, -0.5f);
+    vkCmdDraw(cmd, 6, 1, 36, 0);
+    vkCmdSetDepthBiasEnable(cmd, VK_FALSE);
+
+    // Where stencil is 1 (EQUAL), with the back face failing to INVERT.
+    vkCmdSetStencilTestEnable(cmd, VK_TRUE);
+    vkCmdSetStencilOp(cmd, VK_STENCIL_FACE_FRONT_BIT, VK_STENCIL_OP_INVERT, VK_STENCIL_OP_INCREMENT_AND_CLAMP,
+                      VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL);
+    vkCmdSetStencilOp(cmd, VK_STENCIL_FACE_BACK_BIT, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP,
+                      VK_COMPARE_OP_NEVER);
+    vkCmdSetDepthCompareOp(cmd, VK_COMPARE_OP_ALWAYS);
+    vkCmdSetDepthWriteEnable(cmd, VK_FALSE);
+    vkCmdDraw(cmd, 6, 1, 42, 0);
+
+    // An indexed strip with a restart index.
+    vkCmdSetStencilTestEnable(cmd, VK_FALSE);
+    vkCmdSetDepthTestEnable(cmd, VK_FALSE);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_TRUE);
+    vkCmdDrawIndexed(cmd, uint32_t(strip_indices.size()), 1, 0, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// One pipeline with VK_DYNAMIC_STATE_VERTEX_INPUT_EXT drawn with three vertex-input states
+// set by vkCmdSetVertexInputEXT: the interleaved ColorVertex layout; positions and UNORM8
+// colours in two bindings; and a per-instance colour with a per-vertex position.
+SceneOutput render_vertex_input_dynamic_state(GpuContext& ctx) {
+  const uint32_t width = 84, height = 68;
+  RenderTarget target = create_render_target(ctx, width, height);
+
+  const std::vector<ColorVertex> interleaved = random_triangles(5150, 6, 0.5f, 0.0f, 1.0f);
+  std::vector<float> positions;
+  std::vector<uint8_t> colors;
+  SceneRandom random(77);
+  for (int i = 0; i < 12; ++i) {
+    positions.push_back(random.next() * 2.0f - 1.0f);
+    positions.push_back(random.next() * 2.0f - 1.0f);
+    positions.push_back(0.5f);
+    for (int c = 0; c < 4; ++c) colors.push_back(uint8_t(random.next() * 255.0f));
+  }
+  Buffer interleaved_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, interleaved);
+  Buffer position_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, positions);
+  Buffer color_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, colors);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                            .dynamic_state(VK_DYNAMIC_STATE_VERTEX_INPUT_EXT)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+
+  auto binding = [](uint32_t number, uint32_t stride, VkVertexInputRate rate) {
+    VkVertexInputBindingDescription2EXT b{VK_STRUCTURE_TYPE_VERTEX_INPUT_BINDING_DESCRIPTION_2_EXT};
+    b.binding = number;
+    b.stride = stride;
+    b.inputRate = rate;
+    b.divisor = 1;
+    return b;
+  };
+  auto attribute = [](uint32_t location, uint32_t binding_number, VkFormat format, uint32_t offset) {
+    VkVertexInputAttributeDescription2EXT a{VK_STRUCTURE_TYPE_VERTEX_INPUT_ATTRIBUTE_DESCRIPTION_2_EXT};
+    a.location = location;
+    a.binding = binding_number;
+    a.format = format;
+    a.offset = offset;
+    return a;
+  };
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    const VkVertexInputBindingDescription2EXT one_binding = binding(0, sizeof(ColorVertex), VK_VERTEX_INPUT_RATE_VERTEX);
+    const VkVertexInputAttributeDescription2EXT interleaved_attributes[2] = {
+        attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0), attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 12)};
+    ctx.cmd_set_vertex_input(cmd, 1, &one_binding, 2, interleaved_attributes);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &interleaved_buffer.buffer, &zero);
+    vkCmdDraw(cmd, 18, 1, 0, 0);
+
+    const VkVertexInputBindingDescription2EXT two_bindings[2] = {
+        binding(0, 12, VK_VERTEX_INPUT_RATE_VERTEX), binding(1, 4, VK_VERTEX_INPUT_RATE_VERTEX)};
+    const VkVertexInputAttributeDescription2EXT split_attributes[2] = {
+        attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0), attribute(1, 1, VK_FORMAT_R8G8B8A8_UNORM, 0)};
+    ctx.cmd_set_vertex_input(cmd, 2, two_bindings, 2, split_attributes);
+    const VkBuffer split[2] = {position_buffer.buffer, color_buffer.buffer};
+    const VkDeviceSize offsets[2] = {0, 0};
+    vkCmdBindVertexBuffers(cmd, 0, 2, split, offsets);
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+
+    // Two instances of triangles 2-3, coloured per instance (colours 8 and 9 at offset 4).
+    VkVertexInputBindingDescription2EXT per_instance[2] = {
+        binding(0, 12, VK_VERTEX_INPUT_RATE_VERTEX), binding(1, 4, VK_VERTEX_INPUT_RATE_INSTANCE)};
+    const VkVertexInputAttributeDescription2EXT instance_attributes[2] = {
+        attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0), attribute(1, 1, VK_FORMAT_R8G8B8A8_UNORM, 4)};
+    ctx.cmd_set_vertex_input(cmd, 2, per_instance, 2, instance_attributes);
+    vkCmdDraw(cmd, 6, 2, 6, 7);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 // Rendering into image A, then synchronization2 barriers (vkCmdPipelineBarrier2 with image and
 // global memory barriers) around vkCmdBlitImage2 (mirrored) and vkCmdCopyImage2 from A into B,
 // and more rendering into B on top of the copied pixels. Both images are compared.
@@ -296,6 +462,12 @@ std::vector<Scene> dynamic_scenes() {
       {"extended_dynamic_state", "cull mode, front face, topology, primitive restart, depth test/write/compare, "
                                  "viewport/scissor with count, vertex binding stride as dynamic state",
        render_extended_dynamic_state},
+      {"extended_dynamic_state2", "stencil test enable and ops, depth bias enable and factors, rasterizer "
+                                  "discard, primitive restart, depth bounds test enable as dynamic state",
+       render_extended_dynamic_state2},
+      {"vertex_input_dynamic_state", "vkCmdSetVertexInputEXT: interleaved, two bindings with UNORM8 colours, "
+                                     "per-instance attributes",
+       render_vertex_input_dynamic_state},
       {"synchronization2", "vkCmdPipelineBarrier2 (image + global barriers), vkCmdBlitImage2, vkCmdCopyImage2",
        render_synchronization2},
   };

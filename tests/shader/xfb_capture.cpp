@@ -228,6 +228,7 @@ std::vector<uint32_t> run_translated(ShaderGpu& gpu, const std::vector<uint32_t>
   params.vertex_offset = draw.vertex_offset;
   params.first_instance = draw.first_instance;
   params.index_size = draw.indices.empty() ? 0 : draw.index_type == VK_INDEX_TYPE_UINT16 ? 2 : 4;
+  for (const VkVertexInputBindingDescription& b : input.bindings) params.binding_stride[b.binding] = b.stride;
   std::vector<uint8_t> index_bytes(4, 0);
   if (!draw.indices.empty()) {
     index_bytes.clear();
