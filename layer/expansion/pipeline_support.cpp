@@ -138,9 +138,16 @@ std::string draw_state_unsupported_reason(const DrawState& s) {
   }
   const RasterizationState& r = s.rasterization;
   if (r.rasterizer_discard) return "";  // nothing is rasterized: the rest does not matter
-  if (r.polygon_mode != VK_POLYGON_MODE_FILL) return "polygon mode " + number(r.polygon_mode) + " (only FILL)";
-  if (r.depth_clamp) return "depth clamp";
-  if (s.viewport_count != 1 || s.scissor_count != 1) return "more than one viewport or scissor";
+  if (r.polygon_mode != VK_POLYGON_MODE_FILL && r.polygon_mode != VK_POLYGON_MODE_LINE &&
+      r.polygon_mode != VK_POLYGON_MODE_POINT)
+    return "polygon mode " + number(r.polygon_mode);
+  // lavapipe offsets unfilled triangles in its draw module (draw_pipe_offset.c), which the
+  // geometry stage does not reproduce.
+  if (r.polygon_mode != VK_POLYGON_MODE_FILL && r.depth_bias) return "depth bias with polygon mode LINE or POINT";
+  // Depth clamp: the geometry stage then clips no z plane, and the fragment processors
+  // clamp depth to the viewport's range as they always do. Several viewports: without a
+  // ViewportIndex output (the vertex translator refuses one) every primitive uses
+  // viewport 0 and scissor 0.
   // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
   if (s.depth_stencil_present && s.depth_stencil.depthBoundsTestEnable) return "the depth bounds test";
   return "";

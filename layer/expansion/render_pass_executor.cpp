@@ -55,11 +55,16 @@ geometry::IndexType index_type_of(VkIndexType type) {
   }
 }
 
-geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
+geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedDraw& draw,
+                                      const TranslatedPipeline& translated) {
   const DrawState& d = draw.state;
   const RasterizationState& r = d.rasterization;
   geometry::RasterState s;
   s.rasterizer_discard = r.rasterizer_discard;
+  s.polygon_mode = r.polygon_mode == VK_POLYGON_MODE_LINE    ? geometry::PolygonMode::line
+                   : r.polygon_mode == VK_POLYGON_MODE_POINT ? geometry::PolygonMode::point
+                                                             : geometry::PolygonMode::fill;
+  s.unfilled_keeps_facing = translated.fragment_layout.reads_front_facing;
   s.cull_mode = cull_mode_of(r.cull_mode);
   s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
                                                          : geometry::FrontFace::counter_clockwise;
@@ -613,7 +618,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
         }
         ++pending.draws;
 
-        const geometry::RasterState raster = raster_state_of(plan, d);
+        const geometry::RasterState raster = raster_state_of(plan, d, t);
         for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
           geometry::DrawInput input;
           input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();

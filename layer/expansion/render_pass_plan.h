@@ -29,11 +29,14 @@
 //   the pass executes), vkCmdExecuteCommands, vkCmdClearAttachments;
 // - pipelines with vertex + fragment stages only; per draw, after dynamic state
 //   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
-//   restart, polygon mode FILL, no depth clamp, one viewport and one scissor, depth bias,
-//   rasterizer discard, depth test with any compare op and write on or off, the stencil
-//   test with any ops, no depth bounds test; any core blend factor (not the dual-source
-//   ones) and op per attachment, any colour write mask, logic ops; dynamic states: those
-//   of the commands above.
+//   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
+//   triangle that needs clipping makes the pass fall back when it executes), depth
+//   clamp, any number of viewports and scissors (without a ViewportIndex output only
+//   viewport 0 and scissor 0 apply; the translator refuses one), depth bias, rasterizer
+//   discard, depth test with any compare op and write on or off, the stencil test with
+//   any ops, no depth bounds test; any core blend factor (not the dual-source ones) and
+//   op per attachment, any colour write mask, logic ops; dynamic states: those of the
+//   commands above.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -221,8 +224,8 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
 // Whether the plan can render a pipeline; empty when it can, else the reason. Cheap, so
 // the executor may also call it once per pipeline to log.
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
-// Whether the executor can render a draw's resolved state (topology, polygon mode, depth
-// clamp, viewport count, depth bounds); empty when it can, else the reason.
+// Whether the executor can render a draw's resolved state (topology, polygon mode with
+// depth bias, depth bounds); empty when it can, else the reason.
 std::string draw_state_unsupported_reason(const DrawState& state);
 // What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
 std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);

@@ -51,10 +51,10 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
     return Status::error(
         StatusCode::invalid_argument,
         "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
-  if (state.polygon_mode != PolygonMode::fill)
+  if (state.polygon_mode != PolygonMode::fill && state.depth_bias_enable)
     return Status::error(StatusCode::unsupported,
-                         "polygon mode line/point (lavapipe's draw-module unfilled stage) is not "
-                         "implemented");
+                         "depth bias with polygon mode line/point (the draw module's offset stage) is "
+                         "not implemented");
   if (state.provoking_vertex != ProvokingVertex::first)
     return Status::error(StatusCode::unsupported, "last-vertex provoking mode is not implemented");
   if (vertices_per_primitive(draw.topology) == 2) {
@@ -97,6 +97,8 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   pipeline_for_all_ = cull_count_ > 0;
   draw_cull_mode_ = state.cull_mode;
   front_ccw_ = state.front_face == FrontFace::counter_clockwise;
+  polygon_mode_ = vertices_per_primitive(draw.topology) == 3 ? state.polygon_mode : PolygonMode::fill;
+  unfilled_keeps_facing_ = state.unfilled_keeps_facing;
 
   const ViewportTransform viewport =
       make_viewport_transform(state.viewport, state.depth_zero_to_one);
@@ -120,9 +122,10 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   transform_vertices(draw.vertices, draw.vertex_count, draw.layout, viewport, clip,
                      transformed_.data());
 
+  deferred_status_ = Status::success();
   with_fetch(draw, [&](const auto& fetch) { run_assembly(draw, fetch); });
   out_ = nullptr;
-  return Status::success();
+  return deferred_status_;
 }
 
 template <typename Fetch>
@@ -161,13 +164,22 @@ bool GeometryStage::cull_distance_rejects(const uint32_t* slots, uint32_t count)
   return false;
 }
 
-// draw_pipe_cull.c cull_tri(): float determinant of the window positions.
-bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const float* w2) const {
+namespace {
+
+// draw_pipe_cull.c cull_tri(): float determinant of the window positions (negative:
+// counter-clockwise).
+float window_determinant(const float* w0, const float* w1, const float* w2) {
   const float ex = w0[0] - w2[0];
   const float ey = w0[1] - w2[1];
   const float fx = w1[0] - w2[0];
   const float fy = w1[1] - w2[1];
-  const float det = ex * fy - ey * fx;
+  return ex * fy - ey * fx;
+}
+
+}  // namespace
+
+bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const float* w2) const {
+  const float det = window_determinant(w0, w1, w2);
   const uint32_t cull = face_bits(draw_cull_mode_);
   if (det != 0) {
     const bool ccw = det < 0;
@@ -178,6 +190,10 @@ bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const fl
 }
 
 void GeometryStage::process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
+  if (polygon_mode_ != PolygonMode::fill) {
+    process_unfilled_triangle(prim_id, a, b, c);
+    return;
+  }
   ++counters_.input_primitives;
   if (cull_count_) {
     const uint32_t slots[3] = {a, b, c};
@@ -257,6 +273,64 @@ void GeometryStage::setup_triangle(uint32_t prim_id, const SetupVertex& v0, cons
   }
   if (flat_override) p.flat_source = flat_override;
   emit(prim_id, p);
+}
+
+void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
+  ++counters_.input_primitives;
+  const uint32_t slots[3] = {a, b, c};
+  if (cull_count_ && cull_distance_rejects(slots, 3)) {
+    ++counters_.culled_cull_distance;
+    return;
+  }
+  const TransformedVertex* t[3] = {&transformed_[a], &transformed_[b], &transformed_[c]};
+  if (t[0]->clipmask & t[1]->clipmask & t[2]->clipmask) {
+    ++counters_.culled_clip;
+    return;
+  }
+  if (t[0]->clipmask | t[1]->clipmask | t[2]->clipmask) {
+    // The edges and vertices that clipping makes (draw_pipe_clip.c edge flags) differ from
+    // lavapipe's in a few pixels at the viewport's border: the pass goes to the driver.
+    if (deferred_status_.ok())
+      deferred_status_ = Status::error(StatusCode::unsupported,
+                                       "polygon mode line/point on a triangle that needs clipping");
+    return;
+  }
+  const SetupVertex v[3] = {vertex(a), vertex(b), vertex(c)};
+  if (draw_cull_mode_ != CullMode::none && draw_module_culls(v[0].window, v[1].window, v[2].window)) {
+    ++counters_.culled_draw_cull;
+    return;
+  }
+  const float det = window_determinant(v[0].window, v[1].window, v[2].window);
+  const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
+  const float point_sizes[3] = {vertices_[size_t(a) * stride_ + rec::kVertexWordPointSize],
+                                vertices_[size_t(b) * stride_ + rec::kVertexWordPointSize],
+                                vertices_[size_t(c) * stride_ + rec::kVertexWordPointSize]};
+  emit_unfilled(prim_id, v, point_sizes, front);
+}
+
+// draw_pipe_unfilled.c lines() / points(): the edges v2-v0, v0-v1, v1-v2, or the vertices
+// v0, v1, v2, in that order (every edge flag is set without clipping), with the
+// triangle's flat attributes (the flatshade stage runs first) and primitive id.
+void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front) {
+  const bool front_facing = unfilled_keeps_facing_ ? front : true;
+  for (int k = 0; k < 3; ++k) {
+    const int first = polygon_mode_ == PolygonMode::line ? (k + 2) % 3 : k;
+    PreparedPrimitive p;
+    const SetupOutcome outcome = polygon_mode_ == PolygonMode::line
+                                     ? prepare_line(ctx_, v[first], v[(first + 1) % 3], &p)
+                                     : prepare_point(ctx_, v[first], point_sizes[first], &p);
+    if (outcome == SetupOutcome::culled_zero_area) {
+      ++counters_.culled_zero_area;
+      continue;
+    }
+    if (outcome != SetupOutcome::drawn) {
+      ++counters_.culled_outside;
+      continue;
+    }
+    p.flat_source = v[0].varyings;
+    p.front_facing = front_facing;
+    emit(prim_id, p);
+  }
 }
 
 void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {

@@ -5,6 +5,13 @@
 // subdivision, and hands every primitive piece to the distribution processor, which
 // writes the per-rasterizer command streams.
 //
+// Polygon modes LINE and POINT follow the draw module too (draw_pipe_unfilled.c), which
+// lavapipe runs for every triangle of such a draw: the float-determinant cull, then the
+// triangle's edges as lines (v2-v0, v0-v1, v1-v2) or its vertices as points (v0, v1, v2),
+// set up as llvmpipe sets up lines and points, with the triangle's flat attributes and
+// primitive id. A triangle that needs clipping makes run_draw() return `unsupported`
+// (clipping's edge flags are not reproduced exactly yet).
+//
 // Where lavapipe runs its draw-module pipeline (the float-determinant cull of
 // draw_pipe_cull.c in front of llvmpipe's fixed-point one): for every primitive that needs
 // clipping, and for every primitive of a draw that writes cull distances. lavapipe also
@@ -58,6 +65,8 @@ class GeometryStage {
   void process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
   void process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
                                 uint32_t mask);
+  void process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
+  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front);
   void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
   void process_point(uint32_t prim_id, uint32_t a);
   bool cull_distance_rejects(const uint32_t* slots, uint32_t count) const;
@@ -81,6 +90,9 @@ class GeometryStage {
   bool pipeline_for_all_ = false;  // cull distances written: every primitive takes draw's path
   CullMode draw_cull_mode_ = CullMode::none;
   bool front_ccw_ = true;
+  PolygonMode polygon_mode_ = PolygonMode::fill;
+  bool unfilled_keeps_facing_ = false;
+  Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;
   Clipper clipper_;

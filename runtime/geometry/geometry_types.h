@@ -52,6 +52,10 @@ struct RasterState {
   CullMode cull_mode = CullMode::none;
   FrontFace front_face = FrontFace::counter_clockwise;
   PolygonMode polygon_mode = PolygonMode::fill;
+  // Lines and points of unfilled triangles: llvmpipe gives them the triangle's facing when
+  // the fragment shader reads gl_FrontFacing (draw_will_inject_frontface and a face
+  // slot), else they are front facing (for the stencil test too).
+  bool unfilled_keeps_facing = false;
   ProvokingVertex provoking_vertex = ProvokingVertex::first;
   bool rasterizer_discard = false;
 

@@ -67,7 +67,8 @@ void write_point_setup(const SetupContext& ctx, const PreparedPrimitive& p, uint
 
   float* slot = out + rec::kPrimWordVaryings;
   for (uint32_t i = 0; i < ctx.varying_count; ++i, slot += rec::kVaryingSlotWords) {
-    const float* a = p.v[0]->varyings + 4 * i;
+    // Flat slots from the provoking vertex (another one for the points of unfilled triangles).
+    const float* a = (ctx.interpolation[i] == rec::kInterpFlat ? p.flat_source : p.v[0]->varyings) + 4 * i;
     for (int k = 0; k < 4; ++k)
       slot[k] = ctx.interpolation[i] == rec::kInterpSmooth ? a[k] * w[3] : a[k];
     for (int k = 4; k < 12; ++k) slot[k] = 0.0f;

@@ -85,6 +85,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
     layout.color_kind[ref.leaf->location] = ref.leaf->kind;
   }
   layout.point_coord = iface.find_builtin(spv::BuiltIn::PointCoord, true, nullptr) != nullptr;
+  layout.reads_front_facing = iface.find_builtin(spv::BuiltIn::FrontFacing, true, nullptr) != nullptr;
   layout.depth_word = 4 * layout.color_locations;
   layout.sample_mask_word = layout.depth_word + 1;
   layout.status_word = layout.depth_word + 2;

@@ -81,6 +81,7 @@ struct FragmentOutputLayout {
   uint32_t depth_word = 0, sample_mask_word = 0, status_word = 0;
   bool writes_depth = false, writes_sample_mask = false;
   bool point_coord = false;  // the records carry the sprite planes (8 words, see above)
+  bool reads_front_facing = false;  // gl_FrontFacing (llvmpipe's uses_frontface)
   uint32_t input_attachments = 0;  // bit k: binding 4 + k holds input attachment k
   uint32_t point_coord_word() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
   uint32_t primitive_words() const { return point_coord_word() + (point_coord ? 8u : 0u); }

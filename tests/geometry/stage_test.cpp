@@ -36,6 +36,36 @@ VertexBuffer full_screen_quad(uint32_t varyings = 1, uint32_t clip = 0, uint32_t
   return vb;
 }
 
+// Polygon modes: an unclipped triangle becomes its three edges (v2-v0, v0-v1, v1-v2) or
+// vertices, with the triangle's primitive id; one that needs clipping is refused.
+TEST(GeometryStage, UnfilledTrianglesBecomeLinesOrPoints) {
+  VertexBuffer vb;
+  vb.add(-0.5f, -0.5f, 0.5f, 1);
+  vb.add(0.5f, -0.5f, 0.5f, 1);
+  vb.add(0.0f, 0.5f, 0.5f, 1);
+  RasterState s = full_state(32, 32);
+  s.polygon_mode = PolygonMode::line;
+  DrawResult r = run_one_draw(vb.draw(Topology::triangle_list), s, 1);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.walk.packets.size(), 3u);
+  for (const Packet& p : r.walk.packets) {
+    EXPECT_EQ(p.kind, rec::kPrimKindLine);
+    EXPECT_EQ(p.primitive_id, 0u);
+    EXPECT_TRUE(p.front);  // the fragment shader reads no gl_FrontFacing here
+  }
+  s.polygon_mode = PolygonMode::point;
+  r = run_one_draw(vb.draw(Topology::triangle_list), s, 1);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  ASSERT_EQ(r.walk.packets.size(), 3u);
+  for (const Packet& p : r.walk.packets) EXPECT_EQ(p.kind, rec::kPrimKindPoint);
+
+  vb.add(-1.5f, -0.5f, 0.5f, 1);  // a second triangle crossing the left plane
+  vb.add(0.5f, 0.5f, 0.5f, 1);
+  vb.add(0.0f, -0.8f, 0.5f, 1);
+  r = run_one_draw(vb.draw(Topology::triangle_list), s, 1);
+  EXPECT_EQ(r.status.code, StatusCode::unsupported);
+}
+
 class FullScreen : public ::testing::TestWithParam<std::tuple<uint32_t, uint32_t, uint32_t>> {};
 
 TEST_P(FullScreen, QuadCoversEveryPixelExactlyOnce) {
@@ -167,7 +197,8 @@ TEST(GeometryStage, BadAndUnsupportedInputGetClearStatuses) {
   const RasterState ok = full_state(16, 16);
   RasterState s = ok;
   s.polygon_mode = PolygonMode::line;
-  expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "polygon mode");
+  s.depth_bias_enable = true;
+  expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "polygon mode with depth bias");
   s = ok;
   s.provoking_vertex = ProvokingVertex::last;
   expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "provoking last");

@@ -226,6 +226,16 @@ PipelineBuilder& PipelineBuilder::polygon_mode(VkPolygonMode mode) {
   return *this;
 }
 
+PipelineBuilder& PipelineBuilder::depth_clamp(bool enable) {
+  depth_clamp_ = enable;
+  return *this;
+}
+
+PipelineBuilder& PipelineBuilder::viewport_count(uint32_t count) {
+  viewport_count_ = count;
+  return *this;
+}
+
 PipelineBuilder& PipelineBuilder::depth_bias(float constant, float slope, float clamp) {
   depth_bias_ = true;
   depth_bias_constant_ = constant;
@@ -325,13 +335,16 @@ VkPipeline PipelineBuilder::build(GpuContext& ctx) const {
   const VkRect2D scissor{{0, 0}, {width_, height_}};
   VkPipelineViewportStateCreateInfo viewport_state{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
   // With the *_WITH_COUNT dynamic states the count itself is dynamic and must be 0 here.
-  viewport_state.viewportCount = is_dynamic(VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT) ? 0 : 1;
+  POM_CHECK(viewport_count_ == 1 || (is_dynamic(VK_DYNAMIC_STATE_VIEWPORT) && is_dynamic(VK_DYNAMIC_STATE_SCISSOR)),
+            "several viewports need dynamic viewports and scissors");
+  viewport_state.viewportCount = is_dynamic(VK_DYNAMIC_STATE_VIEWPORT_WITH_COUNT) ? 0 : viewport_count_;
   viewport_state.pViewports = &viewport;
-  viewport_state.scissorCount = is_dynamic(VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT) ? 0 : 1;
+  viewport_state.scissorCount = is_dynamic(VK_DYNAMIC_STATE_SCISSOR_WITH_COUNT) ? 0 : viewport_count_;
   viewport_state.pScissors = &scissor;
 
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
   raster.polygonMode = polygon_mode_;
+  raster.depthClampEnable = depth_clamp_ ? VK_TRUE : VK_FALSE;
   raster.cullMode = cull_mode_;
   raster.frontFace = front_face_;
   raster.lineWidth = 1.0f;

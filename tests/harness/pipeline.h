@@ -73,6 +73,9 @@ class PipelineBuilder {
   PipelineBuilder& topology(VkPrimitiveTopology topology, bool primitive_restart = false);
   PipelineBuilder& cull(VkCullModeFlags mode, VkFrontFace front_face = VK_FRONT_FACE_COUNTER_CLOCKWISE);
   PipelineBuilder& polygon_mode(VkPolygonMode mode);
+  PipelineBuilder& depth_clamp(bool enable);
+  // viewportCount = scissorCount = count; more than one needs VIEWPORT and SCISSOR dynamic.
+  PipelineBuilder& viewport_count(uint32_t count);
   // Static depth bias (depthBiasEnable with these factors).
   PipelineBuilder& depth_bias(float constant, float slope, float clamp = 0.0f);
   PipelineBuilder& depth(bool test, bool write, VkCompareOp compare = VK_COMPARE_OP_LESS);
@@ -104,6 +107,8 @@ class PipelineBuilder {
   VkCullModeFlags cull_mode_ = VK_CULL_MODE_NONE;
   VkFrontFace front_face_ = VK_FRONT_FACE_COUNTER_CLOCKWISE;
   VkPolygonMode polygon_mode_ = VK_POLYGON_MODE_FILL;
+  bool depth_clamp_ = false;
+  uint32_t viewport_count_ = 1;
   bool depth_bias_ = false;
   float depth_bias_constant_ = 0.0f, depth_bias_slope_ = 0.0f, depth_bias_clamp_ = 0.0f;
   bool depth_test_ = false;

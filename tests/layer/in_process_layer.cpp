@@ -113,8 +113,11 @@ void InProcessLayer::create_device() {
   queue.queueFamilyIndex = family_;
   queue.queueCount = 1;
   queue.pQueuePriorities = &priority;
+  VkPhysicalDeviceFeatures features{};
+  features.fillModeNonSolid = VK_TRUE;  // lavapipe has it; the planner tests use polygon modes
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.pNext = &features13;
+  info.pEnabledFeatures = &features;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue;
   POMTEST_VK(vk_.CreateDevice(physical_, &info, nullptr, &device_));

@@ -210,7 +210,7 @@ VkPipeline TestObjects::pipeline(const PipelineDesc& d) {
   viewport.scissorCount = 1;
   viewport.pScissors = &d.static_scissor;
   VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
-  raster.polygonMode = VK_POLYGON_MODE_FILL;
+  raster.polygonMode = d.polygon_mode;
   raster.cullMode = VK_CULL_MODE_BACK_BIT;
   raster.frontFace = VK_FRONT_FACE_CLOCKWISE;
   raster.depthBiasEnable = d.depth_bias;

@@ -36,6 +36,7 @@ struct PipelineDesc {
   VkRect2D static_scissor{{0, 0}, {64, 48}};
   bool alpha_blend = false;
   bool depth_bias = false;
+  VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   VkCompareOp depth_compare = VK_COMPARE_OP_LESS;
   float specialized_scale = 0.5f;  // fragment shader constant_id 7
 };

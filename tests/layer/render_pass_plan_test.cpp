@@ -442,6 +442,20 @@ TEST_F(RenderPassPlan, DepthBiasIsPlanned) {
   EXPECT_EQ(reason_for({}, desc), "");
 }
 
+TEST_F(RenderPassPlan, PolygonModeLineIsPlanned) {
+  PipelineDesc desc;
+  desc.polygon_mode = VK_POLYGON_MODE_LINE;
+  EXPECT_EQ(reason_for({}, desc), "");
+}
+
+// lavapipe offsets unfilled triangles in its draw module, which the machine does not model.
+TEST_F(RenderPassPlan, PolygonModeWithDepthBiasIsUnsupported) {
+  PipelineDesc desc;
+  desc.polygon_mode = VK_POLYGON_MODE_POINT;
+  desc.depth_bias = true;
+  EXPECT_EQ(reason_for({}, desc), "depth bias with polygon mode LINE or POINT");
+}
+
 TEST_F(RenderPassPlan, MultisamplingIsUnsupported) {
   PipelineDesc desc;
   desc.samples = VK_SAMPLE_COUNT_4_BIT;

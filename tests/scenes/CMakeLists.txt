@@ -2,6 +2,7 @@
 # the same process (Scenes/Capture.Identical/<scene>) and under the validation layer
 # (Scenes/Validation.NoErrors/<scene>). Shaders are compiled to headers at build time.
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/facing_color.frag
   shaders/instanced.vert
   shaders/mrt.frag
   shaders/points.vert
@@ -22,6 +23,7 @@ add_library(pom_scenes STATIC
   scenes_depth_stencil.cpp
   scenes_dynamic.cpp
   scenes_geometry.cpp
+  scenes_rasterization.cpp
   scenes_segments.cpp
   scenes_textures.cpp)
 add_dependencies(pom_scenes pom_scene_shaders)

@@ -89,6 +89,7 @@ std::vector<Scene> texture_scenes();        // scenes_textures.cpp
 std::vector<Scene> command_scenes();        // scenes_commands.cpp
 std::vector<Scene> dynamic_scenes();        // scenes_dynamic.cpp
 std::vector<Scene> segment_scenes();        // scenes_segments.cpp
+std::vector<Scene> rasterization_scenes();  // scenes_rasterization.cpp
 
 // Every scene, in a fixed order, built once (scene_tests.cpp).
 const std::vector<Scene>& all_scenes();

@@ -22,6 +22,7 @@ namespace {
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
     {"segmented_clear_passes", "0 colour attachments"},  // its depth-only pass
+    {"polygon_modes_clipped", "polygon mode line/point on a triangle that needs clipping"},
 };
 
 class LayerStatisticsEnvironment : public testing::Environment {

@@ -1,0 +1,195 @@
+// Rasterization-state scenes: polygon modes LINE and POINT (lavapipe's draw-module
+// unfilled stage: culling first, clipped edges, the triangle's facing for gl_FrontFacing),
+// depth clamp, and several viewports without a ViewportIndex output.
+#include "scene_common.h"
+
+#include "facing_color.frag.h"
+#include "pos_color.vert.h"
+
+namespace pom::scenes {
+
+namespace {
+
+// Triangles of both windings (inside the view volume, or with `clipped` also crossing its
+// sides and near plane) and a degenerate one; drawn as lines (no culling, then front faces
+// culled with a facing-dependent colour and a stencil that treats front and back faces
+// differently), then as points.
+SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped) {
+  const uint32_t width = 96, height = 72;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D24_UNORM_S8_UINT);
+
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(8080);
+  for (int triangle = 0; triangle < 14; ++triangle) {
+    const float color[4] = {0.3f + 0.7f * random.next(), 0.3f + 0.7f * random.next(), random.next(), 1.0f};
+    for (int corner = 0; corner < 3; ++corner)
+      if (clipped)
+        vertices.push_back({random.next() * 2.6f - 1.3f, random.next() * 2.6f - 1.3f, random.next() * 1.2f - 0.1f,
+                            color[0], color[1], color[2], color[3]});
+      else
+        vertices.push_back({random.next() * 1.9f - 0.95f, random.next() * 1.9f - 0.95f, 0.05f + 0.9f * random.next(),
+                            color[0], color[1], color[2], color[3]});
+  }
+  vertices.push_back({-0.5f, 0.7f, 0.5f, 1, 1, 1, 1});  // degenerate: all on one line
+  vertices.push_back({0.0f, 0.7f, 0.5f, 1, 1, 1, 1});
+  vertices.push_back({0.5f, 0.7f, 0.5f, 1, 1, 1, 1});
+  const uint32_t count = static_cast<uint32_t>(vertices.size());
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkStencilOpState count_front{};
+  count_front.failOp = count_front.depthFailOp = VK_STENCIL_OP_KEEP;
+  count_front.passOp = VK_STENCIL_OP_INCREMENT_AND_CLAMP;
+  count_front.compareOp = VK_COMPARE_OP_ALWAYS;
+  count_front.compareMask = count_front.writeMask = 0xFF;
+  VkStencilOpState invert_back = count_front;
+  invert_back.passOp = VK_STENCIL_OP_INVERT;
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline lines = color_vertex_pipeline(ctx, layout, width, height)
+                         .polygon_mode(VK_POLYGON_MODE_LINE)
+                         .depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL)
+                         .render_pass(target.render_pass)
+                         .build(ctx);
+  VkPipeline culled_facing_lines = PipelineBuilder(layout, create_shader(ctx, pos_color_vert_spv),
+                                                   create_shader(ctx, facing_color_frag_spv))
+                                       .vertex_binding(0, sizeof(ColorVertex))
+                                       .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+                                       .vertex_attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 12)
+                                       .viewport(width, height)
+                                       .polygon_mode(VK_POLYGON_MODE_LINE)
+                                       .cull(VK_CULL_MODE_FRONT_BIT, VK_FRONT_FACE_CLOCKWISE)
+                                       .stencil(count_front, invert_back)
+                                       .render_pass(target.render_pass)
+                                       .build(ctx);
+  VkPipeline points = color_vertex_pipeline(ctx, layout, width, height)
+                          .polygon_mode(VK_POLYGON_MODE_POINT)
+                          .stencil(count_front, invert_back)
+                          .render_pass(target.render_pass)
+                          .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines);
+    vkCmdDraw(cmd, count, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, culled_facing_lines);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
+    vkCmdDraw(cmd, count, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+SceneOutput render_polygon_modes(GpuContext& ctx) { return render_polygon_modes_in(ctx, false); }
+SceneOutput render_polygon_modes_clipped(GpuContext& ctx) { return render_polygon_modes_in(ctx, true); }
+
+// Triangles whose depth crosses the near and far planes, drawn with depth clamp (not
+// clipped in z; depth clamped to the viewport's [0.25, 0.75]) and depth LESS, then the same
+// without clamp in a second viewport depth range for comparison.
+SceneOutput render_depth_clamp(GpuContext& ctx) {
+  const uint32_t width = 80, height = 64;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(1234);
+  for (int triangle = 0; triangle < 12; ++triangle) {
+    const float color[4] = {random.next(), random.next(), random.next(), 1.0f};
+    for (int corner = 0; corner < 3; ++corner)
+      vertices.push_back({random.next() * 2.2f - 1.1f, random.next() * 2.2f - 1.1f, random.next() * 2.4f - 0.7f,
+                          color[0], color[1], color[2], color[3]});
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  auto pipeline = [&](bool clamp) {
+    return color_vertex_pipeline(ctx, layout, width, height)
+        .depth_clamp(clamp)
+        .depth(true, true, VK_COMPARE_OP_LESS)
+        .dynamic_state(VK_DYNAMIC_STATE_VIEWPORT)
+        .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+        .render_pass(target.render_pass)
+        .build(ctx);
+  };
+  VkPipeline clamped = pipeline(true);
+  VkPipeline clipped = pipeline(false);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    const VkRect2D scissor{{0, 0}, {width, height}};
+    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    const VkViewport narrow{0.0f, 0.0f, float(width), float(height), 0.25f, 0.75f};
+    vkCmdSetViewport(cmd, 0, 1, &narrow);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clamped);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    const VkViewport inverted{0.0f, 0.0f, float(width), float(height), 0.9f, 0.1f};
+    vkCmdSetViewport(cmd, 0, 1, &inverted);
+    vkCmdDraw(cmd, 6, 1, 24, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clipped);
+    vkCmdDraw(cmd, 6, 1, 30, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// A pipeline with three viewports and scissors and a vertex shader that writes no
+// ViewportIndex: every primitive uses viewport 0 and scissor 0 (set with one command, then
+// viewport 0 alone changed by a second).
+SceneOutput render_several_viewports(GpuContext& ctx) {
+  const uint32_t width = 88, height = 66;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(4321);
+  for (int triangle = 0; triangle < 10; ++triangle) {
+    const float color[4] = {random.next(), random.next(), random.next(), 1.0f};
+    for (int corner = 0; corner < 3; ++corner)
+      vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, random.next(), color[0], color[1],
+                          color[2], color[3]});
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .dynamic_state(VK_DYNAMIC_STATE_VIEWPORT)
+                            .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                            .viewport_count(3)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    const VkViewport viewports[3] = {{4.0f, 3.0f, 60.0f, 50.0f, 0.0f, 1.0f},
+                                     {40.0f, 30.0f, 40.0f, 30.0f, 0.0f, 1.0f},
+                                     {0.0f, 0.0f, float(width), float(height), 0.5f, 1.0f}};
+    const VkRect2D scissors[3] = {{{2, 5}, {70, 50}}, {{0, 0}, {width, height}}, {{40, 30}, {10, 10}}};
+    vkCmdSetViewport(cmd, 0, 3, viewports);
+    vkCmdSetScissor(cmd, 0, 3, scissors);
+    vkCmdDraw(cmd, 15, 1, 0, 0);
+    const VkViewport moved{20.0f, 10.0f, 66.0f, 52.0f, 0.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &moved);
+    vkCmdDraw(cmd, 15, 1, 15, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+}  // namespace
+
+std::vector<Scene> rasterization_scenes() {
+  return {
+      {"polygon_modes", "polygon mode LINE (with and without culling, gl_FrontFacing, two-sided stencil) and "
+                        "POINT on culled and degenerate triangles",
+       render_polygon_modes},
+      {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping",
+       render_polygon_modes_clipped},
+      {"depth_clamp", "depthClampEnable: no near/far clipping, depth clamped to the viewport range (also an "
+                      "inverted one)",
+       render_depth_clamp},
+      {"several_viewports", "viewportCount 3 without a ViewportIndex output: viewport 0 and scissor 0 apply",
+       render_several_viewports},
+  };
+}
+
+}  // namespace pom::scenes
