@@ -21,8 +21,8 @@ namespace {
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
-    {"extended_dynamic_state", "vkCmdSetViewportWithCount inside the render pass"},
     {"segmented_clear_passes", "0 colour attachments"},  // its depth-only pass
+    {"polygon_modes_clipped", "polygon mode line/point on a triangle that needs clipping"},
 };
 
 class LayerStatisticsEnvironment : public testing::Environment {
