@@ -129,11 +129,6 @@ void host_read_barrier(VkCommandBuffer cmd) {
                        0, nullptr, 0, nullptr);
 }
 
-bool is_rgba8_format(VkFormat format) {
-  return format == VK_FORMAT_R8G8B8A8_UNORM || format == VK_FORMAT_R8G8B8A8_SRGB ||
-         format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB;
-}
-
 uint32_t depth_texel_bytes(VkFormat format) { return format == VK_FORMAT_D16_UNORM ||
                                                       format == VK_FORMAT_D16_UNORM_S8_UINT ? 2 : 4; }
 
@@ -141,8 +136,8 @@ uint32_t depth_texel_bytes(VkFormat format) { return format == VK_FORMAT_D16_UNO
 
 ColorImage read_color(GpuContext& ctx, const Image& image, VkImageLayout current_layout,
                       const std::string& label) {
-  POM_CHECK(is_rgba8_format(image.format), "read_color supports 8-bit RGBA/BGRA formats only");
-  const size_t byte_count = size_t(image.width) * image.height * 4;
+  const uint32_t texel_bytes = color_texel_bytes(image.format);
+  const size_t byte_count = size_t(image.width) * image.height * texel_bytes;
   Buffer staging = create_buffer(ctx, byte_count, VK_BUFFER_USAGE_TRANSFER_DST_BIT);
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     prepare_for_copy_out(cmd, image, current_layout);
@@ -158,6 +153,7 @@ ColorImage read_color(GpuContext& ctx, const Image& image, VkImageLayout current
   result.format = image.format;
   result.width = image.width;
   result.height = image.height;
+  result.texel_bytes = texel_bytes;
   result.texels.resize(byte_count);
   std::memcpy(result.texels.data(), staging.mapped, byte_count);
   return result;

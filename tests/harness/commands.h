@@ -58,7 +58,7 @@ void begin_rendering(VkCommandBuffer cmd, VkRect2D area, const std::vector<VkRen
                      const VkRenderingAttachmentInfo* stencil = nullptr);
 
 // Reads mip 0 of a colour image that is currently in `current_layout` (all prior GPU work
-// is made visible with a full barrier). Works for the 8-bit 4-channel formats only.
+// is made visible with a full barrier). Any format color_texel_bytes knows (resources.h).
 ColorImage read_color(GpuContext& ctx, const Image& image, VkImageLayout current_layout,
                       const std::string& label = "color");
 // Reads the depth and (if present) stencil aspects of a depth image.

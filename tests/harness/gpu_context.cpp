@@ -158,6 +158,9 @@ void GpuContext::create_device() {
   enabled.features.multiDrawIndirect = supported.features.multiDrawIndirect;
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
+  // The logic-op scene and the dual-source blending scene (which the layer hands to the driver).
+  enabled.features.logicOp = supported.features.logicOp;
+  enabled.features.dualSrcBlend = supported.features.dualSrcBlend;
   // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.
   enabled.features.shaderFloat64 = supported.features.shaderFloat64;
   enabled.features.shaderInt64 = supported.features.shaderInt64;

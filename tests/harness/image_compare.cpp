@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 
@@ -18,23 +19,93 @@ namespace {
 
 bool is_bgra(VkFormat format) { return format == VK_FORMAT_B8G8R8A8_UNORM || format == VK_FORMAT_B8G8R8A8_SRGB; }
 
-// The image as RGBA bytes for a PNG (BGRA formats are swizzled).
+// Formats whose every byte is one 8-bit channel: compared and pictured channel by channel.
+bool has_byte_channels(VkFormat format) {
+  return format == VK_FORMAT_R8G8B8A8_UNORM || format == VK_FORMAT_R8G8B8A8_SRGB || is_bgra(format) ||
+         format == VK_FORMAT_R8_UNORM || format == VK_FORMAT_R8G8_UNORM;
+}
+
+float half_to_float(uint16_t half) {
+  const int exponent = (half >> 10) & 0x1F;
+  const int mantissa = half & 0x3FF;
+  const float sign = (half & 0x8000) ? -1.0f : 1.0f;
+  if (exponent == 0) return sign * std::ldexp(float(mantissa), -24);
+  if (exponent == 31) return mantissa ? NAN : sign * INFINITY;
+  return sign * std::ldexp(float(mantissa | 0x400), exponent - 25);
+}
+
+uint8_t unit_to_byte(float value) {
+  return std::isnan(value) ? 0 : uint8_t(std::lround(std::clamp(value, 0.0f, 1.0f) * 255.0f));
+}
+
+// One texel as RGBA8 for a picture (not for comparison): 8-bit channels as stored (BGRA
+// swizzled), floats clamped to [0,1], R32_UINT's three low bytes, A2B10G10R10's top eight
+// bits per channel; missing channels are 0, missing alpha 255.
+std::array<uint8_t, 4> picture_texel(const ColorImage& image, size_t index) {
+  const uint8_t* texel = &image.texels[index * image.texel_bytes];
+  std::array<uint8_t, 4> rgba{0, 0, 0, 255};
+  uint32_t word = 0;
+  std::memcpy(&word, texel, std::min<size_t>(4, image.texel_bytes));
+  switch (image.format) {
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+      for (int c = 0; c < 4; ++c) {
+        uint16_t half = 0;
+        std::memcpy(&half, texel + 2 * c, 2);
+        rgba[c] = unit_to_byte(half_to_float(half));
+      }
+      break;
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT:
+    case VK_FORMAT_R32G32B32A32_SFLOAT:
+      for (uint32_t c = 0; c < image.texel_bytes / 4; ++c) {
+        float value = 0.0f;
+        std::memcpy(&value, texel + 4 * c, 4);
+        rgba[c] = unit_to_byte(value);
+      }
+      break;
+    case VK_FORMAT_R32_UINT:
+      for (int c = 0; c < 3; ++c) rgba[c] = uint8_t(word >> (8 * c));
+      break;
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32:
+      for (int c = 0; c < 3; ++c) rgba[c] = uint8_t(word >> (10 * c + 2));
+      rgba[3] = uint8_t(((word >> 30) & 3u) * 85u);
+      break;
+    default:  // byte channels
+      for (uint32_t c = 0; c < image.texel_bytes; ++c) rgba[c] = texel[c];
+      if (is_bgra(image.format)) std::swap(rgba[0], rgba[2]);
+      break;
+  }
+  return rgba;
+}
+
+// The image as RGBA bytes for a PNG.
 std::vector<uint8_t> to_png_rgba(const ColorImage& image) {
-  std::vector<uint8_t> rgba = image.texels;
-  if (is_bgra(image.format))
-    for (size_t i = 0; i + 3 < rgba.size(); i += 4) std::swap(rgba[i], rgba[i + 2]);
+  const size_t count = size_t(image.width) * image.height;
+  std::vector<uint8_t> rgba(count * 4);
+  for (size_t i = 0; i < count; ++i) {
+    const std::array<uint8_t, 4> texel = picture_texel(image, i);
+    std::copy(texel.begin(), texel.end(), &rgba[i * 4]);
+  }
   return rgba;
 }
 
 // Per-channel |native - layer| times 32, opaque, so one-LSB differences are visible; a
-// difference in alpha alone shows as magenta.
+// difference in alpha alone shows as magenta. Formats without byte channels show every
+// differing texel in white.
 std::vector<uint8_t> amplified_difference(const ColorImage& native, const ColorImage& layer) {
   const std::vector<uint8_t> a = to_png_rgba(native);
   const std::vector<uint8_t> b = to_png_rgba(layer);
+  const bool byte_channels = has_byte_channels(native.format);
   std::vector<uint8_t> diff(a.size());
   for (size_t i = 0; i + 3 < a.size(); i += 4) {
     int channel[4];
-    for (int c = 0; c < 4; ++c) channel[c] = std::min(255, 32 * std::abs(int(a[i + c]) - int(b[i + c])));
+    if (byte_channels) {
+      for (int c = 0; c < 4; ++c) channel[c] = std::min(255, 32 * std::abs(int(a[i + c]) - int(b[i + c])));
+    } else {
+      const size_t texel = (i / 4) * native.texel_bytes;
+      const bool same = std::memcmp(&native.texels[texel], &layer.texels[texel], native.texel_bytes) == 0;
+      for (int& c : channel) c = same ? 0 : 255;
+    }
     const bool alpha_only = channel[0] == 0 && channel[1] == 0 && channel[2] == 0 && channel[3] != 0;
     diff[i + 0] = uint8_t(alpha_only ? channel[3] : channel[0]);
     diff[i + 1] = uint8_t(alpha_only ? 0 : channel[1]);
@@ -84,8 +155,9 @@ std::string ColorDifference::describe() const {
   std::ostringstream text;
   text << "colour '" << label << "': ";
   if (shape_mismatch) return text.str() + "images differ in size or format";
-  text << exact_pixels << "/" << pixel_count << " pixels exact (fraction " << exact_fraction << "), "
-       << pixels_over_one_lsb << " differ by more than 1/255, max channel difference (" << max_channel_difference[0]
+  text << exact_pixels << "/" << pixel_count << " pixels exact (fraction " << exact_fraction << "), ";
+  if (whole_texels) return text.str() + "texels compared whole (no 8-bit channels)";
+  text << pixels_over_one_lsb << " differ by more than 1/255, max channel difference (" << max_channel_difference[0]
        << "," << max_channel_difference[1] << "," << max_channel_difference[2] << "," << max_channel_difference[3]
        << ")";
   return text.str();
@@ -94,20 +166,32 @@ std::string ColorDifference::describe() const {
 ColorDifference compare_images(const ColorImage& native, const ColorImage& layer) {
   ColorDifference result;
   result.label = native.label;
+  const size_t texel_count = size_t(native.width) * native.height;
   if (native.width != layer.width || native.height != layer.height || native.format != layer.format ||
-      native.texels.size() != layer.texels.size()) {
+      native.texel_bytes != layer.texel_bytes || native.texels.size() != layer.texels.size() ||
+      native.texels.size() != texel_count * native.texel_bytes) {
     result.shape_mismatch = true;
     return result;
   }
-  result.pixel_count = size_t(native.width) * native.height;
+  result.whole_texels = !has_byte_channels(native.format);
+  result.pixel_count = texel_count;
+  const uint32_t bytes = native.texel_bytes;
   for (size_t p = 0; p < result.pixel_count; ++p) {
+    const uint8_t* a = &native.texels[p * bytes];
+    const uint8_t* b = &layer.texels[p * bytes];
     bool exact = true;
     bool over_one = false;
-    for (int c = 0; c < 4; ++c) {
-      const int difference = std::abs(int(native.texels[p * 4 + c]) - int(layer.texels[p * 4 + c]));
-      exact = exact && difference == 0;
-      over_one = over_one || difference > 1;
-      result.max_channel_difference[c] = std::max(result.max_channel_difference[c], difference);
+    if (result.whole_texels) {
+      // No 8-bit channels to measure in: any difference counts as more than one LSB.
+      exact = std::memcmp(a, b, bytes) == 0;
+      over_one = !exact;
+    } else {
+      for (uint32_t c = 0; c < bytes; ++c) {
+        const int difference = std::abs(int(a[c]) - int(b[c]));
+        exact = exact && difference == 0;
+        over_one = over_one || difference > 1;
+        result.max_channel_difference[c] = std::max(result.max_channel_difference[c], difference);
+      }
     }
     result.exact_pixels += exact ? 1 : 0;
     result.pixels_over_one_lsb += over_one ? 1 : 0;

@@ -20,6 +20,9 @@ struct ColorDifference {
   double exact_fraction = 0.0;      // exact_pixels / pixel_count
   size_t pixels_over_one_lsb = 0;   // some channel differs by more than 1/255
   std::array<int, 4> max_channel_difference{};  // in 8-bit units, memory channel order
+  // A format without 8-bit channels (floats, R32_UINT, A2B10G10R10): texels are equal or
+  // not, a differing one counts as over one LSB, and max_channel_difference stays 0.
+  bool whole_texels = false;
   bool identical() const { return !shape_mismatch && exact_pixels == pixel_count; }
   std::string describe() const;
 };

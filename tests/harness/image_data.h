@@ -11,16 +11,19 @@
 
 namespace pom::harness {
 
-// An 8-bit, 4-channel colour image (R8G8B8A8 / B8G8R8A8, UNORM or SRGB), tightly packed
-// rows, channels in the format's own memory order.
+// A colour image as read back: tightly packed rows of texels in the attachment format's own
+// memory layout (texel_bytes each). The 8-bit-per-channel formats (R8G8B8A8 / B8G8R8A8
+// UNORM and SRGB, R8, R8G8) are compared channel by channel; the others (16- and 32-bit
+// floats, R32_UINT, A2B10G10R10) texel by texel, exactly (image_compare.h).
 struct ColorImage {
   std::string label;  // names the attachment in reports and artifact files ("color", "mrt1")
   VkFormat format = VK_FORMAT_UNDEFINED;
   uint32_t width = 0;
   uint32_t height = 0;
-  std::vector<uint8_t> texels;  // width * height * 4 bytes
+  uint32_t texel_bytes = 4;
+  std::vector<uint8_t> texels;  // width * height * texel_bytes bytes
 
-  const uint8_t* pixel(uint32_t x, uint32_t y) const { return &texels[(size_t(y) * width + x) * 4]; }
+  const uint8_t* pixel(uint32_t x, uint32_t y) const { return &texels[(size_t(y) * width + x) * texel_bytes]; }
 };
 
 // Depth and/or stencil aspects of a depth image.

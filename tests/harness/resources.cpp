@@ -13,24 +13,6 @@ namespace pom::harness {
 
 namespace {
 
-uint32_t texel_size(VkFormat format) {
-  switch (format) {
-    case VK_FORMAT_R8G8B8A8_UNORM:
-    case VK_FORMAT_R8G8B8A8_SRGB:
-    case VK_FORMAT_B8G8R8A8_UNORM:
-    case VK_FORMAT_B8G8R8A8_SRGB:
-    case VK_FORMAT_R32_SFLOAT:
-      return 4;
-    case VK_FORMAT_R8_UNORM:
-      return 1;
-    case VK_FORMAT_R8G8_UNORM:
-      return 2;
-    default:
-      throw_harness_failure("create_texture: unsupported texel format " + std::to_string(format),
-                            __FILE__, __LINE__);
-  }
-}
-
 VkDeviceMemory allocate_and_track(GpuContext& ctx, const VkMemoryRequirements& requirements,
                                   VkMemoryPropertyFlags properties) {
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
@@ -77,6 +59,24 @@ Buffer create_buffer_with_data(GpuContext& ctx, VkBufferUsageFlags usage, const 
   Buffer result = create_buffer(ctx, size, usage);
   std::memcpy(result.mapped, bytes, static_cast<size_t>(size));
   return result;
+}
+
+uint32_t color_texel_bytes(VkFormat format) {
+  switch (format) {
+    case VK_FORMAT_R8_UNORM: return 1;
+    case VK_FORMAT_R8G8_UNORM: return 2;
+    case VK_FORMAT_R8G8B8A8_UNORM:
+    case VK_FORMAT_R8G8B8A8_SRGB:
+    case VK_FORMAT_B8G8R8A8_UNORM:
+    case VK_FORMAT_B8G8R8A8_SRGB:
+    case VK_FORMAT_R32_SFLOAT:
+    case VK_FORMAT_R32_UINT:
+    case VK_FORMAT_A2B10G10R10_UNORM_PACK32: return 4;
+    case VK_FORMAT_R16G16B16A16_SFLOAT:
+    case VK_FORMAT_R32G32_SFLOAT: return 8;
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return 16;
+    default: throw_harness_failure("unsupported colour format " + std::to_string(format), __FILE__, __LINE__);
+  }
 }
 
 bool is_depth_format(VkFormat format) {
@@ -168,7 +168,7 @@ Image create_depth_target(GpuContext& ctx, VkFormat format, uint32_t width, uint
 
 Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
                      const std::vector<std::vector<uint8_t>>& levels) {
-  const uint32_t bytes_per_texel = texel_size(format);
+  const uint32_t bytes_per_texel = color_texel_bytes(format);
   const uint32_t mip_levels = static_cast<uint32_t>(levels.size());
   POM_CHECK(mip_levels >= 1, "a texture needs at least one level");
 

@@ -39,6 +39,10 @@ struct Image {
 };
 
 bool is_depth_format(VkFormat format);
+// Bytes per texel of the colour formats scenes render to or sample (the layer's attachment
+// formats: RGBA8/BGRA8 UNORM and SRGB, R8, R8G8, RGBA16F, R32F, RG32F, RGBA32F, R32_UINT,
+// A2B10G10R10); throws HarnessError for any other format.
+uint32_t color_texel_bytes(VkFormat format);
 bool has_stencil(VkFormat format);
 VkImageAspectFlags aspect_of(VkFormat format);
 

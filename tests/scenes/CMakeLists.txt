@@ -2,6 +2,10 @@
 # the same process (Scenes/Capture.Identical/<scene>) and under the validation layer
 # (Scenes/Validation.NoErrors/<scene>). Shaders are compiled to headers at build time.
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/discard.frag
+  shaders/dual_source.frag
+  shaders/front_facing.frag
+  shaders/homogeneous_color.vert
   shaders/instanced.vert
   shaders/mrt.frag
   shaders/points.vert
@@ -11,17 +15,24 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/textured.frag
   shaders/textured.vert
   shaders/tinted_texture.frag
-  shaders/vertex_color.frag)
+  shaders/uint_output.frag
+  shaders/vertex_color.frag
+  shaders/wide_range_outputs.frag)
 
 # The scenes themselves, shared by the tests and the render benchmark.
 add_library(pom_scenes STATIC
   scene_common.cpp
   scene_list.cpp
+  scenes_blend_ops.cpp
   scenes_blending.cpp
   scenes_commands.cpp
   scenes_depth_stencil.cpp
+  scenes_depth_stencil_ops.cpp
   scenes_dynamic.cpp
+  scenes_formats.cpp
   scenes_geometry.cpp
+  scenes_passes.cpp
+  scenes_rasterization.cpp
   scenes_segments.cpp
   scenes_textures.cpp)
 add_dependencies(pom_scenes pom_scene_shaders)

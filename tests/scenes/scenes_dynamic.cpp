@@ -8,18 +8,6 @@ namespace pom::scenes {
 
 namespace {
 
-std::vector<ColorVertex> random_triangles(uint32_t seed, int count, float z_min, float z_range, float alpha) {
-  std::vector<ColorVertex> vertices;
-  SceneRandom random(seed);
-  for (int triangle = 0; triangle < count; ++triangle) {
-    const float color[4] = {random.next(), random.next(), random.next(), alpha};
-    for (int corner = 0; corner < 3; ++corner)
-      vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, z_min + z_range * random.next(),
-                          color[0], color[1], color[2], color[3]});
-  }
-  return vertices;
-}
-
 // Two vkCmdBeginRendering instances on colour + D32 depth: the first clears and draws, the
 // second loads both, uses a smaller render area (and matching dynamic scissor) and draws more.
 SceneOutput render_dynamic_rendering(GpuContext& ctx) {

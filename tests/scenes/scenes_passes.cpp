@@ -1,0 +1,242 @@
+// Render-pass structure scenes: load, clear and store ops across a sequence of passes on the
+// same images (render areas smaller than the image, a stencil cleared inside a loaded depth
+// attachment, STORE_OP_NONE on an attachment the pass only reads, a scratch attachment that
+// is neither loaded nor stored), and dynamic rendering with three colour attachments of
+// different formats plus separate depth and stencil attachments of one image.
+#include "scene_common.h"
+
+#include "mrt.frag.h"
+#include "wide_range_outputs.frag.h"
+
+namespace pom::scenes {
+
+namespace {
+
+VkRenderPassBeginInfo begin_info(VkRenderPass render_pass, VkFramebuffer framebuffer, VkRect2D area,
+                                 const std::vector<VkClearValue>& clears) {
+  VkRenderPassBeginInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  info.renderPass = render_pass;
+  info.framebuffer = framebuffer;
+  info.renderArea = area;
+  info.clearValueCount = static_cast<uint32_t>(clears.size());
+  info.pClearValues = clears.data();
+  return info;
+}
+
+// Three passes on one colour image and one D32_SFLOAT_S8_UINT image:
+//  1. everything cleared and stored over the whole image, plus a scratch colour attachment
+//     with DONT_CARE load and store (never read back); triangles count into the stencil;
+//  2. colour and depth loaded, stencil cleared to 5, inside a smaller render area;
+//  3. colour cleared inside another render area overlapping the second, depth loaded, only
+//     tested, and not stored (STORE_OP_NONE), stencil loaded and stored.
+// Draws stay inside each render area through the dynamic scissor.
+SceneOutput render_load_store_ops(GpuContext& ctx) {
+  const uint32_t width = 72, height = 56;
+  const VkFormat depth_format = VK_FORMAT_D32_SFLOAT_S8_UINT;
+  Image color = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image scratch = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image depth = create_depth_target(ctx, depth_format, width, height);
+
+  AttachmentDesc color_clear;
+  AttachmentDesc scratch_desc;
+  scratch_desc.load_op = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  scratch_desc.store_op = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  AttachmentDesc depth_clear;
+  depth_clear.format = depth_format;
+  depth_clear.stencil_load_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth_clear.stencil_store_op = VK_ATTACHMENT_STORE_OP_STORE;
+  depth_clear.final_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkRenderPass first_pass = RenderPassBuilder().color(color_clear).color(scratch_desc).depth(depth_clear).build(ctx);
+
+  AttachmentDesc color_load = color_clear;
+  color_load.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color_load.initial_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  AttachmentDesc depth_load_stencil_clear = depth_clear;
+  depth_load_stencil_clear.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth_load_stencil_clear.initial_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkRenderPass second_pass = RenderPassBuilder().color(color_load).depth(depth_load_stencil_clear).build(ctx);
+
+  AttachmentDesc color_clear_again = color_load;
+  color_clear_again.load_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  AttachmentDesc depth_read_only = depth_load_stencil_clear;
+  depth_read_only.store_op = VK_ATTACHMENT_STORE_OP_NONE;
+  depth_read_only.stencil_load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  VkRenderPass third_pass = RenderPassBuilder().color(color_clear_again).depth(depth_read_only).build(ctx);
+
+  VkFramebuffer first_framebuffer =
+      create_framebuffer(ctx, first_pass, {color.view, scratch.view, depth.view}, width, height);
+  VkFramebuffer second_framebuffer = create_framebuffer(ctx, second_pass, {color.view, depth.view}, width, height);
+  VkFramebuffer third_framebuffer = create_framebuffer(ctx, third_pass, {color.view, depth.view}, width, height);
+
+  std::vector<ColorVertex> vertices = random_triangles(9119, 8, 0.1f, 0.8f, 1.0f);  // 0-23
+  const std::vector<ColorVertex> more = random_triangles(9229, 8, 0.0f, 1.0f, 0.6f);  // 24-47
+  vertices.insert(vertices.end(), more.begin(), more.end());
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  const VkStencilOpState count{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_INCREMENT_AND_CLAMP, VK_STENCIL_OP_DECREMENT_AND_WRAP,
+                               VK_COMPARE_OP_ALWAYS, 0xFF, 0xFF, 0};
+  const VkStencilOpState below_five{VK_STENCIL_OP_INVERT, VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_STENCIL_OP_ZERO,
+                                    VK_COMPARE_OP_GREATER, 0xFF, 0xFF, 5};
+  VkPipeline first_pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, mrt_frag_spv))
+                                  .blend(opaque_blend())
+                                  .blend(opaque_blend())
+                                  .depth(true, true, VK_COMPARE_OP_LESS)
+                                  .stencil(count, count)
+                                  .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                                  .render_pass(first_pass)
+                                  .build(ctx);
+  VkPipeline loaded_pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                                   .blend(alpha_over_blend())
+                                   .depth(true, true, VK_COMPARE_OP_LESS)
+                                   .stencil(count, count)
+                                   .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                                   .render_pass(second_pass)
+                                   .build(ctx);
+  VkPipeline read_only_pipeline = color_vertex_pipeline(ctx, layout, width, height)
+                                      .depth(true, false, VK_COMPARE_OP_LESS)
+                                      .stencil(below_five, below_five)
+                                      .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                                      .render_pass(third_pass)
+                                      .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    bind_vertex_buffer(cmd, vertex_buffer);
+    const VkRect2D full{{0, 0}, {width, height}};
+    VkRenderPassBeginInfo begin =
+        begin_info(first_pass, first_framebuffer, full,
+                   {clear_color(0.2f, 0.1f, 0.3f, 1.0f), clear_color(0, 0, 0, 0), clear_depth_stencil(0.8f, 2)});
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first_pipeline);
+    vkCmdSetScissor(cmd, 0, 1, &full);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+
+    const VkRect2D second_area{{10, 6}, {40, 30}};
+    begin = begin_info(second_pass, second_framebuffer, second_area,
+                       {clear_color(0, 0, 0, 0), clear_depth_stencil(0.0f, 5)});
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, loaded_pipeline);
+    vkCmdSetScissor(cmd, 0, 1, &second_area);
+    vkCmdDraw(cmd, 24, 1, 24, 0);
+    vkCmdEndRenderPass(cmd);
+
+    const VkRect2D third_area{{30, 20}, {38, 32}};
+    begin = begin_info(third_pass, third_framebuffer, third_area,
+                       {clear_color(0.7f, 0.75f, 0.2f, 1.0f), clear_depth_stencil(0.0f, 0)});
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, read_only_pipeline);
+    vkCmdSetScissor(cmd, 0, 1, &third_area);
+    vkCmdDraw(cmd, 48, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  SceneOutput output;
+  output.colors.push_back(read_color(ctx, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+  output.depth_stencil = read_depth_stencil(ctx, depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+  return output;
+}
+
+// vkCmdBeginRendering with R8G8B8A8_UNORM, R16G16B16A16_SFLOAT and R8G8_UNORM colour
+// attachments and one D24_UNORM_S8_UINT image as both the depth and the stencil attachment:
+// the first instance clears everything and draws (stencil REPLACE), the second loads
+// everything over a smaller render area and blends where the stencil EQUALs 1.
+SceneOutput render_dynamic_rendering_mrt(GpuContext& ctx) {
+  const uint32_t width = 64, height = 48;
+  const std::vector<VkFormat> color_formats = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R16G16B16A16_SFLOAT,
+                                               VK_FORMAT_R8G8_UNORM};
+  const VkFormat depth_format = VK_FORMAT_D24_UNORM_S8_UINT;
+  std::vector<Image> colors;
+  for (VkFormat format : color_formats) colors.push_back(create_color_target(ctx, format, width, height));
+  Image depth = create_depth_target(ctx, depth_format, width, height);
+
+  std::vector<ColorVertex> vertices = random_triangles(4321, 8, 0.0f, 1.0f, 1.0f);  // 0-23
+  const std::vector<ColorVertex> blended = random_triangles(1234, 6, 0.0f, 0.5f, 0.5f);  // 24-41
+  vertices.insert(vertices.end(), blended.begin(), blended.end());
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkShaderModule fragment = create_shader(ctx, wide_range_outputs_frag_spv);
+  auto pipeline = [&](const VkPipelineColorBlendAttachmentState& blend, const VkStencilOpState& stencil) {
+    PipelineBuilder builder = color_vertex_pipeline(ctx, layout, width, height, fragment);
+    for (size_t i = 0; i < color_formats.size(); ++i) builder.blend(blend);
+    return builder.depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL)
+        .stencil(stencil, stencil)
+        .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+        .dynamic_rendering(color_formats, depth_format, depth_format)
+        .build(ctx);
+  };
+  const VkStencilOpState mark{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_REPLACE, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_ALWAYS,
+                              0xFF, 0xFF, 1};
+  const VkStencilOpState marked_only{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_INCREMENT_AND_CLAMP, VK_STENCIL_OP_KEEP,
+                                     VK_COMPARE_OP_EQUAL, 0xFF, 0xFF, 1};
+  VkPipeline first = pipeline(opaque_blend(), mark);
+  VkPipeline second = pipeline(alpha_over_blend(), marked_only);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    for (const Image& image : colors)
+      transition_image(cmd, image,
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                        VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                        VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT});
+    transition_image(cmd, depth,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
+                      VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    const VkClearValue color_clears[3] = {clear_color(0.1f, 0.2f, 0.3f, 1.0f), clear_color(-1.0f, 0.5f, 2.5f, 0.25f),
+                                          clear_color(0.6f, 0.4f, 0, 0)};
+    std::vector<VkRenderingAttachmentInfo> color_attachments;
+    for (size_t i = 0; i < colors.size(); ++i)
+      color_attachments.push_back(rendering_attachment(colors[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                                                       VK_ATTACHMENT_LOAD_OP_CLEAR, color_clears[i]));
+    VkRenderingAttachmentInfo depth_stencil = rendering_attachment(
+        depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, clear_depth_stencil(1.0f, 0));
+    const VkRect2D full{{0, 0}, {width, height}};
+    begin_rendering(cmd, full, color_attachments, &depth_stencil, &depth_stencil);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first);
+    vkCmdSetScissor(cmd, 0, 1, &full);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+
+    // Attachment writes of the first instance before the second one's loads.
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+    const VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+    vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+
+    for (VkRenderingAttachmentInfo& attachment : color_attachments) attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth_stencil.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    const VkRect2D inner{{7, 5}, {45, 33}};
+    begin_rendering(cmd, inner, color_attachments, &depth_stencil, &depth_stencil);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, second);
+    vkCmdSetScissor(cmd, 0, 1, &inner);
+    vkCmdDraw(cmd, 18, 1, 24, 0);
+    vkCmdEndRendering(cmd);
+  });
+  SceneOutput output;
+  for (size_t i = 0; i < colors.size(); ++i)
+    output.colors.push_back(
+        read_color(ctx, colors[i], VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, "target" + std::to_string(i)));
+  output.depth_stencil = read_depth_stencil(ctx, depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+  return output;
+}
+
+}  // namespace
+
+std::vector<Scene> pass_scenes() {
+  return {
+      {"load_store_ops", "CLEAR/LOAD/STORE per aspect across three passes, render areas smaller than the image, "
+                         "stencil cleared inside a loaded depth image, STORE_OP_NONE, a DONT_CARE scratch attachment",
+       render_load_store_ops},
+      {"dynamic_rendering_mrt", "vkCmdBeginRendering with RGBA8, RGBA16F and RG8 colour attachments and one D24S8 "
+                                "image as depth and stencil attachment, CLEAR then LOAD over a smaller area",
+       render_dynamic_rendering_mrt},
+  };
+}
+
+}  // namespace pom::scenes
