@@ -1,5 +1,6 @@
 // Self-tests of the harness itself, so that a passing scene suite means something: the
-// comparison must see a one-LSB difference, and the validation messenger must count errors,
+// comparison must see a one-LSB difference (a one-bit one in formats without 8-bit
+// channels), and the validation messenger must count errors,
 // including those reported while the device is destroyed (leaks).
 #include "check.h"
 #include "commands.h"
@@ -77,6 +78,32 @@ TEST(Harness, MismatchWritesArtifacts) {
   for (const char* file : {"native.png", "layer.png", "diff.png", "native_depth.png", "layer_depth.png"})
     EXPECT_TRUE(std::filesystem::is_regular_file(directory / file)) << file;
   std::filesystem::remove_all(root);
+}
+
+// Float, integer and packed formats are compared texel by texel: the lowest mantissa bit of
+// one R32G32B32A32_SFLOAT channel makes that texel differ, and counts as more than one LSB.
+TEST(Harness, ComparisonSeesOneBitInWideTexels) {
+  ColorImage native;
+  native.label = "float";
+  native.format = VK_FORMAT_R32G32B32A32_SFLOAT;
+  native.width = 3;
+  native.height = 1;
+  native.texel_bytes = 16;
+  native.texels.assign(3 * 16, 0x3f);
+  ColorImage layer = native;
+  layer.texels[16 + 8] ^= 1;  // texel 1, channel 2, lowest mantissa bit
+  const ColorDifference difference = compare_images(native, layer);
+  EXPECT_TRUE(difference.whole_texels);
+  EXPECT_EQ(difference.pixel_count, 3u);
+  EXPECT_EQ(difference.exact_pixels, 2u);
+  EXPECT_EQ(difference.pixels_over_one_lsb, 1u);
+  EXPECT_FALSE(difference.identical());
+  EXPECT_TRUE(compare_images(native, native).identical());
+  ColorImage other_size = native;
+  other_size.texel_bytes = 8;
+  other_size.format = VK_FORMAT_R16G16B16A16_SFLOAT;
+  other_size.texels.resize(3 * 8);
+  EXPECT_TRUE(compare_images(native, other_size).shape_mismatch);
 }
 
 // Native, and through the layer with validation below it: in the second case the messages

@@ -139,6 +139,40 @@ SceneOutput read_target(GpuContext& ctx, const RenderTarget& target) {
   return output;
 }
 
+VkPipelineColorBlendAttachmentState blend_state(VkBlendFactor src_color, VkBlendFactor dst_color, VkBlendOp color_op,
+                                                VkBlendFactor src_alpha, VkBlendFactor dst_alpha, VkBlendOp alpha_op) {
+  VkPipelineColorBlendAttachmentState state = opaque_blend();
+  state.blendEnable = VK_TRUE;
+  state.srcColorBlendFactor = src_color;
+  state.dstColorBlendFactor = dst_color;
+  state.colorBlendOp = color_op;
+  state.srcAlphaBlendFactor = src_alpha;
+  state.dstAlphaBlendFactor = dst_alpha;
+  state.alphaBlendOp = alpha_op;
+  return state;
+}
+
+VkPhysicalDeviceFeatures device_features(GpuContext& ctx) {
+  VkPhysicalDeviceFeatures features{};
+  vkGetPhysicalDeviceFeatures(ctx.physical_device(), &features);
+  return features;
+}
+
+void require_feature(VkBool32 supported, const char* feature) {
+  POM_CHECK(supported, std::string("the scene needs the ") + feature + " feature");
+}
+
+void attachment_writes_before_loads(VkCommandBuffer cmd) {
+  VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+  barrier.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  barrier.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
+                          VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
+  const VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
+                                      VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
+                                      VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
+  vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
 void set_viewport_and_scissor(VkCommandBuffer cmd, uint32_t width, uint32_t height) {
   const VkViewport viewport{0.0f, 0.0f, float(width), float(height), 0.0f, 1.0f};
   const VkRect2D scissor{{0, 0}, {width, height}};

@@ -95,6 +95,18 @@ void begin_render_pass(VkCommandBuffer cmd, const RenderTarget& target, const Cl
 // Reads the target's colour (and depth/stencil, if any) in their final render-pass layouts.
 SceneOutput read_target(GpuContext& ctx, const RenderTarget& target);
 
+// Blending enabled with these factors and ops, writing RGBA.
+VkPipelineColorBlendAttachmentState blend_state(VkBlendFactor src_color, VkBlendFactor dst_color, VkBlendOp color_op,
+                                                VkBlendFactor src_alpha, VkBlendFactor dst_alpha, VkBlendOp alpha_op);
+
+// The device's core features, and a HarnessError naming `feature` when it is not supported.
+VkPhysicalDeviceFeatures device_features(GpuContext& ctx);
+void require_feature(VkBool32 supported, const char* feature);
+
+// Between two render passes or rendering instances on the same attachments: the first's
+// colour and depth/stencil writes before the second's loads and writes.
+void attachment_writes_before_loads(VkCommandBuffer cmd);
+
 // Full-viewport dynamic viewport + scissor for pipelines that make them dynamic.
 void set_viewport_and_scissor(VkCommandBuffer cmd, uint32_t width, uint32_t height);
 void set_scissor(VkCommandBuffer cmd, int32_t x, int32_t y, uint32_t width, uint32_t height);

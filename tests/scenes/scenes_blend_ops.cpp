@@ -29,19 +29,6 @@ constexpr VkBlendOp kBlendOps[] = {VK_BLEND_OP_ADD, VK_BLEND_OP_SUBTRACT, VK_BLE
                                    VK_BLEND_OP_MIN, VK_BLEND_OP_MAX};
 constexpr uint32_t kBlendOpCount = sizeof(kBlendOps) / sizeof(kBlendOps[0]);
 
-VkPipelineColorBlendAttachmentState blend_state(VkBlendFactor src_color, VkBlendFactor dst_color, VkBlendOp color_op,
-                                                VkBlendFactor src_alpha, VkBlendFactor dst_alpha, VkBlendOp alpha_op) {
-  VkPipelineColorBlendAttachmentState state = opaque_blend();
-  state.blendEnable = VK_TRUE;
-  state.srcColorBlendFactor = src_color;
-  state.dstColorBlendFactor = dst_color;
-  state.colorBlendOp = color_op;
-  state.srcAlphaBlendFactor = src_alpha;
-  state.dstAlphaBlendFactor = dst_alpha;
-  state.alphaBlendOp = alpha_op;
-  return state;
-}
-
 // A full-screen quad whose colour and alpha vary across it (vertices 0-5, so destination
 // colour and alpha differ per pixel), then two overlapping translucent triangles per grid
 // cell (6 vertices per cell), so every pixel of a cell's overlap is blended twice.
@@ -73,16 +60,6 @@ void draw_background_and_cells(VkCommandBuffer cmd, const Buffer& vertices, VkPi
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, cells[cell]);
     vkCmdDraw(cmd, 6, 1, 6 + 6 * cell, 0);
   }
-}
-
-void require_feature(VkBool32 supported, const char* feature) {
-  POM_CHECK(supported, std::string("the scene needs the ") + feature + " feature");
-}
-
-VkPhysicalDeviceFeatures device_features(GpuContext& ctx) {
-  VkPhysicalDeviceFeatures features{};
-  vkGetPhysicalDeviceFeatures(ctx.physical_device(), &features);
-  return features;
 }
 
 // One cell per factor: cell i blends colour with (F[i], F[i+7]) and alpha with (F[i+3],

@@ -50,15 +50,7 @@ SceneOutput render_dynamic_rendering(GpuContext& ctx) {
     vkCmdDraw(cmd, 18, 1, 0, 0);
     vkCmdEndRendering(cmd);
 
-    // Attachment writes of the first instance before the second one's loads.
-    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    barrier.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    const VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
-                                        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+    attachment_writes_before_loads(cmd);  // the first instance's writes before the second's loads
 
     color_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;

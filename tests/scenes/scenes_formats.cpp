@@ -57,15 +57,10 @@ SceneOutput render_format_pass(GpuContext& ctx, const FormatPass& pass) {
   return read_target(ctx, target);
 }
 
+// Blending with one op for colour and alpha.
 VkPipelineColorBlendAttachmentState blend_with(VkBlendFactor src_color, VkBlendFactor dst_color, VkBlendFactor src_alpha,
                                                VkBlendFactor dst_alpha, VkBlendOp op = VK_BLEND_OP_ADD) {
-  VkPipelineColorBlendAttachmentState state = alpha_over_blend();
-  state.srcColorBlendFactor = src_color;
-  state.dstColorBlendFactor = dst_color;
-  state.srcAlphaBlendFactor = src_alpha;
-  state.dstAlphaBlendFactor = dst_alpha;
-  state.colorBlendOp = state.alphaBlendOp = op;
-  return state;
+  return blend_state(src_color, dst_color, op, src_alpha, dst_alpha, op);
 }
 
 // sRGB encode on store and decode for blending, on both channel orders; only source-side
@@ -117,9 +112,7 @@ SceneOutput render_format_float(GpuContext& ctx) {
 // An integer target written by an integer output (no blending on integer formats) beside
 // an R8G8B8A8_UNORM one, then XOR logic ops over both.
 SceneOutput render_format_r32_uint(GpuContext& ctx) {
-  VkPhysicalDeviceFeatures features{};
-  vkGetPhysicalDeviceFeatures(ctx.physical_device(), &features);
-  POM_CHECK(features.logicOp, "the R32_UINT scene needs the logicOp feature");
+  require_feature(device_features(ctx).logicOp, "logicOp");
   FormatPass pass;
   pass.formats = {VK_FORMAT_R8G8B8A8_UNORM, VK_FORMAT_R32_UINT};
   VkClearValue integer_clear{};

@@ -115,8 +115,10 @@ SceneOutput render_giant_triangles(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
-// 20 000 triangles of about 0.3 to 3 pixels at random places and depths in one draw
-// (many cover no pixel centre at all), depth tested on D16.
+// 20 000 triangles a quarter of a pixel to 1.25 pixels across at random places and depths
+// in one draw (many cover no pixel centre at all), depth tested on D16. (Larger ones make
+// more quads, and with one-entry FIFOs every quad costs machine rounds: 0.3-3 pixels took
+// 55 s in that registration, this size about 20 s.)
 SceneOutput render_tiny_triangles(GpuContext& ctx) {
   const uint32_t width = 128, height = 128, triangle_count = 20000;
   RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D16_UNORM);
@@ -126,7 +128,7 @@ SceneOutput render_tiny_triangles(GpuContext& ctx) {
   const float pixel = 2.0f / float(width);
   for (uint32_t t = 0; t < triangle_count; ++t) {
     const float cx = random.next() * 2.1f - 1.05f, cy = random.next() * 2.1f - 1.05f, z = random.next();
-    const float size = pixel * (0.3f + 2.7f * random.next());
+    const float size = pixel * (0.25f + 1.0f * random.next());
     const float r = random.next(), g = random.next(), b = random.next();
     for (int corner = 0; corner < 3; ++corner) {
       const float angle = 2.0943951f * float(corner) + 6.2831853f * random.next() * 0.2f;
@@ -359,7 +361,7 @@ std::vector<Scene> rasterization_scenes() {
       {"giant_triangles", "triangles 16 to 18 000 viewports wide: guard band, clipping, 64x64-stamp subdivision, "
                           "attribute interpolation from far vertices, perspective, blending over them",
        render_giant_triangles},
-      {"tiny_triangles", "20 000 sub-pixel to 3-pixel triangles in one draw on 128x128, D16 depth test",
+      {"tiny_triangles", "20 000 triangles of 0.25 to 1.25 pixels in one draw on 128x128, D16 depth test",
        render_tiny_triangles},
       {"cull_and_front_face", "cull NONE/FRONT/BACK/FRONT_AND_BACK x front face CCW/CW on lists, strips and fans, "
                               "gl_FrontFacing, negative-height viewport",
