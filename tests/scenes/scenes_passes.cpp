@@ -12,6 +12,7 @@ namespace pom::scenes {
 
 namespace {
 
+// `clears` must outlive the returned structure, which points into it.
 VkRenderPassBeginInfo begin_info(VkRenderPass render_pass, VkFramebuffer framebuffer, VkRect2D area,
                                  const std::vector<VkClearValue>& clears) {
   VkRenderPassBeginInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
@@ -103,9 +104,9 @@ SceneOutput render_load_store_ops(GpuContext& ctx) {
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     bind_vertex_buffer(cmd, vertex_buffer);
     const VkRect2D full{{0, 0}, {width, height}};
-    VkRenderPassBeginInfo begin =
-        begin_info(first_pass, first_framebuffer, full,
-                   {clear_color(0.2f, 0.1f, 0.3f, 1.0f), clear_color(0, 0, 0, 0), clear_depth_stencil(0.8f, 2)});
+    const std::vector<VkClearValue> first_clears = {clear_color(0.2f, 0.1f, 0.3f, 1.0f), clear_color(0, 0, 0, 0),
+                                                    clear_depth_stencil(0.8f, 2)};
+    VkRenderPassBeginInfo begin = begin_info(first_pass, first_framebuffer, full, first_clears);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, first_pipeline);
     vkCmdSetScissor(cmd, 0, 1, &full);
@@ -113,8 +114,8 @@ SceneOutput render_load_store_ops(GpuContext& ctx) {
     vkCmdEndRenderPass(cmd);
 
     const VkRect2D second_area{{10, 6}, {40, 30}};
-    begin = begin_info(second_pass, second_framebuffer, second_area,
-                       {clear_color(0, 0, 0, 0), clear_depth_stencil(0.0f, 5)});
+    const std::vector<VkClearValue> second_clears = {clear_color(0, 0, 0, 0), clear_depth_stencil(0.0f, 5)};
+    begin = begin_info(second_pass, second_framebuffer, second_area, second_clears);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, loaded_pipeline);
     vkCmdSetScissor(cmd, 0, 1, &second_area);
@@ -122,8 +123,8 @@ SceneOutput render_load_store_ops(GpuContext& ctx) {
     vkCmdEndRenderPass(cmd);
 
     const VkRect2D third_area{{30, 20}, {38, 32}};
-    begin = begin_info(third_pass, third_framebuffer, third_area,
-                       {clear_color(0.7f, 0.75f, 0.2f, 1.0f), clear_depth_stencil(0.0f, 0)});
+    const std::vector<VkClearValue> third_clears = {clear_color(0.7f, 0.75f, 0.2f, 1.0f), clear_depth_stencil(0.0f, 0)};
+    begin = begin_info(third_pass, third_framebuffer, third_area, third_clears);
     vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, read_only_pipeline);
     vkCmdSetScissor(cmd, 0, 1, &third_area);
