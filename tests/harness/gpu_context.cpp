@@ -184,6 +184,9 @@ void GpuContext::create_device() {
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
   enabled.features.depthClamp = supported.features.depthClamp;
   enabled.features.multiViewport = supported.features.multiViewport;
+  // The logic-op scene and the dual-source blending scene (which the layer hands to the driver).
+  enabled.features.logicOp = supported.features.logicOp;
+  enabled.features.dualSrcBlend = supported.features.dualSrcBlend;
   // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.
   enabled.features.shaderFloat64 = supported.features.shaderFloat64;
   enabled.features.shaderInt64 = supported.features.shaderInt64;

@@ -9,18 +9,6 @@ namespace pom::scenes {
 
 namespace {
 
-std::vector<ColorVertex> random_triangles(uint32_t seed, int count, float z_min, float z_range, float alpha) {
-  std::vector<ColorVertex> vertices;
-  SceneRandom random(seed);
-  for (int triangle = 0; triangle < count; ++triangle) {
-    const float color[4] = {random.next(), random.next(), random.next(), alpha};
-    for (int corner = 0; corner < 3; ++corner)
-      vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, z_min + z_range * random.next(),
-                          color[0], color[1], color[2], color[3]});
-  }
-  return vertices;
-}
-
 // Two vkCmdBeginRendering instances on colour + D32 depth: the first clears and draws, the
 // second loads both, uses a smaller render area (and matching dynamic scissor) and draws more.
 SceneOutput render_dynamic_rendering(GpuContext& ctx) {
@@ -63,15 +51,7 @@ SceneOutput render_dynamic_rendering(GpuContext& ctx) {
     vkCmdDraw(cmd, 18, 1, 0, 0);
     vkCmdEndRendering(cmd);
 
-    // Attachment writes of the first instance before the second one's loads.
-    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-    barrier.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    barrier.dstAccessMask = VK_ACCESS_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT |
-                            VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
-    const VkPipelineStageFlags stages = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT |
-                                        VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT |
-                                        VK_PIPELINE_STAGE_LATE_FRAGMENT_TESTS_BIT;
-    vkCmdPipelineBarrier(cmd, stages, stages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+    attachment_writes_before_loads(cmd);  // the first instance's writes before the second's loads
 
     color_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
     depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
