@@ -432,6 +432,7 @@ void add_run(const machine::FragmentRunStats& run, stats::RenderPassRecord* reco
     t.fragments += u.shaded_fragments;
     t.killed_quads += u.killed_quads;
     t.stalls += u.texture_stalls;
+    t.texel_requests += u.texel_requests;
     stats::FragmentWork& f = record->fragments[i];
     f.quads += u.merged_quads;
     f.fragments += u.merged_fragments;
@@ -477,6 +478,8 @@ void add_traffic(const distribution::Distributor& d, const machine::FragmentRunS
     if (network.texture_to_fragment) t.fragment_flits += uint64_t(u.routed_quads) * stats::kQuadPacketFlits;
     // Ordering and state records a texture processor broadcasts reach all n fragment processors.
     t.fragment_flits += uint64_t(u.texture_broadcasts) * n * stats::kOrderingPacketFlits;
+    // Every texel-block request is a request and a 16-texel reply (paper 3.4).
+    t.texture_flits += uint64_t(u.texel_requests) * (stats::kTextureRequestFlits + stats::kTextureReplyFlits);
   }
   record->barrier_r += d.barriers_r();
   record->barrier_f += d.barriers_f();

@@ -95,7 +95,7 @@ VkResult FragmentMachine::create_buffers() {
       {&texture_cursors_, uint64_t(n) * rec::kTextureCursorWords, storage, "texture cursors"},
       {&fragment_cursors_, uint64_t(n) * rec::kFragmentCursorWords, storage, "fragment cursors"},
       {&batches_, slots * rec::kBatchEntryWords, storage, "texture batches"},
-      {&wrapper_params_, 4, storage, "shader parameters"},
+      {&wrapper_params_, kParamsTexelRequests + n, storage, "shader parameters"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
       {&state_, rec::kFsStateWords, storage, "fragment state"},
@@ -110,7 +110,8 @@ VkResult FragmentMachine::create_buffers() {
     const VkResult r = gpu::create_host_buffer(*ctx_, 4 * w.words, w.usage, w.buffer);
     if (r != VK_SUCCESS) return r;
   }
-  wrapper_params_.words()[0] = static_cast<uint32_t>(slots);  // PomFragmentParams::quad_count
+  wrapper_params_.words()[kParamsQuadCount] = static_cast<uint32_t>(slots);
+  wrapper_params_.words()[kParamsPipelines] = n;
   return VK_SUCCESS;
 }
 

@@ -117,7 +117,11 @@ struct UnitStats {
   uint32_t routed_quads = 0, routed_fragments = 0, killed_quads = 0, texture_broadcasts = 0, texture_stalls = 0;
   uint32_t merged_quads = 0, merged_fragments = 0, passed_fragments = 0;
   uint32_t next_r = 0, barriers = 0, states = 0, fragment_stalls = 0;
+  uint32_t texel_requests = 0;  // texel-block requests to this pipeline's texture memory
 };
+
+// Words of the fragment wrapper's PomFragmentParams (shader/fragment_wrapper.h).
+constexpr uint32_t kParamsQuadCount = 0, kParamsPipelines = 1, kParamsTexelRequests = 2;
 
 // How full one network's rings got in a run: the high-water marks the producers keep
 // (records/ring_layout.h), over all (source, destination) rings.

@@ -92,6 +92,7 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   frag_net_.initialize(frag_rings_.words());
   for (const gpu::HostBuffer* b : {&raster_cursors_, &texture_cursors_, &fragment_cursors_, &wrapper_quads_})
     std::memset(b->mapped, 0, size_t(b->size));
+  std::memset(wrapper_params_.words() + kParamsTexelRequests, 0, sizeof(uint32_t) * config_.pipelines);
   uint32_t* fc = fragment_cursors_.words();
   for (uint32_t f = 0; f < config_.pipelines; ++f) fc[f * rec::kFragmentCursorWords + rec::kFragWordListen] = first_rasterizer;
   uint32_t* d = dispatch_.words();
@@ -229,6 +230,7 @@ void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
     s.barriers = fc[rec::kFragWordBarriers];
     s.states = fc[rec::kFragWordStates];
     s.fragment_stalls = fc[rec::kFragWordStalls];
+    s.texel_requests = wrapper_params_.words()[kParamsTexelRequests + u];
   }
 }
 

@@ -6,6 +6,7 @@
 
 #include "shader/fragment_control_flow.h"
 #include "shader/fragment_input_attachments.h"
+#include "shader/texel_requests.h"
 
 namespace pom::shader {
 namespace {
@@ -62,6 +63,11 @@ class FragmentRewriter {
   // The coordinates the LOD is computed from (P, or P.xy / q for Proj), `dims` of them.
   uint32_t lod_coordinates(std::vector<Instruction>& out, uint32_t coord, uint32_t coord_count, uint32_t dims,
                            bool proj);
+  // After a rewritten sample: the call that counts its texel-block request for the
+  // statistics (texel_requests.h), from the LOD coordinates `coord` and the shader's bias
+  // (0: none).
+  void count_texel_request(std::vector<Instruction>& out, uint32_t sampled_image, uint32_t image_type_id,
+                           uint32_t dims, uint32_t coord, uint32_t bias);
 
   SpirvModule& m_;
   const FragmentWrapperOptions& options_;
@@ -335,6 +341,7 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     default: *message = "unsupported: implicit-LOD sampling of this image dimension"; return false;
   }
   auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
+  const uint32_t bias_value = bias != operand_by_bit.end() ? bias->second[0] : 0u;
   if (bias != operand_by_bit.end() && operand_by_bit.count(uint32_t(spv::ImageOperandsMask::MinLod))) {
     *message = "unsupported: MinLod with a bias (the sample becomes an explicit-Lod one)";
     return false;
@@ -400,7 +407,23 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   operands.push_back(new_mask);
   for (const auto& [bit, words] : operand_by_bit) operands.insert(operands.end(), words.begin(), words.end());
   out.push_back(Instruction(explicit_op, std::move(operands)));
+  if (!cube) count_texel_request(out, sampled_image, image_type_id, dims, grad_coord, bias_value);
   return true;
+}
+
+void FragmentRewriter::count_texel_request(std::vector<Instruction>& out, uint32_t sampled_image,
+                                           uint32_t image_type_id, uint32_t dims, uint32_t coord, uint32_t bias) {
+  uint32_t size = view_size(out, sampled_image, image_type_id, dims);
+  if (!size) return;  // rectangle or multisampled: no mip chain to place the sample in
+  const uint32_t i32 = m_.type_int(32, true), f32 = m_.type_float(32);
+  uint32_t image = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImage, {image_type_id, image, sampled_image}));
+  uint32_t levels = m_.allocate_id();
+  out.push_back(Instruction(Op::OpImageQueryLevels, {i32, levels, image}));
+  const uint32_t coord_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
+  const uint32_t size_type = dims == 1 ? i32 : m_.type_vector(i32, dims);
+  call(out, texel_request_helper(dims), m_.type_void(),
+       {{coord_type, coord}, {size_type, size}, {i32, levels}, {f32, bias ? bias : m_.constant_null(f32)}});
 }
 
 bool FragmentRewriter::run(std::string* message) {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "shader/fragment_lod.h"
+#include "shader/texel_requests.h"
 
 namespace pom::shader {
 namespace {
@@ -111,11 +112,15 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "ivec2 pom_pixel_coord() { return pom_pixel; }\n";
   layout.input_attachments = helpers.input_attachments;
   g << "void pom_entry() {}\n";
-  g << "layout(set = " << set << ", binding = 0, std430) readonly buffer PomFragmentParams { uint quad_count; } pom_params;\n"
+  g << "layout(set = " << set
+    << ", binding = 0, std430) buffer PomFragmentParams { uint quad_count; uint pipelines; uint texel_requests[]; } "
+       "pom_params;\n"
     << "layout(set = " << set << ", binding = 1, std430) readonly buffer PomQuads { uvec4 quads[]; } pom_quads;\n"
     << "layout(set = " << set << ", binding = 2, std430) readonly buffer PomPrimitives { uint words[]; } pom_prims;\n"
     << "layout(set = " << set << ", binding = 3, std430) writeonly buffer PomFragmentOut { uint words[]; } pom_out;\n";
   emit_quad_helpers(g, options);
+  g << "bool pom_counts_texels;\n";  // the lane is in the quad list (texel_requests.h)
+  emit_texel_request_helpers(g, helpers.functions, options.quad_operations == QuadOperations::subgroup);
 
   const InterfaceBuiltin* helper_builtin = nullptr;
   const InterfaceVariable* helper_var = iface.find_builtin(spv::BuiltIn::HelperInvocation, true, &helper_builtin);
@@ -168,6 +173,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        // operations then never read an inactive lane).
        "  bool pom_valid = quad < pom_params.quad_count;\n"
        "  if (!pom_valid) quad = pom_params.quad_count - 1u;\n"
+       "  pom_counts_texels = pom_valid;\n"
        "  pom_lane = gl_SubgroupInvocationID & 3u;\n"
        "  uvec4 q = pom_quads.quads[quad];\n"
        "  uint px = q.x + (pom_lane & 1u), py = q.y + (pom_lane >> 1u);\n"

@@ -4,7 +4,9 @@
 // plane equations as llvmpipe does, and writing every output per pixel.
 //
 // Resources (descriptor set `layer_set`, after the app's sets):
-//   binding 0  PomFragmentParams { uint quad_count; }               (std430, read-only)
+//   binding 0  PomFragmentParams { uint quad_count; uint pipelines; uint texel_requests[]; }
+//              (std430): the quads to shade, n, and n counters the shader raises with the
+//              texel-block requests its samples make, by owning pipeline (texel_requests.h)
 //   binding 1  quads: uvec4 per quad {x, y of the top-left pixel (even), primitive index,
 //              coverage mask (bit i = lane i covered)}
 //   binding 2  primitives: kFragmentPrimitiveHeaderWords + 16 * input_slots words each:

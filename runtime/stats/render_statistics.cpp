@@ -57,7 +57,8 @@ void write_units(std::ostringstream& o, const RenderPassRecord& p) {
   for (size_t i = 0; i < p.textures.size(); ++i) {
     const TextureWork& w = p.textures[i];
     o << (i ? ", " : "") << "{\"quads\": " << w.quads << ", \"fragments\": " << w.fragments
-      << ", \"killed_quads\": " << w.killed_quads << ", \"stalls\": " << w.stalls << "}";
+      << ", \"killed_quads\": " << w.killed_quads << ", \"stalls\": " << w.stalls
+      << ", \"texel_requests\": " << w.texel_requests << "}";
   }
   o << "],\n      \"fragments\": [";
   for (size_t i = 0; i < p.fragments.size(); ++i) {
@@ -130,7 +131,8 @@ void RenderStatistics::record_fallback(uint32_t width, uint32_t height, const st
 std::string RenderStatistics::to_json() const {
   std::ostringstream o;
   uint64_t layer_passes = 0, driver_passes = 0;
-  std::vector<uint64_t> raster_total(pipelines_), texture_total(pipelines_), fragment_total(pipelines_);
+  std::vector<uint64_t> raster_total(pipelines_), texture_total(pipelines_), fragment_total(pipelines_),
+      texel_total(pipelines_);
   TrafficWork traffic_total;
   for (const RenderPassRecord& p : passes_) {
     (p.rendered_by_layer ? layer_passes : driver_passes)++;
@@ -145,6 +147,7 @@ std::string RenderStatistics::to_json() const {
     for (uint32_t i = 0; i < pipelines_ && p.rendered_by_layer; ++i) {
       raster_total[i] += p.rasterizers[i].fragments;
       texture_total[i] += p.textures[i].fragments;
+      texel_total[i] += p.textures[i].texel_requests;
       fragment_total[i] += p.fragments[i].fragments;
     }
   }
@@ -154,6 +157,8 @@ std::string RenderStatistics::to_json() const {
   write_balance(o, "rasterizer_fragments", raster_total);
   o << ", ";
   write_balance(o, "texture_fragments", texture_total);
+  o << ", ";
+  write_balance(o, "texel_requests", texel_total);
   o << ", ";
   write_balance(o, "fragment_fragments", fragment_total);
   o << ", ";
@@ -187,6 +192,8 @@ std::string RenderStatistics::to_json() const {
     write_balance(o, "rasterizer_fragments", column(p.rasterizers, &RasterizerWork::fragments));
     o << ", ";
     write_balance(o, "texture_fragments", column(p.textures, &TextureWork::fragments));
+    o << ", ";
+    write_balance(o, "texel_requests", column(p.textures, &TextureWork::texel_requests));
     o << ", ";
     write_balance(o, "fragment_fragments", column(p.fragments, &FragmentWork::fragments));
     o << "},\n      ";

@@ -18,6 +18,7 @@ struct RasterizerWork {
 };
 struct TextureWork {
   uint64_t quads = 0, fragments = 0, killed_quads = 0, stalls = 0;
+  uint64_t texel_requests = 0;  // texel-block requests to pipeline i's texture memory (owner i)
 };
 struct FragmentWork {
   uint64_t quads = 0, fragments = 0, passed = 0, stalls = 0;

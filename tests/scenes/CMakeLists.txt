@@ -67,9 +67,18 @@ foreach(n 1 2 16 64)
                      ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_PIPELINES=${n})
 endforeach()
 # The paper's comparison architectures (section 5.4, docs/statistics.md): they distribute
-# the work differently and must render the same pixels.
+# the work differently and must render the same pixels. Only the distribution policy
+# differs from Pomegranate's, so they run the scenes whose pixels depend on how primitives
+# are split and ordered over the rasterizers (order-dependent blending, subdivided and
+# tiny primitives, clipping, lines and points, many draws and state changes, textures,
+# stencil and depth ops), not every scene: that keeps the suite within its CI budget.
+set(architecture_scenes triangles alpha_blending blend_ops giant_triangles tiny_triangles clip_planes lines
+    points many_pipelines multiple_render_targets mipmapped_texture stencil_ops depth_compare_ops
+    indexed_strip_restart dynamic_rendering discard)
+list(TRANSFORM architecture_scenes PREPEND "Scenes/Capture.Identical/" OUTPUT_VARIABLE architecture_filter)
+list(JOIN architecture_filter ":" architecture_filter)
 foreach(arch sort-first sort-middle-tiled sort-middle-interleaved sort-last)
-  pom_discover_tests(pom_scene_tests PREFIX "pomegranate-arch-${arch}/" FILTER "Scenes/Capture.*" LABELS scenes
+  pom_discover_tests(pom_scene_tests PREFIX "pomegranate-arch-${arch}/" FILTER "${architecture_filter}" LABELS scenes
                      ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_ARCH=${arch})
 endforeach()
 pom_discover_tests(pom_scene_tests PREFIX "pomegranate-min-fifo/" FILTER "Scenes/Capture.*" LABELS scenes

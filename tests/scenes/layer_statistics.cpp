@@ -95,6 +95,12 @@ LayerRunSummary read_layer_statistics() {
         if (raster_quads > 0 && high_water == 0)
           s.invariant_failures.push_back(where + network + " rings carried quads but their high-water mark is 0");
       }
+      // Texture traffic is the texel-block requests, each a 1-flit request and a 4-flit
+      // reply of 20 bytes a flit; a quad asks for at most one block per pixel and sample.
+      const uint64_t texel_requests = sum(pass.at("textures"), "texel_requests");
+      if (traffic.at("texture_bytes").get<uint64_t>() != texel_requests * 5 * 20)
+        s.invariant_failures.push_back(where + "texture traffic " + std::to_string(traffic.at("texture_bytes").get<uint64_t>()) +
+                                       " bytes for " + std::to_string(texel_requests) + " texel-block requests");
       if (pass.at("rasterizers").size() != doc.at("pipelines").get<size_t>())
         s.invariant_failures.push_back(where + "unit count differs from the pipeline count");
     }

@@ -5,8 +5,8 @@
 //                                        below it, and natively with validation, reports no errors.
 // In pomegranate mode Capture.Identical also reads the layer's statistics: a scene must be
 // rendered by the Pomegranate machine, or fall back to the driver for exactly the reason
-// kExpectedFallbacks names, and the machine's counters must be consistent; a scene named in
-// kKnownLayerBugs is skipped there (never compared more loosely) until the bug is fixed.
+// kExpectedFallbacks names, and the machine's counters must be consistent. A scene named in
+// kInherentOneLsb may differ by 1 LSB there, for the reason the entry gives, never more.
 #include "check.h"
 #include "layer_statistics.h"
 #include "scene_common.h"
@@ -27,14 +27,15 @@ const std::map<std::string, std::string> kExpectedFallbacks = {
     {"dual_source_blending", "a dual-source blend factor"},
 };
 
-// Scenes the machine renders with wrong pixels, with the diagnosis. Capture.Identical skips
-// them in pomegranate mode only (capture mode replays to the driver and must stay exact);
-// remove an entry as soon as its bug is fixed.
-const std::map<std::string, std::string> kKnownLayerBugs = {
+// Scenes whose colours the machine can only match to 1 LSB in pomegranate mode, with the
+// reason the difference is inherent. Every other check stays exact; capture mode replays
+// to the driver and must be identical.
+const std::map<std::string, std::string> kInherentOneLsb = {
     {"format_srgb",
-     "sRGB encode differs from llvmpipe's by 1 LSB for linear values near a rounding boundary: the machine "
-     "rounds the exact sRGB value (0.960273 -> 250.494 -> 250, 0.600598 -> 203.513 -> 204) where lavapipe's "
-     "approximation gives 251 and 203; the same with blending off, so it is the float -> sRGB8 conversion"},
+     "llvmpipe encodes linear to sRGB8 with a rational approximation built on the CPU's approximate "
+     "reciprocal square root (rsqrtps, lp_build_linear_to_srgb), which a compute kernel cannot "
+     "reproduce; the machine rounds the exact sRGB value, so values near a rounding boundary differ "
+     "by 1 (0.960273 -> 250.494: driver 251, machine 250)"},
 };
 
 class LayerStatisticsEnvironment : public testing::Environment {
@@ -76,15 +77,16 @@ class Validation : public testing::TestWithParam<std::string> {};
 TEST_P(Capture, Identical) {
   const harness::Scene& scene = scene_named(GetParam());
   RecordProperty("covers", scene.covers);
-  if (pomegranate_mode_run()) {
-    auto bug = kKnownLayerBugs.find(scene.name);
-    if (bug != kKnownLayerBugs.end()) GTEST_SKIP() << "known layer bug: " << bug->second;
-  }
+  const auto one_lsb = kInherentOneLsb.find(scene.name);
+  const bool exact_colors = !pomegranate_mode_run() || one_lsb == kInherentOneLsb.end();
+  if (!exact_colors) RecordProperty("one_lsb", one_lsb->second);
   const harness::OutputComparison comparison = harness::render_native_and_layer(scene, current_test_name());
   EXPECT_TRUE(comparison.structure_error.empty()) << comparison.structure_error;
   for (const harness::ColorDifference& color : comparison.colors) {
     EXPECT_FALSE(color.shape_mismatch) << color.describe();
-    EXPECT_EQ(color.exact_fraction, 1.0) << color.describe();
+    if (exact_colors) {
+      EXPECT_EQ(color.exact_fraction, 1.0) << color.describe();
+    }
     EXPECT_EQ(color.pixels_over_one_lsb, 0u) << color.describe();
   }
   if (comparison.depth_stencil) {
@@ -92,7 +94,9 @@ TEST_P(Capture, Identical) {
     EXPECT_EQ(comparison.depth_stencil->depth_differences, 0u) << comparison.depth_stencil->describe();
     EXPECT_EQ(comparison.depth_stencil->stencil_differences, 0u) << comparison.depth_stencil->describe();
   }
-  EXPECT_TRUE(comparison.identical()) << comparison.report();
+  if (exact_colors) {
+    EXPECT_TRUE(comparison.identical()) << comparison.report();
+  }
   if (pomegranate_mode_run()) expect_rendering_path(scene.name);
 }
 

@@ -31,12 +31,13 @@ std::string self_path() {
   return n > 0 ? std::string(path, size_t(n)) : std::string();
 }
 
-// Runs the scene's Capture test in a child with `environment`; returns its statistics.
-nlohmann::json run_child(const std::string& environment, const std::string& stats_path) {
+// Runs a scene's Capture test in a child with `environment`; returns its statistics.
+nlohmann::json run_child(const std::string& environment, const std::string& stats_path,
+                         const std::string& scene = kScene) {
   std::remove(stats_path.c_str());
   const std::string command = "env POMEGRANATE_MODE=pomegranate POMEGRANATE_STATS='" + stats_path + "' " +
                               environment + " '" + self_path() + "' --gtest_filter='Scenes/Capture.Identical/" +
-                              kScene + "' > '" + stats_path + ".log' 2>&1";
+                              scene + "' > '" + stats_path + ".log' 2>&1";
   const int status = std::system(command.c_str());
   EXPECT_EQ(status, 0) << command << " failed; output in " << stats_path << ".log";
   std::ifstream file(stats_path);
@@ -99,6 +100,37 @@ TEST(Statistics, CountsIndependentOfFifoSizes) {
     drop_fifo_dependent(narrow);
     EXPECT_EQ(wide.dump(1), narrow.dump(1));
   }
+}
+
+// Texel requests by owning pipeline (paper 3.4): a textured scene makes some, spread over
+// the pipelines, one block per pixel and sample at most (one sample per pixel here,
+// helper lanes included: 4 per shaded quad); an untextured one makes none.
+TEST(Statistics, TexelRequestsByOwningPipeline) {
+  if (pomegranate_mode_run()) GTEST_SKIP() << "runs in the default registration only";
+  const char* artifacts = std::getenv("POMEGRANATE_TEST_ARTIFACTS");
+  const std::string base = std::string(artifacts ? artifacts : "/tmp") + "/texel-requests-" + std::to_string(getpid());
+  std::error_code ignored;
+  std::filesystem::create_directories(std::filesystem::path(base).parent_path(), ignored);
+  const nlohmann::json textured = run_child("POMEGRANATE_PIPELINES=4", base + "-textured.json", "mipmapped_texture");
+  const nlohmann::json plain = run_child("POMEGRANATE_PIPELINES=4", base + "-plain.json", "triangles");
+  ASSERT_FALSE(textured.is_null());
+  ASSERT_FALSE(plain.is_null());
+  uint64_t requests = 0, quads = 0, owners = 0;
+  for (const nlohmann::json& pass : textured.at("render_passes")) {
+    ASSERT_EQ(pass.at("rendered_by"), "layer");
+    for (const nlohmann::json& unit : pass.at("textures")) {
+      const uint64_t r = unit.at("texel_requests").get<uint64_t>();
+      requests += r;
+      owners += r > 0 ? 1 : 0;
+      quads += unit.at("quads").get<uint64_t>();
+    }
+  }
+  EXPECT_GT(requests, 0u);
+  EXPECT_LE(requests, 4 * quads);
+  EXPECT_EQ(owners, 4u) << "every pipeline's texture memory should be asked for blocks";
+  EXPECT_EQ(textured.at("summary").at("texel_requests").at("total").get<uint64_t>(), requests);
+  EXPECT_EQ(plain.at("summary").at("texel_requests").at("total").get<uint64_t>(), 0u);
+  EXPECT_EQ(plain.at("summary").at("traffic").at("texture_bytes").get<uint64_t>(), 0u);
 }
 
 }  // namespace

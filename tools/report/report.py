@@ -259,8 +259,9 @@ def build(directory, notes):
                     "(docs/statistics.md); the paper gives GB/s, so the bytes are also divided by the model's frame "
                     "time T(64) with a parallel interface (the paper's March and Nurbs use n threads) &mdash; a "
                     "<i>model</i> rate. Where the statistics give totals, not per-pipeline bytes, the maximum is "
-                    "unknown ('?') and Tables 3 and 4 have no network row. Texture traffic is not modelled by the "
-                    "layer yet (always 0).</p>")
+                    "unknown ('?') and Tables 3 and 4 have no network row. Texture traffic is the texel-block "
+                    "requests, counted once per quad and block (no reuse between quads), an upper bound of the "
+                    "paper's cache misses (docs/statistics.md).</p>")
         body.append(traffic)
         body.append(plots.traffic_plot(runs, scenes) or "")
     else:

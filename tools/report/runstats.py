@@ -227,8 +227,9 @@ def load_dir(directory):
 
 def unit_balance(run):
     """Balance per unit type as the paper measures it (Tables 3, 4): geometry in
-    triangles, rasterization and composition in fragment quads, texture in requests
-    (texture quads here), network in bytes per pipeline.  Missing types are absent."""
+    triangles, rasterization and composition in fragment quads, texture in texel-block
+    requests by owning pipeline (texture quads in statistics without them), network in
+    bytes per pipeline.  Missing types are absent."""
     out = {}
     if run.geometry_units:
         tri = [u.get("input_primitives", u.get("triangles", 0)) for u in run.geometry_units]
@@ -242,6 +243,9 @@ def unit_balance(run):
         b = balance(run.column(kind, "quads"))
         if b:
             out[name] = b
+    requests = run.column("textures", "texel_requests")
+    if requests and sum(requests) > 0:
+        out["texture"] = balance(requests)
     per_pipe = traffic_per_pipeline(run)
     if per_pipe:
         b = balance(per_pipe)

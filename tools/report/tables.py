@@ -85,7 +85,7 @@ def balance_table(runs, scene):
     published = paper.PUBLISHED_BALANCE.get(scene, {})
     pns = sorted({n for row in published.values() for n in row})
     header = ["unit (work measured in)"] + ["ours n=%d" % n for n in sorted(ours)] + ["paper n=%d" % n for n in pns]
-    measure = {"geometry": "triangles", "rasterizer": "quads", "texture": "quads",
+    measure = {"geometry": "triangles", "rasterizer": "quads", "texture": "texel requests or quads",
                "fragment": "quads", "network": "bytes per pipeline"}
     rows = []
     for unit in BALANCE_ROWS:
