@@ -34,6 +34,16 @@ find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 
 include(cmake/CompileShaders.cmake)
 
+# include/vulkan/vk_pomegranate_parallel_api.h: the header of the layer's own device
+# extension, for applications (installed beside the Vulkan headers) and for the layer,
+# the samples and the tests (the pom_parallel_api_header target).
+add_library(pom_parallel_api_header INTERFACE)
+target_include_directories(pom_parallel_api_header INTERFACE
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>" "$<INSTALL_INTERFACE:include>")
+target_link_libraries(pom_parallel_api_header INTERFACE Vulkan::Headers)
+include(GNUInstallDirs)
+install(FILES include/vulkan/vk_pomegranate_parallel_api.h DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/vulkan")
+
 add_subdirectory(runtime)
 add_subdirectory(compute_shaders)
 add_subdirectory(layer)
