@@ -39,13 +39,16 @@ add_library(pom_layer_core STATIC
   expansion/submit_expansion.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
+  capture/command_kinds.cpp
   capture/replay.cpp
   capture/special_commands.cpp
   capture/submit_tracker.cpp
+  parallel/parallel_api_objects.cpp
   "${GEN_DIR}/commands.gen.cpp")
 target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
 target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu Vulkan::Headers)
+target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu pom_sequencer
+  pom_parallel_api_header Vulkan::Headers)
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(VkLayer_pomegranate MODULE layer_main.cpp)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <vulkan/vulkan.h>
+#include <vulkan/vk_pomegranate_parallel_api.h>
 
 #include "dispatch/entry_points.h"
 
@@ -11,6 +12,7 @@ namespace pom {
 #define POM_DECLARE(name, ...) extern PFN_vk##name const layer_##name;
 POM_INSTANCE_ENTRY_POINTS(POM_DECLARE)
 POM_DEVICE_ENTRY_POINTS(POM_DECLARE)
+POM_DEVICE_LAYER_ENTRY_POINTS(POM_DECLARE)
 #undef POM_DECLARE
 
 // True when the layer captures command buffers (capture or pomegranate mode).

@@ -1,6 +1,9 @@
 // Instance-level entry points: instance and device creation through the layer chain,
-// and the device extension list the application sees.
+// and the device extension list the application sees: the driver's, less the extensions
+// whose commands cannot be captured, plus the layer's own VK_POMEGRANATE_parallel_api
+// when it captures (in passthrough mode nothing is captured, so nothing could resolve it).
 #include <vulkan/vk_layer.h>
+#include <vulkan/vk_pomegranate_parallel_api.h>
 
 #include <algorithm>
 #include <cstring>
@@ -32,6 +35,24 @@ bool extension_hidden(const char* name) {
     if (std::strcmp(kExtensionsWithUncapturedCommands[i], name) == 0) return true;
   }
   return false;
+}
+
+constexpr VkExtensionProperties kParallelApiExtension = {VK_POMEGRANATE_PARALLEL_API_EXTENSION_NAME,
+                                                        VK_POMEGRANATE_PARALLEL_API_SPEC_VERSION};
+
+bool is_parallel_api(const char* name) { return std::strcmp(name, VK_POMEGRANATE_PARALLEL_API_EXTENSION_NAME) == 0; }
+
+// Copies `all` out with the vkEnumerate* count/incomplete protocol.
+VkResult write_extensions(const std::vector<VkExtensionProperties>& all, uint32_t* count,
+                          VkExtensionProperties* properties) {
+  if (!properties) {
+    *count = static_cast<uint32_t>(all.size());
+    return VK_SUCCESS;
+  }
+  uint32_t written = std::min<uint32_t>(*count, static_cast<uint32_t>(all.size()));
+  std::copy(all.begin(), all.begin() + written, properties);
+  *count = written;
+  return written < all.size() ? VK_INCOMPLETE : VK_SUCCESS;
 }
 
 void announce_mode() {
@@ -73,9 +94,12 @@ VKAPI_ATTR void VKAPI_CALL DestroyInstance(VkInstance instance, const VkAllocati
 VKAPI_ATTR VkResult VKAPI_CALL EnumerateDeviceExtensionProperties(VkPhysicalDevice physical_device,
                                                                   const char* layer_name, uint32_t* count,
                                                                   VkExtensionProperties* properties) {
+  // (The loader answers a query naming this layer from the manifest's device_extensions;
+  // this branch serves callers that reach the layer directly.)
   if (layer_name && std::strcmp(layer_name, kLayerName) == 0) {
-    *count = 0;
-    return VK_SUCCESS;
+    std::vector<VkExtensionProperties> own;
+    if (capturing()) own.push_back(kParallelApiExtension);
+    return write_extensions(own, count, properties);
   }
   InstanceState* inst = find_instance(dispatch_key(physical_device));
   if (!inst) return VK_ERROR_INITIALIZATION_FAILED;
@@ -100,25 +124,37 @@ VKAPI_ATTR VkResult VKAPI_CALL EnumerateDeviceExtensionProperties(VkPhysicalDevi
                              return true;
                            }),
             all.end());
-  if (!properties) {
-    *count = static_cast<uint32_t>(all.size());
-    return VK_SUCCESS;
-  }
-  uint32_t written = std::min<uint32_t>(*count, static_cast<uint32_t>(all.size()));
-  std::copy(all.begin(), all.begin() + written, properties);
-  *count = written;
-  return written < all.size() ? VK_INCOMPLETE : VK_SUCCESS;
+  // Like the extension layers, the layer's own extension is listed in the NULL-layer
+  // query too, which is where applications look.
+  if (capturing()) all.push_back(kParallelApiExtension);
+  return write_extensions(all, count, properties);
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical_device, const VkDeviceCreateInfo* create_info,
                                             const VkAllocationCallbacks* allocator, VkDevice* device) {
+  // The driver does not know the layer's own extension: it is taken out of the list.
+  std::vector<const char*> driver_extensions;
+  bool parallel_api = false;
   for (uint32_t i = 0; i < create_info->enabledExtensionCount; ++i) {
-    if (extension_hidden(create_info->ppEnabledExtensionNames[i])) {
-      POM_LOG_ERROR("vkCreateDevice: %s is not supported by the layer (its commands cannot be captured)",
-                    create_info->ppEnabledExtensionNames[i]);
+    const char* name = create_info->ppEnabledExtensionNames[i];
+    if (extension_hidden(name)) {
+      POM_LOG_ERROR("vkCreateDevice: %s is not supported by the layer (its commands cannot be captured)", name);
       return VK_ERROR_EXTENSION_NOT_PRESENT;
     }
+    if (!is_parallel_api(name)) {
+      driver_extensions.push_back(name);
+      continue;
+    }
+    if (!capturing()) {
+      POM_LOG_ERROR("vkCreateDevice: %s is not available in passthrough mode (POMEGRANATE_MODE=passthrough "
+                    "captures nothing, so nothing could resolve its commands)", name);
+      return VK_ERROR_EXTENSION_NOT_PRESENT;
+    }
+    parallel_api = true;
   }
+  VkDeviceCreateInfo driver_info = *create_info;
+  driver_info.enabledExtensionCount = static_cast<uint32_t>(driver_extensions.size());
+  driver_info.ppEnabledExtensionNames = driver_extensions.data();
   InstanceState* inst = find_instance(dispatch_key(physical_device));
   auto* link = find_chain_info<VkLayerDeviceCreateInfo>(create_info->pNext, VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO,
                                                         VK_LAYER_LINK_INFO);
@@ -133,10 +169,11 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical_device, co
   auto next_create = reinterpret_cast<PFN_vkCreateDevice>(next_gipa(inst->handle, "vkCreateDevice"));
   if (!next_create) return VK_ERROR_INITIALIZATION_FAILED;
   link->u.pLayerInfo = link->u.pLayerInfo->pNext;
-  VkResult r = next_create(physical_device, create_info, allocator, device);
+  VkResult r = next_create(physical_device, &driver_info, allocator, device);
   if (r != VK_SUCCESS) return r;
 
   auto state = std::make_unique<DeviceState>();
+  state->parallel_api_enabled = parallel_api;
   state->handle = *device;
   state->physical_device = physical_device;
   state->instance = inst;

@@ -17,6 +17,7 @@
 #include "capture/command_recorder.h"
 #include "capture/submit_tracker.h"
 #include "dispatch/dispatch_tables.h"
+#include "parallel/parallel_api_objects.h"
 #include "tracking/object_tracker.h"
 
 namespace pom {
@@ -84,6 +85,11 @@ struct DeviceState {
   bool pomegranate_failed = false;  // creation failed once: render passes go to the driver
 
   SubmitTracker submits;
+
+  // VK_POMEGRANATE_parallel_api: enabled at vkCreateDevice (the name is not passed down),
+  // and its barriers and semaphores, which exist only in the layer.
+  bool parallel_api_enabled = false;
+  ParallelApiObjects parallel_objects;
 };
 
 // Registries. Lookups return nullptr for unknown handles.

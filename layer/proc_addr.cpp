@@ -1,6 +1,7 @@
 // vkGetInstanceProcAddr / vkGetDeviceProcAddr of the layer: which of its entry points
 // (dispatch/entry_points.h and the generated vkCmd* capture) it returns in the current
-// mode, and the next layer's function otherwise. In pom_layer_core, so that tests can
+// mode, and the next layer's function otherwise; the functions of the layer's own
+// extension only to a device that enabled it. In pom_layer_core, so that tests can
 // run the layer in-process; layer_main.cpp exports them to the loader.
 #include <vulkan/vk_layer.h>
 #include <vulkan/vulkan.h>
@@ -54,6 +55,13 @@ constexpr Intercept device_intercept(const char* name) {
   return ALWAYS;
 }
 
+// VK_POMEGRANATE_parallel_api (intercept kind PARALLEL_API in dispatch/entry_points.h).
+const EntryPoint kParallelApiEntryPoints[] = {
+#define POM_ENTRY(name) {"vk" #name, reinterpret_cast<PFN_vkVoidFunction>(layer_##name), CAPTURE},
+    POM_DEVICE_LAYER_ENTRY_POINTS(POM_ENTRY)
+#undef POM_ENTRY
+};
+
 const EntryPoint kDeviceEntryPointAliases[] = {
 #define POM_ALIAS(name, alias) {alias, reinterpret_cast<PFN_vkVoidFunction>(layer_##name), device_intercept(#name)},
     POM_DEVICE_ENTRY_POINT_ALIASES(POM_ALIAS)
@@ -81,6 +89,9 @@ PFN_vkVoidFunction device_function(const char* name) {
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddrImpl(VkDevice device, const char* name) {
   DeviceState* state = device ? find_device(dispatch_key(device)) : nullptr;
   if (!state) return nullptr;
+  // The driver has none of the extension's functions: they are the layer's alone.
+  if (PFN_vkVoidFunction own = lookup(kParallelApiEntryPoints, name))
+    return state->parallel_api_enabled ? own : nullptr;
   PFN_vkVoidFunction next = state->dispatch.GetDeviceProcAddr(device, name);
   // Only functions the device really has: an extension that is not enabled stays absent.
   if (!next) return nullptr;
@@ -95,6 +106,8 @@ VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetDeviceProcAddrImpl(VkDevice device, 
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL GetInstanceProcAddrImpl(VkInstance instance, const char* name) {
   if (PFN_vkVoidFunction own = lookup(kInstanceEntryPoints, name)) return own;
   if (PFN_vkVoidFunction own = device_function(name)) return own;
+  // The loader asks for device extension functions through vkGetInstanceProcAddr too.
+  if (PFN_vkVoidFunction own = lookup(kParallelApiEntryPoints, name)) return own;
   InstanceState* state = instance ? find_instance(dispatch_key(instance)) : nullptr;
   if (!state) return nullptr;
   return state->dispatch.GetInstanceProcAddr(instance, name);

@@ -6,6 +6,11 @@
 // X(Name, Intercept): Name without "vk"; Intercept is ALWAYS (every mode), CAPTURE (only
 // when the layer captures command buffers, i.e. not in passthrough mode) or POMEGRANATE
 // (only when render passes go through the Pomegranate pipeline).
+//
+// POM_DEVICE_LAYER_ENTRY_POINTS are the layer's own extension, VK_POMEGRANATE_parallel_api
+// (include/vulkan/vk_pomegranate_parallel_api.h): no layer below has them, so they have no
+// dispatch member, and vkGetDeviceProcAddr returns them only for a device that enabled
+// the extension (intercept kind PARALLEL_API, which implies capturing).
 #pragma once
 
 #define POM_INSTANCE_ENTRY_POINTS(X)           \
@@ -58,6 +63,15 @@
   X(CreateSwapchainKHR, POMEGRANATE)         \
   X(DestroySwapchainKHR, POMEGRANATE)        \
   X(GetSwapchainImagesKHR, POMEGRANATE)
+
+#define POM_DEVICE_LAYER_ENTRY_POINTS(X) \
+  X(CreateGraphicsBarrierPOM)            \
+  X(DestroyGraphicsBarrierPOM)           \
+  X(CreateGraphicsSemaphorePOM)          \
+  X(DestroyGraphicsSemaphorePOM)         \
+  X(CmdGraphicsBarrierPOM)               \
+  X(CmdGraphicsSemaphorePPOM)            \
+  X(CmdGraphicsSemaphoreVPOM)
 
 // Extension names of the entry points above: X(Name, "vkAliasName"). An alias is
 // intercepted in the modes its entry point is.

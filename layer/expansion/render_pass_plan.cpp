@@ -166,6 +166,8 @@ DrawParameters draw_parameters(const CommandHeader& cmd) {
 // snapshotted into the plan. Returns the reason the pass cannot be planned, or "".
 std::string plan_pass_command(const ObjectTracker& objects, const CommandHeader& cmd, size_t index,
                               GraphicsState& state, RenderPassPlan& plan) {
+  // Parallel API commands were resolved at submit (layer/parallel); they draw nothing.
+  if (is_layer_only_command(cmd.type)) return "";
   if (is_draw(cmd.type)) {
     PlannedDraw draw;
     draw.command = &cmd;
@@ -237,7 +239,8 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
     }
     reason = plan_pass_command(objects, *cmd, index, state, plan);
     if (!reason.empty()) return unsupported(reason);
-    if (!is_draw(cmd->type) && cmd->type != CmdType::CmdClearAttachments) plan.state_commands.push_back(cmd);
+    if (!is_draw(cmd->type) && cmd->type != CmdType::CmdClearAttachments && !is_layer_only_command(cmd->type))
+      plan.state_commands.push_back(cmd);
   }
   if (!cmd) return unsupported("a render pass that does not end in this command buffer");
   plan.end_command = cmd;

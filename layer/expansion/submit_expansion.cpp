@@ -1,9 +1,9 @@
 // Segmenting and synchronous execution of command buffers (submit_expansion.h).
 #include "expansion/submit_expansion.h"
 
-#include <cstring>
 #include <string>
 
+#include "capture/command_kinds.h"
 #include "capture/replay.h"
 #include "common/log.h"
 #include "expansion/pomegranate_device.h"
@@ -12,32 +12,6 @@
 
 namespace pom::expansion {
 namespace {
-
-bool is_render_pass_begin(CmdType type) {
-  // (KHR aliases are captured as the core commands.)
-  return type == CmdType::CmdBeginRenderPass || type == CmdType::CmdBeginRenderPass2 ||
-         type == CmdType::CmdBeginRendering;
-}
-
-// Commands whose effect is command-buffer state (bindings, push constants, dynamic
-// state): replaying them again outside a render pass changes nothing but that state.
-bool is_state_command(CmdType type) {
-  switch (type) {
-    case CmdType::CmdBindPipeline:
-    case CmdType::CmdBindDescriptorSets:
-    case CmdType::CmdBindVertexBuffers:
-    case CmdType::CmdBindVertexBuffers2:
-    case CmdType::CmdBindIndexBuffer:
-    case CmdType::CmdPushConstants:
-    case CmdType::CmdPushDescriptorSetKHR:
-    case CmdType::CmdPushDescriptorSetWithTemplateKHR:
-      return true;
-    default: break;
-  }
-  const char* name = cmd_type_name(type);
-  // vkCmdSet* is dynamic state, except the event commands, which are synchronisation.
-  return std::strncmp(name, "CmdSet", 6) == 0 && std::strncmp(name, "CmdSetEvent", 11) != 0;
-}
 
 void replay_range(ReplayContext& ctx, const CommandHeader* first, const CommandHeader* end) {
   for (const CommandHeader* c = first; c && c != end; c = c->next) replay_command(*c, ctx);

@@ -147,10 +147,14 @@ std::vector<std::string> device_extensions(bool with_layer, const char* layer_na
   return names;
 }
 
-TEST(LayerExtensions, DeviceExtensionsAreTheDriversOwn) {
-  // Every extension lavapipe exposes has all its commands captured, so none is hidden.
-  EXPECT_EQ(device_extensions(false, nullptr), device_extensions(true, nullptr));
-  EXPECT_TRUE(device_extensions(true, pomtest::kLayerName).empty());
+TEST(LayerExtensions, DeviceExtensionsAreTheDriversOwnPlusTheParallelApi) {
+  // Every extension lavapipe exposes has all its commands captured, so none is hidden;
+  // the layer adds its own VK_POMEGRANATE_parallel_api when it captures (tests/parallel).
+  std::vector<std::string> expected = device_extensions(false, nullptr);
+  if (!passthrough_mode()) expected.push_back("VK_POMEGRANATE_parallel_api");
+  EXPECT_EQ(device_extensions(true, nullptr), expected);
+  // A query naming the layer is answered by the loader from the manifest, in every mode.
+  EXPECT_EQ(device_extensions(true, pomtest::kLayerName), std::vector<std::string>{"VK_POMEGRANATE_parallel_api"});
 }
 
 TEST(LayerProcAddr, EntryPointsExistExactlyWhenTheDriverHasThem) {
