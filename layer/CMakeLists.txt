@@ -44,6 +44,9 @@ add_library(pom_layer_core STATIC
   capture/special_commands.cpp
   capture/submit_tracker.cpp
   parallel/parallel_api_objects.cpp
+  parallel/parallel_program.cpp
+  parallel/merged_pass.cpp
+  parallel/parallel_submit.cpp
   "${GEN_DIR}/commands.gen.cpp")
 target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
 target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)

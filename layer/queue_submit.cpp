@@ -9,6 +9,11 @@
 // the fence, for the last batch) are submitted alone after them. Batches with a pNext
 // chain (timeline values, device groups, ...) are never expanded: their structures would
 // have to be split.
+//
+// Before anything is handed to the driver, every batch is prepared (parallel/
+// parallel_submit.h): its parallel API commands are resolved, and a batch of parallel
+// contexts (VkParallelContextsSubmitInfoPOM) becomes one merged command list. A batch
+// that cannot be prepared fails the whole call, and nothing of it is submitted.
 #include <functional>
 #include <mutex>
 #include <vector>
@@ -20,6 +25,7 @@
 #include "expansion/pomegranate_device.h"
 #include "expansion/submit_expansion.h"
 #include "layer_state.h"
+#include "parallel/parallel_submit.h"
 
 namespace pom {
 namespace {
@@ -42,78 +48,70 @@ VkResult queue_context(VkQueue queue, QueueContext* out) {
   return VK_SUCCESS;
 }
 
-CommandBufferState* executable_primary(VkCommandBuffer app_cb) {
-  CommandBufferState* s = find_command_buffer(app_cb);
-  if (!s || s->state != RecordingState::executable || s->level != VK_COMMAND_BUFFER_LEVEL_PRIMARY) {
-    POM_LOG_ERROR("vkQueueSubmit: command buffer %p is not an executable primary command buffer",
-                  static_cast<void*>(app_cb));
-    return nullptr;
-  }
-  return s;
+void mark_submitted(const PreparedBatch& batch) {
+  for (CommandBufferState* s : batch.submitted)
+    if (s->usage & VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT) s->state = RecordingState::invalid;
 }
 
-void mark_submitted(CommandBufferState* s) {
-  if (s->usage & VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT) s->state = RecordingState::invalid;
-}
-
-// Replays `app_cb` into a new layer command buffer. Caller holds the tracker's mutex.
-VkResult record_replay(const QueueContext& q, VkCommandBuffer app_cb, VkCommandBuffer* out) {
-  CommandBufferState* s = executable_primary(app_cb);
-  if (!s) return VK_ERROR_UNKNOWN;
+// Replays `s` into a new layer command buffer. Caller holds the tracker's mutex.
+VkResult record_replay(const QueueContext& q, const CommandBufferState& s, VkCommandBuffer* out) {
   VkResult r = q.device->submits.begin_command_buffer(q.family, out);
   if (r != VK_SUCCESS) return r;
   ReplayContext ctx(*q.device, *out);
-  ctx.replay_list(s->recorder);
+  ctx.replay_list(s.recorder);
   r = q.device->dispatch.EndCommandBuffer(*out);
   if (r == VK_SUCCESS) r = ctx.result();
   if (r != VK_SUCCESS) {
     q.device->submits.release(q.family, {*out});
     return r;
   }
-  mark_submitted(s);
-  POM_LOG_DEBUG("replayed %zu commands of command buffer %p", s->recorder.count(), static_cast<void*>(app_cb));
+  POM_LOG_DEBUG("replayed %zu commands of command buffer %p", s.recorder.count(), static_cast<void*>(s.handle));
   return VK_SUCCESS;
 }
 
 // One vkQueueSubmit / vkQueueSubmit2 call, taken apart the same way for both.
 struct SubmitOps {
   uint32_t batch_count = 0;
-  std::function<uint32_t(uint32_t)> count;                      // command buffers of batch b
-  std::function<VkCommandBuffer(uint32_t, uint32_t)> get;       // the app's handle (b, i)
-  std::function<bool(uint32_t)> has_pnext;
-  // Submits batches [first, last) with the layer's command buffers replayed[b].
-  std::function<VkResult(uint32_t, uint32_t, const std::vector<std::vector<VkCommandBuffer>>&, VkFence)> submit;
+  std::function<std::vector<VkCommandBuffer>(uint32_t)> command_buffers;  // the app's, of batch b
+  std::function<const void*(uint32_t)> pnext;                             // batch b's chain
+  // Submits batches [first, last) with the layer's command buffers replayed[b] and the
+  // chains of prepared[b].
+  std::function<VkResult(uint32_t, uint32_t, const std::vector<std::vector<VkCommandBuffer>>&,
+                         const std::vector<PreparedBatch>&, VkFence)>
+      submit;
   std::function<VkResult(uint32_t)> submit_waits;             // batch b's waits alone (none: no-op)
   std::function<VkResult(uint32_t, VkFence)> submit_signals;  // batch b's signals alone, with `fence`
 };
 
 // Replays and submits batches [first, last) as the driver's own (one driver call).
-VkResult submit_replayed_batches(VkQueue queue, const QueueContext& q, const SubmitOps& ops, uint32_t first,
-                                 uint32_t last, VkFence fence) {
+VkResult submit_replayed_batches(VkQueue queue, const QueueContext& q, const SubmitOps& ops,
+                                 const std::vector<PreparedBatch>& prepared, uint32_t first, uint32_t last,
+                                 VkFence fence) {
   VkResult r = VK_SUCCESS;
   std::vector<std::vector<VkCommandBuffer>> replayed(ops.batch_count);
   std::vector<VkCommandBuffer> all;
   for (uint32_t b = first; b < last && r == VK_SUCCESS; ++b) {
-    for (uint32_t i = 0; i < ops.count(b) && r == VK_SUCCESS; ++i) {
+    for (size_t i = 0; i < prepared[b].execute.size() && r == VK_SUCCESS; ++i) {
       VkCommandBuffer cb = VK_NULL_HANDLE;
-      r = record_replay(q, ops.get(b, i), &cb);
+      r = record_replay(q, *prepared[b].execute[i], &cb);
       if (r == VK_SUCCESS) {
         replayed[b].push_back(cb);
         all.push_back(cb);
       }
     }
   }
-  if (r == VK_SUCCESS) r = ops.submit(first, last, replayed, fence);
+  if (r == VK_SUCCESS) r = ops.submit(first, last, replayed, prepared, fence);
   if (r != VK_SUCCESS) {
     q.device->submits.release(q.family, all);
     return r;
   }
+  for (uint32_t b = first; b < last; ++b) mark_submitted(prepared[b]);
   return q.device->submits.track(queue, q.family, std::move(all));
 }
 
 // Runs batch b's command buffers segment by segment (their plans made already).
 VkResult run_expanded_batch(VkQueue queue, const QueueContext& q, expansion::PomegranateDevice& pd,
-                            const SubmitOps& ops, uint32_t b,
+                            const SubmitOps& ops, uint32_t b, const PreparedBatch& batch,
                             const std::vector<expansion::SegmentedCommandBuffer>& cbs, VkFence fence) {
   VkResult r = ops.submit_waits(b);
   if (r != VK_SUCCESS) return r;
@@ -122,10 +120,9 @@ VkResult run_expanded_batch(VkQueue queue, const QueueContext& q, expansion::Pom
   pd.context().queue = queue;
   r = runner.begin();
   if (r == VK_SUCCESS) r = runner.submit_and_wait();
-  for (size_t i = 0; i < cbs.size() && r == VK_SUCCESS; ++i) {
+  for (size_t i = 0; i < cbs.size() && r == VK_SUCCESS; ++i)
     r = expansion::execute_segments(*q.device, pd, queue, cbs[i]);
-    mark_submitted(const_cast<CommandBufferState*>(cbs[i].state));
-  }
+  mark_submitted(batch);
   if (r != VK_SUCCESS) return r;
   return ops.submit_signals(b, fence);
 }
@@ -137,42 +134,47 @@ VkResult submit(VkQueue queue, const SubmitOps& ops, VkFence fence) {
   std::lock_guard<std::mutex> lock(q.device->submits.mutex());
   q.device->submits.recycle();
 
+  // Everything is checked and resolved before the driver sees any batch of the call.
+  std::vector<PreparedBatch> prepared(ops.batch_count);
+  for (uint32_t b = 0; b < ops.batch_count; ++b) {
+    r = prepare_batch(*q.device, b, ops.command_buffers(b), ops.pnext(b), &prepared[b]);
+    if (r != VK_SUCCESS) return r;
+  }
+
   expansion::PomegranateDevice* pd =
       settings().mode == Mode::pomegranate ? expansion::pomegranate_device(*q.device) : nullptr;
-  if (!pd) return submit_replayed_batches(queue, q, ops, 0, ops.batch_count, fence);
+  if (!pd) return submit_replayed_batches(queue, q, ops, prepared, 0, ops.batch_count, fence);
 
   std::lock_guard<std::mutex> machine_lock(pd->mutex());
   std::vector<std::vector<expansion::SegmentedCommandBuffer>> segmented(ops.batch_count);
   std::vector<bool> expand(ops.batch_count, false);
   bool any = false;
   for (uint32_t b = 0; b < ops.batch_count; ++b) {
-    for (uint32_t i = 0; i < ops.count(b); ++i) {
-      CommandBufferState* s = executable_primary(ops.get(b, i));
-      if (!s) return VK_ERROR_UNKNOWN;
+    for (const CommandBufferState* s : prepared[b].execute) {
       segmented[b].emplace_back();
       expansion::segment_command_buffer(*q.device, *pd, *s, &segmented[b].back());
       expand[b] = expand[b] || segmented[b].back().has_layer_passes;
     }
-    if (expand[b] && ops.has_pnext(b)) {
+    if (expand[b] && prepared[b].driver_pnext) {
       log_once(LogLevel::warn, "submit-pnext",
                "a submit batch with a pNext chain: its render passes go to the driver");
       expand[b] = false;
     }
     any = any || expand[b];
   }
-  if (!any) return submit_replayed_batches(queue, q, ops, 0, ops.batch_count, fence);
+  if (!any) return submit_replayed_batches(queue, q, ops, prepared, 0, ops.batch_count, fence);
 
   // Runs of non-expanded batches keep one driver call each; expanded batches run alone.
   for (uint32_t b = 0; b < ops.batch_count && r == VK_SUCCESS;) {
     const bool last = b + 1 == ops.batch_count;
     if (expand[b]) {
-      r = run_expanded_batch(queue, q, *pd, ops, b, segmented[b], last ? fence : VK_NULL_HANDLE);
+      r = run_expanded_batch(queue, q, *pd, ops, b, prepared[b], segmented[b], last ? fence : VK_NULL_HANDLE);
       ++b;
       continue;
     }
     uint32_t end = b;
     while (end < ops.batch_count && !expand[end]) ++end;
-    r = submit_replayed_batches(queue, q, ops, b, end, end == ops.batch_count ? fence : VK_NULL_HANDLE);
+    r = submit_replayed_batches(queue, q, ops, prepared, b, end, end == ops.batch_count ? fence : VK_NULL_HANDLE);
     b = end;
   }
   return r;
@@ -183,13 +185,16 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const 
   if (!device) return VK_ERROR_DEVICE_LOST;
   SubmitOps ops;
   ops.batch_count = count;
-  ops.count = [&](uint32_t b) { return submits[b].commandBufferCount; };
-  ops.get = [&](uint32_t b, uint32_t i) { return submits[b].pCommandBuffers[i]; };
-  ops.has_pnext = [&](uint32_t b) { return submits[b].pNext != nullptr; };
+  ops.command_buffers = [&](uint32_t b) {
+    return std::vector<VkCommandBuffer>(submits[b].pCommandBuffers,
+                                        submits[b].pCommandBuffers + submits[b].commandBufferCount);
+  };
+  ops.pnext = [&](uint32_t b) { return submits[b].pNext; };
   ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
-                   VkFence f) {
+                   const std::vector<PreparedBatch>& prepared, VkFence f) {
     std::vector<VkSubmitInfo> infos(submits + first, submits + last);
     for (uint32_t b = first; b < last; ++b) {
+      infos[b - first].pNext = prepared[b].driver_pnext;
       infos[b - first].pCommandBuffers = replayed[b].data();
       infos[b - first].commandBufferCount = static_cast<uint32_t>(replayed[b].size());
     }
@@ -220,17 +225,25 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit2(VkQueue queue, uint32_t count, const
   if (!device) return VK_ERROR_DEVICE_LOST;
   SubmitOps ops;
   ops.batch_count = count;
-  ops.count = [&](uint32_t b) { return submits[b].commandBufferInfoCount; };
-  ops.get = [&](uint32_t b, uint32_t i) { return submits[b].pCommandBufferInfos[i].commandBuffer; };
-  ops.has_pnext = [&](uint32_t b) { return submits[b].pNext != nullptr; };
+  ops.command_buffers = [&](uint32_t b) {
+    std::vector<VkCommandBuffer> cbs;
+    for (uint32_t i = 0; i < submits[b].commandBufferInfoCount; ++i)
+      cbs.push_back(submits[b].pCommandBufferInfos[i].commandBuffer);
+    return cbs;
+  };
+  ops.pnext = [&](uint32_t b) { return submits[b].pNext; };
   ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
-                   VkFence f) {
+                   const std::vector<PreparedBatch>& prepared, VkFence f) {
     std::vector<VkSubmitInfo2> infos(submits + first, submits + last);
     std::vector<std::vector<VkCommandBufferSubmitInfo>> cb_infos(last - first);
     for (uint32_t b = first; b < last; ++b) {
       std::vector<VkCommandBufferSubmitInfo>& c = cb_infos[b - first];
       c.assign(submits[b].pCommandBufferInfos, submits[b].pCommandBufferInfos + submits[b].commandBufferInfoCount);
+      // A merged batch has one command buffer for all its contexts: the first one's entry.
+      c.resize(replayed[b].size(), VkCommandBufferSubmitInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO});
       for (uint32_t i = 0; i < c.size(); ++i) c[i].commandBuffer = replayed[b][i];
+      infos[b - first].pNext = prepared[b].driver_pnext;
+      infos[b - first].commandBufferInfoCount = static_cast<uint32_t>(c.size());
       infos[b - first].pCommandBufferInfos = c.data();
     }
     return device->dispatch.QueueSubmit2(queue, static_cast<uint32_t>(infos.size()), infos.data(), f);

@@ -190,10 +190,13 @@ class Resolver {
         uint32_t object = program_.contexts[c][s.waiting_op].object;
         msg << " context " << c << " waits in P on semaphore " << object << " (op " << s.waiting_op
             << "), which no pending V will release;";
+        out_.blocked.push_back({static_cast<uint32_t>(c), s.waiting_op, OpKind::semaphore_p, object, 0});
       } else if (s.wait == Wait::barrier) {
         uint32_t object = program_.contexts[c][s.waiting_op].object;
-        msg << " context " << c << " waits at barrier " << object << " (op " << s.waiting_op << ", "
-            << barriers_[object].arrived.size() << " of " << program_.barrier_counts[object] << " arrived);";
+        const uint32_t arrived = static_cast<uint32_t>(barriers_[object].arrived.size());
+        msg << " context " << c << " waits at barrier " << object << " (op " << s.waiting_op << ", " << arrived
+            << " of " << program_.barrier_counts[object] << " arrived);";
+        out_.blocked.push_back({static_cast<uint32_t>(c), s.waiting_op, OpKind::barrier, object, arrived});
       }
     }
     out_.error = msg.str();

@@ -58,9 +58,19 @@ struct SequenceItem {
   uint32_t op = 0;     // index of the ContextOp for markers
 };
 
+// A context that can never make progress, as a deadlocked resolution leaves it.
+struct BlockedContext {
+  uint32_t context = 0;
+  uint32_t op = 0;       // index of the ContextOp it is blocked in
+  OpKind kind = OpKind::semaphore_p;  // semaphore_p or barrier
+  uint32_t object = 0;   // the semaphore or barrier
+  uint32_t arrived = 0;  // for a barrier: contexts that have reached it
+};
+
 struct Resolution {
   bool ok = false;
   std::string error;  // why resolution failed (deadlock, bad object index)
+  std::vector<BlockedContext> blocked;  // for a deadlock: every blocked context
   std::vector<std::vector<SequenceItem>> contexts;
   uint32_t advances = 0;
   uint32_t awaits = 0;

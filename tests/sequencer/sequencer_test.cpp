@@ -171,6 +171,12 @@ TEST(Sequencer, DeadlockIsReportedWithTheContextAndTheSemaphore) {
   Resolution r = resolve_parallel_api(prog);
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("context 0 waits in P on semaphore 1"), std::string::npos) << r.error;
+  // The same, structured, for callers that name the objects their own way (the layer).
+  ASSERT_EQ(r.blocked.size(), 1u);
+  EXPECT_EQ(r.blocked[0].context, 0u);
+  EXPECT_EQ(r.blocked[0].op, 1u);
+  EXPECT_EQ(r.blocked[0].kind, OpKind::semaphore_p);
+  EXPECT_EQ(r.blocked[0].object, 1u);
   Schedule s = run_sequencer(r, {4});
   EXPECT_FALSE(s.ok);
 }
@@ -183,6 +189,11 @@ TEST(Sequencer, BarrierWithTooFewParticipantsIsADeadlock) {
   EXPECT_FALSE(r.ok);
   EXPECT_NE(r.error.find("barrier 0"), std::string::npos) << r.error;
   EXPECT_NE(r.error.find("2 of 3 arrived"), std::string::npos) << r.error;
+  ASSERT_EQ(r.blocked.size(), 2u);
+  for (const BlockedContext& b : r.blocked) {
+    EXPECT_EQ(b.kind, OpKind::barrier);
+    EXPECT_EQ(b.arrived, 2u);
+  }
 }
 
 TEST(Sequencer, UnknownObjectsAreRejected) {

@@ -1,0 +1,46 @@
+// Parallel contexts realised as one command list (phase 1 of the parallel API: contexts
+// are interleaved at draw granularity and executed through one queue). The sequencer's
+// schedule gives the order of the contexts' draws; the merged list records, inside one
+// render pass instance, every draw in that order, each context's state commands
+// re-recorded before its draws whenever the context changes. The list is an ordinary
+// captured list, so it is replayed to the driver, or planned and rendered by the layer in
+// pomegranate mode, like any application command buffer.
+//
+// The supported shape (anything else: VK_ERROR_FEATURE_NOT_PRESENT, the rule logged):
+//  1. a context holds at most one render pass instance, begun and ended in its primary
+//     command buffer, with one subpass;
+//  2. inside it only state commands, draws, vkCmdClearAttachments and parallel API
+//     commands (no vkCmdExecuteCommands, vkCmdNextSubpass, queries, barriers, ...);
+//  3. parallel API commands lie inside the render pass instance, never in a secondary;
+//     a context without a render pass instance may hold them only if it holds nothing
+//     but state commands besides (a context with no work);
+//  4. every render pass instance is begun by the same command on the same render pass,
+//     framebuffer and render area, or (dynamic rendering) the same attachment views and
+//     layouts, render area, layer count and view mask. The begin and end of the first
+//     context that has one are used (its load ops and clear values decide); the others'
+//     are dropped.
+// Commands before a context's render pass instance run before the merged pass, those
+// after it after the pass, context by context in context order: no parallel API command
+// lies between them and the context's start or end, so no constraint orders them.
+#pragma once
+
+#include <vulkan/vulkan.h>
+
+#include <string>
+#include <vector>
+
+#include "parallel/parallel_program.h"
+#include "sequencer/sequencer.h"
+
+namespace pom {
+
+class CommandRecorder;
+
+// Appends the merged list of `contexts` (context c is contexts[c], `built` made from
+// them) in the order of `schedule` to `out`, an empty recorder. Returns VK_SUCCESS,
+// VK_ERROR_FEATURE_NOT_PRESENT with `broken_rule` set, or VK_ERROR_OUT_OF_HOST_MEMORY.
+VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& contexts,
+                                 const ParallelProgramFromCommands& built, const seq::Resolution& resolution,
+                                 const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule);
+
+}  // namespace pom
