@@ -21,6 +21,8 @@ inline constexpr const char* kValidationLayerName = "VK_LAYER_KHRONOS_validation
 struct ContextOptions {
   bool through_layer = false;  // enable VK_LAYER_POMEGRANATE_sort_everywhere
   bool validation = false;     // enable VK_LAYER_KHRONOS_validation (below our layer)
+  // Device extensions enabled besides VK_KHR_push_descriptor (the layer's own, say).
+  std::vector<std::string> device_extensions;
   // Short label used in error messages ("native", "layer+validation").
   std::string describe() const;
 };
