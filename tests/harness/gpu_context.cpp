@@ -139,9 +139,9 @@ void GpuContext::pick_physical_device() {
 }
 
 void GpuContext::create_device() {
-  const char* extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME, VK_EXT_VERTEX_INPUT_DYNAMIC_STATE_EXTENSION_NAME,
-                              VK_EXT_MULTI_DRAW_EXTENSION_NAME};
-  for (const char* extension : extensions)
+  const char* required_extensions[] = {VK_KHR_PUSH_DESCRIPTOR_EXTENSION_NAME,
+                                       VK_EXT_VERTEX_INPUT_DYNAMIC_STATE_EXTENSION_NAME, VK_EXT_MULTI_DRAW_EXTENSION_NAME};
+  for (const char* extension : required_extensions)
     POM_CHECK(has_device_extension(physical_device_, extension), std::string(extension) + " is not offered by the device");
 
   // Enable only what is supported (validation rejects anything else), and require the
@@ -197,12 +197,14 @@ void GpuContext::create_device() {
   queue_info.queueCount = 1;
   queue_info.pQueuePriorities = &priority;
 
+  std::vector<const char*> extensions(std::begin(required_extensions), std::end(required_extensions));
+  for (const std::string& name : options_.device_extensions) extensions.push_back(name.c_str());
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.pNext = &enabled;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
-  info.enabledExtensionCount = static_cast<uint32_t>(std::size(extensions));
-  info.ppEnabledExtensionNames = extensions;
+  info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+  info.ppEnabledExtensionNames = extensions.data();
   POM_CHECK_VK(vkCreateDevice(physical_device_, &info, nullptr, &device_));
   vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 
