@@ -16,9 +16,14 @@ add_library(pom_samples_common STATIC
   common/sample_options.cpp
   common/sample_runner.cpp
   common/vk_check.cpp
-  common/vulkan_context.cpp)
+  common/vulkan_context.cpp
+  common/window_presenter.cpp)
 target_include_directories(pom_samples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(pom_samples_common PUBLIC Vulkan::Vulkan PNG::PNG)
+# Window mode (--window) presents through an xcb window (libxcb1-dev, scripts/install-deps.sh).
+find_path(XCB_INCLUDE_DIR xcb/xcb.h REQUIRED)
+find_library(XCB_LIBRARY xcb REQUIRED)
+target_include_directories(pom_samples_common PRIVATE ${XCB_INCLUDE_DIR})
+target_link_libraries(pom_samples_common PUBLIC Vulkan::Vulkan PNG::PNG PRIVATE ${XCB_LIBRARY})
 
 # pom_add_sample(<name> SOURCES <files...> SHADERS <glsl files...>)
 function(pom_add_sample name)

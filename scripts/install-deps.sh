@@ -8,7 +8,7 @@ packages=(
   build-essential cmake pkg-config
   mesa-vulkan-drivers libvulkan-dev vulkan-tools vulkan-validationlayers
   glslang-tools glslang-dev spirv-tools spirv-headers
-  libglm-dev libgtest-dev libpng-dev nlohmann-json3-dev
+  libglm-dev libgtest-dev libpng-dev nlohmann-json3-dev libxcb1-dev
   xvfb xauth gfxreconstruct imagemagick python3
 )
 

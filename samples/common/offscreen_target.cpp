@@ -112,6 +112,8 @@ void OffscreenTarget::begin(VkCommandBuffer cmd, const std::array<float, 4>& cle
 
 void OffscreenTarget::end(VkCommandBuffer cmd) const { vkCmdEndRenderPass(cmd); }
 
+VkImage OffscreenTarget::color_image() const { return color_->image(); }
+
 std::vector<uint8_t> OffscreenTarget::read_back(const VulkanContext& context) const {
   const VkDeviceSize size = VkDeviceSize(width_) * height_ * 4;
   GpuBuffer readback(context, VK_BUFFER_USAGE_TRANSFER_DST_BIT, size);

@@ -30,6 +30,7 @@ class OffscreenTarget {
   uint32_t width() const { return width_; }
   uint32_t height() const { return height_; }
   VkRenderPass render_pass() const { return render_pass_; }
+  VkImage color_image() const;  // in TRANSFER_SRC_OPTIMAL after a render pass
 
   // vkCmdBeginRenderPass with the clear values, then the full-target viewport and scissor.
   void begin(VkCommandBuffer cmd, const std::array<float, 4>& clear_color) const;

@@ -39,7 +39,9 @@ std::string OptionParser::usage() const {
     << "  --out FILE.png         the last frame's colour attachment (default " << program_ << ".png)\n"
     << "  --frames N             frames to render and time (default 1)\n"
     << "  --count cpu|query      how fragments are counted: scan conversion on the CPU (default), or\n"
-    << "                         also a precise occlusion query around the draws of one more pass\n";
+    << "                         also a precise occlusion query around the draws of one more pass\n"
+    << "  --window               also show every frame in a window (needs a display: DISPLAY); the\n"
+    << "                         PNG is still written. Headless without it\n";
   for (const Option& option : options_) {
     std::string left = "  --" + option.name + (option.uint_value ? " N" : " X");
     if (left.size() < 25) left.resize(25, ' ');
@@ -75,6 +77,10 @@ bool OptionParser::parse(int argc, char** argv, CommonOptions* common) {
       return false;
     }
     SAMPLE_CHECK(arg.rfind("--", 0) == 0, "unexpected argument '" + arg + "'\n" + usage());
+    if (arg == "--window") {  // the one option without a value
+      common->window = true;
+      continue;
+    }
     const size_t equals = arg.find('=');
     if (equals != std::string::npos) {
       value = arg.substr(equals + 1);

@@ -20,6 +20,7 @@ struct CommonOptions {
   std::string out;  // default: <sample name>.png in the working directory
   uint32_t frames = 1;
   FragmentCount count = FragmentCount::Cpu;
+  bool window = false;  // --window: also show every frame in an X11 window (window_presenter.h)
 };
 
 class OptionParser {

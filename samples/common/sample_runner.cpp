@@ -7,6 +7,7 @@
 #include "png_writer.h"
 #include "vk_check.h"
 #include "vulkan_context.h"
+#include "window_presenter.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -114,9 +115,12 @@ int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& 
   try {
     CommonOptions options;
     if (!parser.parse(argc, argv, &options)) return 0;
-    VulkanContext context(argv[0]);
+    VulkanContext context(argv[0], options.window);
     OffscreenTarget target(context, options.width, options.height);
     const std::unique_ptr<Scene> scene = make_scene(context, target, options);
+    std::unique_ptr<WindowPresenter> window;
+    if (options.window)
+      window = std::make_unique<WindowPresenter>(context, options.width, options.height, scene->figures().scene);
 
     FrameTimes times;
     {
@@ -130,6 +134,7 @@ int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& 
         const FrameTimes::Clock::time_point start = FrameTimes::Clock::now();
         frame.submit_and_wait();
         times.add(start, FrameTimes::Clock::now());
+        if (window && !window->present(target.color_image())) break;  // the window was closed
       }
     }
     write_png_rgba(options.out, options.width, options.height, target.read_back(context));
@@ -137,6 +142,7 @@ int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& 
     uint64_t query_fragments = 0;
     if (options.count == FragmentCount::Query) query_fragments = count_with_query(context, target, *scene);
     report(scene->figures(), options, context, times, options.count == FragmentCount::Query ? &query_fragments : nullptr);
+    if (window) std::printf("window     %s\n", window->describe().c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "%s: %s\n", argv[0], e.what());

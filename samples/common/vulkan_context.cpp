@@ -3,12 +3,13 @@
 #include "vulkan_context.h"
 
 #include "vk_check.h"
+#include "window_presenter.h"
 
 #include <vector>
 
 namespace pom::samples {
 
-VulkanContext::VulkanContext(const std::string& application_name) {
+VulkanContext::VulkanContext(const std::string& application_name, bool presentable) {
   try {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = application_name.c_str();
@@ -16,6 +17,7 @@ VulkanContext::VulkanContext(const std::string& application_name) {
     app.apiVersion = VK_API_VERSION_1_1;
     VkInstanceCreateInfo instance_info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     instance_info.pApplicationInfo = &app;
+    if (presentable) instance_info.ppEnabledExtensionNames = window_instance_extensions(&instance_info.enabledExtensionCount);
     const VkResult created = vkCreateInstance(&instance_info, nullptr, &instance_);
     SAMPLE_CHECK(created != VK_ERROR_LAYER_NOT_PRESENT,
                  "vkCreateInstance: a layer in VK_INSTANCE_LAYERS was not found; is VK_ADD_LAYER_PATH "
@@ -61,6 +63,11 @@ VulkanContext::VulkanContext(const std::string& application_name) {
     device_info.queueCreateInfoCount = 1;
     device_info.pQueueCreateInfos = &queue_info;
     device_info.pEnabledFeatures = &enabled;
+    const char* const swapchain = window_device_extension();
+    if (presentable) {
+      device_info.enabledExtensionCount = 1;
+      device_info.ppEnabledExtensionNames = &swapchain;
+    }
     SAMPLE_CHECK_VK(vkCreateDevice(physical_device_, &device_info, nullptr, &device_));
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

@@ -13,7 +13,9 @@ namespace pom::samples {
 
 class VulkanContext {
  public:
-  explicit VulkanContext(const std::string& application_name);
+  // `presentable`: also enable the surface and swapchain extensions of window mode
+  // (window_presenter.h).
+  explicit VulkanContext(const std::string& application_name, bool presentable = false);
   ~VulkanContext();
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;

@@ -3,7 +3,8 @@
 // pomegranate mode for n = 1, 4 and 16 pipelines. The PNGs must be identical, and the
 // layer's statistics (POMEGRANATE_STATS) must show every render pass rendered by the layer
 // with the sample's own triangle and fragment counts. Also: the samples' CPU fragment
-// count agrees with a precise occlusion query, and their options are checked.
+// count agrees with a precise occlusion query, their options are checked, and window mode
+// presents under a virtual X server.
 // Artifacts (PNGs, logs, statistics) go to $POMEGRANATE_TEST_ARTIFACTS/samples.
 #include "png_compare.h"
 #include "sample_process.h"
@@ -156,6 +157,49 @@ INSTANTIATE_TEST_SUITE_P(Samples, LayerRun, testing::ValuesIn(layer_cases()),
                          [](const testing::TestParamInfo<std::tuple<std::string, unsigned>>& param) {
                            return std::get<0>(param.param) + "_n" + std::to_string(std::get<1>(param.param));
                          });
+
+// Window mode (--window): under a virtual X server (xvfb-run, scripts/install-deps.sh) the
+// sample presents every frame through a swapchain, natively and through the layer; the
+// layer renders the same render pass, so the PNGs must be identical, and the statistics
+// show every frame's pass rendered by the layer.
+TEST(WindowMode, PresentsEveryFrameAndMatchesNative) {
+  const SampleCase& s = sample("tex3d");
+  const std::string xvfb = "/usr/bin/xvfb-run";
+  ASSERT_TRUE(std::filesystem::exists(xvfb)) << xvfb << " is missing (package xvfb, scripts/install-deps.sh)";
+  const std::string stem = artifacts() + "/window";
+  const std::string native_png = stem + "-native.png", layer_png = stem + "-layer.png", stats = stem + "-stats.json";
+  std::filesystem::remove(stats);
+  const auto windowed = [&](const std::string& png) {
+    std::vector<std::string> argv = {xvfb, "-a", s.path};
+    argv.insert(argv.end(), s.small_args.begin(), s.small_args.end());
+    for (const char* a : {"--window", "--frames", "3", "--out"}) argv.push_back(a);
+    argv.push_back(png);
+    return argv;
+  };
+  const ProcessResult native = run_process(windowed(native_png), native_environment(), stem + "-native");
+  ASSERT_EQ(native.exit_status, 0) << describe(native);
+  EXPECT_NE(native.output.find("window     3 frames presented"), std::string::npos) << native.output;
+  const ProcessResult layer = run_process(windowed(layer_png), layer_environment(4, stats), stem + "-layer");
+  ASSERT_EQ(layer.exit_status, 0) << describe(layer);
+  EXPECT_NE(layer.output.find("window     3 frames presented"), std::string::npos) << layer.output;
+  const std::string difference = compare_images(read_png(native_png), read_png(layer_png));
+  EXPECT_TRUE(difference.empty()) << difference;
+  std::ifstream file(stats);
+  ASSERT_TRUE(file) << "no statistics at " << stats << "\n" << describe(layer);
+  const nlohmann::json doc = nlohmann::json::parse(file);
+  EXPECT_EQ(doc.at("summary").at("rendered_by_layer").get<int>(), 3);
+  EXPECT_EQ(doc.at("summary").at("rendered_by_driver").get<int>(), 0);
+}
+
+TEST(WindowMode, WithoutADisplayIsAClearError) {
+  const SampleCase& s = sample("tex3d");
+  Environment env = native_environment();
+  env["DISPLAY"] = std::nullopt;
+  const ProcessResult r = run_process({s.path, "--window", "--out", artifacts() + "/no-display.png"}, env,
+                                      artifacts() + "/no-display");
+  EXPECT_EQ(r.exit_status, 1) << describe(r);
+  EXPECT_NE(r.errors.find("no display"), std::string::npos) << r.errors;
+}
 
 class NativeRun : public testing::TestWithParam<std::string> {};
 
