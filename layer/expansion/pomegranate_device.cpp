@@ -180,6 +180,7 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   shader::FragmentRequest freq;
   freq.source = source_of(*fs, &fs_spec);
   freq.options.layer_set = layer_set;
+  freq.options.count_texel_requests = !settings().stats_path.empty();  // only for POMEGRANATE_STATS
   shader::TranslationResult fragment = translator_.translate_fragment(freq);
   if (!fragment.ok) return "fragment shader: " + fragment.message;
   const shader::FragmentOutputLayout& fl = fragment.fragment_layout;

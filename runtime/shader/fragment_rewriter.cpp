@@ -407,7 +407,8 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   operands.push_back(new_mask);
   for (const auto& [bit, words] : operand_by_bit) operands.insert(operands.end(), words.begin(), words.end());
   out.push_back(Instruction(explicit_op, std::move(operands)));
-  if (!cube) count_texel_request(out, sampled_image, image_type_id, dims, grad_coord, bias_value);
+  if (options_.count_texel_requests && !cube)
+    count_texel_request(out, sampled_image, image_type_id, dims, grad_coord, bias_value);
   return true;
 }
 

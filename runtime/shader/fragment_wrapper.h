@@ -71,6 +71,9 @@ struct SamplerState {
 struct FragmentWrapperOptions {
   uint32_t layer_set = 0;
   QuadOperations quad_operations = QuadOperations::subgroup;
+  // Count texel-block requests for the statistics (texel_requests.h); off, the shader
+  // has no trace of it (the statistics cost nothing when they are disabled).
+  bool count_texel_requests = false;
   std::vector<SamplerState> samplers;
 };
 
