@@ -127,17 +127,11 @@ else()
 
   # The same traces rendered in pomegranate mode: render passes the layer supports go
   # through the Pomegranate machine, the others (multisampling, stencil, ...) through the
-  # fallback; every frame must still be identical. vkd3d_gears_40f is left out: splitting
-  # its command buffers into separately submitted segments (the layer renders its clear
-  # pass) loses the gears draws on lavapipe even when every segment goes to the driver;
-  # the cause is not found yet (noted on the end-to-end issue).
+  # fallback; every frame must still be identical.
   foreach(entry IN LISTS POM_TRACE_FRAMES)
     string(REPLACE "=" ";" entry_parts "${entry}")
     list(GET entry_parts 0 trace_name)
     list(GET entry_parts 1 trace_frames)
-    if(trace_name STREQUAL "vkd3d_gears_40f")
-      continue()
-    endif()
     set(test_name "apps.pomegranate.trace.${trace_name}")
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
