@@ -179,24 +179,38 @@ VertexDraw vertex_draw_of(const PlannedDraw& draw, const DrawParameters& params,
   return v;
 }
 
-// The draw calls of one planned draw: itself, or the records of its indirect buffer as
-// they are now (after every earlier command of the submission has executed).
+// The draw calls of one planned draw: itself, the entries of a multi-draw, or the records
+// of its indirect buffer as they are now (after every earlier command of the submission
+// has executed), as many as its count buffer then says (at most maxDrawCount).
 VkResult resolve_draw_calls(PomegranateDevice& pd, const DrawParameters& params, std::vector<DrawParameters>* out) {
   out->clear();
+  if (params.multi) {
+    *out = params.multi_draws;
+    return VK_SUCCESS;
+  }
   if (!params.indirect) {
     out->push_back(params);
     return VK_SUCCESS;
   }
-  if (params.draw_count == 0) return VK_SUCCESS;
+  uint32_t draw_count = params.draw_count;
+  if (params.count_buffer != VK_NULL_HANDLE && draw_count > 0) {
+    std::vector<uint8_t> count_bytes;
+    VkResult r = pd.read_buffer(params.count_buffer, params.count_offset, sizeof(uint32_t), &count_bytes);
+    if (r != VK_SUCCESS) return r;
+    uint32_t count = 0;
+    std::memcpy(&count, count_bytes.data(), sizeof count);
+    draw_count = std::min(count, draw_count);
+  }
+  if (draw_count == 0) return VK_SUCCESS;
   const VkDeviceSize record = params.indexed ? sizeof(VkDrawIndexedIndirectCommand) : sizeof(VkDrawIndirectCommand);
-  const VkDeviceSize stride = params.draw_count > 1 ? params.indirect_stride : record;
+  const VkDeviceSize stride = draw_count > 1 ? params.indirect_stride : record;
   std::vector<uint8_t> bytes;
-  VkResult r = pd.read_buffer(params.indirect_buffer, params.indirect_offset, stride * (params.draw_count - 1) + record,
-                              &bytes);
+  VkResult r = pd.read_buffer(params.indirect_buffer, params.indirect_offset, stride * (draw_count - 1) + record, &bytes);
   if (r != VK_SUCCESS) return r;
-  for (uint32_t i = 0; i < params.draw_count; ++i) {
+  for (uint32_t i = 0; i < draw_count; ++i) {
     DrawParameters call = params;
     call.indirect = false;
+    call.count_buffer = VK_NULL_HANDLE;
     const uint8_t* at = bytes.data() + i * stride;
     if (params.indexed) {
       VkDrawIndexedIndirectCommand c;
@@ -618,7 +632,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
           if (r != VK_SUCCESS || !unsupported->empty()) return r;
         }
         VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
-        vdraw.draw_index = call;  // gl_DrawID of indirect draws
+        vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
         r = t.vertex->shade(runner, vdraw);
         if (r != VK_SUCCESS) return r;
         if (pending.draws == 0) {

@@ -99,8 +99,17 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
 }
 
 bool is_draw(CmdType t) {
-  return t == CmdType::CmdDraw || t == CmdType::CmdDrawIndexed || t == CmdType::CmdDrawIndirect ||
-         t == CmdType::CmdDrawIndexedIndirect;
+  switch (t) {
+    case CmdType::CmdDraw:
+    case CmdType::CmdDrawIndexed:
+    case CmdType::CmdDrawIndirect:
+    case CmdType::CmdDrawIndexedIndirect:
+    case CmdType::CmdDrawIndirectCount:
+    case CmdType::CmdDrawIndexedIndirectCount:
+    case CmdType::CmdDrawMultiEXT:
+    case CmdType::CmdDrawMultiIndexedEXT: return true;
+    default: return false;
+  }
 }
 
 template <typename IndirectCommand>
@@ -115,11 +124,66 @@ DrawParameters indirect_parameters(const IndirectCommand& c, bool indexed) {
   return d;
 }
 
-DrawParameters draw_parameters(const CommandHeader& cmd) {
+template <typename IndirectCountCommand>
+DrawParameters indirect_count_parameters(const IndirectCountCommand& c, bool indexed) {
   DrawParameters d;
-  if (cmd.type == CmdType::CmdDrawIndirect) return indirect_parameters(static_cast<const CmdDrawIndirect&>(cmd), false);
-  if (cmd.type == CmdType::CmdDrawIndexedIndirect)
-    return indirect_parameters(static_cast<const CmdDrawIndexedIndirect&>(cmd), true);
+  d.indirect = true;
+  d.indexed = indexed;
+  d.indirect_buffer = c.buffer;
+  d.indirect_offset = c.offset;
+  d.draw_count = c.maxDrawCount;
+  d.indirect_stride = c.stride;
+  d.count_buffer = c.countBuffer;
+  d.count_offset = c.countBufferOffset;
+  return d;
+}
+
+// The capture packs pVertexInfo / pIndexInfo (stride = the struct's size).
+DrawParameters multi_parameters(const CmdDrawMultiEXT& c) {
+  DrawParameters d;
+  d.multi = true;
+  for (uint32_t i = 0; i < c.drawCount; ++i) {
+    DrawParameters call;
+    call.count = c.pVertexInfo[i].vertexCount;
+    call.first = c.pVertexInfo[i].firstVertex;
+    call.instance_count = c.instanceCount;
+    call.first_instance = c.firstInstance;
+    d.multi_draws.push_back(call);
+  }
+  return d;
+}
+
+DrawParameters multi_indexed_parameters(const CmdDrawMultiIndexedEXT& c) {
+  DrawParameters d;
+  d.multi = true;
+  d.indexed = true;
+  for (uint32_t i = 0; i < c.drawCount; ++i) {
+    DrawParameters call;
+    call.indexed = true;
+    call.count = c.pIndexInfo[i].indexCount;
+    call.first = c.pIndexInfo[i].firstIndex;
+    call.vertex_offset = c.pVertexOffset ? *c.pVertexOffset : c.pIndexInfo[i].vertexOffset;
+    call.instance_count = c.instanceCount;
+    call.first_instance = c.firstInstance;
+    d.multi_draws.push_back(call);
+  }
+  return d;
+}
+
+DrawParameters draw_parameters(const CommandHeader& cmd) {
+  switch (cmd.type) {
+    case CmdType::CmdDrawIndirect: return indirect_parameters(static_cast<const CmdDrawIndirect&>(cmd), false);
+    case CmdType::CmdDrawIndexedIndirect:
+      return indirect_parameters(static_cast<const CmdDrawIndexedIndirect&>(cmd), true);
+    case CmdType::CmdDrawIndirectCount:
+      return indirect_count_parameters(static_cast<const CmdDrawIndirectCount&>(cmd), false);
+    case CmdType::CmdDrawIndexedIndirectCount:
+      return indirect_count_parameters(static_cast<const CmdDrawIndexedIndirectCount&>(cmd), true);
+    case CmdType::CmdDrawMultiEXT: return multi_parameters(static_cast<const CmdDrawMultiEXT&>(cmd));
+    case CmdType::CmdDrawMultiIndexedEXT: return multi_indexed_parameters(static_cast<const CmdDrawMultiIndexedEXT&>(cmd));
+    default: break;
+  }
+  DrawParameters d;
   if (cmd.type == CmdType::CmdDraw) {
     auto& c = static_cast<const CmdDraw&>(cmd);
     d.count = c.vertexCount;

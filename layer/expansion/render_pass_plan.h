@@ -25,8 +25,10 @@
 //   masks / reference, blend constants, vkCmdSetVertexInputEXT),
 //   vkCmdBindVertexBuffers(2) (with strides), vkCmdBindIndexBuffer,
 //   vkCmdBindDescriptorSets, vkCmdPushDescriptorSetKHR (not with a template),
-//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect (read when
-//   the pass executes), vkCmdExecuteCommands, vkCmdClearAttachments;
+//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect and
+//   vkCmdDraw(Indexed)IndirectCount (records and count read when the pass executes, the
+//   count clamped to maxDrawCount), vkCmdDrawMulti(Indexed)EXT (gl_DrawID = the index
+//   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments;
 // - pipelines with vertex + fragment stages only; per draw, after dynamic state
 //   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
 //   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
@@ -117,14 +119,23 @@ struct BoundIndexBuffer {
 };
 
 struct DrawParameters {
-  // vkCmdDraw(Indexed)Indirect: the parameters are in `indirect_buffer` (read when the pass
-  // executes: earlier commands may write them), `draw_count` records `indirect_stride`
-  // apart; the fields below are then filled per record by the executor.
+  // vkCmdDraw(Indexed)Indirect(Count): the parameters are in `indirect_buffer` (read when
+  // the pass executes: earlier commands may write them), `draw_count` records
+  // `indirect_stride` apart; the fields below are then filled per record by the executor.
   bool indirect = false;
   VkBuffer indirect_buffer = VK_NULL_HANDLE;
   VkDeviceSize indirect_offset = 0;
-  uint32_t draw_count = 0;
+  uint32_t draw_count = 0;  // the *IndirectCount commands: maxDrawCount
   uint32_t indirect_stride = 0;
+  // vkCmdDraw(Indexed)IndirectCount: the draw count is the uint32 at `count_offset` of
+  // `count_buffer` (read when the pass executes too), at most `draw_count`.
+  VkBuffer count_buffer = VK_NULL_HANDLE;
+  VkDeviceSize count_offset = 0;
+  // vkCmdDrawMulti(Indexed)EXT: one draw call per entry, in order (gl_DrawID = its index),
+  // each with the fields below filled from its VkMultiDraw(Indexed)InfoEXT and the
+  // command's instance count, first instance and pVertexOffset.
+  bool multi = false;
+  std::vector<DrawParameters> multi_draws;
 
   bool indexed = false;
   uint32_t count = 0;  // vertexCount, or indexCount when indexed
@@ -158,7 +169,7 @@ struct DrawState {
 
 // The full state one draw executes with.
 struct PlannedDraw {
-  const CommandHeader* command = nullptr;  // the CmdDraw / CmdDrawIndexed in the list
+  const CommandHeader* command = nullptr;  // the draw command in the list (any of is_draw)
   size_t command_index = 0;                // its position in the list (0 = first command)
   VkPipeline pipeline_handle = VK_NULL_HANDLE;
   std::shared_ptr<const GraphicsPipelineState> pipeline;

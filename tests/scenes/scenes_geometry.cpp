@@ -1,5 +1,6 @@
-// Geometry scenes: plain triangle lists, indexed strips with primitive restart, instancing
-// and indirect draws. Each renders into a small non-power-of-two target and reads it back.
+// Geometry scenes: plain triangle lists, indexed strips with primitive restart, instancing,
+// indirect, indirect-count and multi-draws. Each renders into a small target and reads it
+// back.
 #include "scene_common.h"
 
 #include "instanced.vert.h"
@@ -201,6 +202,83 @@ SceneOutput render_indirect_draw(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+
+// vkCmdDrawMultiEXT and vkCmdDrawMultiIndexedEXT (strides larger than the info structure,
+// own vertex offsets and pVertexOffset), vkCmdDrawIndirectCount and
+// vkCmdDrawIndexedIndirectCount (a count below maxDrawCount, one above it, and a zero
+// count) over a 4 x 4 grid of overlapping rectangles: each draw paints its own cells, a
+// draw that must not happen paints a cell no other draw touches, and later draws cover
+// parts of earlier ones (API order).
+SceneOutput render_multi_draw_and_indirect_count(GpuContext& ctx) {
+  const uint32_t width = 64, height = 64;
+  RenderTarget target = create_render_target(ctx, width, height);
+
+  std::vector<ColorVertex> vertices;  // rectangle k: vertices 6k .. 6k+5
+  for (int k = 0; k < 16; ++k) {
+    const float x0 = -1.0f + 0.5f * float(k % 4) - 0.04f, y0 = -1.0f + 0.5f * float(k / 4) - 0.04f;
+    const float rgba[4] = {0.15f + 0.05f * float(k), float(k % 3) * 0.4f, 1.0f - 0.06f * float(k), 1.0f};
+    add_rectangle(vertices, x0, y0, x0 + 0.58f, y0 + 0.58f, 0.5f, rgba);
+  }
+  const auto first_of = [](int rectangle) { return uint32_t(6 * rectangle); };
+  // A whole rectangle (indices 0-5) and one triangle on the other diagonal (6-8).
+  const std::vector<uint16_t> indices = {0, 1, 2, 3, 4, 5, 1, 2, 5};
+
+  // Entries with padding after them: strides of 16 and 20 bytes.
+  struct PaddedDraw {
+    VkMultiDrawInfoEXT info;
+    uint32_t pad[2];
+  };
+  struct PaddedIndexedDraw {
+    VkMultiDrawIndexedInfoEXT info;
+    uint32_t pad[2];
+  };
+  const PaddedDraw multi[3] = {{{first_of(0), 6}, {}}, {{first_of(5), 3}, {}}, {{first_of(2), 6}, {}}};
+  const PaddedIndexedDraw multi_indexed[3] = {{{0, 6, int32_t(first_of(1))}, {}},
+                                              {{6, 3, int32_t(first_of(4))}, {}},
+                                              {{0, 6, int32_t(first_of(6))}, {}}};
+  // Packed (stride 12), every draw moved to rectangle 9 by pVertexOffset: their own
+  // vertexOffset (rectangle 15) must be ignored.
+  const VkMultiDrawIndexedInfoEXT shared_offset[2] = {{6, 3, int32_t(first_of(15))}, {0, 6, int32_t(first_of(15))}};
+  const int32_t rectangle_9 = int32_t(first_of(9));
+
+  std::vector<uint32_t> words(96, 0);
+  words[1] = 2;  // count at byte 4: 2 of at most 3 records
+  words[2] = 5;  // count at byte 8: 5, clamped to maxDrawCount 2
+  words[3] = 0;  // count at byte 12: nothing drawn
+  // Non-indexed records at byte 16, stride 20; the third is beyond the count.
+  const VkDrawIndirectCommand draws[3] = {{6, 1, first_of(3), 0}, {6, 1, first_of(7), 0}, {6, 1, first_of(15), 0}};
+  for (int i = 0; i < 3; ++i) std::memcpy(&words[4 + 5 * i], &draws[i], sizeof(VkDrawIndirectCommand));
+  // Indexed records at byte 128, stride 24; the third is beyond maxDrawCount.
+  const VkDrawIndexedIndirectCommand indexed[3] = {
+      {6, 1, 0, int32_t(first_of(8)), 0}, {3, 1, 6, int32_t(first_of(10)), 0}, {6, 1, 0, int32_t(first_of(15)), 0}};
+  for (int i = 0; i < 3; ++i) std::memcpy(&words[32 + 6 * i], &indexed[i], sizeof(VkDrawIndexedIndirectCommand));
+  // A record for the zero count at byte 256.
+  std::memcpy(&words[64], &draws[2], sizeof(VkDrawIndirectCommand));
+
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  Buffer index_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, indices);
+  Buffer indirect_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, words);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height).render_pass(target.render_pass).build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, index_buffer.buffer, 0, VK_INDEX_TYPE_UINT16);
+    ctx.cmd_draw_multi(cmd, 3, &multi[0].info, 1, 0, sizeof(PaddedDraw));
+    ctx.cmd_draw_multi_indexed(cmd, 3, &multi_indexed[0].info, 1, 0, sizeof(PaddedIndexedDraw), nullptr);
+    ctx.cmd_draw_multi_indexed(cmd, 2, shared_offset, 1, 0, sizeof(VkMultiDrawIndexedInfoEXT), &rectangle_9);
+    vkCmdDrawIndirectCount(cmd, indirect_buffer.buffer, 16, indirect_buffer.buffer, 4, 3, 20);
+    vkCmdDrawIndexedIndirectCount(cmd, indirect_buffer.buffer, 128, indirect_buffer.buffer, 8, 2, 24);
+    vkCmdDrawIndirectCount(cmd, indirect_buffer.buffer, 256, indirect_buffer.buffer, 12, 1, 16);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> geometry_scenes() {
@@ -211,6 +289,10 @@ std::vector<Scene> geometry_scenes() {
       {"instancing", "instance-rate vertex binding, gl_InstanceIndex, firstInstance", render_instancing},
       {"indirect_draw", "vkCmdDrawIndirect / vkCmdDrawIndexedIndirect with drawCount 2, offsets and strides",
        render_indirect_draw},
+      {"multi_draw_and_indirect_count",
+       "vkCmdDrawMulti(Indexed)EXT with strides and pVertexOffset, vkCmdDraw(Indexed)IndirectCount with counts "
+       "below, above and at zero of maxDrawCount",
+       render_multi_draw_and_indirect_count},
   };
 }
 
