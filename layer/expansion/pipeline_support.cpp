@@ -76,8 +76,10 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
 
 // The fragment machine blends every core factor and op per attachment, with write masks,
 // blend constants and logic ops (machine/fragment_state.h); dual-source factors need a
-// second shader output it does not route.
-std::string blend_reason(const ColorBlendState& b) {
+// second shader output it does not route. A pipeline without colour attachments (depth or
+// stencil only) has no blend state to apply.
+std::string blend_reason(const ColorBlendState& b, size_t color_attachments) {
+  if (color_attachments == 0) return "";
   if (!b.present || b.attachments.empty() || b.attachments.size() > 8)
     return "no colour blend state for 1 to 8 attachments";
   if (b.has_extensions) return "a colour blend state extension (advanced blend, colour write enable)";
@@ -121,7 +123,7 @@ std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
   if (reason.empty()) reason = fixed_function_reason(p);
   const bool static_discard =
       p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE);
-  if (reason.empty() && !static_discard) reason = blend_reason(p.color_blend);
+  if (reason.empty() && !static_discard) reason = blend_reason(p.color_blend, p.target.color_formats.size());
   if (reason.empty() && !static_discard) reason = depth_stencil_reason(p.depth_stencil);
   return reason;
 }

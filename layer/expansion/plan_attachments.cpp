@@ -1,8 +1,9 @@
 // Attachments of a render pass or of dynamic rendering, resolved to image subresources
-// (plan_attachments.h). The limits here are those of the executor: 1 to 8 colour
-// attachments of the fragment machine's formats (machine/fragment_state.h), an optional
-// depth/stencil attachment (D16, D32, D24S8, D32S8, S8), one sample, one layer, one
-// subpass, nothing resolved, read as input or preserved.
+// (plan_attachments.h). The limits here are those of the executor: 0 to 8 colour
+// attachments of the fragment machine's formats (machine/fragment_state.h), a
+// depth/stencil attachment (D16, D32, D24S8, D32S8, S8; required without colour
+// attachments), one sample, one layer, one subpass, nothing resolved, read as input or
+// preserved.
 #include "expansion/plan_attachments.h"
 
 #include <algorithm>
@@ -133,7 +134,9 @@ std::string plan_render_pass(const ObjectTracker& objects, const VkRenderPassBeg
   for (const RenderPassState::Reference& r : sub.resolves)
     if (r.attachment != VK_ATTACHMENT_UNUSED) return "resolve attachments";
   if (!sub.preserves.empty()) return "preserve attachments";
-  if (sub.colors.empty() || sub.colors.size() > 8) return number(sub.colors.size()) + " colour attachments (1 to 8)";
+  if (sub.colors.size() > 8) return number(sub.colors.size()) + " colour attachments (at most 8)";
+  if (sub.colors.empty() && sub.depth_stencil.attachment == VK_ATTACHMENT_UNUSED)
+    return "a subpass without attachments";
   for (const RenderPassState::Reference& r : sub.colors)
     if (r.attachment == VK_ATTACHMENT_UNUSED) return "an unused colour attachment reference";
   std::string reason = check_extent(fb->width, fb->height);
@@ -184,12 +187,12 @@ std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& 
   if (info.pNext) return "a rendering info extension (device group, shading rate or density map attachment, ...)";
   if (info.viewMask != 0) return "multiview";
   if (info.layerCount != 1) return "rendering " + number(info.layerCount) + " layers (only 1)";
-  if (info.colorAttachmentCount < 1 || info.colorAttachmentCount > 8)
-    return number(info.colorAttachmentCount) + " colour attachments (1 to 8)";
+  if (info.colorAttachmentCount > 8) return number(info.colorAttachmentCount) + " colour attachments (at most 8)";
   const VkRenderingAttachmentInfo* depth_info =
       info.pDepthAttachment && info.pDepthAttachment->imageView != VK_NULL_HANDLE ? info.pDepthAttachment : nullptr;
   const VkRenderingAttachmentInfo* stencil_info =
       info.pStencilAttachment && info.pStencilAttachment->imageView != VK_NULL_HANDLE ? info.pStencilAttachment : nullptr;
+  if (info.colorAttachmentCount == 0 && !depth_info && !stencil_info) return "rendering without attachments";
   // One depth/stencil image: the machine keeps both aspects of one attachment.
   if (depth_info && stencil_info && depth_info->imageView != stencil_info->imageView)
     return "depth and stencil attachments of different views";
@@ -211,8 +214,10 @@ std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& 
     reason = rendering_attachment(objects, depth_info ? *depth_info : *stencil_info, true, depth);
     if (!reason.empty()) return reason;
     plan.depth_attachment = depth;
-    plan.framebuffer_width = std::min(plan.framebuffer_width, depth.mip_extent.width);
-    plan.framebuffer_height = std::min(plan.framebuffer_height, depth.mip_extent.height);
+    const bool first = plan.color_attachments.empty();
+    plan.framebuffer_width = first ? depth.mip_extent.width : std::min(plan.framebuffer_width, depth.mip_extent.width);
+    plan.framebuffer_height =
+        first ? depth.mip_extent.height : std::min(plan.framebuffer_height, depth.mip_extent.height);
   }
   return check_extent(plan.framebuffer_width, plan.framebuffer_height);
 }

@@ -184,7 +184,10 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   shader::TranslationResult fragment = translator_.translate_fragment(freq);
   if (!fragment.ok) return "fragment shader: " + fragment.message;
   const shader::FragmentOutputLayout& fl = fragment.fragment_layout;
-  if (fl.color_locations < 1 || fl.color_kind[0] != shader::ScalarKind::f32)
+  // Without colour attachments (depth or stencil only) the colour outputs go nowhere, and
+  // a shader may have none.
+  if (!pipeline.target.color_formats.empty() &&
+      (fl.color_locations < 1 || fl.color_kind[0] != shader::ScalarKind::f32))
     return "the fragment shader writes no float colour at location 0";
   if (fl.writes_sample_mask) return "the fragment shader writes gl_SampleMask";
 

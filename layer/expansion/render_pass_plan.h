@@ -11,10 +11,11 @@
 // objects the layer tracks (tracking/object_tracker.h).
 //
 // Supported in this version (anything else is an unsupported reason):
-// - one subpass (or dynamic rendering), 1 to 8 colour attachments of the fragment
+// - one subpass (or dynamic rendering), 0 to 8 colour attachments of the fragment
 //   machine's formats (R8G8B8A8 / B8G8R8A8 UNORM and SRGB, R8 / R8G8 UNORM,
 //   R16G16B16A16_SFLOAT, R32 / R32G32 / R32G32B32A32 SFLOAT, R32_UINT,
-//   A2B10G10R10_UNORM), optionally a D16 / D32 / D24S8 / D32S8 / S8 attachment, 1
+//   A2B10G10R10_UNORM), optionally a D16 / D32 / D24S8 / D32S8 / S8 attachment (depth-
+//   and stencil-only passes: no colour attachment, the depth/stencil one required), 1
 //   sample, no resolve / input / preserve attachments, no multiview, one layer, a
 //   framebuffer of at most 4096 x 4096, inline or secondary contents (the secondaries'
 //   commands are planned as if inline, each secondary starting with undefined state);
@@ -29,8 +30,9 @@
 //   vkCmdDraw(Indexed)IndirectCount (records and count read when the pass executes, the
 //   count clamped to maxDrawCount), vkCmdDrawMulti(Indexed)EXT (gl_DrawID = the index
 //   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments;
-// - pipelines with vertex + fragment stages only; per draw, after dynamic state
-//   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
+// - pipelines with vertex + fragment stages only (without colour attachments the fragment
+//   shader may have no outputs, and its colour outputs go nowhere); per draw, after
+//   dynamic state (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
 //   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
 //   triangle that needs clipping makes the pass fall back when it executes), depth
 //   clamp, any number of viewports and scissors (without a ViewportIndex output only
@@ -201,8 +203,8 @@ struct RenderPassPlan {
   uint32_t framebuffer_width = 0;   // framebuffer extent; for dynamic rendering the
   uint32_t framebuffer_height = 0;  // smallest attachment mip extent
 
-  std::vector<PlannedAttachment> color_attachments;  // 1 to 8, in subpass order
-  std::optional<PlannedAttachment> depth_attachment;
+  std::vector<PlannedAttachment> color_attachments;  // 0 to 8, in subpass order
+  std::optional<PlannedAttachment> depth_attachment;  // always set when there is no colour
 
   std::vector<PlannedDraw> draws;  // in recording order
 

@@ -9,6 +9,7 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/homogeneous_color.vert
   shaders/instanced.vert
   shaders/mrt.frag
+  shaders/no_output.frag
   shaders/points.vert
   shaders/pos_color.vert
   shaders/push_constants.frag

@@ -22,7 +22,6 @@ namespace {
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
-    {"segmented_clear_passes", "0 colour attachments"},  // its depth-only pass
     {"polygon_modes_clipped", "polygon mode line/point on a triangle that needs clipping"},
     {"dual_source_blending", "a dual-source blend factor"},
 };

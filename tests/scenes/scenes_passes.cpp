@@ -1,11 +1,13 @@
 // Render-pass structure scenes: load, clear and store ops across a sequence of passes on the
 // same images (render areas smaller than the image, a stencil cleared inside a loaded depth
 // attachment, STORE_OP_NONE on an attachment the pass only reads, a scratch attachment that
-// is neither loaded nor stored), and dynamic rendering with three colour attachments of
-// different formats plus separate depth and stencil attachments of one image.
+// is neither loaded nor stored), dynamic rendering with three colour attachments of
+// different formats plus separate depth and stencil attachments of one image, and passes
+// without colour attachments (a depth prepass, a stencil-only pass).
 #include "scene_common.h"
 
 #include "mrt.frag.h"
+#include "no_output.frag.h"
 #include "wide_range_outputs.frag.h"
 
 namespace pom::scenes {
@@ -219,6 +221,104 @@ SceneOutput render_dynamic_rendering_mrt(GpuContext& ctx) {
   return output;
 }
 
+
+// Passes without colour attachments: a depth prepass into D32_SFLOAT (a fragment shader
+// without outputs), then a colour pass over the same triangles with an EQUAL depth test and
+// no depth writes; a stencil-only pass into S8_UINT counting overlaps (a fragment shader
+// whose colour output goes nowhere), then a colour pass painting where the count is 1 and
+// where it is 2. The stencil counts show in the colours, the prepass in the depth image.
+SceneOutput render_depth_only_pass(GpuContext& ctx) {
+  const uint32_t width = 64, height = 64;
+  Image color = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image depth = create_depth_target(ctx, VK_FORMAT_D32_SFLOAT, width, height);
+  Image stencil = create_depth_target(ctx, VK_FORMAT_S8_UINT, width, height);
+
+  std::vector<ColorVertex> vertices = random_triangles(2024, 10, 0.0f, 1.0f, 1.0f);  // 0-29
+  const std::vector<ColorVertex> counted = random_triangles(77, 5, 0.0f, 1.0f, 1.0f);  // 30-44
+  vertices.insert(vertices.end(), counted.begin(), counted.end());
+  const float once[4] = {0.9f, 0.8f, 0.2f, 1.0f}, twice[4] = {0.2f, 0.9f, 0.9f, 1.0f};
+  add_rectangle(vertices, -1, -1, 1, 1, 0.5f, once);   // 45-50
+  add_rectangle(vertices, -1, -1, 1, 1, 0.5f, twice);  // 51-56
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkShaderModule no_output = create_shader(ctx, no_output_frag_spv);
+  VkPipeline prepass = color_vertex_pipeline(ctx, layout, width, height, no_output)
+                           .depth(true, true, VK_COMPARE_OP_LESS)
+                           .dynamic_rendering({}, VK_FORMAT_D32_SFLOAT)
+                           .build(ctx);
+  VkPipeline shade_equal = color_vertex_pipeline(ctx, layout, width, height)
+                               .depth(true, false, VK_COMPARE_OP_EQUAL)
+                               .dynamic_rendering({VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_D32_SFLOAT)
+                               .build(ctx);
+  const VkStencilOpState count{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_INCREMENT_AND_WRAP, VK_STENCIL_OP_KEEP,
+                               VK_COMPARE_OP_ALWAYS, 0xFF, 0xFF, 0};
+  VkPipeline count_overlaps = color_vertex_pipeline(ctx, layout, width, height)
+                                  .stencil(count, count)
+                                  .dynamic_rendering({}, VK_FORMAT_UNDEFINED, VK_FORMAT_S8_UINT)
+                                  .build(ctx);
+  auto paint_where = [&](uint32_t reference) {
+    const VkStencilOpState equal{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_STENCIL_OP_KEEP, VK_COMPARE_OP_EQUAL,
+                                 0xFF, 0, reference};
+    return color_vertex_pipeline(ctx, layout, width, height)
+        .stencil(equal, equal)
+        .dynamic_rendering({VK_FORMAT_R8G8B8A8_UNORM}, VK_FORMAT_UNDEFINED, VK_FORMAT_S8_UINT)
+        .build(ctx);
+  };
+  VkPipeline paint_once = paint_where(1), paint_twice = paint_where(2);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    transition_image(cmd, color,
+                     {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                      VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT,
+                      VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT});
+    for (const Image* image : {&depth, &stencil})
+      transition_image(cmd, *image,
+                       {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL,
+                        VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, 0, VK_PIPELINE_STAGE_EARLY_FRAGMENT_TESTS_BIT,
+                        VK_ACCESS_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT});
+    const VkRect2D full{{0, 0}, {width, height}};
+    bind_vertex_buffer(cmd, vertex_buffer);
+
+    VkRenderingAttachmentInfo depth_attachment = rendering_attachment(
+        depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, clear_depth_stencil(0.8f, 0));
+    begin_rendering(cmd, full, {}, &depth_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, prepass);
+    vkCmdDraw(cmd, 30, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+    attachment_writes_before_loads(cmd);
+
+    VkRenderingAttachmentInfo color_attachment = rendering_attachment(
+        color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, clear_color(0.1f, 0.1f, 0.2f, 1));
+    depth_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    begin_rendering(cmd, full, {color_attachment}, &depth_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, shade_equal);
+    vkCmdDraw(cmd, 30, 1, 0, 0);
+    vkCmdEndRendering(cmd);
+
+    VkRenderingAttachmentInfo stencil_attachment = rendering_attachment(
+        stencil, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL, VK_ATTACHMENT_LOAD_OP_CLEAR, clear_depth_stencil(0, 0));
+    begin_rendering(cmd, full, {}, nullptr, &stencil_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, count_overlaps);
+    vkCmdDraw(cmd, 15, 1, 30, 0);
+    vkCmdEndRendering(cmd);
+    attachment_writes_before_loads(cmd);
+
+    color_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    stencil_attachment.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    begin_rendering(cmd, full, {color_attachment}, nullptr, &stencil_attachment);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, paint_once);
+    vkCmdDraw(cmd, 6, 1, 45, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, paint_twice);
+    vkCmdDraw(cmd, 6, 1, 51, 0);
+    vkCmdEndRendering(cmd);
+  });
+  SceneOutput output;
+  output.colors.push_back(read_color(ctx, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+  output.depth_stencil = read_depth_stencil(ctx, depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+  return output;
+}
+
 }  // namespace
 
 std::vector<Scene> pass_scenes() {
@@ -229,6 +329,9 @@ std::vector<Scene> pass_scenes() {
       {"dynamic_rendering_mrt", "vkCmdBeginRendering with RGBA8, RGBA16F and RG8 colour attachments and one D24S8 "
                                 "image as depth and stencil attachment, CLEAR then LOAD over a smaller area",
        render_dynamic_rendering_mrt},
+      {"depth_only_pass", "a D32 depth prepass without colour attachments then a colour pass with an EQUAL depth "
+                          "test; an S8 stencil-only pass counting overlaps then a colour pass testing the counts",
+       render_depth_only_pass},
   };
 }
 

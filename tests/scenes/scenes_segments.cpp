@@ -22,7 +22,7 @@ SceneOutput render_segmented_clear_passes(GpuContext& ctx) {
   color_clear.color(color);
   VkRenderPass pass_a = color_clear.build(ctx);
   VkFramebuffer framebuffer_a = create_framebuffer(ctx, pass_a, {target.color.view}, width, height);
-  // Pass B: depth only, cleared (no colour attachment: the driver renders it).
+  // Pass B: depth only, cleared (no colour attachment; the layer renders it too).
   RenderPassBuilder depth_clear;
   AttachmentDesc depth;
   depth.format = VK_FORMAT_D32_SFLOAT;
