@@ -150,8 +150,10 @@ void GpuContext::create_device() {
   VkPhysicalDeviceVertexInputDynamicStateFeaturesEXT supported_vertex_input{
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_INPUT_DYNAMIC_STATE_FEATURES_EXT};
   supported_vertex_input.pNext = &supported_multi_draw;
+  VkPhysicalDeviceVulkan11Features supported11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  supported11.pNext = &supported_vertex_input;
   VkPhysicalDeviceVulkan12Features supported12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
-  supported12.pNext = &supported_vertex_input;
+  supported12.pNext = &supported11;
   VkPhysicalDeviceVulkan13Features supported13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   supported13.pNext = &supported12;
   VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
@@ -160,8 +162,8 @@ void GpuContext::create_device() {
   POM_CHECK(supported13.dynamicRendering && supported13.synchronization2,
             "dynamicRendering and synchronization2 are required");
   POM_CHECK(supported_vertex_input.vertexInputDynamicState && supported_multi_draw.multiDraw &&
-                supported12.drawIndirectCount,
-            "vertexInputDynamicState, multiDraw and drawIndirectCount are required");
+                supported12.drawIndirectCount && supported11.shaderDrawParameters,
+            "vertexInputDynamicState, multiDraw, drawIndirectCount and shaderDrawParameters are required");
 
   VkPhysicalDeviceMultiDrawFeaturesEXT enabled_multi_draw{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MULTI_DRAW_FEATURES_EXT};
   enabled_multi_draw.multiDraw = VK_TRUE;
@@ -169,9 +171,12 @@ void GpuContext::create_device() {
       VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VERTEX_INPUT_DYNAMIC_STATE_FEATURES_EXT};
   enabled_vertex_input.vertexInputDynamicState = VK_TRUE;
   enabled_vertex_input.pNext = &enabled_multi_draw;
+  VkPhysicalDeviceVulkan11Features enabled11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  enabled11.shaderDrawParameters = VK_TRUE;  // gl_DrawID
+  enabled11.pNext = &enabled_vertex_input;
   VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   enabled12.drawIndirectCount = VK_TRUE;
-  enabled12.pNext = &enabled_vertex_input;
+  enabled12.pNext = &enabled11;
   VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   enabled13.dynamicRendering = VK_TRUE;
   enabled13.synchronization2 = VK_TRUE;

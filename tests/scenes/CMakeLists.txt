@@ -4,6 +4,7 @@
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
   shaders/facing_color.frag
   shaders/discard.frag
+  shaders/draw_id_color.vert
   shaders/dual_source.frag
   shaders/front_facing.frag
   shaders/homogeneous_color.vert

@@ -11,9 +11,10 @@
 namespace pom::scenes {
 
 PipelineBuilder color_vertex_pipeline(GpuContext& ctx, VkPipelineLayout layout, uint32_t width, uint32_t height,
-                                      VkShaderModule fragment) {
+                                      VkShaderModule fragment, VkShaderModule vertex) {
   if (fragment == VK_NULL_HANDLE) fragment = create_shader(ctx, vertex_color_frag_spv);
-  PipelineBuilder builder(layout, create_shader(ctx, pos_color_vert_spv), fragment);
+  if (vertex == VK_NULL_HANDLE) vertex = create_shader(ctx, pos_color_vert_spv);
+  PipelineBuilder builder(layout, vertex, fragment);
   builder.vertex_binding(0, sizeof(ColorVertex))
       .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(ColorVertex, x))
       .vertex_attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(ColorVertex, r))

@@ -37,10 +37,11 @@ struct HomogeneousVertex {
 };
 
 // A pipeline builder for ColorVertex data drawn with pos_color.vert + vertex_color.frag (or
-// the given fragment shader, which reads location 0 as the colour), sized to a width x
-// height target; callers add the render pass or formats and what they test.
+// the given fragment shader, which reads location 0 as the colour, and the given vertex
+// shader, which takes pos_color.vert's inputs), sized to a width x height target; callers
+// add the render pass or formats and what they test.
 PipelineBuilder color_vertex_pipeline(GpuContext& ctx, VkPipelineLayout layout, uint32_t width, uint32_t height,
-                                      VkShaderModule fragment = VK_NULL_HANDLE);
+                                      VkShaderModule fragment = VK_NULL_HANDLE, VkShaderModule vertex = VK_NULL_HANDLE);
 // Same for HomogeneousVertex with homogeneous_color.vert + vertex_color.frag.
 PipelineBuilder homogeneous_pipeline(GpuContext& ctx, VkPipelineLayout layout, uint32_t width, uint32_t height);
 // Same for TexturedVertex with textured.vert and the given fragment shader.

@@ -3,6 +3,7 @@
 // back.
 #include "scene_common.h"
 
+#include "draw_id_color.vert.h"
 #include "instanced.vert.h"
 #include "vertex_color.frag.h"
 
@@ -207,8 +208,8 @@ SceneOutput render_indirect_draw(GpuContext& ctx) {
 // own vertex offsets and pVertexOffset), vkCmdDrawIndirectCount and
 // vkCmdDrawIndexedIndirectCount (a count below maxDrawCount, one above it, and a zero
 // count) over a 4 x 4 grid of overlapping rectangles: each draw paints its own cells, a
-// draw that must not happen paints a cell no other draw touches, and later draws cover
-// parts of earlier ones (API order).
+// draw that must not happen paints a cell no other draw touches, later draws cover parts
+// of earlier ones (API order), and the vertex shader darkens each by its gl_DrawID.
 SceneOutput render_multi_draw_and_indirect_count(GpuContext& ctx) {
   const uint32_t width = 64, height = 64;
   RenderTarget target = create_render_target(ctx, width, height);
@@ -260,7 +261,11 @@ SceneOutput render_multi_draw_and_indirect_count(GpuContext& ctx) {
   Buffer indirect_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, words);
 
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height).render_pass(target.render_pass).build(ctx);
+  // The colours show each draw's gl_DrawID.
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, VK_NULL_HANDLE,
+                                              create_shader(ctx, draw_id_color_vert_spv))
+                            .render_pass(target.render_pass)
+                            .build(ctx);
 
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, target);
