@@ -11,10 +11,11 @@
 // objects the layer tracks (tracking/object_tracker.h).
 //
 // Supported in this version (anything else is an unsupported reason):
-// - one subpass (or dynamic rendering), 1 to 8 colour attachments of the fragment
+// - one subpass (or dynamic rendering), 0 to 8 colour attachments of the fragment
 //   machine's formats (R8G8B8A8 / B8G8R8A8 UNORM and SRGB, R8 / R8G8 UNORM,
 //   R16G16B16A16_SFLOAT, R32 / R32G32 / R32G32B32A32 SFLOAT, R32_UINT,
-//   A2B10G10R10_UNORM), optionally a D16 / D32 / D24S8 / D32S8 / S8 attachment, 1
+//   A2B10G10R10_UNORM), optionally a D16 / D32 / D24S8 / D32S8 / S8 attachment (depth-
+//   and stencil-only passes: no colour attachment, the depth/stencil one required), 1
 //   sample, no resolve / input / preserve attachments, no multiview, one layer, a
 //   framebuffer of at most 4096 x 4096, inline or secondary contents (the secondaries'
 //   commands are planned as if inline, each secondary starting with undefined state);
@@ -25,10 +26,13 @@
 //   masks / reference, blend constants, vkCmdSetVertexInputEXT),
 //   vkCmdBindVertexBuffers(2) (with strides), vkCmdBindIndexBuffer,
 //   vkCmdBindDescriptorSets, vkCmdPushDescriptorSetKHR (not with a template),
-//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect (read when
-//   the pass executes), vkCmdExecuteCommands, vkCmdClearAttachments;
-// - pipelines with vertex + fragment stages only; per draw, after dynamic state
-//   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
+//   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect and
+//   vkCmdDraw(Indexed)IndirectCount (records and count read when the pass executes, the
+//   count clamped to maxDrawCount), vkCmdDrawMulti(Indexed)EXT (gl_DrawID = the index
+//   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments;
+// - pipelines with vertex + fragment stages only (without colour attachments the fragment
+//   shader may have no outputs, and its colour outputs go nowhere); per draw, after
+//   dynamic state (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
 //   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
 //   triangle that needs clipping makes the pass fall back when it executes), depth
 //   clamp, any number of viewports and scissors (without a ViewportIndex output only
@@ -117,14 +121,23 @@ struct BoundIndexBuffer {
 };
 
 struct DrawParameters {
-  // vkCmdDraw(Indexed)Indirect: the parameters are in `indirect_buffer` (read when the pass
-  // executes: earlier commands may write them), `draw_count` records `indirect_stride`
-  // apart; the fields below are then filled per record by the executor.
+  // vkCmdDraw(Indexed)Indirect(Count): the parameters are in `indirect_buffer` (read when
+  // the pass executes: earlier commands may write them), `draw_count` records
+  // `indirect_stride` apart; the fields below are then filled per record by the executor.
   bool indirect = false;
   VkBuffer indirect_buffer = VK_NULL_HANDLE;
   VkDeviceSize indirect_offset = 0;
-  uint32_t draw_count = 0;
+  uint32_t draw_count = 0;  // the *IndirectCount commands: maxDrawCount
   uint32_t indirect_stride = 0;
+  // vkCmdDraw(Indexed)IndirectCount: the draw count is the uint32 at `count_offset` of
+  // `count_buffer` (read when the pass executes too), at most `draw_count`.
+  VkBuffer count_buffer = VK_NULL_HANDLE;
+  VkDeviceSize count_offset = 0;
+  // vkCmdDrawMulti(Indexed)EXT: one draw call per entry, in order (gl_DrawID = its index),
+  // each with the fields below filled from its VkMultiDraw(Indexed)InfoEXT and the
+  // command's instance count, first instance and pVertexOffset.
+  bool multi = false;
+  std::vector<DrawParameters> multi_draws;
 
   bool indexed = false;
   uint32_t count = 0;  // vertexCount, or indexCount when indexed
@@ -158,7 +171,7 @@ struct DrawState {
 
 // The full state one draw executes with.
 struct PlannedDraw {
-  const CommandHeader* command = nullptr;  // the CmdDraw / CmdDrawIndexed in the list
+  const CommandHeader* command = nullptr;  // the draw command in the list (any of is_draw)
   size_t command_index = 0;                // its position in the list (0 = first command)
   VkPipeline pipeline_handle = VK_NULL_HANDLE;
   std::shared_ptr<const GraphicsPipelineState> pipeline;
@@ -190,8 +203,8 @@ struct RenderPassPlan {
   uint32_t framebuffer_width = 0;   // framebuffer extent; for dynamic rendering the
   uint32_t framebuffer_height = 0;  // smallest attachment mip extent
 
-  std::vector<PlannedAttachment> color_attachments;  // 1 to 8, in subpass order
-  std::optional<PlannedAttachment> depth_attachment;
+  std::vector<PlannedAttachment> color_attachments;  // 0 to 8, in subpass order
+  std::optional<PlannedAttachment> depth_attachment;  // always set when there is no colour
 
   std::vector<PlannedDraw> draws;  // in recording order
 

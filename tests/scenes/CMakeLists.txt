@@ -4,11 +4,13 @@
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
   shaders/facing_color.frag
   shaders/discard.frag
+  shaders/draw_id_color.vert
   shaders/dual_source.frag
   shaders/front_facing.frag
   shaders/homogeneous_color.vert
   shaders/instanced.vert
   shaders/mrt.frag
+  shaders/no_output.frag
   shaders/points.vert
   shaders/pos_color.vert
   shaders/push_constants.frag
