@@ -23,7 +23,11 @@ target_include_directories(pom_samples_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 find_path(XCB_INCLUDE_DIR xcb/xcb.h REQUIRED)
 find_library(XCB_LIBRARY xcb REQUIRED)
 target_include_directories(pom_samples_common PRIVATE ${XCB_INCLUDE_DIR})
-target_link_libraries(pom_samples_common PUBLIC Vulkan::Vulkan PNG::PNG PRIVATE ${XCB_LIBRARY})
+# --contexts uses VK_POMEGRANATE_parallel_api (include/vulkan/vk_pomegranate_parallel_api.h)
+# and one recording thread per context.
+find_package(Threads REQUIRED)
+target_link_libraries(pom_samples_common PUBLIC Vulkan::Vulkan PNG::PNG pom_parallel_api_header
+  PRIVATE ${XCB_LIBRARY} Threads::Threads)
 
 # pom_add_sample(<name> SOURCES <files...> SHADERS <glsl files...>)
 function(pom_add_sample name)

@@ -41,7 +41,12 @@ std::string OptionParser::usage() const {
     << "  --count cpu|query      how fragments are counted: scan conversion on the CPU (default), or\n"
     << "                         also a precise occlusion query around the draws of one more pass\n"
     << "  --window               also show every frame in a window (needs a display: DISPLAY); the\n"
-    << "                         PNG is still written. Headless without it\n";
+    << "                         PNG is still written. Headless without it\n"
+    << "  --contexts N           N >= 2: N threads record the frame as N graphics contexts, one\n"
+    << "                         command buffer each, submitted together through the device\n"
+    << "                         extension VK_POMEGRANATE_parallel_api (the Pomegranate layer in\n"
+    << "                         capture or pomegranate mode); ordered by graphics semaphores\n"
+    << "                         (default 1: one command buffer, no extension)\n";
   for (const Option& option : options_) {
     std::string left = "  --" + option.name + (option.uint_value ? " N" : " X");
     if (left.size() < 25) left.resize(25, ' ');
@@ -70,6 +75,7 @@ bool OptionParser::parse(int argc, char** argv, CommonOptions* common) {
   Option width{"width", "", &common->width, nullptr, 1, 4096};
   Option height{"height", "", &common->height, nullptr, 1, 4096};
   Option frames{"frames", "", &common->frames, nullptr, 1, 100000};
+  Option contexts{"contexts", "", &common->contexts, nullptr, 2, 64};
   for (int i = 1; i < argc; ++i) {
     std::string arg = argv[i], value;
     if (arg == "--help" || arg == "-h") {
@@ -93,6 +99,7 @@ bool OptionParser::parse(int argc, char** argv, CommonOptions* common) {
     if (name == "width") set(width, value);
     else if (name == "height") set(height, value);
     else if (name == "frames") set(frames, value);
+    else if (name == "contexts") set(contexts, value);
     else if (name == "out") common->out = value;
     else if (name == "count") {
       SAMPLE_CHECK(value == "cpu" || value == "query", "--count takes cpu or query\n" + usage());

@@ -1,5 +1,5 @@
 // Command-line options of the samples: the common ones (--width, --height, --out,
-// --frames, --count, --help) and the size/detail options each sample registers, all of
+// --frames, --count, --window, --contexts, --help) and the size/detail options each sample registers, all of
 // the form `--name value` or `--name=value`.
 #pragma once
 
@@ -21,6 +21,9 @@ struct CommonOptions {
   uint32_t frames = 1;
   FragmentCount count = FragmentCount::Cpu;
   bool window = false;  // --window: also show every frame in an X11 window (window_presenter.h)
+  // --contexts N (N >= 2): N threads record the frame as N graphics contexts, submitted
+  // together with VK_POMEGRANATE_parallel_api (sample_runner.h). 1: one command buffer.
+  uint32_t contexts = 1;
 };
 
 class OptionParser {

@@ -9,9 +9,14 @@
 #include "vulkan_context.h"
 #include "window_presenter.h"
 
+#include <vulkan/vk_pomegranate_parallel_api.h>
+
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <thread>
+#include <vector>
 
 namespace pom::samples {
 namespace {
@@ -49,6 +54,132 @@ class CommandBuffer {
   const VulkanContext& context_;
   VkCommandBuffer cmd_ = VK_NULL_HANDLE;
   VkFence fence_ = VK_NULL_HANDLE;
+};
+
+// The --contexts mode (sample_runner.h): N graphics contexts, each a command buffer that
+// its own thread records from its own command pool, ordered by a ring of N graphics
+// semaphores into the serial order, submitted together with VkParallelContextsSubmitInfoPOM.
+class ParallelFrame {
+ public:
+  ParallelFrame(const VulkanContext& context, const OffscreenTarget& target, const Scene& scene, uint32_t contexts)
+      : context_(context) {
+    const VkDevice device = context.device();
+    load(device);
+    try {
+      VkFenceCreateInfo fence_info{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+      SAMPLE_CHECK_VK(vkCreateFence(device, &fence_info, nullptr, &fence_));
+      semaphores_.resize(contexts, VK_NULL_HANDLE);
+      names_.resize(contexts);
+      for (uint32_t c = 0; c < contexts; ++c) {
+        names_[c] = "context " + std::to_string(c) + "'s turn";
+        VkGraphicsSemaphoreCreateInfoPOM info{VK_STRUCTURE_TYPE_GRAPHICS_SEMAPHORE_CREATE_INFO_POM};
+        info.initialCount = c == 0 ? 1 : 0;
+        info.pName = names_[c].c_str();
+        SAMPLE_CHECK_VK(create_semaphore_(device, &info, nullptr, &semaphores_[c]));
+      }
+      pools_.resize(contexts, VK_NULL_HANDLE);
+      commands_.resize(contexts, VK_NULL_HANDLE);
+      std::vector<std::exception_ptr> failures(contexts);
+      std::vector<std::thread> threads;
+      const auto start = std::chrono::steady_clock::now();
+      for (uint32_t c = 0; c < contexts; ++c)
+        threads.emplace_back([&, c] {
+          try {
+            record(target, scene, c, contexts);
+          } catch (...) {
+            failures[c] = std::current_exception();
+          }
+        });
+      for (std::thread& t : threads) t.join();
+      record_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      for (const std::exception_ptr& failure : failures)
+        if (failure) std::rethrow_exception(failure);
+    } catch (...) {
+      destroy();
+      throw;
+    }
+  }
+  ~ParallelFrame() { destroy(); }
+  ParallelFrame(const ParallelFrame&) = delete;
+  ParallelFrame& operator=(const ParallelFrame&) = delete;
+
+  double record_ms() const { return record_ms_; }
+
+  void submit_and_wait() const {
+    VkParallelContextsSubmitInfoPOM parallel{VK_STRUCTURE_TYPE_PARALLEL_CONTEXTS_SUBMIT_INFO_POM};
+    VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+    submit.pNext = &parallel;
+    submit.commandBufferCount = uint32_t(commands_.size());
+    submit.pCommandBuffers = commands_.data();
+    SAMPLE_CHECK_VK(vkResetFences(context_.device(), 1, &fence_));
+    SAMPLE_CHECK_VK(vkQueueSubmit(context_.queue(), 1, &submit, fence_));
+    SAMPLE_CHECK_VK(vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, UINT64_MAX));
+  }
+
+ private:
+  template <typename F>
+  static F proc(VkDevice device, const char* name) {
+    const PFN_vkVoidFunction f = vkGetDeviceProcAddr(device, name);
+    SAMPLE_CHECK(f != nullptr, std::string("vkGetDeviceProcAddr returned no ") + name);
+    return reinterpret_cast<F>(f);
+  }
+  void load(VkDevice device) {
+    create_semaphore_ = proc<PFN_vkCreateGraphicsSemaphorePOM>(device, "vkCreateGraphicsSemaphorePOM");
+    destroy_semaphore_ = proc<PFN_vkDestroyGraphicsSemaphorePOM>(device, "vkDestroyGraphicsSemaphorePOM");
+    cmd_p_ = proc<PFN_vkCmdGraphicsSemaphorePPOM>(device, "vkCmdGraphicsSemaphorePPOM");
+    cmd_v_ = proc<PFN_vkCmdGraphicsSemaphoreVPOM>(device, "vkCmdGraphicsSemaphoreVPOM");
+  }
+
+  // One application thread: context c's pool, command buffer and items c, c + N, ...
+  void record(const OffscreenTarget& target, const Scene& scene, uint32_t c, uint32_t contexts) {
+    const VkDevice device = context_.device();
+    VkCommandPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    pool_info.queueFamilyIndex = context_.queue_family();
+    SAMPLE_CHECK_VK(vkCreateCommandPool(device, &pool_info, nullptr, &pools_[c]));
+    VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    alloc.commandPool = pools_[c];
+    alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    alloc.commandBufferCount = 1;
+    SAMPLE_CHECK_VK(vkAllocateCommandBuffers(device, &alloc, &commands_[c]));
+    const VkCommandBuffer cmd = commands_[c];
+    VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    SAMPLE_CHECK_VK(vkBeginCommandBuffer(cmd, &info));
+    target.begin(cmd, scene.clear_color());  // the first context's begin clears; the others' are dropped
+    scene.record_context_state(cmd);
+    for (size_t item = c; item < scene.parallel_items(); item += contexts) {
+      cmd_p_(cmd, semaphores_[c]);  // wait for item - 1 (context c - 1's V)
+      scene.record_item(cmd, item);
+      cmd_v_(cmd, semaphores_[(c + 1) % contexts]);  // release item + 1
+    }
+    target.end(cmd);
+    SAMPLE_CHECK_VK(vkEndCommandBuffer(cmd));
+  }
+
+  void destroy() {
+    const VkDevice device = context_.device();
+    vkDeviceWaitIdle(device);
+    for (VkCommandPool pool : pools_)
+      if (pool != VK_NULL_HANDLE) vkDestroyCommandPool(device, pool, nullptr);  // frees its command buffer
+    for (VkGraphicsSemaphorePOM semaphore : semaphores_)
+      if (semaphore != VK_NULL_HANDLE) destroy_semaphore_(device, semaphore, nullptr);
+    if (fence_ != VK_NULL_HANDLE) vkDestroyFence(device, fence_, nullptr);
+    pools_.clear();
+    commands_.clear();
+    semaphores_.clear();
+    fence_ = VK_NULL_HANDLE;
+  }
+
+  const VulkanContext& context_;
+  PFN_vkCreateGraphicsSemaphorePOM create_semaphore_ = nullptr;
+  PFN_vkDestroyGraphicsSemaphorePOM destroy_semaphore_ = nullptr;
+  PFN_vkCmdGraphicsSemaphorePPOM cmd_p_ = nullptr;
+  PFN_vkCmdGraphicsSemaphoreVPOM cmd_v_ = nullptr;
+  std::vector<std::string> names_;
+  std::vector<VkGraphicsSemaphorePOM> semaphores_;
+  std::vector<VkCommandPool> pools_;
+  std::vector<VkCommandBuffer> commands_;
+  VkFence fence_ = VK_NULL_HANDLE;
+  double record_ms_ = 0;
 };
 
 void begin(VkCommandBuffer cmd) {
@@ -89,7 +220,7 @@ uint64_t count_with_query(const VulkanContext& context, const OffscreenTarget& t
 }
 
 void report(const SceneFigures& f, const CommonOptions& options, const VulkanContext& context, const FrameTimes& times,
-            const uint64_t* query_fragments) {
+            const uint64_t* query_fragments, double record_ms) {
   const char* layers = std::getenv("VK_INSTANCE_LAYERS");
   std::printf("scene      %s\n", f.scene.c_str());
   std::printf("input      %s\n", f.input.c_str());
@@ -101,6 +232,10 @@ void report(const SceneFigures& f, const CommonOptions& options, const VulkanCon
                 static_cast<unsigned long long>(*query_fragments));
   std::printf("frame      %.2f ms  (median of %zu; first %.2f ms, min %.2f ms)\n", times.median(), times.count(),
               times.first(), times.min());
+  std::printf("contexts   %u\n", options.contexts);
+  if (options.contexts > 1)
+    std::printf("record     %.2f ms  (%u threads, one command pool each; VK_POMEGRANATE_parallel_api)\n", record_ms,
+                options.contexts);
   std::printf("device     %s%s%s\n", context.properties().deviceName, layers && *layers ? ", layers " : "",
               layers && *layers ? layers : "");
   std::printf("image      %s\n", options.out.c_str());
@@ -115,15 +250,27 @@ int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& 
   try {
     CommonOptions options;
     if (!parser.parse(argc, argv, &options)) return 0;
-    VulkanContext context(argv[0], options.window);
+    const bool parallel = options.contexts > 1;
+    VulkanContext context(argv[0], options.window, parallel);
     OffscreenTarget target(context, options.width, options.height);
     const std::unique_ptr<Scene> scene = make_scene(context, target, options);
+    SAMPLE_CHECK(!parallel || scene->parallel_items() > 0, "--contexts: this scene has no multi-threaded mode");
     std::unique_ptr<WindowPresenter> window;
     if (options.window)
       window = std::make_unique<WindowPresenter>(context, options.width, options.height, scene->figures().scene);
 
     FrameTimes times;
-    {
+    double record_ms = 0;
+    if (parallel) {
+      const ParallelFrame frame(context, target, *scene, options.contexts);
+      record_ms = frame.record_ms();
+      for (uint32_t i = 0; i < options.frames; ++i) {
+        const FrameTimes::Clock::time_point start = FrameTimes::Clock::now();
+        frame.submit_and_wait();
+        times.add(start, FrameTimes::Clock::now());
+        if (window && !window->present(target.color_image())) break;  // the window was closed
+      }
+    } else {
       CommandBuffer frame(context);
       begin(frame.get());
       target.begin(frame.get(), scene->clear_color());
@@ -141,7 +288,8 @@ int run_sample(int argc, char** argv, OptionParser& parser, const SceneFactory& 
 
     uint64_t query_fragments = 0;
     if (options.count == FragmentCount::Query) query_fragments = count_with_query(context, target, *scene);
-    report(scene->figures(), options, context, times, options.count == FragmentCount::Query ? &query_fragments : nullptr);
+    report(scene->figures(), options, context, times, options.count == FragmentCount::Query ? &query_fragments : nullptr,
+           record_ms);
     if (window) std::printf("window     %s\n", window->describe().c_str());
     return 0;
   } catch (const std::exception& e) {

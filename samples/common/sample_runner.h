@@ -10,6 +10,19 @@
 //   triangles  61234            (per frame, all passes)
 //   fragments  1234567          (per frame, CPU scan conversion)
 //   frame      12.3 ms          (median of N; first ..., min ...)
+//   contexts   1                (graphics contexts recording the frame)
+//
+// With --contexts N (N >= 2) the frame is recorded by N application threads, each into
+// its own command buffer from its own command pool (one graphics context each, as in the
+// paper's section 5), and submitted in one vkQueueSubmit with
+// VkParallelContextsSubmitInfoPOM (VK_POMEGRANATE_parallel_api). The scene's work items
+// (Scene::parallel_items: one draw each, in the serial order) go round-robin to the
+// contexts, item k to context k mod N, and graphics semaphores make the serial order a
+// total order: context c owns semaphore c (context 0's starts at 1, the others at 0);
+// item k is preceded by P(semaphore k mod N) and followed by V(semaphore (k+1) mod N),
+// so item k+1 waits for item k. The only interleaving the constraints allow is the serial
+// one, which is why the image equals the single-threaded rendering exactly. Every context
+// begins the same render pass on the same framebuffer; the first context's begin clears.
 //
 // The report lines start with the row name and a value, so tests can read them.
 #pragma once
@@ -46,6 +59,16 @@ class Scene {
   // `counting`: for the occlusion-query pass, which must see every rasterized fragment
   // (a depth-tested scene binds pipelines without the depth test).
   virtual void record(VkCommandBuffer cmd, bool counting) const = 0;
+
+  // The parallel mode (--contexts): the frame's draws as work items, in the serial order
+  // of record(cmd, false). 0: the scene has no parallel mode.
+  virtual size_t parallel_items() const { return 0; }
+  // A context's own state (pipeline, descriptor sets, vertex/index buffers), recorded once
+  // after its render-pass begin: each context sees only the state it recorded.
+  virtual void record_context_state(VkCommandBuffer) const {}
+  // Item `item`'s draw, with whatever per-item state it needs (push constants).
+  // Called from the contexts' recording threads at once: must not modify the scene.
+  virtual void record_item(VkCommandBuffer, size_t /*item*/) const {}
 };
 
 using SceneFactory =

@@ -5,11 +5,14 @@
 #include "vk_check.h"
 #include "window_presenter.h"
 
+#include <vulkan/vk_pomegranate_parallel_api.h>
+
+#include <cstring>
 #include <vector>
 
 namespace pom::samples {
 
-VulkanContext::VulkanContext(const std::string& application_name, bool presentable) {
+VulkanContext::VulkanContext(const std::string& application_name, bool presentable, bool parallel_api) {
   try {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = application_name.c_str();
@@ -63,11 +66,25 @@ VulkanContext::VulkanContext(const std::string& application_name, bool presentab
     device_info.queueCreateInfoCount = 1;
     device_info.pQueueCreateInfos = &queue_info;
     device_info.pEnabledFeatures = &enabled;
-    const char* const swapchain = window_device_extension();
-    if (presentable) {
-      device_info.enabledExtensionCount = 1;
-      device_info.ppEnabledExtensionNames = &swapchain;
+    std::vector<const char*> extensions;
+    if (presentable) extensions.push_back(window_device_extension());
+    if (parallel_api) {
+      uint32_t count = 0;
+      SAMPLE_CHECK_VK(vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, nullptr));
+      std::vector<VkExtensionProperties> offered(count);
+      SAMPLE_CHECK_VK(vkEnumerateDeviceExtensionProperties(physical_device_, nullptr, &count, offered.data()));
+      bool found = false;
+      for (const VkExtensionProperties& e : offered)
+        found = found || std::strcmp(e.extensionName, VK_POMEGRANATE_PARALLEL_API_EXTENSION_NAME) == 0;
+      SAMPLE_CHECK(found, std::string("--contexts needs the device extension " VK_POMEGRANATE_PARALLEL_API_EXTENSION_NAME
+                                      ", which the device '") +
+                              properties_.deviceName +
+                              "' does not offer: run through the Pomegranate layer "
+                              "(VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere) in capture or pomegranate mode");
+      extensions.push_back(VK_POMEGRANATE_PARALLEL_API_EXTENSION_NAME);
     }
+    device_info.enabledExtensionCount = uint32_t(extensions.size());
+    device_info.ppEnabledExtensionNames = extensions.data();
     SAMPLE_CHECK_VK(vkCreateDevice(physical_device_, &device_info, nullptr, &device_));
     vkGetDeviceQueue(device_, queue_family_, 0, &queue_);
 

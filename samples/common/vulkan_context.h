@@ -14,8 +14,10 @@ namespace pom::samples {
 class VulkanContext {
  public:
   // `presentable`: also enable the surface and swapchain extensions of window mode
-  // (window_presenter.h).
-  explicit VulkanContext(const std::string& application_name, bool presentable = false);
+  // (window_presenter.h). `parallel_api`: also enable VK_POMEGRANATE_parallel_api (the
+  // --contexts mode); throws SampleError naming the extension when the device lacks it
+  // (natively, or with the layer in passthrough mode).
+  explicit VulkanContext(const std::string& application_name, bool presentable = false, bool parallel_api = false);
   ~VulkanContext();
   VulkanContext(const VulkanContext&) = delete;
   VulkanContext& operator=(const VulkanContext&) = delete;

@@ -131,16 +131,29 @@ class MarchScene : public Scene {
   std::array<float, 4> clear_color() const override { return {0.04f, 0.05f, 0.09f, 1.0f}; }
 
   void record(VkCommandBuffer cmd, bool) const override {
+    record_context_state(cmd);
+    for (size_t i = 0; i < draws_.size(); ++i) record_item(cmd, i);
+  }
+
+  // --contexts: one item per subcube, in the back-to-front order. The subcubes are
+  // translucent and blended without a depth test, and at this scale nearly every pair of
+  // them overlaps on the screen, so the runner's total order along the view axis (each
+  // subcube waits for the one behind it) is what the data needs, and it is exact.
+  size_t parallel_items() const override { return draws_.size(); }
+
+  void record_context_state(VkCommandBuffer cmd) const override {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     const VkDescriptorSet set = descriptors_->set();
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
     const VkBuffer buffer = vertex_buffer_.buffer();
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
-    for (const SubcubeDraw& draw : draws_) {
-      vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof draw.tint, &draw.tint);
-      vkCmdDraw(cmd, draw.vertex_count, 1, draw.first_vertex, 0);
-    }
+  }
+
+  void record_item(VkCommandBuffer cmd, size_t item) const override {
+    const SubcubeDraw& draw = draws_[item];
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof draw.tint, &draw.tint);
+    vkCmdDraw(cmd, draw.vertex_count, 1, draw.first_vertex, 0);
   }
 
  private:

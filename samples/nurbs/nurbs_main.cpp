@@ -120,13 +120,7 @@ class NurbsScene : public Scene {
   std::array<float, 4> clear_color() const override { return {0.1f, 0.1f, 0.12f, 1.0f}; }
 
   void record(VkCommandBuffer cmd, bool counting) const override {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, counting ? counting_pipeline_ : pipeline_);
-    const VkDescriptorSet set = descriptors_->set();
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
-    const VkBuffer buffer = vertex_buffer_.buffer();
-    const VkDeviceSize offset = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
-    vkCmdBindIndexBuffer(cmd, index_buffer_.buffer(), 0, VK_INDEX_TYPE_UINT16);
+    bind(cmd, counting);
     const int32_t per_patch = int32_t((settings_.tess + 1) * (settings_.tess + 1));
     for (const PassConstants& pass : passes_) {
       vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pass, &pass);
@@ -134,7 +128,32 @@ class NurbsScene : public Scene {
     }
   }
 
+  // --contexts: one item per patch and pass, in the serial order (pass by pass, patch by
+  // patch). As in the paper, each patch is preceded by a semaphore P and followed by a
+  // semaphore V (sample_runner.h): a total order, the serial one.
+  size_t parallel_items() const override { return size_t(patches_) * passes_.size(); }
+
+  void record_context_state(VkCommandBuffer cmd) const override { bind(cmd, false); }
+
+  void record_item(VkCommandBuffer cmd, size_t item) const override {
+    const PassConstants& pass = passes_[item / patches_];
+    const uint32_t p = uint32_t(item % patches_);
+    const int32_t per_patch = int32_t((settings_.tess + 1) * (settings_.tess + 1));
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pass, &pass);
+    vkCmdDrawIndexed(cmd, index_count_, 1, 0, int32_t(p) * per_patch, 0);
+  }
+
  private:
+  void bind(VkCommandBuffer cmd, bool counting) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, counting ? counting_pipeline_ : pipeline_);
+    const VkDescriptorSet set = descriptors_->set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+    const VkBuffer buffer = vertex_buffer_.buffer();
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer, &offset);
+    vkCmdBindIndexBuffer(cmd, index_buffer_.buffer(), 0, VK_INDEX_TYPE_UINT16);
+  }
+
   VkDevice device_;
   Settings settings_;
   SceneFigures figures_;
