@@ -158,6 +158,90 @@ INSTANTIATE_TEST_SUITE_P(Samples, LayerRun, testing::ValuesIn(layer_cases()),
                            return std::get<0>(param.param) + "_n" + std::to_string(std::get<1>(param.param));
                          });
 
+// The multi-threaded mode (--contexts N): N threads record N graphics contexts, submitted
+// together with VK_POMEGRANATE_parallel_api, through the layer in capture mode (the merged
+// list replayed to the driver) and in pomegranate mode at n = 4. The contexts' graphics
+// semaphores chain every draw to the one before it in the serial order (a P before and a
+// V after each subcube / patch, sample_runner.h), so the only interleaving the sequencer
+// may choose is the serial order itself: the merged pass is the serial pass (each
+// context's state re-recorded where the context changes), and the image must be the
+// serial native one, bit for bit.
+struct ContextsCase {
+  std::string sample;
+  unsigned contexts;
+  std::string mode;  // capture, pomegranate
+};
+
+class ContextsRun : public testing::TestWithParam<ContextsCase> {};
+
+TEST_P(ContextsRun, IdenticalToSerialNative) {
+  const ContextsCase& c = GetParam();
+  const SampleCase& s = sample(c.sample);
+  constexpr unsigned n = 4;
+  const std::string stem = artifacts() + "/" + s.name + "-contexts" + std::to_string(c.contexts) + "-" + c.mode;
+  const std::string native_png = stem + "-native.png", layer_png = stem + "-layer.png", stats = stem + "-stats.json";
+  std::filesystem::remove(stats);
+
+  const ProcessResult native = run_sample(s, {"--out", native_png}, native_environment(), stem + "-native");
+  ASSERT_EQ(native.exit_status, 0) << describe(native);
+  EXPECT_EQ(report_value(native.output, "contexts"), 1u) << native.output;
+  Environment env = layer_environment(n, stats);
+  env["POMEGRANATE_MODE"] = c.mode;
+  const ProcessResult layer =
+      run_sample(s, {"--out", layer_png, "--frames", std::to_string(kLayerFrames), "--contexts", std::to_string(c.contexts)},
+                 env, stem + "-layer");
+  ASSERT_EQ(layer.exit_status, 0) << describe(layer);
+  EXPECT_EQ(report_value(layer.output, "contexts"), c.contexts) << layer.output;
+  EXPECT_EQ(report_value(layer.output, "triangles"), report_value(native.output, "triangles"));
+
+  const std::string difference = compare_images(read_png(native_png), read_png(layer_png));
+  EXPECT_TRUE(difference.empty()) << s.name << " --contexts " << c.contexts << " (" << c.mode << "): " << difference
+                                  << "\n(images: " << native_png << ", " << layer_png << ")";
+  if (c.mode != "pomegranate") return;
+  std::ifstream file(stats);
+  ASSERT_TRUE(file) << "the layer wrote no statistics to " << stats << "\n" << describe(layer);
+  const nlohmann::json doc = nlohmann::json::parse(file);
+  const nlohmann::json& passes = doc.at("render_passes");
+  ASSERT_EQ(passes.size(), kLayerFrames) << "one merged render pass per frame expected in " << stats;
+  for (const nlohmann::json& pass : passes) {
+    ASSERT_EQ(pass.at("rendered_by"), "layer") << pass.value("fallback_reason", std::string("(no reason)"));
+    EXPECT_EQ(pass.at("geometry").at("input_primitives").get<uint64_t>(), *report_value(native.output, "triangles"));
+  }
+}
+
+std::vector<ContextsCase> contexts_cases() {
+  std::vector<ContextsCase> cases;
+  for (const char* name : {"march", "nurbs"})
+    for (unsigned contexts : {2u, 4u})
+      for (const char* mode : {"capture", "pomegranate"}) cases.push_back({name, contexts, mode});
+  return cases;
+}
+
+INSTANTIATE_TEST_SUITE_P(Samples, ContextsRun, testing::ValuesIn(contexts_cases()),
+                         [](const testing::TestParamInfo<ContextsCase>& param) {
+                           return param.param.sample + "_contexts" + std::to_string(param.param.contexts) + "_" +
+                                  param.param.mode;
+                         });
+
+// --contexts needs the extension: natively, and in passthrough mode (where the layer does
+// not offer it), the sample says so and exits 1.
+TEST(ContextsMode, WithoutTheExtensionIsAClearError) {
+  const SampleCase& s = sample("nurbs");
+  for (const char* mode : {"native", "passthrough"}) {
+    Environment env = native_environment();
+    if (std::string(mode) == "passthrough") {
+      env = layer_environment(4, artifacts() + "/contexts-passthrough-stats.json");
+      env["POMEGRANATE_MODE"] = "passthrough";
+    }
+    const std::string stem = artifacts() + "/contexts-" + mode;
+    const ProcessResult r = run_sample(s, {"--contexts", "2", "--out", stem + ".png"}, env, stem);
+    EXPECT_EQ(r.exit_status, 1) << mode << ": " << describe(r);
+    EXPECT_NE(r.errors.find("VK_POMEGRANATE_parallel_api"), std::string::npos) << mode << ": " << r.errors;
+  }
+  const ProcessResult one = run_process({s.path, "--contexts", "1"}, native_environment(), artifacts() + "/contexts-1");
+  EXPECT_EQ(one.exit_status, 1) << describe(one);  // N >= 2
+}
+
 // Window mode (--window): under a virtual X server (xvfb-run, scripts/install-deps.sh) the
 // sample presents every frame through a swapchain, natively and through the layer; the
 // layer renders the same render pass, so the PNGs must be identical, and the statistics
