@@ -40,6 +40,8 @@ struct InstanceState {
 
 enum class RecordingState { initial, recording, executable, invalid };
 
+struct MergedPassInfo;  // parallel/merged_pass.h
+
 struct CommandBufferState {
   VkCommandBuffer handle = VK_NULL_HANDLE;
   VkCommandPool pool = VK_NULL_HANDLE;
@@ -47,6 +49,9 @@ struct CommandBufferState {
   VkCommandBufferUsageFlags usage = 0;
   RecordingState state = RecordingState::initial;
   CommandRecorder recorder;
+  // Set on the merged list of a parallel submit only: the contexts of its draws and the
+  // sequencer's counts, for the statistics of the pass (parallel/merged_pass.h).
+  std::shared_ptr<const MergedPassInfo> merged_pass;
 };
 
 // What vkCmdPushDescriptorSetWithTemplateKHR needs to know to copy its data.

@@ -15,6 +15,7 @@
 #include "geometry/geometry_stage.h"
 #include "stats/traffic_model.h"
 #include "layer_state.h"
+#include "parallel/merged_pass.h"
 
 namespace pom::expansion {
 namespace {
@@ -497,8 +498,39 @@ std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& pla
   return {};
 }
 
+namespace {
+
+// Attributes one draw of a parallel submit's merged pass to its context (statistics):
+// the draw, and the primitives the geometry stage assembled while the scope lived.
+class ContextWorkScope {
+ public:
+  ContextWorkScope(const MergedPassInfo* info, size_t command_index, const geometry::GeometryStage& stage,
+                   stats::ParallelWork* work)
+      : stage_(stage) {
+    if (!info) return;
+    const auto it = info->context_of_command.find(command_index);
+    if (it == info->context_of_command.end() || it->second >= work->per_context.size()) return;
+    context_ = &work->per_context[it->second];
+    before_ = stage.counters().input_primitives;
+  }
+  ~ContextWorkScope() {
+    if (!context_) return;
+    ++context_->draws;
+    context_->triangles += stage_.counters().input_primitives - before_;
+  }
+  ContextWorkScope(const ContextWorkScope&) = delete;
+  ContextWorkScope& operator=(const ContextWorkScope&) = delete;
+
+ private:
+  const geometry::GeometryStage& stage_;
+  stats::ContextWork* context_ = nullptr;
+  uint64_t before_ = 0;
+};
+
+}  // namespace
+
 VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue queue, const RenderPassPlan& plan,
-                             std::string* unsupported) {
+                             std::string* unsupported, const MergedPassInfo* merged_pass) {
   unsupported->clear();
   gpu::DeviceContext& ctx = pd.context();
   ctx.queue = queue;
@@ -539,6 +571,15 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
                                         distribution::make_policy(settings_now.architecture, config));
   const distribution::NetworkModel network = distribution::network_model(settings_now.architecture);
   stats::RenderPassRecord record;
+  if (merged_pass) {
+    record.parallel.contexts = merged_pass->contexts;
+    record.parallel.per_context.resize(merged_pass->contexts);
+    record.parallel.starts = merged_pass->sequencer.starts;
+    record.parallel.yields = merged_pass->sequencer.yields;
+    record.parallel.executes = merged_pass->sequencer.executes;
+    record.parallel.advances = merged_pass->sequencer.advances;
+    record.parallel.awaits = merged_pass->sequencer.awaits;
+  }
   record.rasterizers.resize(settings_now.pipelines);
   record.textures.resize(settings_now.pipelines);
   record.fragments.resize(settings_now.pipelines);
@@ -605,6 +646,8 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       const PlannedDraw& d = plan.draws[k];
       r = clears_before(k);
       if (r != VK_SUCCESS || !unsupported->empty()) return r;
+      // A parallel submit's pass: the draw's context gets its draw and its primitives.
+      ContextWorkScope context_work(merged_pass, d.command_index, stage, &record.parallel);
       std::vector<DrawParameters> calls;
       r = resolve_draw_calls(pd, d.params, &calls);
       if (r != VK_SUCCESS) return r;

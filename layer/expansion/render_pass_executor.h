@@ -21,6 +21,7 @@
 
 namespace pom {
 struct DeviceState;
+struct MergedPassInfo;  // parallel/merged_pass.h
 }
 
 namespace pom::expansion {
@@ -35,6 +36,7 @@ std::string prepare_render_pass(PomegranateDevice& machine, const RenderPassPlan
 // changed beyond the driver's own begin/end: replay the pass through the driver) or a
 // Vulkan error is returned.
 VkResult execute_render_pass(DeviceState& device, PomegranateDevice& machine, VkQueue queue,
-                             const RenderPassPlan& plan, std::string* unsupported);
+                             const RenderPassPlan& plan, std::string* unsupported,
+                             const MergedPassInfo* merged_pass = nullptr);
 
 }  // namespace pom::expansion

@@ -92,7 +92,7 @@ VkResult execute_segments(DeviceState& device, PomegranateDevice& pd, VkQueue qu
     VkResult r = VK_SUCCESS;
     if (s.plan) {
       std::string unsupported;
-      r = execute_render_pass(device, pd, queue, *s.plan, &unsupported);
+      r = execute_render_pass(device, pd, queue, *s.plan, &unsupported, cb.state->merged_pass.get());
       if (r == VK_SUCCESS && !unsupported.empty()) {
         log_once(LogLevel::warn, "fallback:" + unsupported, "render pass goes to the driver: %s", unsupported.c_str());
         pd.statistics().record_fallback(s.plan->framebuffer_width, s.plan->framebuffer_height, unsupported);

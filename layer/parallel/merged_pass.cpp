@@ -122,7 +122,8 @@ class MergedListWriter {
 
 VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& contexts,
                                  const ParallelProgramFromCommands& built, const seq::Resolution& resolution,
-                                 const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule) {
+                                 const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule,
+                                 MergedPassInfo* info) {
   std::vector<ContextShape> shapes(contexts.size());
   const CommandHeader* pass_begin = nullptr;  // the first context's with a pass
   const CommandHeader* pass_end = nullptr;
@@ -159,6 +160,7 @@ VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& cont
       else writer.append_state_between(last_work->next, work);
       current = scheduled.ctx;
       last_work = work;
+      if (info) info->context_of_command[out->count()] = scheduled.ctx;  // the index `work` gets
       writer.append(*work);
     }
     writer.append(*pass_end);

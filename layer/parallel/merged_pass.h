@@ -26,7 +26,10 @@
 
 #include <vulkan/vulkan.h>
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "parallel/parallel_program.h"
@@ -36,11 +39,21 @@ namespace pom {
 
 class CommandRecorder;
 
+// What the statistics of a merged pass need (runtime/stats: RenderPassRecord::parallel):
+// the context of each work command by its position in the merged list, and the
+// sequencer's counts.
+struct MergedPassInfo {
+  uint32_t contexts = 0;
+  std::unordered_map<size_t, uint32_t> context_of_command;  // merged-list index -> context
+  seq::SequencerStats sequencer;
+};
+
 // Appends the merged list of `contexts` (context c is contexts[c], `built` made from
 // them) in the order of `schedule` to `out`, an empty recorder. Returns VK_SUCCESS,
 // VK_ERROR_FEATURE_NOT_PRESENT with `broken_rule` set, or VK_ERROR_OUT_OF_HOST_MEMORY.
 VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& contexts,
                                  const ParallelProgramFromCommands& built, const seq::Resolution& resolution,
-                                 const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule);
+                                 const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule,
+                                 MergedPassInfo* info = nullptr);
 
 }  // namespace pom

@@ -119,7 +119,11 @@ VkResult prepare_parallel(DeviceState& device, uint32_t batch, PreparedBatch* ou
   out->merged = std::make_unique<CommandBufferState>();
   out->merged->state = RecordingState::executable;
   std::string broken_rule;
-  r = merge_parallel_contexts(lists, built, resolution, schedule, &out->merged->recorder, &broken_rule);
+  auto info = std::make_shared<MergedPassInfo>();
+  info->contexts = uint32_t(contexts.size());
+  info->sequencer = schedule.stats;
+  r = merge_parallel_contexts(lists, built, resolution, schedule, &out->merged->recorder, &broken_rule, info.get());
+  out->merged->merged_pass = std::move(info);
   if (r == VK_ERROR_FEATURE_NOT_PRESENT) {
     POM_LOG_ERROR("vkQueueSubmit: batch %u: parallel contexts in a shape the layer does not support yet (%s; "
                   "docs/parallel-api.md); nothing of this submit is executed",

@@ -183,6 +183,16 @@ std::string RenderStatistics::to_json() const {
       << ", \"tile_copies\": " << p.tile_copies << "}, \"rounds\": " << p.rounds
       << ", \"submits\": " << p.submits << ",\n      ";
     write_traffic(o, p.traffic);
+    if (p.parallel.contexts) {
+      const ParallelWork& w = p.parallel;
+      o << ",\n      \"parallel\": {\"contexts\": " << w.contexts << ", \"per_context\": [";
+      for (size_t c = 0; c < w.per_context.size(); ++c)
+        o << (c ? ", " : "") << "{\"draws\": " << w.per_context[c].draws << ", \"triangles\": " << w.per_context[c].triangles
+          << "}";
+      o << "], \"sequencer\": {\"start\": " << w.starts << ", \"yield\": " << w.yields << ", \"execute\": " << w.executes
+        << ", \"flits\": " << w.sequencer_flits() << ", \"bytes\": " << w.sequencer_flits() * kFlitBytes
+        << ", \"advance_context\": " << w.advances << ", \"await_context\": " << w.awaits << "}}";
+    }
     o << ",\n      \"rings\": {\"raster_stalls\": " << stall_total(p.rasterizers)
       << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments);
     write_ring_fill(o, "primitive", p.primitive_rings);

@@ -45,6 +45,22 @@ struct RingFillWork {
   double mean_high_water = 0;
 };
 
+// The merged pass of a parallel submit (VK_POMEGRANATE_parallel_api, docs/parallel-api.md):
+// the work of each graphics context, and the sequencer's traffic for it (paper 4.2).
+struct ContextWork {
+  uint64_t draws = 0;      // draw commands of the context in the pass
+  uint64_t triangles = 0;  // primitives the geometry stage assembled from them
+};
+struct ParallelWork {
+  uint32_t contexts = 0;  // 0: not a parallel submit's pass
+  std::vector<ContextWork> per_context;
+  // Sequencer commands, each one 1-flit packet (paper 4.2): Start from the distribution
+  // processors, Yield broadcast by them, Execute(ctx) broadcast to the rasterizers.
+  uint64_t starts = 0, yields = 0, executes = 0;
+  uint64_t advances = 0, awaits = 0;  // sequence points of the resolved program
+  uint64_t sequencer_flits() const { return starts + yields + executes; }
+};
+
 struct RenderPassRecord {
   uint32_t index = 0;  // in the device's order of execution
   uint32_t frame = 0;
@@ -62,6 +78,7 @@ struct RenderPassRecord {
   uint64_t rounds = 0, submits = 0;
   RingFillWork primitive_rings, texture_rings, fragment_rings;
   TrafficWork traffic;
+  ParallelWork parallel;
 };
 
 // min/max over average of one per-unit quantity (1.0 = perfect balance); 0 when the

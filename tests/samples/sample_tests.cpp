@@ -205,7 +205,41 @@ TEST_P(ContextsRun, IdenticalToSerialNative) {
   ASSERT_EQ(passes.size(), kLayerFrames) << "one merged render pass per frame expected in " << stats;
   for (const nlohmann::json& pass : passes) {
     ASSERT_EQ(pass.at("rendered_by"), "layer") << pass.value("fallback_reason", std::string("(no reason)"));
-    EXPECT_EQ(pass.at("geometry").at("input_primitives").get<uint64_t>(), *report_value(native.output, "triangles"));
+    const uint64_t draws = pass.at("geometry").at("draws").get<uint64_t>();
+    const uint64_t triangles = pass.at("geometry").at("input_primitives").get<uint64_t>();
+    EXPECT_EQ(triangles, *report_value(native.output, "triangles"));
+    // Per-context work and sequencer traffic (docs/statistics.md, PARALLEL): context c
+    // records items c, c + N, ... (round-robin), so its draw count is known exactly.
+    ASSERT_TRUE(pass.contains("parallel")) << "no parallel statistics in " << stats;
+    const nlohmann::json& parallel = pass.at("parallel");
+    EXPECT_EQ(parallel.at("contexts").get<unsigned>(), c.contexts);
+    const nlohmann::json& per_context = parallel.at("per_context");
+    ASSERT_EQ(per_context.size(), c.contexts);
+    uint64_t draw_sum = 0, triangle_sum = 0;
+    for (unsigned k = 0; k < c.contexts; ++k) {
+      const uint64_t expected = draws / c.contexts + (k < draws % c.contexts ? 1 : 0);
+      EXPECT_EQ(per_context[k].at("draws").get<uint64_t>(), expected) << "context " << k;
+      if (expected) {
+        EXPECT_GT(per_context[k].at("triangles").get<uint64_t>(), 0u) << "context " << k;
+      }
+      draw_sum += per_context[k].at("draws").get<uint64_t>();
+      triangle_sum += per_context[k].at("triangles").get<uint64_t>();
+    }
+    EXPECT_EQ(draw_sum, draws);
+    EXPECT_EQ(triangle_sum, triangles);
+    const nlohmann::json& sequencer = parallel.at("sequencer");
+    const uint64_t start = sequencer.at("start").get<uint64_t>(), yield = sequencer.at("yield").get<uint64_t>(),
+                   execute = sequencer.at("execute").get<uint64_t>();
+    // A total order over more draws than contexts: every context runs, and yields at
+    // least at every handover to the next context.
+    EXPECT_GE(execute, uint64_t(c.contexts));
+    EXPECT_GE(yield, uint64_t(c.contexts));
+    EXPECT_GE(start, uint64_t(c.contexts));
+    EXPECT_EQ(sequencer.at("flits").get<uint64_t>(), start + yield + execute);
+    // The ring of semaphores: one V (AdvanceContext) per item, one AwaitContext per P that
+    // a V released (every item but the first).
+    EXPECT_EQ(sequencer.at("advance_context").get<uint64_t>(), draws);
+    EXPECT_EQ(sequencer.at("await_context").get<uint64_t>(), draws - 1);
   }
 }
 
