@@ -27,3 +27,11 @@ add_dependencies(pom_shader_translate_bench pom_shader_bench_corpus)
 target_include_directories(pom_shader_translate_bench PRIVATE ${pom_shader_bench_out})
 target_link_libraries(pom_shader_translate_bench PRIVATE pom_shader)
 target_compile_options(pom_shader_translate_bench PRIVATE -O2)
+
+# Geometry throughput versus graphics contexts (not a test): the same frame split into
+# 1, 2, 4, 8 contexts, through the one shared geometry stage (the layer today) and through
+# one stage per context in its own thread (the paper's hardware; not what the layer does).
+find_package(Threads REQUIRED)
+add_executable(pom_contexts_geometry_bench contexts_geometry_bench.cpp)
+target_link_libraries(pom_contexts_geometry_bench PRIVATE pom_geometry Threads::Threads)
+target_compile_options(pom_contexts_geometry_bench PRIVATE -O2)
