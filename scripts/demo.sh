@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main demo: installs what is missing, builds, and runs real applications natively
-# and through the layer, side by side. Today that is the capture-and-replay layer
-# under three gfxreconstruct traces of real programs (vkcube, a textured Sascha Willems
+# and through the layer, side by side: the layer in its default mode (pomegranate: render
+# passes on the machine, the others through the driver, logged) under three gfxreconstruct traces of real programs (vkcube, a textured Sascha Willems
 # sample, vkmark's six scenes); the frames of both runs land in out/demo/ and the
 # summary says whether they are identical. Then the paper's three scenes
 # (samples/: March, Nurbs, Tex3D) natively and on the Pomegranate model at n = 4, 16, 64,
@@ -124,7 +124,7 @@ step "report"
 python3 tools/report/report.py --dir "$samples_out" --out "$root/out/report.html" --notes "$notes" \
   | tee "$samples_out/report-summary.txt"
 
-step "summary (traces in mode: ${POMEGRANATE_MODE:-capture}; samples in pomegranate mode)"
+step "summary (traces in mode: ${POMEGRANATE_MODE:-pomegranate}; samples in pomegranate mode)"
 printf '%s\n' "${summary[@]}"
 sed -n 's/^report: *//p' "$samples_out/report-summary.txt" | grep -v '^wrote' | sed 's/^/  samples: /'
 echo "demo: samples took ${samples_seconds}s; trace frames are under $out/, sample images and statistics under $samples_out/"

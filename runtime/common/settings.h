@@ -31,7 +31,7 @@ constexpr uint32_t kMaxPipelines = 64;
 
 struct Settings {
   uint32_t pipelines = 4;
-  Mode mode = Mode::capture;
+  Mode mode = Mode::pomegranate;  // the product: render passes on the machine
   std::string stats_path;  // empty: statistics off
   LogLevel log_level = LogLevel::warn;
   uint32_t fifo_primitive = kPrimitiveFifoEntries;

@@ -122,7 +122,9 @@ else()
                      --work-dir "${POM_APPS_WORK}/trace.${trace_name}"
                      --artifact-dir "${POM_APPS_ARTIFACTS}/trace.${trace_name}"
                      --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}")
-    pom_set_app_test_properties(${test_name})
+    # Capture and replay only: every command buffer recorded by the layer, replayed to
+    # the driver (the foundation under the machine).
+    pom_set_app_test_properties(${test_name} POMEGRANATE_MODE=capture)
   endforeach()
 
   # The same traces rendered in pomegranate mode: render passes the layer supports go
@@ -149,7 +151,8 @@ else()
 
   # Our own Vulkan usage must be validation-clean: the validation layer sits below ours,
   # so it sees only the layer's calls (the replay's own invalid usage, such as resetting
-  # a pending command buffer, never reaches it).
+  # a pending command buffer, never reaches it). The layer runs in its default mode,
+  # pomegranate: the machine's own dispatches, rings and display pass are checked.
   foreach(trace_name IN ITEMS vkcube_50f sw_texture sw_dynamicrendering sw_offscreen)
     set(test_name "apps.validation.${trace_name}")
     add_test(NAME ${test_name}

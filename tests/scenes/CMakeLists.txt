@@ -54,13 +54,14 @@ target_link_libraries(pom_scene_tests PRIVATE pom_scenes nlohmann_json::nlohmann
 # The layered runs load the layer from the build tree: build it (and its manifest) first.
 add_dependencies(pom_scene_tests VkLayer_pomegranate)
 
-# Test names stay Scenes/Capture.Identical/<scene> (NO_PRETTY_VALUES inside).
-pom_discover_tests(pom_scene_tests LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_ENV})
-# The same scenes in pomegranate mode: the layer then adds the COMPUTE stage to every
-# layout and push-constant call of the application; images must stay identical and the
-# validation layer below must stay silent.
-pom_discover_tests(pom_scene_tests PREFIX "pomegranate-mode/" LABELS scenes
-                   ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate)
+# Test names stay Scenes/Capture.Identical/<scene> (NO_PRETTY_VALUES inside). In capture
+# mode every command buffer is recorded and replayed to the driver.
+pom_discover_tests(pom_scene_tests LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=capture)
+# The same scenes in the layer's default mode, pomegranate (POMEGRANATE_MODE unset, n = 4):
+# render passes on the machine, the COMPUTE stage added to every layout and push-constant
+# call of the application; images must stay identical, each scene asserts from the
+# statistics which path it took, and the validation layer below must stay silent.
+pom_discover_tests(pom_scene_tests PREFIX "pomegranate-mode/" LABELS scenes ENVIRONMENT ${POMEGRANATE_TEST_ENV})
 # Pomegranate mode over the pipeline counts of the paper's experiments (4 above), and with
 # every FIFO at one entry per ring: ordering and back-pressure under stress must not
 # change a pixel.

@@ -28,7 +28,7 @@ uint64_t sum(const nlohmann::json& units, const char* field) {
 
 bool pomegranate_mode_run() {
   const char* mode = std::getenv("POMEGRANATE_MODE");
-  return mode && std::strcmp(mode, "pomegranate") == 0;
+  return !mode || std::strcmp(mode, "pomegranate") == 0;  // pomegranate is the layer's default
 }
 
 void route_layer_statistics() {

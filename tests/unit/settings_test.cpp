@@ -22,7 +22,7 @@ TEST(Settings, DefaultsWhenNothingIsSet) {
   pom::Settings s = parse({}, &errors);
   EXPECT_TRUE(errors.empty());
   EXPECT_EQ(s.pipelines, 4u);
-  EXPECT_EQ(s.mode, pom::Mode::capture);
+  EXPECT_EQ(s.mode, pom::Mode::pomegranate);
   EXPECT_EQ(s.log_level, pom::LogLevel::warn);
   EXPECT_EQ(s.fifo_primitive, pom::kPrimitiveFifoEntries);
   EXPECT_EQ(s.fifo_texture, pom::kTextureFifoEntries);
