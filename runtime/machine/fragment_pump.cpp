@@ -26,6 +26,14 @@ constexpr uint32_t kMaxSubmits = 1u << 22;  // a safety net only: no-progress de
 
 uint32_t unit_groups(uint32_t n) { return (n + kUnitsPerGroup - 1) / kUnitsPerGroup; }
 
+// Rounds recorded into submit `submit` of a run: few at first, doubling up to `most`.
+// Every round costs its dispatches even when nothing moves, and most runs (a draw or a
+// few) drain within a handful of rounds; a large run reaches `most` after a few submits.
+uint32_t rounds_in_submit(uint32_t submit, uint32_t most) {
+  constexpr uint32_t kFirstSubmitRounds = 2;
+  return std::min(most, kFirstSubmitRounds << std::min(submit, 16u));
+}
+
 // Ring positions of every ring of a network (progress and idleness are read from them).
 void append_positions(const rings::RingNetwork& net, const uint32_t* words, std::vector<uint32_t>* out) {
   for (uint32_t s = 0; s < net.spec().sources; ++s)
@@ -301,11 +309,12 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     before = std::move(now);
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
-    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader);
+    const uint32_t rounds = rounds_in_submit(submit, config_.rounds_per_submit);
+    for (uint32_t round = 0; round < rounds; ++round) record_round(runner_.cmd(), shader);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
     if (r != VK_SUCCESS) return r;
-    out.rounds += config_.rounds_per_submit;
+    out.rounds += rounds;
     ++out.submits;
   }
   collect_stats(&out);
