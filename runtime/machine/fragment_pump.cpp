@@ -34,36 +34,40 @@ uint32_t rounds_in_submit(uint32_t submit, uint32_t most) {
   return std::min(most, kFirstSubmitRounds << std::min(submit, 16u));
 }
 
+// Calls f(source, destination) for every ring of a network.
+template <typename F>
+void for_each_ring(const rings::RingNetwork& net, F&& f) {
+  for (uint32_t s = 0; s < net.spec().sources; ++s)
+    for (uint32_t d = 0; d < net.spec().destinations; ++d) f(s, d);
+}
+
 // Ring positions of every ring of a network (progress and idleness are read from them).
 void append_positions(const rings::RingNetwork& net, const uint32_t* words, std::vector<uint32_t>* out) {
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
-      const uint32_t* ring = words + net.ring_offset(s, d);
-      out->push_back(ring[rec::kRingWordWrite]);
-      out->push_back(ring[rec::kRingWordRead]);
-    }
+  for_each_ring(net, [&](uint32_t s, uint32_t d) {
+    const uint32_t* ring = words + net.ring_offset(s, d);
+    out->push_back(ring[rec::kRingWordWrite]);
+    out->push_back(ring[rec::kRingWordRead]);
+  });
 }
 
 RingFill ring_fill(const rings::RingNetwork& net, const uint32_t* words) {
   RingFill fill;
   fill.capacity = net.capacity();
   uint64_t sum = 0;
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
-      const uint32_t mark = words[net.ring_offset(s, d) + rec::kRingWordHighWater];
-      fill.high_water = std::max(fill.high_water, mark);
-      sum += mark;
-      ++fill.rings;
-    }
+  for_each_ring(net, [&](uint32_t s, uint32_t d) {
+    const uint32_t mark = words[net.ring_offset(s, d) + rec::kRingWordHighWater];
+    fill.high_water = std::max(fill.high_water, mark);
+    sum += mark;
+    ++fill.rings;
+  });
   fill.mean_high_water = fill.rings ? double(sum) / fill.rings : 0.0;
   return fill;
 }
 
 bool network_empty(const rings::RingNetwork& net, const uint32_t* words) {
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d)
-      if (net.occupancy(words, s, d) != 0) return false;
-  return true;
+  bool empty = true;
+  for_each_ring(net, [&](uint32_t s, uint32_t d) { empty = empty && net.occupancy(words, s, d) == 0; });
+  return empty;
 }
 
 // Cursor words of `units` blocks of `block` words, all but the stall counter.
