@@ -6,6 +6,9 @@ pomegranate_compile_shaders(pom_stage_kernels "${CMAKE_CURRENT_BINARY_DIR}/kerne
   fragment_processor.comp
   display.comp
   texture_gather.comp
-  texture_route.comp)
+  texture_route.comp
+  # Not stage kernels: the driver-side rectangle of the occlusion-query writer.
+  query_samples.vert
+  query_samples.frag)
 # Built with everything else, so a kernel that stops compiling breaks the build at once.
 add_custom_target(pom_stage_kernels_all ALL DEPENDS pom_stage_kernels)

@@ -37,6 +37,7 @@ add_library(pom_layer_core STATIC
   expansion/vertex_shading.cpp
   expansion/pomegranate_device.cpp
   expansion/render_pass_executor.cpp
+  expansion/query_results.cpp
   expansion/submit_expansion.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
@@ -51,6 +52,9 @@ add_library(pom_layer_core STATIC
   "${GEN_DIR}/commands.gen.cpp")
 target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
 target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
+# The occlusion-query writer's shaders (compute_shaders/query_samples.*).
+target_include_directories(pom_layer_core PRIVATE "${CMAKE_BINARY_DIR}/compute_shaders/kernels")
+add_dependencies(pom_layer_core pom_stage_kernels)
 target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu pom_sequencer
   pom_parallel_api_header Vulkan::Headers)
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)

@@ -56,6 +56,8 @@
   X(DestroyImage, POMEGRANATE)               \
   X(CreateImageView, POMEGRANATE)            \
   X(DestroyImageView, POMEGRANATE)           \
+  X(CreateQueryPool, POMEGRANATE)            \
+  X(DestroyQueryPool, POMEGRANATE)           \
   X(CreateBuffer, POMEGRANATE)               \
   X(DestroyBuffer, POMEGRANATE)              \
   X(GetDeviceBufferMemoryRequirements, POMEGRANATE) \

@@ -71,6 +71,7 @@ PomegranateDevice::~PomegranateDevice() {
       POM_LOG_ERROR("POMEGRANATE_STATS: %s", error.c_str());
   }
   machines_.clear();
+  if (device_) query_writer_.destroy(*device_);
   for (auto& entry : pipelines_) {
     entry.second->vertex.reset();
     destroy_compute_stage(ctx_, &entry.second->fragment);

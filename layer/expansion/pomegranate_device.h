@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "expansion/compute_stage.h"
+#include "expansion/query_results.h"
 #include "expansion/vertex_shading.h"
 #include "machine/fragment_machine.h"
 #include "shader/translator.h"
@@ -51,6 +52,8 @@ class PomegranateDevice {
   stats::RenderStatistics& statistics() { return statistics_; }
   gpu::DeviceContext& context() { return ctx_; }
   gpu::CommandRunner& runner() { return runner_; }
+  // Writes the results of queries inside the passes the layer renders.
+  QueryResultWriter& query_writer() { return query_writer_; }
 
   // Copies `size` bytes of `buffer` at `offset` to *out (the buffer needs TRANSFER_SRC,
   // which the layer adds to index and indirect buffers), after all earlier queue work.
@@ -81,6 +84,7 @@ class PomegranateDevice {
   VkDescriptorSetLayout fragment_layer_set_layout_ = VK_NULL_HANDLE;
   shader::ShaderTranslator translator_;
   stats::RenderStatistics statistics_;
+  QueryResultWriter query_writer_;
   // Key: the pipeline and its vertex-input signature (vertex_input_signature()).
   std::map<std::pair<const GraphicsPipelineState*, std::vector<uint32_t>>, std::unique_ptr<TranslatedPipeline>>
       pipelines_;

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <memory>
+#include <utility>
 
 #include "capture/replay.h"
 #include "common/log.h"
@@ -654,11 +656,45 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     return VK_SUCCESS;
   };
 
+  // Query commands recorded before draw k: the pending run goes first, so that an
+  // occlusion query counts exactly the samples passed between its begin and its end.
+  // The results are written after the pass (query_results.h).
+  std::vector<QueryAction> query_actions;
+  std::map<std::pair<VkQueryPool, uint32_t>, QueryAction> active_queries;  // samples: the count at the begin
+  size_t next_query = 0;
+  auto queries_before = [&](size_t k) -> VkResult {
+    for (; next_query < plan.queries.size() && plan.queries[next_query].before_draw <= k; ++next_query) {
+      VkResult query_result = flush();
+      if (query_result != VK_SUCCESS || !unsupported->empty()) return query_result;
+      const CommandHeader& c = *plan.queries[next_query].command;
+      uint64_t passed = 0;
+      for (const stats::FragmentWork& f : record.fragments) passed += f.passed;
+      if (c.type == CmdType::CmdBeginQuery) {
+        const auto& begin = static_cast<const CmdBeginQuery&>(c);
+        active_queries[{begin.queryPool, begin.query}] = {&c, begin.flags, passed};
+      } else if (c.type == CmdType::CmdEndQuery) {
+        const auto& end = static_cast<const CmdEndQuery&>(c);
+        const auto it = active_queries.find({end.queryPool, end.query});
+        if (it == active_queries.end()) {
+          *unsupported = "vkCmdEndQuery of a query not begun in the render pass";
+          return VK_SUCCESS;
+        }
+        query_actions.push_back({&c, it->second.flags, passed - it->second.samples});
+        active_queries.erase(it);
+      } else {
+        query_actions.push_back({&c, 0, 0});  // a timestamp
+      }
+    }
+    return VK_SUCCESS;
+  };
+
   // Returns with *unsupported set when the pass must go to the driver.
   auto run_draws = [&]() -> VkResult {
     for (size_t k = 0; k < plan.draws.size(); ++k) {
       const PlannedDraw& d = plan.draws[k];
       r = clears_before(k);
+      if (r != VK_SUCCESS || !unsupported->empty()) return r;
+      r = queries_before(k);
       if (r != VK_SUCCESS || !unsupported->empty()) return r;
       // A parallel submit's pass: the draw's context gets its draw and its primitives.
       ContextWorkScope context_work(merged_pass, d.command_index, stage, &record.parallel);
@@ -715,6 +751,9 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   r = run_draws();
   if (r == VK_SUCCESS && unsupported->empty()) r = flush();
   if (r == VK_SUCCESS && unsupported->empty()) r = clears_before(plan.draws.size());
+  if (r == VK_SUCCESS && unsupported->empty()) r = queries_before(plan.draws.size());
+  if (r == VK_SUCCESS && unsupported->empty() && !active_queries.empty())
+    *unsupported = "a query begun in the render pass is not ended in it";
   if (r == VK_SUCCESS && !unsupported->empty() && attachments_written) {
     // The attachments hold part of the pass already: replaying it through the driver
     // would apply that part twice.
@@ -742,6 +781,8 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   if (r != VK_SUCCESS) return r;
   cmd = runner.cmd();
   record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
+  r = pd.query_writer().record(device, cmd, query_actions);
+  if (r != VK_SUCCESS) return r;
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
   stats::RenderPassRecord& kept = pd.statistics().begin_pass(plan.framebuffer_width, plan.framebuffer_height);

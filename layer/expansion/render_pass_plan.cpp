@@ -9,6 +9,9 @@
 #include "layer_state.h"
 #include "tracking/object_tracker.h"
 
+#include <set>
+#include <utility>
+
 namespace pom {
 namespace {
 
@@ -28,6 +31,25 @@ bool ends(const RenderPassPlan& plan, CmdType t) {
 }
 
 // The state commands the executor handles inside a pass (render_pass_plan.h).
+bool is_query_command(CmdType t) {
+  return t == CmdType::CmdBeginQuery || t == CmdType::CmdEndQuery || t == CmdType::CmdWriteTimestamp ||
+         t == CmdType::CmdWriteTimestamp2;
+}
+
+// Empty when the executor answers the query command (an occlusion begin / end on a pool
+// the layer tracks, or a timestamp), else the reason.
+std::string query_unsupported_reason(const ObjectTracker& objects, const CommandHeader& cmd) {
+  VkQueryPool pool = VK_NULL_HANDLE;
+  if (cmd.type == CmdType::CmdBeginQuery) pool = static_cast<const CmdBeginQuery&>(cmd).queryPool;
+  else if (cmd.type == CmdType::CmdEndQuery) pool = static_cast<const CmdEndQuery&>(cmd).queryPool;
+  else return "";  // timestamps
+  const auto state = objects.query_pools.find(pool);
+  if (!state) return "a query pool the layer does not know inside the render pass";
+  if (state->type != VK_QUERY_TYPE_OCCLUSION)
+    return "a query of type " + std::to_string(state->type) + " inside the render pass";
+  return "";
+}
+
 bool allowed_in_pass(CmdType t) {
   if (is_dynamic_state_command(t)) return true;
   switch (t) {
@@ -222,6 +244,11 @@ std::string plan_pass_command(const ObjectTracker& objects, const CommandHeader&
     plan.clears.push_back({static_cast<const CmdClearAttachments*>(&cmd), plan.draws.size()});
     return "";
   }
+  if (is_query_command(cmd.type)) {
+    std::string reason = query_unsupported_reason(objects, cmd);
+    if (reason.empty()) plan.queries.push_back({&cmd, plan.draws.size()});
+    return reason;
+  }
   if (!allowed_in_pass(cmd.type)) return std::string(cmd_type_name(cmd.type)) + " inside the render pass";
   if (apply_state_command(objects, cmd, state) != StateCommandKind::graphics)
     return std::string(cmd_type_name(cmd.type)) + " for another bind point inside the render pass";
@@ -257,11 +284,29 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
   GraphicsState state;
   size_t index = 0;
   const CommandHeader* cmd = list.first();
+  // Queries begun and not yet ended (a query begins and ends in one command buffer).
+  std::set<std::pair<VkQueryPool, uint32_t>> active_queries;
   for (; cmd && cmd != begin; cmd = cmd->next, ++index) {
     if (cmd->type == CmdType::CmdExecuteCommands) state = GraphicsState{};  // undefined afterwards
-    else apply_state_command(objects, *cmd, state);
+    else if (cmd->type == CmdType::CmdBeginQuery) {
+      const auto& q = static_cast<const CmdBeginQuery&>(*cmd);
+      active_queries.insert({q.queryPool, q.query});
+    } else if (cmd->type == CmdType::CmdBeginQueryIndexedEXT) {
+      const auto& q = static_cast<const CmdBeginQueryIndexedEXT&>(*cmd);
+      active_queries.insert({q.queryPool, q.query});
+    } else if (cmd->type == CmdType::CmdEndQuery) {
+      const auto& q = static_cast<const CmdEndQuery&>(*cmd);
+      active_queries.erase({q.queryPool, q.query});
+    } else if (cmd->type == CmdType::CmdEndQueryIndexedEXT) {
+      const auto& q = static_cast<const CmdEndQueryIndexedEXT&>(*cmd);
+      active_queries.erase({q.queryPool, q.query});
+    } else {
+      apply_state_command(objects, *cmd, state);
+    }
   }
   if (!cmd) return unsupported("the begin command is not in the command list");
+  // The driver counts for a query it began only what it renders itself.
+  if (!active_queries.empty()) return unsupported("a query begun before the render pass is active in it");
 
   RenderPassPlan plan;
   plan.begin_command = begin;
@@ -279,7 +324,8 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
     }
     reason = plan_pass_command(objects, *cmd, index, state, plan);
     if (!reason.empty()) return unsupported(reason);
-    if (!is_draw(cmd->type) && cmd->type != CmdType::CmdClearAttachments && !is_layer_only_command(cmd->type))
+    if (!is_draw(cmd->type) && cmd->type != CmdType::CmdClearAttachments && !is_layer_only_command(cmd->type) &&
+        !is_query_command(cmd->type))
       plan.state_commands.push_back(cmd);
   }
   if (!cmd) return unsupported("a render pass that does not end in this command buffer");

@@ -29,7 +29,9 @@
 //   vkCmdPushConstants, vkCmdDraw, vkCmdDrawIndexed, vkCmdDraw(Indexed)Indirect and
 //   vkCmdDraw(Indexed)IndirectCount (records and count read when the pass executes, the
 //   count clamped to maxDrawCount), vkCmdDrawMulti(Indexed)EXT (gl_DrawID = the index
-//   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments;
+//   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments,
+//   vkCmdBeginQuery / vkCmdEndQuery on occlusion pools, vkCmdWriteTimestamp(2) (no query
+//   may be active from before the pass: the driver's count would miss the machine's);
 // - pipelines with vertex + fragment stages only (without colour attachments the fragment
 //   shader may have no outputs, and its colour outputs go nowhere); per draw, after
 //   dynamic state (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
@@ -215,6 +217,16 @@ struct RenderPassPlan {
     size_t before_draw = 0;
   };
   std::vector<PlannedClear> clears;
+
+  // Query commands inside the pass, each before draws[before_draw]: vkCmdBeginQuery /
+  // vkCmdEndQuery on an occlusion pool (the executor counts the samples its fragment
+  // processors pass between them) and vkCmdWriteTimestamp(2) (written by the driver
+  // after the pass's work before it). Queries of other types make the pass fall back.
+  struct PlannedQuery {
+    const CommandHeader* command = nullptr;
+    size_t before_draw = 0;
+  };
+  std::vector<PlannedQuery> queries;
 
   // The state commands inside the pass (binds, viewport/scissor, push constants), in
   // order. Draws carry their own snapshots, so these are not needed to render; but state

@@ -59,6 +59,7 @@ struct ObjectTracker {
   HandleMap<VkImage, ImageState> images;
   HandleMap<VkBuffer, BufferState> buffers;
   HandleMap<VkSwapchainKHR, SwapchainState> swapchains;
+  HandleMap<VkQueryPool, QueryPoolState> query_pools;
 };
 
 }  // namespace pom

@@ -109,6 +109,24 @@ VKAPI_ATTR void VKAPI_CALL DestroyImageView(VkDevice device, VkImageView view, c
   state->dispatch.DestroyImageView(device, view, allocator);
 }
 
+VKAPI_ATTR VkResult VKAPI_CALL CreateQueryPool(VkDevice device, const VkQueryPoolCreateInfo* info,
+                                               const VkAllocationCallbacks* allocator, VkQueryPool* pool) {
+  DeviceState* state = device_of(device);
+  VkResult r = state->dispatch.CreateQueryPool(device, info, allocator, pool);
+  if (r != VK_SUCCESS) return r;
+  auto q = std::make_shared<QueryPoolState>();
+  q->type = info->queryType;
+  q->count = info->queryCount;
+  state->objects.query_pools.insert(*pool, std::move(q));
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL DestroyQueryPool(VkDevice device, VkQueryPool pool, const VkAllocationCallbacks* allocator) {
+  DeviceState* state = device_of(device);
+  state->objects.query_pools.erase(pool);
+  state->dispatch.DestroyQueryPool(device, pool, allocator);
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL CreateSwapchainKHR(VkDevice device, const VkSwapchainCreateInfoKHR* info,
                                                   const VkAllocationCallbacks* allocator, VkSwapchainKHR* swapchain) {
   DeviceState* state = device_of(device);
@@ -172,6 +190,8 @@ PFN_vkGetDeviceBufferMemoryRequirements const layer_GetDeviceBufferMemoryRequire
 PFN_vkGetDeviceImageMemoryRequirements const layer_GetDeviceImageMemoryRequirements = &GetDeviceImageMemoryRequirements;
 PFN_vkCreateImageView const layer_CreateImageView = &CreateImageView;
 PFN_vkDestroyImageView const layer_DestroyImageView = &DestroyImageView;
+PFN_vkCreateQueryPool const layer_CreateQueryPool = &CreateQueryPool;
+PFN_vkDestroyQueryPool const layer_DestroyQueryPool = &DestroyQueryPool;
 PFN_vkCreateSwapchainKHR const layer_CreateSwapchainKHR = &CreateSwapchainKHR;
 PFN_vkDestroySwapchainKHR const layer_DestroySwapchainKHR = &DestroySwapchainKHR;
 PFN_vkGetSwapchainImagesKHR const layer_GetSwapchainImagesKHR = &GetSwapchainImagesKHR;

@@ -196,6 +196,13 @@ struct FramebufferState {
   uint32_t width = 0, height = 0, layers = 0;
 };
 
+// A query pool: the executor answers occlusion queries and timestamps inside the render
+// passes it renders (render_pass_plan.h) and refuses the other types.
+struct QueryPoolState {
+  VkQueryType type = VK_QUERY_TYPE_OCCLUSION;
+  uint32_t count = 0;
+};
+
 struct ImageViewState {
   VkImage image = VK_NULL_HANDLE;
   VkImageViewType view_type = VK_IMAGE_VIEW_TYPE_2D;

@@ -188,6 +188,7 @@ void GpuContext::create_device() {
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
   enabled.features.depthClamp = supported.features.depthClamp;
+  enabled.features.occlusionQueryPrecise = supported.features.occlusionQueryPrecise;
   enabled.features.multiViewport = supported.features.multiViewport;
   // The logic-op scene and the dual-source blending scene (which the layer hands to the driver).
   enabled.features.logicOp = supported.features.logicOp;

@@ -228,7 +228,7 @@ DepthStencilDifference compare_depth_stencil(const DepthStencilImage& native, co
 }
 
 bool OutputComparison::identical() const {
-  if (!structure_error.empty()) return false;
+  if (!structure_error.empty() || !values_difference.empty()) return false;
   for (const ColorDifference& color : colors)
     if (!color.identical()) return false;
   return !depth_stencil || depth_stencil->identical();
@@ -237,6 +237,7 @@ bool OutputComparison::identical() const {
 std::string OutputComparison::report() const {
   std::string text;
   if (!structure_error.empty()) text += structure_error + "\n";
+  if (!values_difference.empty()) text += values_difference + "\n";
   for (const ColorDifference& color : colors) text += color.describe() + "\n";
   if (depth_stencil) text += depth_stencil->describe() + "\n";
   if (!artifact_directory.empty()) text += "images written to " + artifact_directory + "\n";
@@ -249,6 +250,14 @@ OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& l
       native.depth_stencil.has_value() != layer.depth_stencil.has_value()) {
     result.structure_error = "the two runs returned different sets of images";
     return result;
+  }
+  if (native.values != layer.values) {
+    auto list = [](const std::vector<uint64_t>& v) {
+      std::string text;
+      for (uint64_t x : v) text += (text.empty() ? "" : ", ") + std::to_string(x);
+      return "[" + text + "]";
+    };
+    result.values_difference = "read-back values differ: native " + list(native.values) + ", layer " + list(layer.values);
   }
   for (size_t i = 0; i < native.colors.size(); ++i) result.colors.push_back(compare_images(native.colors[i], layer.colors[i]));
   if (native.depth_stencil) result.depth_stencil = compare_depth_stencil(*native.depth_stencil, *layer.depth_stencil);

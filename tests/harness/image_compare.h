@@ -45,6 +45,7 @@ struct OutputComparison {
   std::string structure_error;  // e.g. different numbers of colour images
   std::vector<ColorDifference> colors;
   std::optional<DepthStencilDifference> depth_stencil;
+  std::string values_difference;  // SceneOutput::values that differ, described; empty when equal
   std::string artifact_directory;  // where PNGs were written; empty when identical
   bool identical() const;
   std::string report() const;  // one line per image, plus where the artifacts are

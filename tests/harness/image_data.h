@@ -43,6 +43,8 @@ struct DepthStencilImage {
 struct SceneOutput {
   std::vector<ColorImage> colors;
   std::optional<DepthStencilImage> depth_stencil;
+  // Numbers a scene reads back besides images (query results), compared exactly.
+  std::vector<uint64_t> values;
 };
 
 }  // namespace pom::harness

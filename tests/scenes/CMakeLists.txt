@@ -37,6 +37,7 @@ add_library(pom_scenes STATIC
   scenes_passes.cpp
   scenes_rasterization.cpp
   scenes_rasterization_state.cpp
+  scenes_queries.cpp
   scenes_segments.cpp
   scenes_textures.cpp)
 add_dependencies(pom_scenes pom_scene_shaders)

@@ -24,6 +24,7 @@ namespace {
 const std::map<std::string, std::string> kExpectedFallbacks = {
     {"polygon_modes_clipped", "polygon mode line/point on a triangle that needs clipping"},
     {"dual_source_blending", "a dual-source blend factor"},
+    {"occlusion_query_across_pass", "a query begun before the render pass is active in it"},
 };
 
 // Scenes whose colours the machine can only match to 1 LSB in pomegranate mode, with the
