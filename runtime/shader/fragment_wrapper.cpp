@@ -165,6 +165,14 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  return pom_fma(dady, y, pom_fma(dadx, x, a0));\n"
        "}\n";
 
+  // A smooth input: the plane's a/w times w, one exact multiply (precise: lavapipe's NIR
+  // would otherwise reassociate the app's arithmetic on the input with it, e.g.
+  // (a * w) * 1.5 as (a * 1.5) * w; natively the input is an opaque load).
+  g << "float pom_smooth(uint at, float x, float y, float w) {\n"
+       "  precise float v = pom_plane(at, x, y) * w;\n"
+       "  return v;\n"
+       "}\n";
+
   g << "void main() {\n"
        "  uint id = gl_GlobalInvocationID.x;\n"
        "  uint quad = id >> 2u;\n"
@@ -232,7 +240,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
         } else if (leaf.interpolation == Interpolation::noperspective) {
           value = "pom_plane(" + plane + ", x, y)";
         } else {
-          value = "(pom_plane(" + plane + ", x, y) * w)";
+          value = "pom_smooth(" + plane + ", x, y, w)";
         }
         values += (c ? ", " : "") + value;
       }

@@ -25,6 +25,18 @@ float from_bits(uint32_t u) {
   return f;
 }
 
+// llvmpipe shades a 4x4 block in two 8-wide SIMD vectors, its upper and lower 4x2 halves,
+// each two horizontally adjacent quads; a vector with no covered pixel is skipped. Some of
+// its results depend on the whole vector (the seamless cube filter's corner branch, loop
+// exits of helper lanes), so the quads go out in the same pairs, as the two quads of one
+// 8-lane subgroup (fragment_wrapper.h): both quads of a half with any coverage, the other
+// one with an empty mask if need be.
+void emit_quad_pair(RasterWork* work, int64_t qx, int64_t qy, uint32_t primitive_index, const uint32_t mask[2]) {
+  if ((mask[0] | mask[1]) == 0) return;
+  for (uint32_t half = 0; half < 2; ++half)
+    work->quads.insert(work->quads.end(), {uint32_t(qx + 2 * half), uint32_t(qy), primitive_index, mask[half]});
+}
+
 // Post-viewport vertex as llvmpipe's draw module leaves it: window x, y, z and 1/w.
 struct WindowVertex {
   float x, y, z, oow;
@@ -114,11 +126,12 @@ void rasterize_points(const Scene& scene, const FragmentOutputLayout& layout, Ra
     const int64_t max_x = std::min<int64_t>(scene.width - 1, (x0 + width) >> 8);
     const int64_t max_y = std::min<int64_t>(scene.height - 1, (y0 + width) >> 8);
     for (int64_t qy = min_y & ~int64_t(1); qy <= max_y; qy += 2)
-      for (int64_t qx = min_x & ~int64_t(1); qx <= max_x; qx += 2) {
-        uint32_t mask = 0;
-        for (uint32_t lane = 0; lane < 4; ++lane)
-          if (inside(qx + (lane & 1), qy + (lane >> 1))) mask |= 1u << lane;
-        if (mask) work->quads.insert(work->quads.end(), {uint32_t(qx), uint32_t(qy), primitive_index, mask});
+      for (int64_t qx = min_x & ~int64_t(3); qx <= max_x; qx += 4) {
+        uint32_t mask[2] = {0, 0};
+        for (uint32_t half = 0; half < 2; ++half)
+          for (uint32_t lane = 0; lane < 4; ++lane)
+            if (inside(qx + 2 * half + (lane & 1), qy + (lane >> 1))) mask[half] |= 1u << lane;
+        emit_quad_pair(work, qx, qy, primitive_index, mask);
       }
   }
 }
@@ -188,13 +201,14 @@ RasterWork rasterize_reference(const Scene& scene, const FragmentOutputLayout& l
     const int64_t max_x = std::min<int64_t>(scene.width - 1, (std::max({x[0], x[1], x[2]}) - 1) >> 8);
     const int64_t max_y = std::min<int64_t>(scene.height - 1, (std::max({y[0], y[1], y[2]}) - 1) >> 8);
     for (int64_t qy = min_y & ~int64_t(1); qy <= max_y; qy += 2) {
-      for (int64_t qx = min_x & ~int64_t(1); qx <= max_x; qx += 2) {
-        uint32_t mask = 0;
-        for (uint32_t lane = 0; lane < 4; ++lane) {
-          int64_t px = qx + (lane & 1), py = qy + (lane >> 1);
-          if (px < int64_t(scene.width) && py < int64_t(scene.height) && inside(px, py)) mask |= 1u << lane;
-        }
-        if (mask) work.quads.insert(work.quads.end(), {uint32_t(qx), uint32_t(qy), primitive_index, mask});
+      for (int64_t qx = min_x & ~int64_t(3); qx <= max_x; qx += 4) {
+        uint32_t mask[2] = {0, 0};
+        for (uint32_t half = 0; half < 2; ++half)
+          for (uint32_t lane = 0; lane < 4; ++lane) {
+            int64_t px = qx + 2 * half + (lane & 1), py = qy + (lane >> 1);
+            if (px < int64_t(scene.width) && py < int64_t(scene.height) && inside(px, py)) mask[half] |= 1u << lane;
+          }
+        emit_quad_pair(&work, qx, qy, primitive_index, mask);
       }
     }
   }
