@@ -165,12 +165,20 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  return pom_fma(dady, y, pom_fma(dadx, x, a0));\n"
        "}\n";
 
-  // A smooth input: the plane's a/w times w, one exact multiply (precise: lavapipe's NIR
-  // would otherwise reassociate the app's arithmetic on the input with it, e.g.
-  // (a * w) * 1.5 as (a * 1.5) * w; natively the input is an opaque load).
+  // The app's inputs are opaque values natively (loads of interpolated inputs), so
+  // lavapipe's compiler cannot combine the app's arithmetic with how they were computed.
+  // Here they are computed in the same shader, and NIR's inexact algebraic rewrites
+  // reached into that computation and changed results by an ulp (measured: (a * w) * 1.5
+  // reassociated; a sum of a precise fma and normalize(v).x of smooth inputs, 546
+  // pixels, even with the input's own multiply precise). Every computed input therefore
+  // goes through pom_opaque: an xor with a zero the compiler cannot know (the quad count
+  // shifted right by 31: a quad buffer cannot hold 2^31 quads), which changes no bits.
+  g << "uint pom_opaque_zero;\n"
+       "float pom_opaque(float v) { return uintBitsToFloat(floatBitsToUint(v) ^ pom_opaque_zero); }\n";
+  // A smooth input: the plane's a/w times w, one rounded multiply.
   g << "float pom_smooth(uint at, float x, float y, float w) {\n"
        "  precise float v = pom_plane(at, x, y) * w;\n"
-       "  return v;\n"
+       "  return pom_opaque(v);\n"
        "}\n";
 
   g << "void main() {\n"
@@ -192,6 +200,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  bool covered = pom_valid && ((q.w >> pom_lane) & 1u) != 0u;\n"
        "  pom_helper = !covered;\n"
        "  pom_discarded = false;\n"
+       "  pom_opaque_zero = pom_params.quad_count >> 31u;\n"
        "  float x = float(px), y = float(py);\n"
        "  float oow = pom_plane(prim + 8u, x, y);\n"
        "  precise float w = 1.0 / oow;\n";
@@ -201,7 +210,9 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
       std::string target = v.link_name + b.access;
       switch (b.builtin) {
         case spv::BuiltIn::FragCoord:
-          g << "  " << target << " = vec4(x + 0.5, y + 0.5, pom_plane(prim + 4u, x, y), oow);\n";
+          g << "  " << target
+            << " = vec4(pom_opaque(x + 0.5), pom_opaque(y + 0.5), pom_opaque(pom_plane(prim + 4u, x, y)), "
+               "pom_opaque(oow));\n";
           break;
         case spv::BuiltIn::FrontFacing: g << "  " << target << " = (pom_prims.words[prim] & 1u) != 0u;\n"; break;
         case spv::BuiltIn::PrimitiveId: g << "  " << target << " = int(pom_prims.words[prim + 1u]);\n"; break;
@@ -219,7 +230,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
                "    precise float s = pom_fma(pc[2], y, pom_fma(pc[1], x, pc[0])) * w;\n"
                "    precise float t = pom_fma(pc[5], y, pom_fma(pc[4], x, pc[3])) * w;\n"
                "    "
-            << target << " = vec2(s, t);\n  }\n";
+            << target << " = vec2(pom_opaque(s), pom_opaque(t));\n  }\n";
           break;
         }
         default: *why = "unsupported: fragment input builtin " + std::to_string(uint32_t(b.builtin)); return false;
@@ -238,7 +249,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
                   : leaf.kind == ScalarKind::i32 ? "int(" + bits + ")"
                                                  : bits;
         } else if (leaf.interpolation == Interpolation::noperspective) {
-          value = "pom_plane(" + plane + ", x, y)";
+          value = "pom_opaque(pom_plane(" + plane + ", x, y))";
         } else {
           value = "pom_smooth(" + plane + ", x, y, w)";
         }
