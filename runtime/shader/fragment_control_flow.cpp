@@ -204,9 +204,9 @@ bool is_kill(Op op) { return op == Op::OpKill || op == Op::OpTerminateInvocation
 bool rewrite_discard_control_flow(SpirvModule& module, std::vector<Instruction>& functions,
                                   const HelperDeclarer& helper_call, std::string* message) {
   (void)message;
+  (void)helper_call;  // no wrapper helper needed (loops stay as they are, see below)
   Editor edit(module);
   std::vector<Function> parsed = split_functions(functions);
-  const uint32_t bool_type = module.type_bool();
   for (Function& f : parsed) {
     if (f.blocks.empty()) continue;  // an import declaration
     Dominators dom(module, f);
@@ -232,42 +232,10 @@ bool rewrite_discard_control_flow(SpirvModule& module, std::vector<Instruction>&
         edit.add_edge(f, f.blocks[dom.index(merge_label)], f.blocks[b].label);
       }
     }
-    // Loop back edges leave the loop once the lane is discarded.
-    for (size_t h = 0; h < f.blocks.size(); ++h) {
-      const Instruction* merge = f.blocks[h].merge();
-      if (!merge || merge->opcode != Op::OpLoopMerge) continue;
-      const uint32_t header = f.blocks[h].label, loop_merge = merge->operands[0];
-      for (size_t x = 0; x < f.blocks.size(); ++x) {
-        Block& block = f.blocks[x];
-        std::vector<uint32_t> succ = successors(module, block.terminator());
-        if (std::find(succ.begin(), succ.end(), header) == succ.end() || !dom.dominates(h, x)) continue;
-        const bool was_predecessor = std::find(succ.begin(), succ.end(), loop_merge) != succ.end();
-        Instruction t = block.terminator();
-        std::vector<Instruction> added;
-        uint32_t discarded = module.allocate_id();
-        added.push_back(Instruction(Op::OpFunctionCall, {bool_type, discarded, helper_call("pom_leave_loop")}));
-        Instruction new_terminator;
-        if (t.opcode == Op::OpBranch ||
-            (t.opcode == Op::OpBranchConditional && t.operands[1] == header && t.operands[2] == header)) {
-          new_terminator = Instruction(Op::OpBranchConditional, {discarded, loop_merge, header});
-        } else if (t.opcode == Op::OpBranchConditional && t.operands[1] == header && t.operands[2] == loop_merge) {
-          uint32_t kept = module.allocate_id(), go_on = module.allocate_id();
-          added.push_back(Instruction(Op::OpLogicalNot, {bool_type, kept, discarded}));
-          added.push_back(Instruction(Op::OpLogicalAnd, {bool_type, go_on, t.operands[0], kept}));
-          new_terminator = Instruction(Op::OpBranchConditional, {go_on, header, loop_merge});
-        } else if (t.opcode == Op::OpBranchConditional && t.operands[1] == loop_merge && t.operands[2] == header) {
-          uint32_t leave = module.allocate_id();
-          added.push_back(Instruction(Op::OpLogicalOr, {bool_type, leave, t.operands[0], discarded}));
-          new_terminator = Instruction(Op::OpBranchConditional, {leave, loop_merge, header});
-        } else {
-          continue;  // an unusual back edge (switch): left as it is
-        }
-        size_t insert_at = block.body.size() - (block.merge() ? 2 : 1);
-        block.body.back() = new_terminator;
-        block.body.insert(block.body.begin() + long(insert_at), added.begin(), added.end());
-        if (!was_predecessor) edit.add_edge(f, f.blocks[dom.index(loop_merge)], block.label);
-      }
-    }
+    // Loops are left as they are: a discarded, demoted or uncovered lane keeps iterating
+    // by its own condition, as in llvmpipe 22.3, whose loop ends when the exec mask of the
+    // whole SIMD vector is empty, coverage not taken into account (lp_exec_endloop); a
+    // loop no lane leaves ends at lavapipe's loop limit in both stages.
   }
   functions = join_functions(parsed);
   module.invalidate();

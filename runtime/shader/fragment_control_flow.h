@@ -4,15 +4,15 @@
 //     "discarded" flag) becomes a branch to the merge block of the innermost enclosing
 //     construct, or a return outside any construct: the lane keeps running as a helper,
 //     as llvmpipe's killed lanes do, so neighbours' derivatives see the same values;
-//   - every loop's back edge leaves the loop for a helper lane (discarded, demoted or
-//     uncovered) once no live lane of its quad is still iterating (pom_leave_loop): a
-//     killed llvmpipe lane keeps iterating with its SIMD vector while live lanes loop, and
-//     a loop that only ends through a discard still terminates;
+//   - loops stay as they are: a discarded, demoted or uncovered lane keeps iterating by
+//     its own condition, as in llvmpipe 22.3 (its loops end when the exec mask of the
+//     SIMD vector is empty, coverage not counted); a loop that a lane leaves only
+//     through a discard runs into lavapipe's loop limit in both stages;
 //   - buffer/image stores and atomics are skipped by helper lanes (uncovered, discarded
 //     or demoted): the block is split around the instruction.
 // Both work on the module's function section (`functions`), handed over by the fragment
 // rewriter before it reassembles the module; `helper_call` declares a wrapper helper
-// returning bool ("pom_leave_loop", "pom_is_helper") and returns its function id.
+// returning bool ("pom_is_helper") and returns its function id.
 #pragma once
 
 #include <functional>

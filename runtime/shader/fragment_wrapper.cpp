@@ -127,15 +127,6 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "void pom_demote() {\n  pom_discarded = true;\n  pom_helper = true;\n";
   if (helper_var) g << "  " << helper_var->link_name << helper_builtin->access << " = true;\n";
   g << "}\nbool pom_is_helper() { return pom_helper; }\n";
-  // Loop back edges of shaders that discard: a helper lane leaves the loop once no live
-  // lane of its quad is at the back edge (llvmpipe: once no live lane of its SIMD vector
-  // iterates; the quad is the granularity the layer can know).
-  g << "bool pom_leave_loop() {\n"
-       "  uvec4 live = subgroupBallot(!pom_helper);\n"
-       "  uint base = gl_SubgroupInvocationID & ~3u;\n"
-       "  uint quad_live = (live[base >> 5u] >> (base & 31u)) & 0xfu;\n"
-       "  return pom_helper && quad_live == 0u;\n"
-       "}\n";
   out->exported_functions = helpers.functions;
 
   // Exactly rounded fma(a, b, c) in fp32 (llvmpipe's interpolation fuses): the double

@@ -8,7 +8,14 @@
 //              (std430): the quads to shade, n, and n counters the shader raises with the
 //              texel-block requests its samples make, by owning pipeline (texel_requests.h)
 //   binding 1  quads: uvec4 per quad {x, y of the top-left pixel (even), primitive index,
-//              coverage mask (bit i = lane i covered)}
+//              coverage mask (bit i = lane i covered)}, in llvmpipe's SIMD pairs: quads
+//              2k and 2k + 1 (one 8-lane subgroup) are the left and right quad of one 4x2
+//              half of a 4-aligned 4x4 block of one primitive, both present (mask 0 for
+//              one without coverage) whenever the half has any coverage. llvmpipe shades
+//              such a half as one 8-wide vector, and some results depend on the whole
+//              vector (lavapipe's seamless cube filter: its corner branch is taken for all
+//              lanes when one lane needs it), so the compute subgroups must hold the same
+//              pixels. The quad count is therefore even.
 //   binding 2  primitives: kFragmentPrimitiveHeaderWords + 16 * input_slots words each:
 //              [0] flags (bit 0: front facing) [1] primitive id [2..3] reserved
 //              [4..6] z plane (a0, dadx, dady)  [8..10] 1/w plane

@@ -23,6 +23,7 @@
 #include "fs_discard_loop.frag.h"
 #include "fs_discard_loop.frag.opt.h"
 #include "fs_discard_loop_helpers.frag.h"
+#include "fs_discard_only_exit.frag.h"
 #include "fs_dynamic_offset.frag.h"
 #include "fs_flat_color.frag.h"
 #include "fs_hlsl_discard_loop.hlsl.h"
@@ -71,6 +72,7 @@ const std::vector<FragmentCase>& cases() {
       {"DiscardLoop", words_of(fs_discard_loop_frag_spv), 0.0f, 1.3f, 0},
       {"DiscardCallLoop", words_of(fs_discard_call_loop_frag_spv), 0.0f, 0.8f, 0},
       {"DiscardLoopHelpers", words_of(fs_discard_loop_helpers_frag_spv), 0.0f, 0.8f, 0},
+      {"DiscardOnlyExit", words_of(fs_discard_only_exit_frag_spv), 0.0f, 1.0f, 0},
       {"Demote", words_of(fs_demote_frag_spv), 0.0f, 1.0f, 0},
       {"SideEffects", words_of(fs_side_effects_frag_spv), 0.0f, 1.0f, 0},
       // Descriptors and push constants (fragment_compare.h lists the bindings).
@@ -258,42 +260,13 @@ INSTANTIATE_TEST_SUITE_P(Sizes, PointCoord,
 // (gtest's DISABLED_ prefix; run them with --gtest_also_run_disabled_tests), so that the
 // comparison itself stays exact for every other case. Each is an open defect of the
 // translator, listed in the shader-translation issue.
+// None at present: the last ones (cube maps with and without bias, MathContraction,
+// Demote on the subgroup path, DiscardLoopHelpers) were made exact, see
+// docs/shader-translation.md. A new one is listed here by name (and quad path) with the
+// reason, and kept as an open defect of the translator.
 const char* known_difference(const std::string& name, QuadOperations quads) {
-  if (name == "DiscardLoopHelpers") {
-    // 9 pixels: dFdx of a loop counter read after a discard. llvmpipe keeps a discarded
-    // lane looping while any live lane of its 8-pixel group (two quads) loops; the
-    // translation decides per quad, not knowing how llvmpipe groups quads.
-    return "llvmpipe loops discarded lanes per 8-pixel group, the translation per quad";
-  }
-  if (name == "MathContraction") {
-    // ~550 pixels, 1 ulp, only in location 1 x (a precise fma + normalize(v).x +
-    // smoothstep): without the normalize term it matches, and the same sum alone in a
-    // small shader matches too. Presumably an fmul+fadd contracted differently by
-    // lavapipe's compilation of the two shaders; not confirmed.
-    return "one sum differs by 1 ulp in 550 pixels (cause not found; contraction suspected)";
-  }
-  if (name == "CubeMap") {
-    // 22 pixels (trilinear) and 31 (nearest mip), 1 ulp in a channel. The translation samples with the fine derivatives
-    // of the direction (textureGrad), and the native implicit-LOD sample equals a native
-    // textureGrad with those derivatives in every pixel (llvmpipe's cube LOD is per pixel,
-    // from the same derivatives); but a plain textureGrad on this cube map already
-    // differs between a fragment and a compute shader in exactly these 22 pixels
-    // (measured with a pass-through shader: directions and derivatives bit-identical,
-    // samples not; through the nearest-mip sampler such a pass-through differs in 27
-    // pixels of the unswizzled direction). So it is lavapipe's cube sampling code for the two stages that
-    // differs, not the translation; where inside llvmpipe is not located.
-    return "lavapipe's cube-map textureGrad differs between fragment and compute (22 + 31 pixels, 1 ulp)";
-  }
-  if (name == "CubeMapBias") {
-    // 113 pixels, 1 ulp: the 22-pixel stage difference above, and presumably the explicit
-    // Lod the bias needs making the compute sampler take llvmpipe's non-derivative cube
-    // path (coordinates scaled by 0.5 / |ma| instead of |0.5 * (1 / ma)|); not separated.
-    return "cube map with bias: explicit-Lod sampling differs by 1 ulp in 113 pixels";
-  }
-  if (name == "Demote" && quads == QuadOperations::subgroup) {
-    // 1 pixel, 1/255 in red, only on the subgroup path; cause not found yet.
-    return "one pixel differs by 1 LSB on the subgroup quad path (unexplained)";
-  }
+  (void)name;
+  (void)quads;
   return nullptr;
 }
 

@@ -1,7 +1,8 @@
 #version 450
 // As fs_discard_call_loop.frag, plus dFdx of the iteration count: shows how long a
-// discarded or uncovered (helper) lane keeps iterating. llvmpipe keeps it iterating while
-// any live lane of its 8-pixel SIMD vector loops; the translation decides per quad.
+// discarded or uncovered (helper) lane keeps iterating. In llvmpipe 22.3 it iterates by
+// its own condition (the loop ends when the SIMD vector's exec mask is empty, coverage not
+// counted), and so does the translation (once forced helpers out per quad: 9 pixels).
 layout(location = 0) in vec2 v_uv;
 layout(location = 0) out vec4 color;
 bool check(float v) {

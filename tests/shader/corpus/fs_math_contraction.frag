@@ -1,8 +1,8 @@
 #version 450
-// A known difference (fragment_image_test.cpp, known_difference()): fs_math.frag as first
-// written. Native and translated differ by 1 ulp in about 550 pixels, only in more.x
-// (a precise fma plus normalize(v_a.xyz).x plus a smoothstep); fs_math.frag without that
-// x term matches, and so does the sum on its own in a smaller shader. Not understood yet.
+// fs_math.frag as first written: a precise fma plus normalize(v_a.xyz).x plus a
+// smoothstep on smooth inputs. Differed by 1 ulp in 546 pixels in more.x while lavapipe's
+// compiler could see how the translation computes its inputs; matches since the wrapper's
+// computed inputs are opaque (pom_opaque, docs/shader-translation.md).
 layout(location = 0) in vec4 v_a;
 layout(location = 1) in vec4 v_b;
 layout(location = 0) out vec4 color;
