@@ -58,18 +58,6 @@ replay_ms() {  # replay_ms <trace file> [VAR=value...]
 
 median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "fail"; else if (NR % 2) print v[(NR + 1) / 2]; else printf "%.3f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
-# Median over `runs` measured replays after one warm-up.
-measure() {  # measure <trace file> [VAR=value...]
-  replay_ms "$@" >/dev/null
-  local samples=() i v
-  for ((i = 0; i < runs; ++i)); do
-    v="$(replay_ms "$@")"
-    [ "$v" = fail ] && { echo fail; return; }
-    samples+=("$v")
-  done
-  printf '%s\n' "${samples[@]}" | median
-}
-
 IFS=',' read -r -a ns <<<"$pipelines"
 if [ -n "$traces" ]; then IFS=',' read -r -a names <<<"$traces"; else
   names=()
@@ -77,16 +65,36 @@ if [ -n "$traces" ]; then IFS=',' read -r -a names <<<"$traces"; else
 fi
 header="$(printf '%-22s %12s' trace "native ms")"
 for n in "${ns[@]}"; do header+="$(printf ' %20s' "n=$n ms (x native)")"; done
-echo "trace_bench: median frame time of $runs runs after a warm-up; layer in pomegranate mode"
+echo "trace_bench: median frame time of $runs runs after a warm-up; layer in pomegranate mode;"
+echo "trace_bench: the configurations of a trace take turns run by run, so a change in machine load"
+echo "trace_bench: during the measurement reaches all of them alike"
 echo "$header"
+layer_env=(VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere POMEGRANATE_MODE=pomegranate)
 for name in "${names[@]}"; do
   trace="$trace_dir/$name.gfxr"
-  [ -r "$trace" ] || { printf '%-22s %s\n' "$name" "no such trace"; continue; }
-  native="$(measure "$trace")"
+  [ -r "$trace" ] || { printf '%-22s %s
+' "$name" "no such trace"; continue; }
+  # Configuration 0 is native, configuration k the layer at n = ns[k-1].
+  configs=("native")
+  for n in "${ns[@]}"; do configs+=("$n"); done
+  declare -A samples=() failed=()
+  run_config() {  # run_config <config>: one replay, appended to samples
+    local v
+    if [ "$1" = native ]; then v="$(replay_ms "$trace")"
+    else v="$(replay_ms "$trace" "${layer_env[@]}" POMEGRANATE_PIPELINES="$1")"; fi
+    if [ "$v" = fail ]; then failed[$1]=1; else samples[$1]+="$v "; fi
+  }
+  for c in "${configs[@]}"; do run_config "$c"; samples[$c]=""; done  # warm-up
+  for ((i = 0; i < runs; ++i)); do
+    for c in "${configs[@]}"; do [ -n "${failed[$c]:-}" ] || run_config "$c"; done
+  done
+  result() {  # result <config>: the median, or fail
+    if [ -n "${failed[$1]:-}" ]; then echo fail; else printf '%s\n' ${samples[$1]} | median; fi
+  }
+  native="$(result native)"
   line="$(printf '%-22s %12s' "$name" "$native")"
   for n in "${ns[@]}"; do
-    layer="$(measure "$trace" VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere \
-      POMEGRANATE_MODE=pomegranate POMEGRANATE_PIPELINES="$n")"
+    layer="$(result "$n")"
     if [ "$native" = fail ] || [ "$layer" = fail ]; then
       line+="$(printf ' %20s' "$layer")"
     else
@@ -94,4 +102,5 @@ for name in "${names[@]}"; do
     fi
   done
   echo "$line"
+  unset samples failed
 done
