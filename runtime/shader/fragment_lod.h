@@ -6,6 +6,8 @@
 //     log2, and with a NEAREST mip filter an unbiased sample takes another rounding path;
 //   - pom_query_lod_d<N>_s<k>(P, size, levels) -> vec2: OpImageQueryLod (textureQueryLod),
 //     which needs the sampler's static state (options.samplers[k]);
+//     pom_query_lod_cube_s<k>(P, size, levels) the same for a cube map, with the cube
+//     map's per-pixel LOD (pom_lod_cube_bias without the bias);
 //   - pom_lod_cube_bias(P, size, bias) -> float: the LOD of an implicit-LOD cube-map sample
 //     with a shader bias (see "Cube maps" below), sampled with explicit Lod.
 //
@@ -144,7 +146,7 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
   bool fast_log2 = false;
   struct Query {
     std::string name;
-    uint32_t dims, sampler;
+    uint32_t dims, sampler;  // dims 0: a cube map
   };
   std::vector<std::pair<std::string, uint32_t>> bias_helpers;
   std::vector<Query> queries;
@@ -154,6 +156,10 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
     if (std::sscanf(f.c_str(), "pom_query_lod_d%u_s%u", &dims, &sampler) == 2) {
       queries.push_back({f, dims, sampler});
       rho_dims.insert(dims);
+      fast_log2 = true;
+    } else if (std::sscanf(f.c_str(), "pom_query_lod_cube_s%u", &sampler) == 1) {
+      queries.push_back({f, 0, sampler});
+      cube_helpers.push_back(f);
       fast_log2 = true;
     } else if (std::sscanf(f.c_str(), "pom_lod_bias_d%u", &dims) == 1) {
       bias_helpers.push_back({f, dims});
@@ -195,8 +201,12 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
   }
   for (const Query& q : queries) {
     const SamplerState& s = options.samplers[q.sampler];
-    g << "vec2 " << q.name << "(" << vec_type(q.dims) << " p, " << ivec_type(q.dims) << " size, int levels) {\n"
-      << "  precise float lod = pom_lp_fast_log2(pom_lp_rho2_d" << q.dims << "(p, size)) * 0.5;\n";
+    if (q.dims == 0)  // a cube map: per pixel, as its samples (pom_lod_cube_bias)
+      g << "vec2 " << q.name << "(vec3 p, ivec2 size, int levels) {\n"
+        << "  precise float lod = pom_lp_fast_log2(pom_lp_cube_rho2(p, pom_dpdx_v3(p), pom_dpdy_v3(p), size)) * 0.5;\n";
+    else
+      g << "vec2 " << q.name << "(" << vec_type(q.dims) << " p, " << ivec_type(q.dims) << " size, int levels) {\n"
+        << "  precise float lod = pom_lp_fast_log2(pom_lp_rho2_d" << q.dims << "(p, size)) * 0.5;\n";
     // The sampler bias is added only when non-zero (lod_bias_non_zero); min/max LOD clamp
     // only where llvmpipe applies them (not at all when they are equal).
     if (s.mip_lod_bias != 0.0f) g << "  lod = lod + " << float_bits(s.mip_lod_bias) << ";\n";

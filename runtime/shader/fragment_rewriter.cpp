@@ -249,11 +249,13 @@ bool FragmentRewriter::rewrite_query_lod(const Instruction& inst, std::vector<In
   }
   const uint32_t image_type_id = image_type->operands[0];  // `image_type` dies with new types
   uint32_t dims = 0;
+  const bool cube = spv::Dim(image_type->operands[2]) == spv::Dim::Cube;
   switch (spv::Dim(image_type->operands[2])) {
     case spv::Dim::Dim1D: dims = 1; break;
     case spv::Dim::Dim2D: dims = 2; break;
-    case spv::Dim::Dim3D: dims = 3; break;
-    default: *message = "unsupported: OpImageQueryLod of this image dimension (cube)"; return false;
+    case spv::Dim::Dim3D:
+    case spv::Dim::Cube: dims = 3; break;  // a cube's LOD comes from the 3D direction
+    default: *message = "unsupported: OpImageQueryLod of this image dimension"; return false;
   }
   uint32_t index = 0;
   if (!sampler_state_index(sampled_image, "OpImageQueryLod", &index, message)) return false;
@@ -266,9 +268,10 @@ bool FragmentRewriter::rewrite_query_lod(const Instruction& inst, std::vector<In
   }
   const uint32_t f32 = m_.type_float(32), i32 = m_.type_int(32, true);
   const uint32_t coord_type = dims == 1 ? f32 : m_.type_vector(f32, dims);
-  const uint32_t size_type = dims == 1 ? i32 : m_.type_vector(i32, dims);
+  const uint32_t size_dims = cube ? 2 : dims;  // a cube face's size
+  const uint32_t size_type = size_dims == 1 ? i32 : m_.type_vector(i32, size_dims);
   uint32_t p = lod_coordinates(out, coord, coord_count, dims, false);
-  uint32_t size = view_size(out, sampled_image, image_type_id, dims);
+  uint32_t size = view_size(out, sampled_image, image_type_id, size_dims);
   if (!size) {
     *message = "unsupported: OpImageQueryLod of a multisampled image";
     return false;
@@ -277,7 +280,8 @@ bool FragmentRewriter::rewrite_query_lod(const Instruction& inst, std::vector<In
   out.push_back(Instruction(Op::OpImage, {image_type_id, image, sampled_image}));
   uint32_t levels = m_.allocate_id();
   out.push_back(Instruction(Op::OpImageQueryLevels, {i32, levels, image}));
-  uint32_t value = call(out, "pom_query_lod_d" + std::to_string(dims) + "_s" + std::to_string(index), result_type,
+  const std::string helper = cube ? "pom_query_lod_cube_s" : "pom_query_lod_d" + std::to_string(dims) + "_s";
+  uint32_t value = call(out, helper + std::to_string(index), result_type,
                         {{coord_type, p}, {size_type, size}, {i32, levels}});
   out.push_back(Instruction(Op::OpCopyObject, {result_type, result, value}));
   return true;

@@ -35,6 +35,7 @@
 #include "fs_push_constants.frag.h"
 #include "fs_push_descriptors.frag.h"
 #include "fs_query_lod.frag.h"
+#include "fs_query_lod_cube.frag.h"
 #include "fs_separate_sampler.frag.h"
 #include "fs_separate_sampler.frag.opt.h"
 #include "fs_side_effects.frag.h"
@@ -92,6 +93,7 @@ const std::vector<FragmentCase>& cases() {
       {"QueryLod", words_of(fs_query_lod_frag_spv), 0.0f, 1.5f, 0},
       {"CubeMap", words_of(fs_cube_frag_spv), -1.0f, 1.0f, 0},
       {"CubeMapBias", words_of(fs_cube_bias_frag_spv), -1.0f, 1.0f, 0},
+      {"QueryLodCube", words_of(fs_query_lod_cube_frag_spv), -1.0f, 1.0f, 0},
       {"DepthSampleMask", words_of(fs_depth_sample_mask_frag_spv), -1.0f, 2.0f, 0},
       // HLSL through glslang's HLSL front end.
       {"HlslTexture", words_of(fs_hlsl_texture_hlsl_spv), 0.0f, 1.2f, 0},
