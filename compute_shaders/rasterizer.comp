@@ -33,6 +33,7 @@ layout(push_constant) uniform Params {
   uint out_ring_words;
   uint width;   // framebuffer, pixels
   uint height;
+  uint pair_quads;  // 1: emit the quads of llvmpipe's SIMD pairs together (see emit)
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -78,10 +79,11 @@ uint in_ring_of(uint source, uint r) { return (source * params.rasterizers + r) 
 
 // Upper bound of the loop iterations of one pass of main's loop in any lane's invocation
 // group (loop_budget.glsl; the loop is uniform, lane 0 decides): decide's search of the
-// sources, plane copy and record copy, quad_mask's loops, emit's loop over the chunk.
+// sources, plane copy and record copy, quad_mask's loops, emit's loops over the chunk
+// (at most kLanes passes of the outer one and kLanes of the inner one in all).
 uint round_iterations(uint out_ring) {
   return 1u + params.sources + kPrimPlaneCount + out_rings.words[out_ring + kRingWordEntryWords] +
-         4u * (1u + kPrimPlaneCount) + kLanes;
+         4u * (1u + kPrimPlaneCount) + 2u * kLanes;
 }
 
 // Lane 0: look at the next input record and decide what the workgroup does.
@@ -126,8 +128,10 @@ uint decide(uint r, uint cursor, uint out_ring) {
       cursors.words[cursor + kCursorWordPrimitives] += 1u;
       return kActionRecord;
     }
-    ivec2 quad0 = box.xy & ivec2(~1);
+    // With pair_quads the columns start at a multiple of 4 pixels and come in pairs.
+    ivec2 quad0 = box.xy & ivec2(params.pair_quads != 0u ? ~3 : ~1, ~1);
     uint cols = uint((box.z - quad0.x) >> 1) + 1u;
+    if (params.pair_quads != 0u) cols = (cols + 1u) & ~1u;
     uint rows = uint((box.w - quad0.y) >> 1) + 1u;
     s_box = box;
     s_quad0 = quad0;
@@ -175,7 +179,11 @@ uint quad_mask(uint index) {
 }
 
 // Lane 0: write the chunk's covered quads in order while the output has room; remember
-// where it stopped, or finish the primitive.
+// where it stopped, or finish the primitive. With pair_quads, the two side-by-side quads
+// of a 4x2 half of a 4-aligned 4x4 block (one 8-wide SIMD vector of llvmpipe) go out
+// together when either is covered, the uncovered partner with coverage 0 (texture_gather
+// shades them in one 8-lane group; texture_route sends the partner nowhere). Columns come
+// in pairs and a chunk is 64 quads, so a pair never straddles two chunks.
 void emit(uint r, uint cursor, uint out_ring) {
   uint ring = in_ring_of(cursors.words[cursor + kCursorWordSource], r);
   uint entry = pom_ring_read_entry(ring);
@@ -189,24 +197,28 @@ void emit(uint r, uint cursor, uint out_ring) {
   uint quads = 0u;
   uint fragments = 0u;
   uint next = s_chunk + kLanes;
-  for (uint k = 0u; k < kLanes; ++k) {
-    uint mask = s_masks[k];
-    if (mask == 0u) continue;
-    if (free_entries == 0u) {
-      next = s_chunk + k;  // resume at this quad next round
+  uint group = params.pair_quads != 0u ? 2u : 1u;
+  for (uint k = 0u; k < kLanes; k += group) {
+    uint masks = s_masks[k] | (group == 2u ? s_masks[k + 1u] : 0u);
+    if (masks == 0u) continue;
+    if (free_entries < group) {
+      next = s_chunk + k;  // resume at this quad (pair) next round
       break;
     }
-    uint index = s_chunk + k;
-    ivec2 q = s_quad0 + 2 * ivec2(int(index % s_cols), int(index / s_cols));
-    uint dst = out_entry(out_ring, position);
-    out_rings.words[dst + kQuadWordHeader] = pom_quad_header(mask, front);
-    out_rings.words[dst + kQuadWordSequence] = sequence;
-    out_rings.words[dst + kQuadWordPosition] = pom_pack_xy(uint(q.x), uint(q.y));
-    out_rings.words[dst + kQuadWordPrimitiveId] = primitive_id;
-    position = pom_ring_advance(position, capacity);
-    --free_entries;
-    ++quads;
-    fragments += bitCount(mask);
+    for (uint j = 0u; j < group; ++j) {
+      uint mask = s_masks[k + j];
+      uint index = s_chunk + k + j;
+      ivec2 q = s_quad0 + 2 * ivec2(int(index % s_cols), int(index / s_cols));
+      uint dst = out_entry(out_ring, position);
+      out_rings.words[dst + kQuadWordHeader] = pom_quad_header(mask, front);
+      out_rings.words[dst + kQuadWordSequence] = sequence;
+      out_rings.words[dst + kQuadWordPosition] = pom_pack_xy(uint(q.x), uint(q.y));
+      out_rings.words[dst + kQuadWordPrimitiveId] = primitive_id;
+      position = pom_ring_advance(position, capacity);
+      --free_entries;
+      if (mask != 0u) ++quads;  // a pair's uncovered partner is no work of the paper's
+      fragments += bitCount(mask);
+    }
   }
   out_publish(out_ring, position);
   cursors.words[cursor + kCursorWordQuads] += quads;

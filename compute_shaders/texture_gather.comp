@@ -6,6 +6,13 @@
 // non-empty batch (still being sent) is left alone: the unit takes new work only once the
 // previous batch is out, which keeps the order of its output.
 //
+// With pair_quads (a shader that samples cube maps: FragmentOutputLayout::simd_quad_pairs)
+// the rasterizer emits llvmpipe's SIMD quad pairs together (left quad at a pixel x that is
+// a multiple of 4, then its partner); the pair goes to slots 2k and 2k + 1, whose 8 lanes
+// are one SIMD vector of lavapipe's compute shader, as the pair's lanes are one vector of
+// its fragment shader. A left quad that would land on an odd slot gets a kRecordPadding
+// entry before it, and a pair that does not fit the batch (or the loop budget) waits.
+//
 // A quad naming no packet of the pass would make the shader read outside the primitive
 // table; it is dropped and counted (kTexWordBadPacket). The shader's indirect dispatch is
 // raised (atomicMax) to cover the highest slot filled.
@@ -28,6 +35,7 @@ layout(push_constant) uniform Params {
   uint in_ring_words;
   uint batch_quads;   // B
   uint packet_count;  // packets of the pass (primitive-table entries)
+  uint pair_quads;    // 1: place quad pairs at even slots (above)
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -54,7 +62,19 @@ void main() {
     uint header = in_rings.words[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
-    if (!pom_loop_charge_lane(1u + max(size, kQuadWords))) break;  // the rest waits for the next batch
+    if (params.pair_quads != 0u && type == kRecordQuad &&
+        (pom_unpack_x(in_rings.words[e + kQuadWordPosition]) & 2u) == 0u) {
+      // A pair's left quad: its partner is the next entry (emitted together).
+      uint pad = count & 1u;
+      if (count + pad + 2u > params.batch_quads || pom_ring_used(ring) < 2u) break;
+      if (!pom_loop_charge_lane(2u * (1u + max(size, kQuadWords)) + pad)) break;
+      if (pad != 0u) {
+        batches.words[(first_slot + count) * kBatchEntryWords] = pom_make_header(kRecordPadding, 1u, 0u);
+        count += 1u;
+      }
+    } else if (!pom_loop_charge_lane(1u + max(size, kQuadWords))) {
+      break;  // the rest waits for the next batch
+    }
     uint dst = (first_slot + count) * kBatchEntryWords;
     if (type == kRecordQuad) {
       uint sequence = in_rings.words[e + kQuadWordSequence];
@@ -65,7 +85,7 @@ void main() {
         uint position = in_rings.words[e + kQuadWordPosition];
         uint coverage = pom_quad_coverage(header);
         wrapper.quads[first_slot + count] = uvec4(pom_unpack_x(position), pom_unpack_y(position), sequence, coverage);
-        quads += 1u;
+        if (coverage != 0u) quads += 1u;  // an uncovered pair partner is shaded, not counted
         fragments += bitCount(coverage);
         count += 1u;
       }

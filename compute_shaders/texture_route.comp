@@ -166,7 +166,10 @@ void main() {
     for (uint k = 0u; k < count; ++k) {
       uint e = (first_slot + k) * kBatchEntryWords;
       if (pom_header_type(batches.words[e]) != kRecordQuad) continue;
-      shade_in_place(e, first_slot + k);
+      // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
+      // neighbour's sake: it is sent nowhere and is no discarded quad either.
+      if (pom_quad_coverage(batches.words[e]) == 0u) batches.words[e] = pom_make_header(kRecordPadding, 1u, 0u);
+      else shade_in_place(e, first_slot + k);
       wrapper.quads[first_slot + k][kWrapperQuadCoverage] = 0u;
     }
     cursors.words[cursor + kTexWordBatchState] = kBatchShaded;
@@ -179,7 +182,9 @@ void main() {
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
     // A quad is copied once, anything else to every fragment processor.
-    uint iterations = type == kRecordShadedQuad ? 1u + size : 1u + params.units * (1u + size);
+    uint iterations = type == kRecordShadedQuad ? 1u + size
+                    : type == kRecordPadding    ? 1u
+                                                : 1u + params.units * (1u + size);
     if (!pom_loop_charge_within(iterations, send_budget)) {
       cursors.words[cursor + kTexWordBatchNext] = next;
       return;  // resumes in the next round
@@ -187,6 +192,8 @@ void main() {
     bool done;
     if (type == kRecordShadedQuad) {
       done = send_quad(i, cursor, e);
+    } else if (type == kRecordPadding) {
+      done = true;
     } else if (size >= 1u && size <= entry_words) {
       done = send_broadcast(i, cursor, e, size);
     } else {

@@ -60,7 +60,9 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
   const uint32_t n = c.pipelines;
   std::string error;
   if (!rings::RingNetwork::create({1, n, c.primitive_fifo, c.max_primitive_words}, &prim_net_, &error) ||
-      !rings::RingNetwork::create({1, n, c.raster_fifo, rec::kRasterOutputMinEntryWords}, &raster_net_, &error) ||
+      // A rasterizer's output ring holds at least one SIMD quad pair (texture_gather.comp).
+      !rings::RingNetwork::create({1, n, std::max(c.raster_fifo, 2u), rec::kRasterOutputMinEntryWords}, &raster_net_,
+                                  &error) ||
       !rings::RingNetwork::create({n, n, c.fragment_fifo, rec::kFragmentInputEntryWords}, &frag_net_, &error)) {
     POM_LOG_ERROR("fragment machine: %s", error.c_str());
     destroy();
@@ -122,8 +124,8 @@ VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescr
 
 VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
-  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 4, &gather_);
+  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 7, &raster_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 5, &gather_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 8, &route_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 5, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);

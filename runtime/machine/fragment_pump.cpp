@@ -116,11 +116,14 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
 void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader) const {
   const gpu::DeviceContext& ctx = *ctx_;
   const uint32_t n = config_.pipelines;
-  const uint32_t raster_push[6] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height};
+  // A shader sampling cube maps needs llvmpipe's SIMD quad pairs (FragmentOutputLayout).
+  const uint32_t pairs = shader.output.simd_quad_pairs ? 1u : 0u;
+  const uint32_t raster_push[7] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height,
+                                   pairs};
   gpu::record_dispatch(ctx, cmd, raster_, raster_push, n);  // one workgroup per rasterizer
   gpu::record_compute_barrier(ctx, cmd);
 
-  const uint32_t gather_push[4] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_};
+  const uint32_t gather_push[5] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_, pairs};
   gpu::record_dispatch(ctx, cmd, gather_, gather_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);  // also makes the dispatch count readable as an indirect argument
 

@@ -48,6 +48,10 @@ POM_FN uint pom_texture_groups(uint slot_end) {
   return (slot_end * 4u + kTextureShaderLocalSize - 1u) / kTextureShaderLocalSize;
 }
 
+// A batch entry that only aligns the next quad pair to an even slot (texture_gather with
+// pair_quads) or stands for a pair's uncovered partner after shading: sent nowhere.
+POM_CONST uint kRecordPadding = 18u;
+
 // Batch states.
 POM_CONST uint kBatchEmpty = 0u;     // texture_gather may fill it
 POM_CONST uint kBatchGathered = 1u;  // filled and shaded this round; route reads the results

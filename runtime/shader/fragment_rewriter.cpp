@@ -434,6 +434,9 @@ void FragmentRewriter::count_texel_request(std::vector<Instruction>& out, uint32
 bool FragmentRewriter::run(std::string* message) {
   if (!retarget_input_attachments(m_, options_.layer_set, &input_attachments_, message)) return false;
   helpers_->input_attachments = input_attachments_.mask;
+  // Any cube image, sampled with implicit or explicit LOD (FragmentOutputLayout::simd_quad_pairs).
+  for (const Instruction& i : m_.instructions())
+    if (i.opcode == Op::OpTypeImage && spv::Dim(i.operands[2]) == spv::Dim::Cube) helpers_->cube_maps = true;
   std::vector<Instruction> out;
   out.reserve(m_.instructions().size() + 64);
   // Function bodies are rebuilt into `out`; types, constants and decorations the rewrite

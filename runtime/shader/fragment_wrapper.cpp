@@ -87,6 +87,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   }
   layout.point_coord = iface.find_builtin(spv::BuiltIn::PointCoord, true, nullptr) != nullptr;
   layout.reads_front_facing = iface.find_builtin(spv::BuiltIn::FrontFacing, true, nullptr) != nullptr;
+  layout.simd_quad_pairs = helpers.cube_maps;
   layout.depth_word = 4 * layout.color_locations;
   layout.sample_mask_word = layout.depth_word + 1;
   layout.status_word = layout.depth_word + 2;

@@ -220,7 +220,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16}}, 4);
   const StorageKernel raster = create_storage_kernel(ctx, pool, rasterizer_comp_spv,
                                     {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer},
-                                    {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height});
+                                    {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u});  // no quad pairs
   const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},

@@ -65,7 +65,7 @@ void transition_image(VkCommandBuffer cmd, const Image& image, const LayoutTrans
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image.image;
-  barrier.subresourceRange = {image.aspect, t.base_mip, t.mip_count, 0, 1};
+  barrier.subresourceRange = {image.aspect, t.base_mip, t.mip_count, 0, image.layers};
   vkCmdPipelineBarrier(cmd, t.src_stage, t.dst_stage, 0, 0, nullptr, 0, nullptr, 1, &barrier);
 }
 

@@ -107,21 +107,23 @@ VkImageAspectFlags aspect_of(VkFormat format) {
 }
 
 Image create_image(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                   uint32_t mip_levels, VkImageUsageFlags usage) {
+                   uint32_t mip_levels, VkImageUsageFlags usage, bool cube) {
   VkDevice device = ctx.device();
   Image result;
   result.format = format;
   result.width = width;
   result.height = height;
   result.mip_levels = mip_levels;
+  result.layers = cube ? 6 : 1;
   result.aspect = aspect_of(format);
 
   VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
+  if (cube) info.flags = VK_IMAGE_CREATE_CUBE_COMPATIBLE_BIT;
   info.imageType = VK_IMAGE_TYPE_2D;
   info.format = format;
   info.extent = {width, height, 1};
   info.mipLevels = mip_levels;
-  info.arrayLayers = 1;
+  info.arrayLayers = result.layers;
   info.samples = VK_SAMPLE_COUNT_1_BIT;
   info.tiling = VK_IMAGE_TILING_OPTIMAL;
   info.usage = usage;
@@ -142,9 +144,9 @@ Image create_image(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t he
 
   VkImageViewCreateInfo view_info{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view_info.image = result.image;
-  view_info.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view_info.viewType = cube ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_2D;
   view_info.format = format;
-  view_info.subresourceRange = {result.aspect, 0, mip_levels, 0, 1};
+  view_info.subresourceRange = {result.aspect, 0, mip_levels, 0, result.layers};
   POM_CHECK_VK(vkCreateImageView(device, &view_info, nullptr, &result.view));
   VkImageView view = result.view;
   ctx.defer_destroy([device, view] { vkDestroyImageView(device, view, nullptr); });
@@ -167,7 +169,7 @@ Image create_depth_target(GpuContext& ctx, VkFormat format, uint32_t width, uint
 }
 
 Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                     const std::vector<std::vector<uint8_t>>& levels) {
+                     const std::vector<std::vector<uint8_t>>& levels, bool cube) {
   const uint32_t bytes_per_texel = color_texel_bytes(format);
   const uint32_t mip_levels = static_cast<uint32_t>(levels.size());
   POM_CHECK(mip_levels >= 1, "a texture needs at least one level");
@@ -178,11 +180,12 @@ Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t 
   for (uint32_t level = 0; level < mip_levels; ++level) {
     const uint32_t level_width = std::max(1u, width >> level);
     const uint32_t level_height = std::max(1u, height >> level);
-    POM_CHECK(levels[level].size() == size_t(level_width) * level_height * bytes_per_texel,
+    const uint32_t layers = cube ? 6 : 1;
+    POM_CHECK(levels[level].size() == size_t(level_width) * level_height * bytes_per_texel * layers,
               "texture level " + std::to_string(level) + " has the wrong number of bytes");
     VkBufferImageCopy region{};
     region.bufferOffset = staging_size;
-    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, 1};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, level, 0, layers};
     region.imageExtent = {level_width, level_height, 1};
     regions.push_back(region);
     staging_size += (levels[level].size() + 15) & ~VkDeviceSize(15);
@@ -193,7 +196,7 @@ Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t 
                 levels[level].data(), levels[level].size());
 
   Image texture = create_image(ctx, format, width, height, mip_levels,
-                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT);
+                               VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, cube);
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     transition_image(cmd, texture,
                      {VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,

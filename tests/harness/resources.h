@@ -35,6 +35,7 @@ struct Image {
   uint32_t width = 0;
   uint32_t height = 0;
   uint32_t mip_levels = 1;
+  uint32_t layers = 1;  // 6 for a cube map
   VkImageAspectFlags aspect = 0;
 };
 
@@ -46,18 +47,20 @@ uint32_t color_texel_bytes(VkFormat format);
 bool has_stencil(VkFormat format);
 VkImageAspectFlags aspect_of(VkFormat format);
 
-// Generic 2D image; the view covers every mip level and the format's aspects.
+// Generic 2D image (or cube map: 6 layers, a cube view); the view covers every mip level,
+// layer and aspect of the format.
 Image create_image(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                   uint32_t mip_levels, VkImageUsageFlags usage);
+                   uint32_t mip_levels, VkImageUsageFlags usage, bool cube = false);
 // Colour target usable as attachment, sampled image, and copy source/destination.
 Image create_color_target(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height);
 // Depth (or depth/stencil) attachment that can also be copied out for comparison.
 Image create_depth_target(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height);
 
 // Sampled texture whose mip levels come from the CPU: levels[i] holds the tightly packed texels
-// of level i (width>>i by height>>i, at least 1). Left in SHADER_READ_ONLY_OPTIMAL.
+// of level i (width>>i by height>>i, at least 1; for a cube map the six faces of the level
+// one after another, +X -X +Y -Y +Z -Z). Left in SHADER_READ_ONLY_OPTIMAL.
 Image create_texture(GpuContext& ctx, VkFormat format, uint32_t width, uint32_t height,
-                     const std::vector<std::vector<uint8_t>>& levels);
+                     const std::vector<std::vector<uint8_t>>& levels, bool cube = false);
 
 struct SamplerDesc {
   VkFilter mag_filter = VK_FILTER_LINEAR;

@@ -363,7 +363,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   VkDescriptorSetLayout raster_set_layout = create_set_layout(ctx, {binding(0), binding(1), binding(2)});
   VkDescriptorSetLayout sink_set_layout = create_set_layout(ctx, {binding(0), binding(1)});
   VkPipelineLayout raster_layout =
-      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 6 * sizeof(uint32_t)}});
+      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 7 * sizeof(uint32_t)}});
   VkPipelineLayout sink_layout =
       create_pipeline_layout(ctx, {sink_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 3 * sizeof(uint32_t)}});
   VkPipeline raster = create_compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
@@ -378,7 +378,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   write_buffer_descriptor(ctx, sink_set, 0, storage, out_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, sink_set, 1, storage, log.buffer, 0, VK_WHOLE_SIZE);
 
-  const uint32_t raster_params[6] = {n, 1, in_net.ring_words(), out_net.ring_words(), width, height};
+  const uint32_t raster_params[7] = {n, 1, in_net.ring_words(), out_net.ring_words(), width, height, 0u};  // no quad pairs
   const uint32_t sink_params[3] = {n, out_net.ring_words(), log_stride};
   constexpr uint32_t kRoundsPerSubmit = 16;
   VkCommandBuffer cmd = allocate_command_buffer(ctx);

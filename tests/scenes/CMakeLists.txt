@@ -2,6 +2,7 @@
 # the same process (Scenes/Capture.Identical/<scene>) and under the validation layer
 # (Scenes/Validation.NoErrors/<scene>). Shaders are compiled to headers at build time.
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/cube_map.frag
   shaders/facing_color.frag
   shaders/discard.frag
   shaders/draw_id_color.vert

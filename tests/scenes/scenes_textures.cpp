@@ -3,6 +3,7 @@
 // descriptors given with vkCmdPushDescriptorSetKHR.
 #include "scene_common.h"
 
+#include "cube_map.frag.h"
 #include "textured.frag.h"
 #include "tinted_texture.frag.h"
 
@@ -97,6 +98,68 @@ SceneOutput render_mipmapped_texture(GpuContext& ctx) {
     vkCmdDraw(cmd, 6, 1, 0, 0);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &nearest_set, 0, nullptr);
     vkCmdDraw(cmd, 6, 1, 6, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// A 32x32 cube map with all 6 levels, each face and level its own checkerboard colours.
+Image checker_cube_texture(GpuContext& ctx, uint32_t size) {
+  std::vector<std::vector<uint8_t>> levels;
+  for (uint32_t level = 0; (size >> level) >= 1; ++level) {
+    const uint32_t s = size >> level;
+    std::vector<uint8_t> texels;
+    for (uint32_t face = 0; face < 6; ++face)
+      for (uint32_t y = 0; y < s; ++y)
+        for (uint32_t x = 0; x < s; ++x) {
+          const bool dark = ((x / std::max(1u, 4u >> level)) ^ (y / std::max(1u, 4u >> level))) & 1u;
+          texels.push_back(uint8_t(40 * face + (dark ? 0 : 30)));
+          texels.push_back(uint8_t(255 - 36 * level - (dark ? 50 : 0)));
+          texels.push_back(uint8_t(19 * x + 7 * y));
+          texels.push_back(255);
+        }
+    levels.push_back(std::move(texels));
+  }
+  return create_texture(ctx, VK_FORMAT_R8G8B8A8_UNORM, size, size, levels, true);
+}
+
+// A cube map sampled with implicit LOD across face edges: a large pair of triangles whose
+// directions sweep three faces (magnified to mildly minified), and a small triangle whose
+// directions span almost the whole sphere (strongly minified). llvmpipe's seamless filter
+// decides per 8-pixel SIMD vector near face edges, which the machine reproduces by shading
+// llvmpipe's quad pairs together (FragmentOutputLayout::simd_quad_pairs).
+SceneOutput render_cube_map(GpuContext& ctx) {
+  const uint32_t width = 98, height = 75;
+  // A float target: the face-edge decision changes results by an ulp, which 8-bit UNORM
+  // would mostly round away.
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_UNDEFINED, VK_FORMAT_R32G32B32A32_SFLOAT);
+  Image texture = checker_cube_texture(ctx, 32);
+  SamplerDesc clamp;
+  clamp.address_mode = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  VkSampler trilinear = create_sampler(ctx, clamp);
+  const std::vector<ColorVertex> vertices = {
+      {-0.95f, -0.9f, 0.5f, -1.4f, -0.7f, 1.0f, 1}, {0.95f, -0.9f, 0.5f, 1.3f, -0.9f, 0.8f, 1},
+      {0.95f, 0.8f, 0.5f, 1.1f, 1.2f, 0.9f, 1},     {-0.95f, -0.9f, 0.5f, -1.4f, -0.7f, 1.0f, 1},
+      {0.95f, 0.8f, 0.5f, 1.1f, 1.2f, 0.9f, 1},     {-0.95f, 0.8f, 0.5f, -1.2f, 1.1f, 1.1f, 1},
+      {0.3f, 0.55f, 0.4f, -1.0f, 0.2f, -1.0f, 1},   {0.9f, 0.6f, 0.4f, 1.0f, -0.3f, 0.9f, 1},
+      {0.6f, 0.95f, 0.4f, 0.1f, 1.0f, 0.1f, 1},
+  };
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}, 1);
+  VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
+  write_image_descriptor(ctx, set, 0, texture.view, trilinear);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, cube_map_frag_spv))
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    vkCmdDraw(cmd, 9, 1, 0, 0);
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -253,6 +316,8 @@ std::vector<Scene> texture_scenes() {
   return {
       {"mipmapped_texture", "7-level texture from CPU data, minified in perspective, trilinear and nearest-mip samplers",
        render_mipmapped_texture},
+      {"cube_map", "6-level cube map sampled with implicit LOD across face edges, magnified and minified",
+       render_cube_map},
       {"multi_pass", "render to an image in pass 1, sample it in pass 2 (same command buffer), mirrored repeat",
        render_multi_pass},
       {"push_descriptor", "vkCmdPushDescriptorSetKHR with a uniform buffer and a combined image sampler",

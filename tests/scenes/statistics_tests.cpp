@@ -78,14 +78,16 @@ TEST(Statistics, CountsIndependentOfFifoSizes) {
     ASSERT_FALSE(narrow.is_null());
     ASSERT_EQ(wide.at("architecture"), arch);
     ASSERT_GE(wide.at("summary").at("rendered_by_layer").get<int>(), 1);
-    // The rings' high-water marks: one-entry rings that carried the scene were full, the
-    // default ones have room to spare.
+    // The rings' high-water marks: the smallest rings that carried the scene were full, the
+    // default ones have room to spare. The smallest texture ring holds one SIMD quad pair
+    // (two entries, FragmentMachine::create), the others one entry.
     for (const nlohmann::json& pass : narrow.at("render_passes")) {
       if (pass.at("rendered_by") != "layer") continue;
       for (const char* network : {"primitive", "texture", "fragment"}) {
         const nlohmann::json& fill = pass.at("rings").at(network);
-        EXPECT_EQ(fill.at("capacity").get<int>(), 1) << network;
-        EXPECT_EQ(fill.at("high_water").get<int>(), 1) << network;
+        const int smallest = std::string(network) == "texture" ? 2 : 1;
+        EXPECT_EQ(fill.at("capacity").get<int>(), smallest) << network;
+        EXPECT_EQ(fill.at("high_water").get<int>(), smallest) << network;
       }
     }
     for (const nlohmann::json& pass : wide.at("render_passes")) {
