@@ -47,6 +47,7 @@ Schedule run_sequencer(const Resolution& resolution, const SequencerConfig& conf
     ++out.stats.starts;
     ++out.stats.executes;
     out.execute_sequence.push_back(chosen);
+    out.execute_begin.push_back(out.order.size());
     uint32_t blocks = 0;
     while (runnable(chosen) && blocks < budget) {
       const SequenceItem& item = resolution.contexts[chosen][next[chosen]];
@@ -64,6 +65,45 @@ Schedule run_sequencer(const Resolution& resolution, const SequencerConfig& conf
     cursor = (chosen + 1) % n;
   }
   out.ok = true;
+  return out;
+}
+
+std::vector<ExecutedBlocks> executed_blocks(const ParallelProgram& program, const Resolution& resolution,
+                                            const Schedule& schedule) {
+  // Per context: the work ordinal and first block index (in the context's block
+  // numbering, which counts across its work operations) of each operation.
+  std::vector<std::vector<uint32_t>> ordinal(program.contexts.size()), first(program.contexts.size());
+  for (size_t c = 0; c < program.contexts.size(); ++c) {
+    uint32_t works = 0, blocks = 0;
+    for (const ContextOp& op : program.contexts[c]) {
+      ordinal[c].push_back(works);
+      first[c].push_back(blocks);
+      if (op.kind == OpKind::work) {
+        ++works;
+        blocks += op.blocks;
+      }
+    }
+  }
+  std::vector<ExecutedBlocks> out;
+  size_t next_execute = 0;
+  bool run_open = false;  // the last entry can still grow
+  for (size_t i = 0; i < schedule.order.size(); ++i) {
+    if (next_execute < schedule.execute_begin.size() && schedule.execute_begin[next_execute] == i) {
+      ++next_execute;
+      run_open = false;  // a new Execute starts a new run
+    }
+    const ScheduledItem& s = schedule.order[i];
+    const SequenceItem& item = resolution.contexts[s.ctx][s.item];
+    if (item.kind != ItemKind::work) continue;
+    const uint32_t block = item.value - first[s.ctx][item.op];
+    if (run_open && out.back().ctx == s.ctx && out.back().op == item.op &&
+        out.back().first_block + out.back().blocks == block) {
+      ++out.back().blocks;
+      continue;
+    }
+    out.push_back({s.ctx, ordinal[s.ctx][item.op], item.op, block, 1});
+    run_open = true;
+  }
   return out;
 }
 

@@ -36,9 +36,25 @@ struct Schedule {
   std::string error;
   std::vector<ScheduledItem> order;         // every item of every context, once
   std::vector<uint32_t> execute_sequence;   // the context of each Execute, in order
+  std::vector<size_t> execute_begin;        // where each Execute's items start in `order`
   SequencerStats stats;
 };
 
 Schedule run_sequencer(const Resolution& resolution, const SequencerConfig& config);
+
+// The blocks a schedule executes, as the rasterizers see them: one entry per run of
+// consecutive blocks of one work operation within one Execute, in schedule order.
+// `work` is the ordinal of the work operation among its context's work operations (the
+// context's k-th draw), `op` its index among all of the context's operations.
+struct ExecutedBlocks {
+  uint32_t ctx = 0;
+  uint32_t work = 0;
+  uint32_t op = 0;
+  uint32_t first_block = 0;  // within the work operation
+  uint32_t blocks = 0;
+};
+
+std::vector<ExecutedBlocks> executed_blocks(const ParallelProgram& program, const Resolution& resolution,
+                                            const Schedule& schedule);
 
 }  // namespace pom::seq
