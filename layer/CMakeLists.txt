@@ -37,6 +37,9 @@ add_library(pom_layer_core STATIC
   expansion/vertex_shading.cpp
   expansion/pomegranate_device.cpp
   expansion/render_pass_executor.cpp
+  expansion/context_geometry.cpp
+  expansion/parallel_draws.cpp
+  expansion/draw_translation.cpp
   expansion/submit_expansion.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
@@ -52,7 +55,7 @@ add_library(pom_layer_core STATIC
 target_include_directories(pom_layer_core PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}" "${GEN_DIR}")
 target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu pom_sequencer
-  pom_parallel_api_header Vulkan::Headers)
+  pom_parallel_api_header Vulkan::Headers Threads::Threads)
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(VkLayer_pomegranate MODULE layer_main.cpp)

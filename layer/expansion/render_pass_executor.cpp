@@ -16,223 +16,13 @@
 #include "stats/traffic_model.h"
 #include "layer_state.h"
 #include "parallel/merged_pass.h"
+#include "expansion/context_geometry.h"
+#include "expansion/draw_translation.h"
+#include "expansion/parallel_draws.h"
 
 namespace pom::expansion {
 namespace {
 
-using geometry::CullMode;
-using geometry::Topology;
-
-Topology topology_of(VkPrimitiveTopology t) {
-  switch (t) {
-    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: return Topology::point_list;
-    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST: return Topology::line_list;
-    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP: return Topology::line_strip;
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP: return Topology::triangle_strip;
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN: return Topology::triangle_fan;
-    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST_WITH_ADJACENCY: return Topology::line_list_with_adjacency;
-    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP_WITH_ADJACENCY: return Topology::line_strip_with_adjacency;
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY: return Topology::triangle_list_with_adjacency;
-    case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP_WITH_ADJACENCY: return Topology::triangle_strip_with_adjacency;
-    case VK_PRIMITIVE_TOPOLOGY_PATCH_LIST: return Topology::patch_list;
-    default: return Topology::triangle_list;
-  }
-}
-
-CullMode cull_mode_of(VkCullModeFlags mode) {
-  switch (mode) {
-    case VK_CULL_MODE_FRONT_BIT: return CullMode::front;
-    case VK_CULL_MODE_BACK_BIT: return CullMode::back;
-    case VK_CULL_MODE_FRONT_AND_BACK: return CullMode::front_and_back;
-    default: return CullMode::none;
-  }
-}
-
-geometry::IndexType index_type_of(VkIndexType type) {
-  switch (type) {
-    case VK_INDEX_TYPE_UINT32: return geometry::IndexType::uint32;
-    case VK_INDEX_TYPE_UINT8_EXT: return geometry::IndexType::uint8;
-    default: return geometry::IndexType::uint16;
-  }
-}
-
-geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedDraw& draw,
-                                      const TranslatedPipeline& translated) {
-  const DrawState& d = draw.state;
-  const RasterizationState& r = d.rasterization;
-  geometry::RasterState s;
-  s.rasterizer_discard = r.rasterizer_discard;
-  s.polygon_mode = r.polygon_mode == VK_POLYGON_MODE_LINE    ? geometry::PolygonMode::line
-                   : r.polygon_mode == VK_POLYGON_MODE_POINT ? geometry::PolygonMode::point
-                                                             : geometry::PolygonMode::fill;
-  s.unfilled_keeps_facing = translated.fragment_layout.reads_front_facing;
-  s.cull_mode = cull_mode_of(r.cull_mode);
-  s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
-                                                         : geometry::FrontFace::counter_clockwise;
-  s.depth_clip_enable = !r.depth_clamp;
-  s.depth_format = geometry::DepthFormat::none;
-  if (plan.depth_attachment) {
-    const VkFormat f = plan.depth_attachment->format;
-    s.depth_format = f == VK_FORMAT_D16_UNORM           ? geometry::DepthFormat::unorm16
-                     : f == VK_FORMAT_D24_UNORM_S8_UINT ? geometry::DepthFormat::unorm24
-                     : f == VK_FORMAT_S8_UINT           ? geometry::DepthFormat::none
-                                                        : geometry::DepthFormat::float32;
-  }
-  // Depth bias (lavapipe scales the constant by the format's minimum resolvable
-  // difference, geometry/draw_region.cpp).
-  s.depth_bias_enable = r.depth_bias;
-  s.depth_bias_constant = r.depth_bias_constant;
-  s.depth_bias_slope = r.depth_bias_slope;
-  s.depth_bias_clamp = r.depth_bias_clamp;
-  s.line_width = r.line_width;
-  s.viewport = {d.viewport.x, d.viewport.y, d.viewport.width, d.viewport.height, d.viewport.minDepth, d.viewport.maxDepth};
-  s.scissor_x = d.scissor.offset.x;
-  s.scissor_y = d.scissor.offset.y;
-  s.scissor_width = d.scissor.extent.width;
-  s.scissor_height = d.scissor.extent.height;
-  // lavapipe renders into the render area's far corner (its framebuffer state).
-  s.framebuffer_width = std::min<uint32_t>(plan.framebuffer_width,
-                                           uint32_t(plan.render_area.offset.x) + plan.render_area.extent.width);
-  s.framebuffer_height = std::min<uint32_t>(plan.framebuffer_height,
-                                            uint32_t(plan.render_area.offset.y) + plan.render_area.extent.height);
-  return s;
-}
-
-machine::StencilFace stencil_face_of(const VkStencilOpState& s) {
-  machine::StencilFace f;
-  f.fail_op = s.failOp;
-  f.pass_op = s.passOp;
-  f.depth_fail_op = s.depthFailOp;
-  f.compare_op = s.compareOp;
-  f.compare_mask = s.compareMask;
-  f.write_mask = s.writeMask;
-  f.reference = s.reference;
-  return f;
-}
-
-machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
-  const GraphicsPipelineState& p = *draw.pipeline;
-  const DrawState& d = draw.state;
-  machine::FragmentState f;
-  const VkPipelineDepthStencilStateCreateInfo& ds = d.depth_stencil;
-  if (plan.depth_attachment && d.depth_stencil_present) {
-    f.depth_test = ds.depthTestEnable;
-    f.depth_write = ds.depthWriteEnable;
-    f.depth_compare = ds.depthCompareOp;
-    f.stencil_test = ds.stencilTestEnable;
-    f.front = stencil_face_of(ds.front);
-    f.back = stencil_face_of(ds.back);
-  }
-  f.min_depth = d.viewport.minDepth;
-  f.max_depth = d.viewport.maxDepth;
-  const ColorBlendState& cb = p.color_blend;
-  for (size_t c = 0; c < cb.attachments.size() && c < f.attachments.size(); ++c) {
-    const VkPipelineColorBlendAttachmentState& a = cb.attachments[c];
-    machine::AttachmentBlend& b = f.attachments[c];
-    b.enable = a.blendEnable;
-    b.src_color = a.srcColorBlendFactor;
-    b.dst_color = a.dstColorBlendFactor;
-    b.color_op = a.colorBlendOp;
-    b.src_alpha = a.srcAlphaBlendFactor;
-    b.dst_alpha = a.dstAlphaBlendFactor;
-    b.alpha_op = a.alphaBlendOp;
-    b.write_mask = a.colorWriteMask;
-  }
-  f.logic_op_enable = cb.logic_op_enable;
-  f.logic_op = cb.logic_op;
-  for (int k = 0; k < 4; ++k) f.blend_constants[k] = d.blend_constants[k];
-  return f;
-}
-
-machine::FramebufferFormats framebuffer_formats_of(const RenderPassPlan& plan) {
-  machine::FramebufferFormats formats;
-  formats.colors.clear();
-  for (const PlannedAttachment& a : plan.color_attachments) formats.colors.push_back(a.format);
-  formats.depth_stencil = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
-  return formats;
-}
-
-AppResources app_resources_of(const PlannedDraw& draw) {
-  AppResources app;
-  for (uint32_t s = 0; s < draw.descriptor_sets.size(); ++s)
-    if (draw.descriptor_sets[s].set) app.sets.push_back({s, draw.descriptor_sets[s].set, draw.descriptor_sets[s].dynamic_offsets});
-  app.push_descriptors = draw.push_descriptors;
-  app.push_constants = draw.push_constants.bytes;
-  return app;
-}
-
-VertexDraw vertex_draw_of(const PlannedDraw& draw, const DrawParameters& params, const AppResources& app) {
-  VertexDraw v;
-  v.app = app;
-  for (const BoundVertexBuffer& b : draw.vertex_buffers) v.vertex_buffers.push_back({b.buffer, b.offset, 0});
-  for (const VkVertexInputBindingDescription& b : draw.state.vertex_bindings)
-    if (b.binding < v.vertex_buffers.size()) v.vertex_buffers[b.binding].stride = b.stride;
-  v.indexed = params.indexed;
-  v.index_buffer = draw.index_buffer.buffer;
-  v.index_offset = draw.index_buffer.offset;
-  v.index_type = draw.index_buffer.type;
-  v.count = params.count;
-  v.instance_count = params.instance_count;
-  v.first = params.first;
-  v.vertex_offset = params.vertex_offset;
-  v.first_instance = params.first_instance;
-  v.primitive_restart = draw.state.primitive_restart;
-  return v;
-}
-
-// The draw calls of one planned draw: itself, the entries of a multi-draw, or the records
-// of its indirect buffer as they are now (after every earlier command of the submission
-// has executed), as many as its count buffer then says (at most maxDrawCount).
-VkResult resolve_draw_calls(PomegranateDevice& pd, const DrawParameters& params, std::vector<DrawParameters>* out) {
-  out->clear();
-  if (params.multi) {
-    *out = params.multi_draws;
-    return VK_SUCCESS;
-  }
-  if (!params.indirect) {
-    out->push_back(params);
-    return VK_SUCCESS;
-  }
-  uint32_t draw_count = params.draw_count;
-  if (params.count_buffer != VK_NULL_HANDLE && draw_count > 0) {
-    std::vector<uint8_t> count_bytes;
-    VkResult r = pd.read_buffer(params.count_buffer, params.count_offset, sizeof(uint32_t), &count_bytes);
-    if (r != VK_SUCCESS) return r;
-    uint32_t count = 0;
-    std::memcpy(&count, count_bytes.data(), sizeof count);
-    draw_count = std::min(count, draw_count);
-  }
-  if (draw_count == 0) return VK_SUCCESS;
-  const VkDeviceSize record = params.indexed ? sizeof(VkDrawIndexedIndirectCommand) : sizeof(VkDrawIndirectCommand);
-  const VkDeviceSize stride = draw_count > 1 ? params.indirect_stride : record;
-  std::vector<uint8_t> bytes;
-  VkResult r = pd.read_buffer(params.indirect_buffer, params.indirect_offset, stride * (draw_count - 1) + record, &bytes);
-  if (r != VK_SUCCESS) return r;
-  for (uint32_t i = 0; i < draw_count; ++i) {
-    DrawParameters call = params;
-    call.indirect = false;
-    call.count_buffer = VK_NULL_HANDLE;
-    const uint8_t* at = bytes.data() + i * stride;
-    if (params.indexed) {
-      VkDrawIndexedIndirectCommand c;
-      std::memcpy(&c, at, sizeof c);
-      call.count = c.indexCount;
-      call.instance_count = c.instanceCount;
-      call.first = c.firstIndex;
-      call.vertex_offset = c.vertexOffset;
-      call.first_instance = c.firstInstance;
-    } else {
-      VkDrawIndirectCommand c;
-      std::memcpy(&c, at, sizeof c);
-      call.count = c.vertexCount;
-      call.instance_count = c.instanceCount;
-      call.first = c.firstVertex;
-      call.first_instance = c.firstInstance;
-    }
-    out->push_back(call);
-  }
-  return VK_SUCCESS;
-}
 
 // The attachment region the machine's image buffers mirror: the framebuffer from (0, 0),
 // within the attachment's mip level.
@@ -712,7 +502,136 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     }
     return VK_SUCCESS;
   };
-  r = run_draws();
+  // A parallel submit's pass: each context's geometry on its own thread, then the
+  // contexts' blocks in the order the sequencer chooses at block granularity
+  // (context_geometry.h, parallel_draws.h). The per-context counters replace the stage's.
+  geometry::GeometryCounters context_counters;
+  auto run_draws_by_blocks = [&]() -> VkResult {
+    const std::vector<MergedPassInfo::WorkRef> work = work_of_draws(plan, *merged_pass);
+    // Declared before the units: they write into it until they are finished.
+    std::vector<DrawGeometry> geometry_of(plan.draws.size());
+    std::vector<std::unique_ptr<ContextGeometry>> units(merged_pass->contexts);
+    for (auto& unit : units) unit = std::make_unique<ContextGeometry>(settings_now.pipelines, config, &geometry_of);
+    // Vertex shading stays on this thread, in list order; each shaded call goes to its
+    // context's unit, which runs its geometry meanwhile.
+    for (size_t k = 0; k < plan.draws.size(); ++k) {
+      const PlannedDraw& d = plan.draws[k];
+      ContextGeometry& unit = *units[work[k].ctx];
+      std::vector<DrawParameters> calls;
+      r = resolve_draw_calls(pd, d.params, &calls);
+      if (r != VK_SUCCESS) return r;
+      const TranslatedPipeline& t = translated(pd, d);
+      const AppResources app = app_resources_of(d);
+      for (uint32_t call = 0; call < calls.size(); ++call) {
+        VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
+        vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
+        r = t.vertex->shade(runner, vdraw);
+        if (r != VK_SUCCESS) return r;
+        record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+        if (vdraw.count == 0 || vdraw.instance_count == 0) continue;
+        GeometryCall g;
+        const float* shaded = t.vertex->vertices();
+        g.vertices.assign(shaded, shaded + size_t(vdraw.instance_count) * vdraw.count * t.vertex_layout.stride());
+        g.instance_count = vdraw.instance_count;
+        g.input.vertex_count = vdraw.count;
+        g.input.layout = t.vertex_layout;
+        g.input.topology = topology_of(d.state.topology);
+        if (vdraw.indexed) {
+          const size_t index_bytes = vdraw.index_type == VK_INDEX_TYPE_UINT32   ? 4
+                                     : vdraw.index_type == VK_INDEX_TYPE_UINT8_EXT ? 1
+                                                                                   : 2;
+          const uint8_t* indices = static_cast<const uint8_t*>(t.vertex->indices());
+          g.indices.assign(indices, indices + index_bytes * vdraw.count);
+          g.input.index_type = index_type_of(vdraw.index_type);
+          g.input.index_count = vdraw.count;
+          g.input.index_positional = true;
+          g.input.primitive_restart = vdraw.primitive_restart;
+        }
+        g.raster = raster_state_of(plan, d, t);
+        unit.add_call(static_cast<uint32_t>(k), std::move(g));
+      }
+      unit.end_draw(static_cast<uint32_t>(k));
+    }
+    std::vector<uint32_t> blocks_of_draw(plan.draws.size());
+    for (auto& unit : units) {
+      unit->finish();
+      const geometry::GeometryCounters& c = unit->counters();
+      context_counters.input_primitives += c.input_primitives;
+      context_counters.clipped += c.clipped;
+      context_counters.culled_cull_distance += c.culled_cull_distance;
+      context_counters.culled_clip += c.culled_clip;
+      context_counters.culled_draw_cull += c.culled_draw_cull;
+      context_counters.culled_zero_area += c.culled_zero_area;
+      context_counters.culled_facing += c.culled_facing;
+      context_counters.culled_outside += c.culled_outside;
+      context_counters.setup_primitives += c.setup_primitives;
+      context_counters.subdivided += c.subdivided;
+      context_counters.pieces += c.pieces;
+    }
+    for (size_t k = 0; k < plan.draws.size(); ++k) {
+      const geometry::Status& status = geometry_of[k].status;
+      if (!status.ok()) {
+        *unsupported = std::string("geometry stage: ") + geometry::status_code_name(status.code) + ": " + status.message;
+        return VK_SUCCESS;
+      }
+      blocks_of_draw[k] = static_cast<uint32_t>(geometry_of[k].blocks.size());
+      stats::ContextWork& w = record.parallel.per_context[work[k].ctx];
+      ++w.draws;
+      w.triangles += geometry_of[k].input_primitives;
+    }
+
+    const BlockSchedule schedule = schedule_blocks(*merged_pass, work, blocks_of_draw, settings_now.pipelines);
+    if (!schedule.error.empty()) {
+      POM_LOG_ERROR("parallel pass: %s", schedule.error.c_str());
+      return VK_ERROR_UNKNOWN;
+    }
+    record.parallel.block_granular = true;
+    record.parallel.starts = schedule.stats.starts;
+    record.parallel.yields = schedule.stats.yields;
+    record.parallel.executes = schedule.stats.executes;
+    record.parallel.advances = schedule.stats.advances;
+    record.parallel.awaits = schedule.stats.awaits;
+
+    // The blocks into the pass's distributor in the sequencer's order; a run of blocks
+    // whose pipeline, resources or fragment state differ from the pending run's starts a
+    // new machine run, as consecutive draws do in the serial loop.
+    for (size_t i = 0; i < schedule.executed.size(); ++i) {
+      const seq::ExecutedBlocks& e = schedule.executed[i];
+      const uint32_t k = schedule.draw_of_run[i];
+      const PlannedDraw& d = plan.draws[k];
+      record.parallel.order.push_back({e.ctx, e.work, e.first_block, e.blocks});
+      const TranslatedPipeline& t = translated(pd, d);
+      AppResources app = app_resources_of(d);
+      const machine::FragmentState fragment_state = fragment_state_of(plan, d);
+      std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
+      if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
+        r = flush();
+        if (r != VK_SUCCESS || !unsupported->empty()) return r;
+      }
+      if (pending.draws == 0) {
+        distributor.begin_pass();
+        pending.pipeline = &t;
+        pending.app = std::move(app);
+        pending.fragment_state = fragment_state;
+        pending.fragment_words = std::move(fragment_words);
+      }
+      ++pending.draws;
+      const DrawGeometry& g = geometry_of[k];
+      for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b) {
+        const GeometryBlock& block = g.blocks[b];
+        distributor.append_block(block.rasterizer, g.words.data(), g.packets.data() + block.first_packet,
+                                 block.packets);
+      }
+    }
+    return VK_SUCCESS;
+  };
+
+  std::string serial_reason = "not a parallel submit's pass";
+  if (merged_pass) serial_reason = block_granular_refusal(plan, *merged_pass, settings_now);
+  const bool by_blocks = serial_reason.empty();
+  if (merged_pass && !by_blocks)
+    POM_LOG_INFO("parallel pass at draw granularity through one geometry stage: %s", serial_reason.c_str());
+  r = by_blocks ? run_draws_by_blocks() : run_draws();
   if (r == VK_SUCCESS && unsupported->empty()) r = flush();
   if (r == VK_SUCCESS && unsupported->empty()) r = clears_before(plan.draws.size());
   if (r == VK_SUCCESS && !unsupported->empty() && attachments_written) {
@@ -724,7 +643,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   }
   if (r != VK_SUCCESS || !unsupported->empty()) return r;
 
-  const geometry::GeometryCounters& g = stage.counters();
+  const geometry::GeometryCounters& g = by_blocks ? context_counters : stage.counters();
   record.geometry.draws = plan.draws.size();
   record.geometry.input_primitives = g.input_primitives;
   record.geometry.clipped = g.clipped;

@@ -5,7 +5,10 @@
 //      attachments are then copied into the fragment machine's image buffers and loaded
 //      into the fragment processors' memory;
 //   2. per draw: vertex shading (compute), the CPU geometry stage and distribution
-//      processor, then the fragment machine's rounds until its rings are drained;
+//      processor, then the fragment machine's rounds until its rings are drained; for a
+//      parallel submit's merged pass, each context's geometry on its own thread and the
+//      contexts' blocks in the order the sequencer chooses at block granularity
+//      (context_geometry.h, parallel_draws.h, docs/parallel-api.md);
 //   3. the fragment memory is displayed back into the attachments, which end in the
 //      layout the pass leaves them in.
 // Until step 3 the attachments hold what the driver's begin/end left, so a problem found

@@ -143,6 +143,7 @@ VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& cont
     }
   }
 
+  if (info) info->program = built.program;
   MergedListWriter writer(*out);
   for (size_t c = 0; c < contexts.size(); ++c) writer.append_range(contexts[c]->first(), shapes[c].begin);
   if (pass_begin) {
@@ -160,7 +161,10 @@ VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& cont
       else writer.append_state_between(last_work->next, work);
       current = scheduled.ctx;
       last_work = work;
-      if (info) info->context_of_command[out->count()] = scheduled.ctx;  // the index `work` gets
+      if (info) {
+        info->context_of_command[out->count()] = scheduled.ctx;  // the index `work` gets
+        info->work_of_command[out->count()] = {scheduled.ctx, item.value, item.op};
+      }
       writer.append(*work);
     }
     writer.append(*pass_end);

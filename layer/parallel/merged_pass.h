@@ -1,6 +1,7 @@
-// Parallel contexts realised as one command list (phase 1 of the parallel API: contexts
-// are interleaved at draw granularity and executed through one queue). The sequencer's
-// schedule gives the order of the contexts' draws; the merged list records, inside one
+// Parallel contexts realised as one command list executed through one queue. The
+// sequencer's draw-granular schedule gives the order of the contexts' draws (the order the
+// driver renders them in capture mode; in pomegranate mode the executor re-sequences the
+// pass's draws at block granularity from `MergedPassInfo`, expansion/parallel_draws.h); the merged list records, inside one
 // render pass instance, every draw in that order, each context's state commands
 // re-recorded before its draws whenever the context changes. The list is an ordinary
 // captured list, so it is replayed to the driver, or planned and rendered by the layer in
@@ -46,6 +47,16 @@ struct MergedPassInfo {
   uint32_t contexts = 0;
   std::unordered_map<size_t, uint32_t> context_of_command;  // merged-list index -> context
   seq::SequencerStats sequencer;
+  // For the block-granular execution in pomegranate mode (render_pass_executor.cpp): the
+  // program (work operations of one block each: the draw-granular schedule that ordered
+  // the list), and for each work command of the list its context's work operation.
+  struct WorkRef {
+    uint32_t ctx = 0;
+    uint32_t work = 0;  // ordinal among the context's work operations
+    uint32_t op = 0;    // index in program.contexts[ctx]
+  };
+  seq::ParallelProgram program;
+  std::unordered_map<size_t, WorkRef> work_of_command;  // merged-list index -> its work op
 };
 
 // Appends the merged list of `contexts` (context c is contexts[c], `built` made from

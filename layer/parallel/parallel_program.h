@@ -1,6 +1,8 @@
 // From captured command lists to the sequencer's input (runtime/sequencer/parallel_api.h):
 // each context's draws become work operations in order (one op of one block per draw or
-// vkCmdClearAttachments: the interleaving is chosen at draw granularity for now), its
+// vkCmdClearAttachments: the merged list is ordered at draw granularity; in pomegranate
+// mode the executor gives each draw its real block count and sequences again,
+// expansion/parallel_draws.h), its
 // vkCmdGraphicsBarrierPOM / SemaphorePPOM / SemaphoreVPOM become barrier and semaphore
 // operations, and the objects they name become indices carrying the barrier counts and
 // semaphore initial counts. A context is one command list, or several executed one after

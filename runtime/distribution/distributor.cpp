@@ -31,6 +31,7 @@ void Distributor::begin_pass() {
   for (auto& m : mesh_) m = MeshState{};
   sequence_ = 0;
   barriers_r_ = barriers_f_ = 0;
+  replayed_blocks_ = 0;
   pending_split_ = false;
   policy_->begin_pass(count_);
   first_rasterizer_ = chain_ = policy_->current();
@@ -99,7 +100,31 @@ void Distributor::charge_pre_transform(uint64_t mask, uint32_t vertices) {
   }
 }
 
+void Distributor::append_block(uint32_t r, const uint32_t* words, const LoggedPacket* packets, size_t count) {
+  if (r >= count_) r = count_ - 1;  // a block made for more rasterizers (not the layer's use)
+  if (replayed_blocks_ == 0 && sequence_ == 0 && barriers_r_ + barriers_f_ == 0) {
+    // Nothing of the pass is written yet: it starts where the block is.
+    first_rasterizer_ = chain_ = r;
+  } else {
+    end_block(chain_, r);
+  }
+  ++replayed_blocks_;
+  RasterizerCounters& c = counters_[r];
+  for (size_t i = 0; i < count; ++i) {
+    const LoggedPacket& p = packets[i];
+    uint32_t* dst = streams_[r].append(p.words);
+    std::memcpy(dst, words + p.offset, p.words * sizeof(uint32_t));
+    dst[rec::kPrimWordSequence] = sequence_++;
+    ++c.primitives;
+    c.estimated_fragments += p.estimated_fragments;
+    c.vertex_packets += p.vertex_packets;
+    c.vertex_flits += uint64_t(p.vertex_packets) * rec::kVertexPacketFlits;
+    c.ring_words += p.words;
+  }
+}
+
 void Distributor::end_block(uint32_t from, uint32_t next) {
+  if (log_) log_->block_ends.push_back(static_cast<uint32_t>(log_->packets.size()));
   uint32_t* p = streams_[from].append(rec::kNextRWords);
   p[0] = rec::pom_make_header(rec::kRecordNextR, rec::kNextRWords, 0);
   p[1] = next;

@@ -55,6 +55,29 @@ struct RasterizerCounters {
   uint64_t total_flits() const { return vertex_flits + next_r_flits + state_flits + barrier_flits; }
 };
 
+// One primitive packet as a distributor emitted it, for replaying the block it belongs to
+// into another distributor (Distributor::set_packet_log, append_block): the stream, where
+// the packet starts in it (or, once copied out, in the copy), its size and what it was
+// charged.
+struct LoggedPacket {
+  uint32_t rasterizer = 0;
+  uint32_t offset = 0;  // words
+  uint32_t words = 0;
+  uint32_t estimated_fragments = 0;
+  uint32_t vertex_packets = 0;
+};
+
+// Every packet emitted while the log is set, and after which packet each block ended
+// (the index of the first packet of the next block, at every NextR).
+struct PacketLog {
+  std::vector<LoggedPacket> packets;
+  std::vector<uint32_t> block_ends;
+  void clear() {
+    packets.clear();
+    block_ends.clear();
+  }
+};
+
 class Distributor final : public RouteSink {
  public:
   // Vertex ids are post-transform indices or clipper ids, never this value.
@@ -99,6 +122,8 @@ class Distributor final : public RouteSink {
     mesh.ids[0] = id0;
     mesh.ids[1] = id1;
     mesh.ids[2] = id2;
+    if (__builtin_expect(log_ != nullptr, 0))
+      log_->packets.push_back({r, static_cast<uint32_t>(streams_[r].size()), words, estimated_fragments, packets});
     ++c.primitives;
     c.estimated_fragments += estimated_fragments;
     c.vertex_packets += packets;
@@ -125,6 +150,18 @@ class Distributor final : public RouteSink {
                        uint32_t bracket = 0);
   // Emits BarrierR or BarrierF (records::kRecordBarrier*) with an action to every stream.
   void barrier(uint32_t record_type, uint32_t action, uint32_t arg0 = 0, uint32_t arg1 = 0);
+
+  // Logs every packet and block end into `log` (nullptr: stop). For a context's own
+  // geometry unit, whose blocks the sequencer interleaves with other contexts' blocks
+  // (layer/expansion/context_geometry.h). Only for policies without tile split.
+  void set_packet_log(PacketLog* log) { log_ = log; }
+
+  // Replays one block another distributor produced (paper 4.2: the blocks of several
+  // contexts' geometry units, in the order the sequencer chose): a NextR(r) ends the
+  // pass's previous block wherever the chain is (the pass starts in r when this is its
+  // first block), then the packets go to stream r with this pass's sequence numbers and
+  // are charged as they were charged there. `packets[i].offset` indexes `words`.
+  void append_block(uint32_t r, const uint32_t* words, const LoggedPacket* packets, size_t count);
 
   // RouteSink: NextR(next) into `from`'s stream; the chain is in `next`'s from now on.
   void end_block(uint32_t from, uint32_t next) override;
@@ -166,6 +203,8 @@ class Distributor final : public RouteSink {
   uint32_t barrier_sequence_ = 0;
   uint32_t first_rasterizer_ = 0;
   uint32_t barriers_r_ = 0, barriers_f_ = 0;
+  PacketLog* log_ = nullptr;
+  uint32_t replayed_blocks_ = 0;  // append_block() calls this pass
 };
 
 }  // namespace pom::distribution

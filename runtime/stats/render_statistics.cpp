@@ -191,7 +191,12 @@ std::string RenderStatistics::to_json() const {
           << "}";
       o << "], \"sequencer\": {\"start\": " << w.starts << ", \"yield\": " << w.yields << ", \"execute\": " << w.executes
         << ", \"flits\": " << w.sequencer_flits() << ", \"bytes\": " << w.sequencer_flits() * kFlitBytes
-        << ", \"advance_context\": " << w.advances << ", \"await_context\": " << w.awaits << "}}";
+        << ", \"advance_context\": " << w.advances << ", \"await_context\": " << w.awaits
+        << "}, \"granularity\": \"" << (w.block_granular ? "block" : "draw") << "\", \"order\": [";
+      for (size_t i = 0; i < w.order.size(); ++i)
+        o << (i ? ", " : "") << "[" << w.order[i].ctx << ", " << w.order[i].draw << ", " << w.order[i].first_block << ", "
+          << w.order[i].blocks << "]";
+      o << "]}";
     }
     o << ",\n      \"rings\": {\"raster_stalls\": " << stall_total(p.rasterizers)
       << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments);

@@ -59,6 +59,14 @@ struct ParallelWork {
   uint64_t starts = 0, yields = 0, executes = 0;
   uint64_t advances = 0, awaits = 0;  // sequence points of the resolved program
   uint64_t sequencer_flits() const { return starts + yields + executes; }
+  // The blocks as the rasterizers executed them, in order: blocks [first_block,
+  // first_block + blocks) of context ctx's draw-th draw (block granularity; empty when the
+  // pass ran at draw granularity).
+  struct ExecutedRun {
+    uint32_t ctx = 0, draw = 0, first_block = 0, blocks = 0;
+  };
+  std::vector<ExecutedRun> order;
+  bool block_granular = false;  // Start/Yield/Execute count blocks, not draws
 };
 
 struct RenderPassRecord {

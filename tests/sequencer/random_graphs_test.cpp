@@ -85,7 +85,9 @@ TEST_P(RandomGraphs, SequencerOrdersSatisfyEveryConstraint) {
     EXPECT_EQ(s.stats.awaits, r.awaits);
     constrained += r.advances > 0;
   }
-  if (contexts > 1) EXPECT_GT(constrained, 30u) << "the generator should constrain most programs";
+  if (contexts > 1) {
+    EXPECT_GT(constrained, 30u) << "the generator should constrain most programs";
+  }
 }
 
 TEST_P(RandomGraphs, DeadlocksAreFoundAndNameTheStuckContexts) {
@@ -113,14 +115,16 @@ TEST_P(RandomGraphs, DeadlocksAreFoundAndNameTheStuckContexts) {
       EXPECT_EQ(pomtest::check_block_order(prog, runs_of(executed_blocks(prog, r, s))), "");
     }
   }
-  if (contexts > 1) EXPECT_GT(deadlocks, 10u) << "most broken programs should deadlock";
+  if (contexts > 1) {
+    EXPECT_GT(deadlocks, 10u) << "most broken programs should deadlock";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(ContextsAndPipelines, RandomGraphs,
                          ::testing::Combine(::testing::Range(1u, 9u), ::testing::Values(1u, 2u, 4u, 16u, 64u)),
-                         [](const auto& info) {
-                           return std::to_string(std::get<0>(info.param)) + "contexts_" +
-                                  std::to_string(std::get<1>(info.param)) + "pipelines";
+                         [](const auto& test) {
+                           return std::to_string(std::get<0>(test.param)) + "contexts_" +
+                                  std::to_string(std::get<1>(test.param)) + "pipelines";
                          });
 
 // The checker on its own: each rule, broken once.
