@@ -128,7 +128,7 @@ INSTANTIATE_TEST_SUITE_P(ContextsAndPipelines, RandomGraphs,
                          });
 
 // The checker on its own: each rule, broken once.
-TEST(OrderChecker, RejectsABlockBeforeTheVItsPNeeds) {
+TEST(ParallelOrderChecker, RejectsABlockBeforeTheVItsPNeeds) {
   ParallelProgram prog;
   prog.semaphore_initial = {0};
   prog.contexts = {{work(2), v(0)}, {p(0), work(1)}};
@@ -138,7 +138,7 @@ TEST(OrderChecker, RejectsABlockBeforeTheVItsPNeeds) {
   EXPECT_NE(pomtest::check_block_order(prog, {{0, 0, 0, 1}, {1, 0, 0, 1}, {0, 0, 1, 1}}), "");
 }
 
-TEST(OrderChecker, RejectsPassingABarrierBeforeEveryParticipantArrived) {
+TEST(ParallelOrderChecker, RejectsPassingABarrierBeforeEveryParticipantArrived) {
   ParallelProgram prog;
   prog.barrier_counts = {2};
   prog.contexts = {{work(1), barrier(0), work(1)}, {work(3), barrier(0)}};
@@ -147,7 +147,7 @@ TEST(OrderChecker, RejectsPassingABarrierBeforeEveryParticipantArrived) {
   EXPECT_EQ(pomtest::check_block_order(prog, {{1, 0, 0, 3}, {0, 0, 0, 1}, {0, 1, 0, 1}}), "");
 }
 
-TEST(OrderChecker, BarrierGenerationsAreFormedInArrivalOrder) {
+TEST(ParallelOrderChecker, BarrierGenerationsAreFormedInArrivalOrder) {
   // Count 2, three contexts executing it once: the third arrival starts a generation
   // that nobody completes.
   ParallelProgram prog;
@@ -162,7 +162,7 @@ TEST(OrderChecker, BarrierGenerationsAreFormedInArrivalOrder) {
   EXPECT_EQ(pomtest::check_block_order(prog, {{0, 0, 0, 1}, {0, 1, 0, 1}, {1, 0, 0, 2}, {0, 2, 0, 1}}), "");
 }
 
-TEST(OrderChecker, RejectsLostRepeatedAndReorderedBlocks) {
+TEST(ParallelOrderChecker, RejectsLostRepeatedAndReorderedBlocks) {
   ParallelProgram prog;
   prog.contexts = {{work(3), work(0), work(2)}};
   EXPECT_EQ(pomtest::check_block_order(prog, {{0, 0, 0, 2}, {0, 0, 2, 1}, {0, 2, 0, 2}}), "");
@@ -172,7 +172,7 @@ TEST(OrderChecker, RejectsLostRepeatedAndReorderedBlocks) {
   EXPECT_NE(pomtest::check_block_order(prog, {{0, 0, 0, 4}, {0, 2, 0, 2}}), "");                // too many
 }
 
-TEST(OrderChecker, ABarrierOfCountOneOrdersNothing) {
+TEST(ParallelOrderChecker, ABarrierOfCountOneOrdersNothing) {
   ParallelProgram prog;
   prog.barrier_counts = {1};
   prog.contexts = {{work(1), barrier(0), work(1)}, {work(1), barrier(0), work(1)}};
