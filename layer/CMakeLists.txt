@@ -37,7 +37,6 @@ add_library(pom_layer_core STATIC
   expansion/vertex_shading.cpp
   expansion/pomegranate_device.cpp
   expansion/render_pass_executor.cpp
-  expansion/context_geometry.cpp
   expansion/parallel_draws.cpp
   expansion/draw_translation.cpp
   expansion/submit_expansion.cpp

@@ -20,9 +20,11 @@ add_library(pom_geometry STATIC
   geometry/primitive_assembly.cpp
   geometry/triangle_setup.cpp
   geometry/vertex_transform.cpp
-  distribution/distributor.cpp)
+  distribution/distributor.cpp
+  geometry/context_geometry.cpp)
 target_include_directories(pom_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(pom_geometry PRIVATE -ffp-contract=off -fno-fast-math)
+target_link_libraries(pom_geometry PUBLIC Threads::Threads)  # the contexts' geometry units
 
 # pom_shader: the shader translator (app vertex/fragment SPIR-V -> compute), usable and
 # tested on its own (docs/shader-translation.md).

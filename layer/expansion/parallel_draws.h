@@ -1,7 +1,7 @@
 // The block-granular schedule of a parallel submit's merged pass in pomegranate mode
 // (paper 4.2). The merged list was ordered at draw granularity when the batch was
 // submitted (layer/parallel/merged_pass.h); in pomegranate mode each context's geometry
-// unit then cuts its draws into blocks (expansion/context_geometry.h), and the sequencer
+// unit then cuts its draws into blocks (geometry/context_geometry.h), and the sequencer
 // runs again on the same program with each draw's real block count, a context yielding
 // after one NextR per rasterizer (POMEGRANATE_PIPELINES blocks). The executed order of
 // blocks is what the pass's distributor is fed, and what the statistics report

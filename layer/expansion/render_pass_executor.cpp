@@ -16,7 +16,7 @@
 #include "stats/traffic_model.h"
 #include "layer_state.h"
 #include "parallel/merged_pass.h"
-#include "expansion/context_geometry.h"
+#include "geometry/context_geometry.h"
 #include "expansion/draw_translation.h"
 #include "expansion/parallel_draws.h"
 
@@ -509,14 +509,14 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   auto run_draws_by_blocks = [&]() -> VkResult {
     const std::vector<MergedPassInfo::WorkRef> work = work_of_draws(plan, *merged_pass);
     // Declared before the units: they write into it until they are finished.
-    std::vector<DrawGeometry> geometry_of(plan.draws.size());
-    std::vector<std::unique_ptr<ContextGeometry>> units(merged_pass->contexts);
-    for (auto& unit : units) unit = std::make_unique<ContextGeometry>(settings_now.pipelines, config, &geometry_of);
+    std::vector<geometry::DrawGeometry> geometry_of(plan.draws.size());
+    std::vector<std::unique_ptr<geometry::ContextGeometry>> units(merged_pass->contexts);
+    for (auto& unit : units) unit = std::make_unique<geometry::ContextGeometry>(settings_now.pipelines, config, &geometry_of);
     // Vertex shading stays on this thread, in list order; each shaded call goes to its
     // context's unit, which runs its geometry meanwhile.
     for (size_t k = 0; k < plan.draws.size(); ++k) {
       const PlannedDraw& d = plan.draws[k];
-      ContextGeometry& unit = *units[work[k].ctx];
+      geometry::ContextGeometry& unit = *units[work[k].ctx];
       std::vector<DrawParameters> calls;
       r = resolve_draw_calls(pd, d.params, &calls);
       if (r != VK_SUCCESS) return r;
@@ -529,7 +529,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
         if (r != VK_SUCCESS) return r;
         record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
         if (vdraw.count == 0 || vdraw.instance_count == 0) continue;
-        GeometryCall g;
+        geometry::GeometryCall g;
         const float* shaded = t.vertex->vertices();
         g.vertices.assign(shaded, shaded + size_t(vdraw.instance_count) * vdraw.count * t.vertex_layout.stride());
         g.instance_count = vdraw.instance_count;
@@ -616,9 +616,9 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
         pending.fragment_words = std::move(fragment_words);
       }
       ++pending.draws;
-      const DrawGeometry& g = geometry_of[k];
+      const geometry::DrawGeometry& g = geometry_of[k];
       for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b) {
-        const GeometryBlock& block = g.blocks[b];
+        const geometry::GeometryBlock& block = g.blocks[b];
         distributor.append_block(block.rasterizer, g.words.data(), g.packets.data() + block.first_packet,
                                  block.packets);
       }

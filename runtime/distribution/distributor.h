@@ -153,7 +153,7 @@ class Distributor final : public RouteSink {
 
   // Logs every packet and block end into `log` (nullptr: stop). For a context's own
   // geometry unit, whose blocks the sequencer interleaves with other contexts' blocks
-  // (layer/expansion/context_geometry.h). Only for policies without tile split.
+  // (geometry/context_geometry.h). Only for policies without tile split.
   void set_packet_log(PacketLog* log) { log_ = log; }
 
   // Replays one block another distributor produced (paper 4.2: the blocks of several

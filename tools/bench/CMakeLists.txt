@@ -33,5 +33,5 @@ target_compile_options(pom_shader_translate_bench PRIVATE -O2)
 # one stage per context in its own thread (the paper's hardware; not what the layer does).
 find_package(Threads REQUIRED)
 add_executable(pom_contexts_geometry_bench contexts_geometry_bench.cpp)
-target_link_libraries(pom_contexts_geometry_bench PRIVATE pom_geometry Threads::Threads)
+target_link_libraries(pom_contexts_geometry_bench PRIVATE pom_geometry pom_sequencer Threads::Threads)
 target_compile_options(pom_contexts_geometry_bench PRIVATE -O2)

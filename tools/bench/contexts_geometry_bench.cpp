@@ -3,16 +3,20 @@
 // clip test, culling, setup, subdivision, distribution) when the same frame of small
 // triangles is split into N contexts' draws, N = 1, 2, 4, 8.
 //
-// Two columns, measured on the same data:
-//  - "shared stage": what the layer does today. A parallel submit is merged into one
-//    command list and every context's draws go through the device's one GeometryStage
-//    and one Distributor, interleaved at draw granularity as the sequencer orders them
-//    (round-robin here). More contexts cannot make this faster; the column shows what
-//    the interleaving costs (nothing, or the cache misses of switching draws).
-//  - "stage per context": what the paper's architecture allows (each context on its own
-//    geometry unit): N threads, each with its own GeometryStage and Distributor, run
-//    their context's draws at once. This is NOT what the layer does; it is the ceiling
-//    the CPU gives the shared column, bounded by the cores of the machine (printed).
+// Three columns, measured on the same data:
+//  - "shared stage": every context's draws through one GeometryStage and one
+//    Distributor, interleaved at draw granularity (round robin). This is what the layer
+//    does for a parallel pass it cannot run by blocks (a vkCmdClearAttachments inside,
+//    another POMEGRANATE_ARCH), and what it did for all of them before.
+//  - "layer": what the layer does in pomegranate mode (docs/parallel-api.md): one
+//    ContextGeometry unit per context on its own thread, fed each draw's vertices as a
+//    copy (the layer copies them out of the vertex stage's buffer) by the submitting
+//    thread; then the sequencer over the draws' real block counts and the blocks replayed
+//    into the pass's one Distributor in its order (append_block). Vertex shading and the
+//    machine are not measured (they are the same in every column).
+//  - "stage per context": each context's own GeometryStage and Distributor in its own
+//    thread, nothing copied and nothing merged: the ceiling the CPU offers, bounded by the
+//    cores of the machine (printed).
 //
 // Each configuration is run for --seconds after a warm-up; the best iteration counts.
 // usage: pom_contexts_geometry_bench [--rasterizers N] [--seconds S] [--triangles N] [--draws N]
@@ -28,7 +32,9 @@
 
 #include "distribution/distributor.h"
 #include "distribution/pomegranate_policy.h"
+#include "geometry/context_geometry.h"
 #include "geometry/geometry_stage.h"
+#include "sequencer/sequencer.h"
 
 namespace {
 
@@ -123,6 +129,54 @@ std::vector<uint32_t> context_draws(uint32_t draws, uint32_t c, uint32_t context
   return out;
 }
 
+// The layer's path for one frame: units per context, sequencing, replay into `merged`.
+bool run_layer_path(const Frame& f, const std::vector<uint32_t>& merged, uint32_t contexts, uint32_t rasterizers,
+                    const RasterState& state, pom::distribution::Distributor& out) {
+  std::vector<DrawGeometry> results(f.draws);
+  std::vector<uint32_t> context_of(f.draws), work_of(f.draws);
+  {
+    std::vector<std::unique_ptr<ContextGeometry>> units;
+    for (uint32_t c = 0; c < contexts; ++c) units.push_back(std::make_unique<ContextGeometry>(rasterizers, GeometryConfig{}, &results));
+    for (uint32_t k : merged) {
+      const uint32_t c = k % contexts;  // context_draws(): draw k belongs to context k mod N
+      GeometryCall call;
+      const DrawInput d = f.draw(k);
+      call.vertices.assign(d.vertices, d.vertices + size_t(d.vertex_count) * d.layout.stride());
+      call.instance_count = 1;
+      call.input = d;
+      call.raster = state;
+      units[c]->add_call(k, std::move(call));
+      units[c]->end_draw(k);
+    }
+    for (auto& u : units) u->finish();
+  }
+  pom::seq::ParallelProgram program;
+  program.contexts.resize(contexts);
+  for (uint32_t k = 0; k < f.draws; ++k) {
+    if (!results[k].status.ok()) {
+      std::fprintf(stderr, "geometry stage: %s\n", results[k].status.message.c_str());
+      return false;
+    }
+    const uint32_t c = k % contexts;
+    context_of[k] = c;
+    work_of[k] = static_cast<uint32_t>(program.contexts[c].size());
+    program.contexts[c].push_back({pom::seq::OpKind::work, 0, static_cast<uint32_t>(results[k].blocks.size())});
+  }
+  const pom::seq::Resolution r = pom::seq::resolve_parallel_api(program);
+  const pom::seq::Schedule s = pom::seq::run_sequencer(r, {rasterizers});
+  if (!s.ok) return false;
+  // Context c's w-th draw is draw w * N + c (context_draws()).
+  out.begin_pass();
+  for (const pom::seq::ExecutedBlocks& e : pom::seq::executed_blocks(program, r, s)) {
+    const DrawGeometry& g = results[e.work * contexts + e.ctx];
+    for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b)
+      out.append_block(g.blocks[b].rasterizer, g.words.data(), g.packets.data() + g.blocks[b].first_packet,
+                       g.blocks[b].packets);
+  }
+  out.end_pass();
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -155,11 +209,13 @@ int main(int argc, char** argv) {
               "%u hardware threads\n",
               static_cast<unsigned long long>(frame_triangles), f.draws, rasterizers, kWidth, kHeight,
               std::thread::hardware_concurrency());
-  std::printf("shared stage: the layer today (a parallel submit's contexts share the device's one geometry "
-              "stage, draws interleaved)\n");
-  std::printf("stage per context: one thread and one stage per context, as the paper's hardware would; "
-              "not what the layer does\n\n");
-  std::printf("%-9s %22s %26s %10s\n", "contexts", "shared stage Mtri/s", "stage per context Mtri/s", "speed-up");
+  std::printf("shared stage: the contexts' draws through one geometry stage, interleaved by draw (the layer's "
+              "draw-granular fallback)\n");
+  std::printf("layer: a geometry unit per context on its own thread, vertices copied in, blocks sequenced and "
+              "replayed into one distributor (pomegranate mode)\n");
+  std::printf("stage per context: one thread and one stage per context, nothing copied or merged (the ceiling)\n\n");
+  std::printf("%-9s %20s %14s %24s %15s\n", "contexts", "shared stage Mtri/s", "layer Mtri/s", "stage per context Mtri/s",
+              "layer/shared");
   bool ok = true;
   for (uint32_t contexts : {1u, 2u, 4u, 8u}) {
     // Shared: the round-robin interleaving of the contexts' draws, through one stage.
@@ -193,8 +249,10 @@ int main(int argc, char** argv) {
       for (std::thread& t : threads) t.join();
       for (char r : results) ok = ok && r;
     });
-    std::printf("%-9u %22.2f %26.2f %9.2fx\n", contexts, frame_triangles / shared / 1e6, frame_triangles / own / 1e6,
-                shared / own);
+    pom::distribution::Distributor layer_d(rasterizers, std::make_unique<pom::distribution::PomegranatePolicy>());
+    const double layer = best_of(seconds, [&] { ok = run_layer_path(f, merged, contexts, rasterizers, state, layer_d) && ok; });
+    std::printf("%-9u %20.2f %14.2f %24.2f %14.2fx\n", contexts, frame_triangles / shared / 1e6,
+                frame_triangles / layer / 1e6, frame_triangles / own / 1e6, shared / layer);
   }
   return ok ? 0 : 1;
 }

@@ -1,14 +1,14 @@
 // One context's geometry unit on its own thread (context_geometry.h).
-#include "expansion/context_geometry.h"
+#include "geometry/context_geometry.h"
 
 #include <cstring>
 
 #include "distribution/pomegranate_policy.h"
 #include "records/ring_records.h"
 
-namespace pom::expansion {
+namespace pom::geometry {
 
-ContextGeometry::ContextGeometry(uint32_t rasterizers, const geometry::GeometryConfig& config,
+ContextGeometry::ContextGeometry(uint32_t rasterizers, const GeometryConfig& config,
                                  std::vector<DrawGeometry>* results)
     : stage_(config),
       distributor_(rasterizers, std::make_unique<distribution::PomegranatePolicy>(config)),
@@ -79,13 +79,13 @@ void ContextGeometry::process(Job& job) {
   }
   if (!out.status.ok()) return;  // the draw already failed: the pass falls back
   GeometryCall& call = job.call;
-  geometry::DrawInput input = call.input;
+  DrawInput input = call.input;
   if (!call.indices.empty()) input.indices = call.indices.data();
   const size_t instance_floats = size_t(input.vertex_count) * input.layout.stride();
   const uint64_t before = stage_.counters().input_primitives;
   for (uint32_t instance = 0; instance < call.instance_count && input.vertex_count; ++instance) {
     input.vertices = call.vertices.data() + instance * instance_floats;
-    geometry::Status status = stage_.run_draw(input, call.raster, distributor_);
+    Status status = stage_.run_draw(input, call.raster, distributor_);
     if (!status.ok()) {
       out.status = std::move(status);
       break;
@@ -98,7 +98,13 @@ void ContextGeometry::close_draw(uint32_t slot) {
   DrawGeometry& out = (*results_)[slot];
   open_slot_ = UINT32_MAX;
   if (!out.status.ok()) return;
-  // The logged packets, copied out of the unit's streams block by block.
+  // The logged packets, copied out of the unit's streams block by block, into storage
+  // sized once (growing it packet by packet costs more than the geometry).
+  size_t words = 0;
+  for (const distribution::LoggedPacket& p : log_.packets) words += p.words;
+  out.words.reserve(out.words.size() + words);
+  out.packets.reserve(out.packets.size() + log_.packets.size());
+  out.blocks.reserve(out.blocks.size() + log_.block_ends.size() + 1);
   size_t next_end = 0;
   const uint32_t total = static_cast<uint32_t>(log_.packets.size());
   uint32_t begin = 0;
@@ -122,4 +128,4 @@ void ContextGeometry::close_draw(uint32_t slot) {
   log_.clear();
 }
 
-}  // namespace pom::expansion
+}  // namespace pom::geometry

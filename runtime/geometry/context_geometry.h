@@ -28,7 +28,7 @@
 #include "distribution/distributor.h"
 #include "geometry/geometry_stage.h"
 
-namespace pom::expansion {
+namespace pom::geometry {
 
 // One block of a draw: packets [first_packet, first_packet + packets) of DrawGeometry.
 struct GeometryBlock {
@@ -42,7 +42,7 @@ struct DrawGeometry {
   std::vector<uint32_t> words;                        // the packets, back to back
   std::vector<distribution::LoggedPacket> packets;    // offsets index `words`
   std::vector<GeometryBlock> blocks;
-  geometry::Status status;                            // the first failure, if any
+  Status status;                            // the first failure, if any
   uint64_t input_primitives = 0;                      // assembled from the draw
 };
 
@@ -52,15 +52,15 @@ struct GeometryCall {
   std::vector<float> vertices;   // instance_count * input.vertex_count vertices
   std::vector<uint8_t> indices;  // input.index_count indices of input.index_type
   uint32_t instance_count = 0;
-  geometry::DrawInput input;     // pointers are set by the unit
-  geometry::RasterState raster;
+  DrawInput input;     // pointers are set by the unit
+  RasterState raster;
 };
 
 class ContextGeometry {
  public:
   // `results` holds a slot per draw of the pass; this unit writes only the slots of the
   // draws given to it, and only until finish() returns.
-  ContextGeometry(uint32_t rasterizers, const geometry::GeometryConfig& config, std::vector<DrawGeometry>* results);
+  ContextGeometry(uint32_t rasterizers, const GeometryConfig& config, std::vector<DrawGeometry>* results);
   ~ContextGeometry();
   ContextGeometry(const ContextGeometry&) = delete;
   ContextGeometry& operator=(const ContextGeometry&) = delete;
@@ -73,7 +73,7 @@ class ContextGeometry {
   void finish();
 
   // Valid after finish().
-  const geometry::GeometryCounters& counters() const { return stage_.counters(); }
+  const GeometryCounters& counters() const { return stage_.counters(); }
 
  private:
   struct Job {
@@ -85,7 +85,7 @@ class ContextGeometry {
   void process(Job& job);
   void close_draw(uint32_t slot);
 
-  geometry::GeometryStage stage_;
+  GeometryStage stage_;
   distribution::Distributor distributor_;
   distribution::PacketLog log_;
   std::vector<DrawGeometry>* results_;
@@ -98,4 +98,4 @@ class ContextGeometry {
   std::thread thread_;
 };
 
-}  // namespace pom::expansion
+}  // namespace pom::geometry
