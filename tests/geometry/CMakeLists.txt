@@ -11,7 +11,8 @@ add_executable(pom_geometry_tests
   stage_test.cpp
   subdivision_test.cpp
   transform_test.cpp
-  triangle_setup_test.cpp)
+  triangle_setup_test.cpp
+  context_geometry_test.cpp)
 target_link_libraries(pom_geometry_tests PRIVATE pom_geometry GTest::gtest_main)
 # The reference implementations in the tests must not fuse either.
 target_compile_options(pom_geometry_tests PRIVATE -ffp-contract=off)
