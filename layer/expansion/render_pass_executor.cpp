@@ -530,6 +530,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
         record.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
         if (vdraw.count == 0 || vdraw.instance_count == 0) continue;
         geometry::GeometryCall g;
+        g.vertices = unit.spare_vertices();
         const float* shaded = t.vertex->vertices();
         g.vertices.assign(shaded, shaded + size_t(vdraw.instance_count) * vdraw.count * t.vertex_layout.stride());
         g.instance_count = vdraw.instance_count;

@@ -30,6 +30,14 @@ void ContextGeometry::add_call(uint32_t slot, GeometryCall call) {
   wake_.notify_one();
 }
 
+std::vector<float> ContextGeometry::spare_vertices() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (spare_.empty()) return {};
+  std::vector<float> v = std::move(spare_.back());
+  spare_.pop_back();
+  return v;
+}
+
 void ContextGeometry::end_draw(uint32_t slot) {
   Job job;
   job.slot = slot;
@@ -61,6 +69,11 @@ void ContextGeometry::run() {
       jobs_.pop_front();
     }
     process(job);
+    if (job.call.vertices.capacity() == 0) continue;
+    job.call.vertices.clear();
+    std::lock_guard<std::mutex> lock(mutex_);
+    // A few are enough: the submitting thread is at most a few calls ahead.
+    if (spare_.size() < 4) spare_.push_back(std::move(job.call.vertices));
   }
 }
 

@@ -65,6 +65,11 @@ class ContextGeometry {
   ContextGeometry(const ContextGeometry&) = delete;
   ContextGeometry& operator=(const ContextGeometry&) = delete;
 
+  // An empty vertex buffer for the next call, with the capacity of one the unit is done
+  // with when it has one: fresh large allocations are mapped and unmapped by the
+  // allocator each time, and their page faults cost more than the geometry itself.
+  std::vector<float> spare_vertices();
+
   // Queues a call of draw `slot` (the calls of one draw one after another, then end_draw).
   void add_call(uint32_t slot, GeometryCall call);
   // The draw's calls are all queued: its blocks are complete once the unit gets here.
@@ -94,6 +99,7 @@ class ContextGeometry {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::deque<Job> jobs_;
+  std::vector<std::vector<float>> spare_;  // vertex buffers of processed calls
   bool closing_ = false;
   std::thread thread_;
 };

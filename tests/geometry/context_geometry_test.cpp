@@ -46,8 +46,8 @@ TEST(ContextGeometry, BlocksMatchTheSerialStageAndReplayAsOneChain) {
   const RasterState state = full_state(kSize, kSize);
 
   std::vector<DrawGeometry> results(buffers.size());
+  std::vector<std::unique_ptr<ContextGeometry>> units;  // they hold the blocks' words
   {
-    std::vector<std::unique_ptr<ContextGeometry>> units;
     for (uint32_t c = 0; c < kContexts; ++c)
       units.push_back(std::make_unique<ContextGeometry>(kRasterizers, GeometryConfig{}, &results));
     for (uint32_t k = 0; k < kDraws; ++k)

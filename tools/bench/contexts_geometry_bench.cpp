@@ -134,12 +134,13 @@ bool run_layer_path(const Frame& f, const std::vector<uint32_t>& merged, uint32_
                     const RasterState& state, pom::distribution::Distributor& out) {
   std::vector<DrawGeometry> results(f.draws);
   std::vector<uint32_t> context_of(f.draws), work_of(f.draws);
+  std::vector<std::unique_ptr<ContextGeometry>> units;  // hold the blocks' words until the replay
   {
-    std::vector<std::unique_ptr<ContextGeometry>> units;
     for (uint32_t c = 0; c < contexts; ++c) units.push_back(std::make_unique<ContextGeometry>(rasterizers, GeometryConfig{}, &results));
     for (uint32_t k : merged) {
       const uint32_t c = k % contexts;  // context_draws(): draw k belongs to context k mod N
       GeometryCall call;
+      call.vertices = units[c]->spare_vertices();  // as the layer does
       const DrawInput d = f.draw(k);
       call.vertices.assign(d.vertices, d.vertices + size_t(d.vertex_count) * d.layout.stride());
       call.instance_count = 1;
