@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <memory>
+#include <system_error>
 
 #include "capture/replay.h"
 #include "common/log.h"
@@ -506,12 +507,21 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   // contexts' blocks in the order the sequencer chooses at block granularity
   // (context_geometry.h, parallel_draws.h). The per-context counters replace the stage's.
   geometry::GeometryCounters context_counters;
+  bool by_blocks = false;  // set below; cleared again if the units cannot be started
   auto run_draws_by_blocks = [&]() -> VkResult {
     const std::vector<MergedPassInfo::WorkRef> work = work_of_draws(plan, *merged_pass);
     // Declared before the units: they write into it until they are finished.
     std::vector<geometry::DrawGeometry> geometry_of(plan.draws.size());
     std::vector<std::unique_ptr<geometry::ContextGeometry>> units(merged_pass->contexts);
-    for (auto& unit : units) unit = std::make_unique<geometry::ContextGeometry>(settings_now.pipelines, config, &geometry_of);
+    try {
+      for (auto& unit : units) unit = std::make_unique<geometry::ContextGeometry>(settings_now.pipelines, config, &geometry_of);
+    } catch (const std::system_error& e) {
+      // No thread for a unit: nothing is shaded yet, so the pass can still run serially.
+      POM_LOG_WARN("parallel pass: no geometry thread per context (%s); the draws run at draw granularity", e.what());
+      units.clear();
+      by_blocks = false;
+      return run_draws();
+    }
     // Vertex shading stays on this thread, in list order; each shaded call goes to its
     // context's unit, which runs its geometry meanwhile.
     for (size_t k = 0; k < plan.draws.size(); ++k) {
@@ -629,7 +639,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
 
   std::string serial_reason = "not a parallel submit's pass";
   if (merged_pass) serial_reason = block_granular_refusal(plan, *merged_pass, settings_now);
-  const bool by_blocks = serial_reason.empty();
+  by_blocks = serial_reason.empty();
   if (merged_pass && !by_blocks)
     POM_LOG_INFO("parallel pass at draw granularity through one geometry stage: %s", serial_reason.c_str());
   r = by_blocks ? run_draws_by_blocks() : run_draws();
