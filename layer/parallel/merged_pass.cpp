@@ -2,6 +2,7 @@
 #include "parallel/merged_pass.h"
 
 #include <cstring>
+#include <unordered_map>
 
 #include "capture/command_kinds.h"
 #include "capture/command_recorder.h"
@@ -11,8 +12,8 @@ namespace pom {
 namespace {
 
 struct ContextShape {
-  const CommandHeader* begin = nullptr;  // its render pass instance, or nullptr
-  const CommandHeader* end = nullptr;
+  // Its render pass instances, in order (none for a context without work).
+  std::vector<const CommandHeader*> begins, ends;
 };
 
 bool allowed_inside_pass(CmdType type) {
@@ -25,23 +26,22 @@ std::string analyse_context(const CommandRecorder& list, bool sync_in_secondary,
   if (sync_in_secondary) return "a parallel API command inside a secondary command buffer";
   bool sync_outside = false, other_outside = false;
   for (const CommandHeader* c = list.first(); c; c = c->next) {
-    const bool inside = shape->begin && !shape->end;
+    const bool inside = shape->begins.size() > shape->ends.size();
     if (inside) {
-      if (ends_render_pass_begun_by(shape->begin->type, c->type)) shape->end = c;
+      if (ends_render_pass_begun_by(shape->begins.back()->type, c->type)) shape->ends.push_back(c);
       else if (!allowed_inside_pass(c->type)) return std::string(cmd_type_name(c->type)) + " inside the render pass instance";
       continue;
     }
     if (is_render_pass_begin(c->type)) {
-      if (shape->begin) return "more than one render pass instance in a context";
-      shape->begin = c;
+      shape->begins.push_back(c);
     } else if (is_layer_only_command(c->type)) {
       sync_outside = true;
     } else if (!is_state_command(c->type)) {
       other_outside = true;
     }
   }
-  if (shape->begin && !shape->end) return "a render pass instance that does not end in its command buffer";
-  if (sync_outside && (shape->begin || other_outside))
+  if (shape->begins.size() > shape->ends.size()) return "a render pass instance that does not end in its command buffer";
+  if (sync_outside && (!shape->begins.empty() || other_outside))
     return "a parallel API command outside the render pass instance";
   return "";
 }
@@ -125,36 +125,65 @@ VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& cont
                                  const seq::Schedule& schedule, CommandRecorder* out, std::string* broken_rule,
                                  MergedPassInfo* info) {
   std::vector<ContextShape> shapes(contexts.size());
-  const CommandHeader* pass_begin = nullptr;  // the first context's with a pass
-  const CommandHeader* pass_end = nullptr;
+  const ContextShape* leader = nullptr;  // the first context with render pass instances
   size_t first_with_pass = 0;
   for (size_t c = 0; c < contexts.size(); ++c) {
     std::string rule = analyse_context(*contexts[c], built.sync_in_secondary[c], &shapes[c]);
-    if (rule.empty() && shapes[c].begin && pass_begin && !same_render_pass_instance(*pass_begin, *shapes[c].begin))
-      rule = "a render pass instance other than context " + std::to_string(first_with_pass) + "'s";
+    if (rule.empty() && leader && !shapes[c].begins.empty()) {
+      if (shapes[c].begins.size() != leader->begins.size()) {
+        rule = std::to_string(shapes[c].begins.size()) + " render pass instances, context " +
+               std::to_string(first_with_pass) + " " + std::to_string(leader->begins.size());
+      } else {
+        for (size_t k = 0; k < leader->begins.size() && rule.empty(); ++k)
+          if (!same_render_pass_instance(*leader->begins[k], *shapes[c].begins[k]))
+            rule = "render pass instance " + std::to_string(k) + " other than context " +
+                   std::to_string(first_with_pass) + "'s";
+      }
+    }
     if (!rule.empty()) {
       *broken_rule = "context " + std::to_string(c) + ": " + rule;
       return VK_ERROR_FEATURE_NOT_PRESENT;
     }
-    if (shapes[c].begin && !pass_begin) {
-      pass_begin = shapes[c].begin;
-      pass_end = shapes[c].end;
+    if (!shapes[c].begins.empty() && !leader) {
+      leader = &shapes[c];
       first_with_pass = c;
+    }
+  }
+  // The instance each work command lies in (add_instance_boundaries() made the schedule
+  // run every instance's work before the next instance's).
+  std::unordered_map<const CommandHeader*, size_t> instance_of;
+  for (size_t c = 0; c < contexts.size(); ++c) {
+    size_t k = 0;
+    for (const CommandHeader* cmd = contexts[c]->first(); cmd && k < shapes[c].ends.size(); cmd = cmd->next) {
+      instance_of[cmd] = k;
+      if (cmd == shapes[c].ends[k]) ++k;
     }
   }
 
   if (info) info->program = built.program;
   MergedListWriter writer(*out);
-  for (size_t c = 0; c < contexts.size(); ++c) writer.append_range(contexts[c]->first(), shapes[c].begin);
-  if (pass_begin) {
-    writer.append(*pass_begin);
-    size_t current = contexts.size();  // no context's state recorded yet
+  const size_t instances = leader ? leader->begins.size() : 0;
+  for (size_t c = 0; c < contexts.size(); ++c)
+    writer.append_range(contexts[c]->first(), shapes[c].begins.empty() ? nullptr : shapes[c].begins[0]);
+  for (size_t k = 0; k < instances; ++k) {
+    if (k > 0) {
+      // Between two instances each context's own commands, with its own state.
+      for (size_t c = 0; c < contexts.size(); ++c) {
+        if (shapes[c].begins.empty()) continue;
+        writer.append_state_before(*contexts[c], shapes[c].ends[k - 1]);
+        writer.append_range(shapes[c].ends[k - 1]->next, shapes[c].begins[k]);
+      }
+    }
+    writer.append(*leader->begins[k]);
+    size_t current = contexts.size();  // no context's state recorded in this instance yet
     const CommandHeader* last_work = nullptr;  // the current context's last work command
     std::string order;  // "context.draw" in merged order, for the debug log
     for (const seq::ScheduledItem& scheduled : schedule.order) {
       const seq::SequenceItem& item = resolution.contexts[scheduled.ctx][scheduled.item];
       if (item.kind != seq::ItemKind::work) continue;
       const CommandHeader* work = built.work[scheduled.ctx][item.value];
+      const auto it = instance_of.find(work);
+      if (it == instance_of.end() || it->second != k) continue;
       if (log_enabled(LogLevel::debug)) order += " " + std::to_string(scheduled.ctx) + "." + std::to_string(item.value);
       // A new context needs all of its state; the same one only what it set since.
       if (scheduled.ctx != current) writer.append_state_before(*contexts[scheduled.ctx], work);
@@ -167,14 +196,14 @@ VkResult merge_parallel_contexts(const std::vector<const CommandRecorder*>& cont
       }
       writer.append(*work);
     }
-    writer.append(*pass_end);
-    POM_LOG_DEBUG("merged draw order (context.draw):%s", order.c_str());
+    writer.append(*leader->ends[k]);
+    POM_LOG_DEBUG("merged draw order of instance %zu (context.draw):%s", k, order.c_str());
   }
   for (size_t c = 0; c < contexts.size(); ++c) {
-    if (!shapes[c].end || !shapes[c].end->next) continue;
+    if (shapes[c].ends.empty() || !shapes[c].ends.back()->next) continue;
     // What follows the pass expects the context's own state, not the last context's.
-    writer.append_state_before(*contexts[c], shapes[c].end);
-    writer.append_range(shapes[c].end->next, nullptr);
+    writer.append_state_before(*contexts[c], shapes[c].ends.back());
+    writer.append_range(shapes[c].ends.back()->next, nullptr);
   }
   return out->error();
 }

@@ -8,21 +8,24 @@
 // pomegranate mode, like any application command buffer.
 //
 // The supported shape (anything else: VK_ERROR_FEATURE_NOT_PRESENT, the rule logged):
-//  1. a context holds at most one render pass instance, begun and ended in its primary
-//     command buffer, with one subpass;
+//  1. a context holds K render pass instances, each begun and ended in its primary
+//     command buffer, with one subpass, K the same for every context that has any; the
+//     k-th instances of all contexts form the k-th merged pass (add_instance_boundaries()
+//     in parallel_program.h made the schedule run them in turn);
 //  2. inside it only state commands, draws, vkCmdClearAttachments and parallel API
 //     commands (no vkCmdExecuteCommands, vkCmdNextSubpass, queries, barriers, ...);
 //  3. parallel API commands lie inside the render pass instance, never in a secondary;
 //     a context without a render pass instance may hold them only if it holds nothing
 //     but state commands besides (a context with no work);
-//  4. every render pass instance is begun by the same command on the same render pass,
+//  4. every context's k-th render pass instance is begun by the same command on the same render pass,
 //     framebuffer and render area, or (dynamic rendering) the same attachment views and
 //     layouts, render area, layer count and view mask. The begin and end of the first
 //     context that has one are used (its load ops and clear values decide); the others'
 //     are dropped.
-// Commands before a context's render pass instance run before the merged pass, those
-// after it after the pass, context by context in context order: no parallel API command
-// lies between them and the context's start or end, so no constraint orders them.
+// Commands before a context's first render pass instance run before the first merged
+// pass, those between its instances k and k+1 between those merged passes, those after
+// its last after the last, context by context in context order: no parallel API command
+// lies among them, so no constraint orders them against other contexts.
 #pragma once
 
 #include <vulkan/vulkan.h>

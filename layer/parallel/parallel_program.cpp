@@ -17,10 +17,17 @@ class ProgramBuilder {
     out_.op_commands.resize(contexts);
     out_.work.resize(contexts);
     out_.sync_in_secondary.assign(contexts, false);
+    out_.pass_ends.resize(contexts);
+    pass_begin_.assign(contexts, nullptr);
   }
 
   void add_list(uint32_t context, const CommandRecorder& list, int depth) {
     for (const CommandHeader* c = list.first(); c; c = c->next) {
+      if (depth == 0 && is_render_pass_begin(c->type)) pass_begin_[context] = c;
+      if (depth == 0 && pass_begin_[context] && ends_render_pass_begun_by(pass_begin_[context]->type, c->type)) {
+        out_.pass_ends[context].push_back({c, out_.program.contexts[context].size()});
+        pass_begin_[context] = nullptr;
+      }
       if (c->type == CmdType::CmdExecuteCommands) {
         const auto& execute = static_cast<const CmdExecuteCommands&>(*c);
         for (uint32_t i = 0; i < execute.commandBufferCount && depth == 0; ++i) {
@@ -95,6 +102,7 @@ class ProgramBuilder {
 
   const ParallelApiObjects& objects_;
   ParallelProgramFromCommands out_;
+  std::vector<const CommandHeader*> pass_begin_;  // per context: the open instance's begin
   std::unordered_map<VkGraphicsBarrierPOM, uint32_t> barrier_indices_;
   std::unordered_map<VkGraphicsSemaphorePOM, uint32_t> semaphore_indices_;
 };
@@ -107,6 +115,38 @@ ParallelProgramFromCommands build_parallel_program(const ParallelApiObjects& obj
   for (uint32_t c = 0; c < contexts.size(); ++c)
     for (const CommandRecorder* list : contexts[c]) builder.add_list(c, *list, 0);
   return builder.take();
+}
+
+std::string add_instance_boundaries(ParallelProgramFromCommands* built) {
+  size_t instances = 0, participants = 0, first = 0;
+  for (size_t c = 0; c < built->pass_ends.size(); ++c) {
+    const size_t k = built->pass_ends[c].size();
+    if (k == 0) continue;  // a context without work takes no part
+    if (participants == 0) {
+      instances = k;
+      first = c;
+    } else if (k != instances) {
+      return "context " + std::to_string(c) + " holds " + std::to_string(k) + " render pass instances, context " +
+             std::to_string(first) + " " + std::to_string(instances);
+    }
+    ++participants;
+  }
+  for (size_t k = 0; k + 1 < instances; ++k) {
+    const uint32_t barrier = static_cast<uint32_t>(built->program.barrier_counts.size());
+    built->program.barrier_counts.push_back(static_cast<uint32_t>(participants));
+    built->barriers.push_back(VK_NULL_HANDLE);
+    built->barrier_states.push_back(nullptr);
+    ++built->instance_barriers;
+    for (size_t c = 0; c < built->pass_ends.size(); ++c) {
+      if (built->pass_ends[c].empty()) continue;
+      // Earlier insertions moved this end by k operations.
+      const ParallelProgramFromCommands::PassEnd& end = built->pass_ends[c][k];
+      const size_t at = end.ops_before + k;
+      built->program.contexts[c].insert(built->program.contexts[c].begin() + at, {seq::OpKind::barrier, barrier, 0});
+      built->op_commands[c].insert(built->op_commands[c].begin() + at, end.command);
+    }
+  }
+  return "";
 }
 
 bool has_no_synchronisation(const ParallelProgramFromCommands& built) {

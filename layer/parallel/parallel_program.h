@@ -36,12 +36,29 @@ struct ParallelProgramFromCommands {
   std::vector<std::shared_ptr<const GraphicsSyncObjectState>> semaphore_states;
   // Set when a command names an object that does not exist (destroyed, or never made).
   std::string error;
+  // Per context: each render pass instance's end command in its primary list, and how
+  // many operations the context has before it.
+  struct PassEnd {
+    const CommandHeader* command = nullptr;
+    size_t ops_before = 0;
+  };
+  std::vector<std::vector<PassEnd>> pass_ends;
+  // Barriers add_instance_boundaries() added (the last ones of `barriers`).
+  uint32_t instance_barriers = 0;
 };
 
 // Context c executes the lists contexts[c] one after another; vkCmdExecuteCommands is
 // followed into its secondaries.
 ParallelProgramFromCommands build_parallel_program(const ParallelApiObjects& objects,
                                                    const std::vector<std::vector<const CommandRecorder*>>& contexts);
+
+// Contexts with several render pass instances are merged instance by instance: the k-th
+// instances of all contexts form the k-th merged pass, executed before the (k+1)-th. So
+// that the schedule can be cut into those passes, each end of an instance but the last
+// becomes an implicit barrier of every context that has instances (the layer's own
+// barrier, without a handle). Empty, or why the contexts cannot be merged that way: they
+// hold different numbers of render pass instances.
+std::string add_instance_boundaries(ParallelProgramFromCommands* built);
 
 // True when the program holds no barrier or semaphore operation at all.
 bool has_no_synchronisation(const ParallelProgramFromCommands& built);

@@ -111,6 +111,31 @@ VkResult prepare_parallel(DeviceState& device, uint32_t batch, PreparedBatch* ou
                     command_buffer_name(out->submitted[c]->handle) + ")");
   }
   ParallelProgramFromCommands built = build_parallel_program(device.parallel_objects, contexts);
+  if (built.error.empty()) {
+    const std::string uneven = add_instance_boundaries(&built);
+    if (!uneven.empty()) {
+      POM_LOG_ERROR("vkQueueSubmit: batch %u: parallel contexts in a shape the layer does not support yet (%s; "
+                    "docs/parallel-api.md); nothing of this submit is executed",
+                    batch, uneven.c_str());
+      return VK_ERROR_FEATURE_NOT_PRESENT;
+    }
+    if (built.instance_barriers > 0 && !seq::resolve_parallel_api(built.program).ok) {
+      // Either the application's program cannot progress at all (its own error, below,
+      // from the program without the layer's barriers), or only merging instance by
+      // instance stops it: a constraint that needs a later instance's work first.
+      ParallelProgramFromCommands plain = build_parallel_program(device.parallel_objects, contexts);
+      if (seq::resolve_parallel_api(plain.program).ok) {
+        POM_LOG_ERROR("vkQueueSubmit: batch %u: parallel contexts in a shape the layer does not support yet (a "
+                      "barrier or semaphore orders work of a later render pass instance before work of an earlier "
+                      "one; docs/parallel-api.md); nothing of this submit is executed",
+                      batch);
+        return VK_ERROR_FEATURE_NOT_PRESENT;
+      }
+      seq::Resolution resolution;
+      seq::Schedule schedule;
+      return resolve_and_schedule(plain, batch, names, &resolution, &schedule);
+    }
+  }
   seq::Resolution resolution;
   seq::Schedule schedule;
   VkResult r = resolve_and_schedule(built, batch, names, &resolution, &schedule);

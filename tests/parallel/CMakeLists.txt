@@ -19,6 +19,6 @@ pom_discover_tests(pom_parallel_api_tests PREFIX "parallel/passthrough/" LABELS 
                    ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=passthrough)
 foreach(n 1 4 16)
   pom_discover_tests(pom_parallel_api_tests PREFIX "parallel/pomegranate-n${n}/" LABELS parallel
-                     FILTER "Contexts/Figure4.*:ParallelApi.ContextsWithoutWork:ParallelApi.BarriersWithACountOfOne:Seeds/RandomOrder.*"
+                     FILTER "Contexts/Figure4.*:Contexts/Figure4TwoPasses.*:ParallelApi.ContextsWithoutWork:ParallelApi.BarriersWithACountOfOne:Seeds/RandomOrder.*:ParallelInstances.*"
                      ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=pomegranate POMEGRANATE_PIPELINES=${n})
 endforeach()

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -87,6 +88,53 @@ TEST_P(Figure4, ParallelContextsEqualTheSerialRendering) {
 
 INSTANTIATE_TEST_SUITE_P(Contexts, Figure4, ::testing::Values(2u, 4u, 8u),
                          [](const auto& test) { return std::to_string(test.param) + "_contexts"; });
+
+// Two render pass instances per context: the k-th instances of all contexts are merged
+// in turn (the opaque draws, then the transparent ones in a pass that loads them).
+class Figure4TwoPasses : public ::testing::TestWithParam<uint32_t> {};
+
+TEST_P(Figure4TwoPasses, EachInstanceIsMergedInTurn) {
+  if (passthrough_mode()) GTEST_SKIP() << "the extension is not offered in passthrough mode";
+  expect_parallel_equals_serial(figure4_two_passes_workload(GetParam()),
+                                "Figure4TwoPasses_" + std::to_string(GetParam()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Contexts, Figure4TwoPasses, ::testing::Values(2u, 4u, 8u),
+                         [](const auto& test) { return std::to_string(test.param) + "_contexts"; });
+
+// Submits `w` as parallel contexts expecting VK_ERROR_FEATURE_NOT_PRESENT and a log line
+// containing `reason`.
+void expect_refused(const ParallelWorkload& w, const std::string& reason) {
+  GpuContext ctx(layer_with_parallel_api());
+  WorkloadObjects objects = create_workload_objects(ctx, w);
+  StderrCapture log;
+  EXPECT_EQ(submit_parallel(ctx, objects, w), VK_ERROR_FEATURE_NOT_PRESENT);
+  const std::string text = log.text();
+  EXPECT_NE(text.find(reason), std::string::npos) << text;
+  ctx.shutdown();
+}
+
+TEST(ParallelApi, ContextsWithDifferentNumbersOfInstancesAreRefused) {
+  if (passthrough_mode()) GTEST_SKIP();
+  ParallelWorkload w = figure4_two_passes_workload(2);
+  std::vector<Step>& steps = w.contexts[1].steps;
+  steps.erase(std::find_if(steps.begin(), steps.end(), [](const Step& s) { return s.kind == Step::next_pass; }));
+  expect_refused(w, "context 1 holds 1 render pass instances, context 0 2");
+}
+
+TEST(ParallelApi, AConstraintFromALaterInstanceToAnEarlierOneIsRefused) {
+  if (passthrough_mode()) GTEST_SKIP();
+  // Context 1 waits in its first instance for a V that context 0 gives in its second:
+  // valid, but not as instances merged in turn.
+  ParallelWorkload w;
+  w.semaphore_initial = {0};
+  w.contexts.resize(2);
+  w.contexts[0].draws = {{false}, {false}};
+  w.contexts[0].steps = {{Step::draw, 0}, {Step::next_pass, 0}, {Step::draw, 1}, {Step::semaphore_v, 0}};
+  w.contexts[1].draws = {{false}, {false}};
+  w.contexts[1].steps = {{Step::semaphore_p, 0}, {Step::draw, 0}, {Step::next_pass, 0}, {Step::draw, 1}};
+  expect_refused(w, "orders work of a later render pass instance before work of an earlier one");
+}
 
 TEST(ParallelApi, QueueSubmit2TakesTheStructureToo) {
   if (passthrough_mode()) GTEST_SKIP();

@@ -46,6 +46,16 @@ void bind_vertices(VkCommandBuffer cmd, const WorkloadObjects& objects, uint32_t
   vkCmdBindVertexBuffers(cmd, 0, 1, &objects.vertex_buffers[context].buffer, &offset);
 }
 
+// A later render pass instance on the same framebuffer: it keeps what the previous one
+// stored.
+void begin_load_pass(VkCommandBuffer cmd, const WorkloadObjects& objects) {
+  VkRenderPassBeginInfo info{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
+  info.renderPass = objects.load_pass;
+  info.framebuffer = objects.target.framebuffer;
+  info.renderArea = {{0, 0}, {kSize, kSize}};
+  vkCmdBeginRenderPass(cmd, &info, VK_SUBPASS_CONTENTS_INLINE);
+}
+
 // Context c's command buffer: its vertex buffer bound before the pass (state the layer
 // must carry to its draws), then its steps inside the pass.
 VkCommandBuffer record_context(GpuContext& ctx, const WorkloadObjects& objects, const ParallelWorkload& workload,
@@ -63,6 +73,10 @@ VkCommandBuffer record_context(GpuContext& ctx, const WorkloadObjects& objects, 
       case Step::barrier: objects.functions.cmd_barrier(cmd, objects.barriers[step.index]); break;
       case Step::semaphore_p: objects.functions.cmd_p(cmd, objects.semaphores[step.index]); break;
       case Step::semaphore_v: objects.functions.cmd_v(cmd, objects.semaphores[step.index]); break;
+      case Step::next_pass:
+        vkCmdEndRenderPass(cmd);
+        begin_load_pass(cmd, objects);
+        break;
     }
   }
   if (script.render_pass) vkCmdEndRenderPass(cmd);
@@ -101,6 +115,23 @@ ParallelWorkload figure4_workload(uint32_t contexts) {
   return w;
 }
 
+ParallelWorkload figure4_two_passes_workload(uint32_t contexts) {
+  ParallelWorkload w = figure4_workload(contexts);
+  for (ContextScript& s : w.contexts) {
+    // After the barrier that ends the opaque draws (the second one).
+    size_t barriers = 0;
+    for (size_t i = 0; i < s.steps.size(); ++i)
+      if (s.steps[i].kind == Step::barrier && ++barriers == 2) {
+        s.steps.insert(s.steps.begin() + long(i) + 1, Step{Step::next_pass, 0});
+        break;
+      }
+  }
+  size_t opaque = 0;
+  for (const DrawRef& ref : w.serial_order) opaque += !w.contexts[ref.context].draws[ref.draw].transparent;
+  w.serial_pass_breaks = {opaque};
+  return w;
+}
+
 ParallelApiFunctions ParallelApiFunctions::load(VkDevice device) {
   ParallelApiFunctions f;
   f.create_barrier = reinterpret_cast<PFN_vkCreateGraphicsBarrierPOM>(
@@ -134,6 +165,20 @@ WorkloadObjects create_workload_objects(GpuContext& ctx, const ParallelWorkload&
                       .depth(true, false, VK_COMPARE_OP_LESS)
                       .blend(alpha_over_blend())
                       .build(ctx);
+  {
+    RenderPassBuilder pass;
+    AttachmentDesc color;
+    color.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+    color.initial_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    pass.color(color);
+    AttachmentDesc depth;
+    depth.format = kDepthFormat;
+    depth.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.initial_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    depth.final_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+    pass.depth(depth);
+    o.load_pass = pass.build(ctx);
+  }
   for (uint32_t c = 0; c < workload.contexts.size(); ++c)
     o.vertex_buffers.push_back(create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, context_vertices(workload, c)));
 
@@ -202,7 +247,13 @@ VkResult submit_parallel(GpuContext& ctx, const WorkloadObjects& objects, const 
 void submit_serial_reference(GpuContext& ctx, const WorkloadObjects& objects, const ParallelWorkload& workload) {
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, objects.target);
-    for (const DrawRef& ref : workload.serial_order) {
+    for (size_t i = 0; i < workload.serial_order.size(); ++i) {
+      const DrawRef& ref = workload.serial_order[i];
+      for (size_t at : workload.serial_pass_breaks)
+        if (at == i) {
+          vkCmdEndRenderPass(cmd);
+          begin_load_pass(cmd, objects);
+        }
       bind_vertices(cmd, objects, ref.context);
       record_draw(cmd, objects, workload, ref);
     }

@@ -22,7 +22,9 @@ using namespace pom::harness;
 using namespace pom::scenes;
 
 struct Step {
-  enum Kind { draw, barrier, semaphore_p, semaphore_v };
+  // next_pass: the context's render pass instance ends and its next begins (loading the
+  // attachments), recorded as vkCmdEndRenderPass + vkCmdBeginRenderPass.
+  enum Kind { draw, barrier, semaphore_p, semaphore_v, next_pass };
   Kind kind = draw;
   uint32_t index = 0;  // the context's draw, or the barrier / semaphore
 };
@@ -47,12 +49,18 @@ struct ParallelWorkload {
   std::vector<uint32_t> semaphore_initial;
   std::vector<ContextScript> contexts;
   std::vector<DrawRef> serial_order;  // the reference's order
+  // Positions in serial_order where the reference ends its render pass instance and
+  // begins the next (which loads the attachments).
+  std::vector<size_t> serial_pass_breaks;
 };
 
 // The paper's Figure 4 for `contexts` contexts: a barrier, each context's opaque draws,
 // a barrier, the transparent draws in context order passed on by a chain of semaphores
 // (P before, V after), a final barrier.
 ParallelWorkload figure4_workload(uint32_t contexts);
+// The same in two render pass instances per context: the opaque draws in the first, the
+// transparent ones in the second, which loads what the first stored.
+ParallelWorkload figure4_two_passes_workload(uint32_t contexts);
 
 // The extension's functions, from vkGetDeviceProcAddr (null when not enabled).
 struct ParallelApiFunctions {
@@ -73,6 +81,7 @@ struct WorkloadObjects {
   RenderTarget target;
   VkPipeline opaque = VK_NULL_HANDLE;
   VkPipeline transparent = VK_NULL_HANDLE;
+  VkRenderPass load_pass = VK_NULL_HANDLE;  // compatible with target's, loading its attachments
   std::vector<Buffer> vertex_buffers;  // per context
   ParallelApiFunctions functions;      // empty on a native context
   std::vector<VkGraphicsBarrierPOM> barriers;

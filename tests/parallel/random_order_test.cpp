@@ -256,6 +256,46 @@ TEST_P(RandomOrder, ExecutedBlockOrderIsValidAndIsThePicture) {
                                       << "pictures in " << comparison.artifact_directory;
 }
 
+// Two render pass instances per context are two merged passes, the k-th instances of all
+// contexts in the k-th: the statistics must show the opaque draws (0-2 of each context)
+// in the first and the transparent ones (3-4) in the second, each pass rendered by the
+// layer at block granularity. (The picture alone cannot tell: the second pass loads the
+// first's.)
+TEST(ParallelInstances, TheKthInstancesFormTheKthMergedPass) {
+  if (!pomegranate_mode()) GTEST_SKIP() << "the statistics exist where the layer renders the pass";
+  const std::string stats = statistics_path();
+  constexpr uint32_t kContexts = 4;
+  const ParallelWorkload w = figure4_two_passes_workload(kContexts);
+  {
+    GpuContext ctx(layer_with_parallel_api());
+    WorkloadObjects objects = create_workload_objects(ctx, w);
+    ASSERT_EQ(submit_parallel(ctx, objects, w), VK_SUCCESS);
+    ctx.shutdown();
+  }
+  std::ifstream file(stats);
+  ASSERT_TRUE(file) << "no statistics at " << stats;
+  const nlohmann::json doc = nlohmann::json::parse(file);
+  std::vector<const nlohmann::json*> passes;
+  for (const nlohmann::json& pass : doc.at("render_passes"))
+    if (pass.contains("parallel")) {
+      EXPECT_EQ(pass.at("rendered_by"), "layer");
+      EXPECT_EQ(pass.at("parallel").at("granularity"), "block");
+      passes.push_back(&pass.at("parallel"));
+    }
+  ASSERT_EQ(passes.size(), 2u);
+  for (size_t k = 0; k < 2; ++k) {
+    const uint32_t first = k == 0 ? 0 : 3, count = k == 0 ? 3 : 2;
+    std::vector<std::vector<uint32_t>> draws(kContexts);
+    for (const nlohmann::json& r : passes[k]->at("order")) draws.at(r.at(0).get<uint32_t>()).push_back(r.at(1).get<uint32_t>());
+    for (uint32_t c = 0; c < kContexts; ++c) {
+      std::vector<uint32_t> expected;
+      for (uint32_t d = first; d < first + count; ++d) expected.push_back(d);
+      EXPECT_EQ(draws[c], expected) << "instance " << k << ", context " << c;
+      EXPECT_EQ(passes[k]->at("per_context").at(c).at("draws").get<uint32_t>(), count);
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Seeds, RandomOrder, ::testing::Values(11u, 12u, 13u, 14u, 15u),
                          [](const auto& test) { return "seed" + std::to_string(test.param); });
 
