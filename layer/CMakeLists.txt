@@ -38,6 +38,8 @@ add_library(pom_layer_core STATIC
   expansion/pomegranate_device.cpp
   expansion/render_pass_executor.cpp
   expansion/query_results.cpp
+  expansion/parallel_draws.cpp
+  expansion/draw_translation.cpp
   expansion/submit_expansion.cpp
   dispatch/dispatch_tables.cpp
   capture/command_arena.cpp
@@ -56,7 +58,7 @@ target_compile_definitions(pom_layer_core PUBLIC VK_NO_PROTOTYPES)
 target_include_directories(pom_layer_core PRIVATE "${CMAKE_BINARY_DIR}/compute_shaders/kernels")
 add_dependencies(pom_layer_core pom_stage_kernels)
 target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader pom_geometry pom_gpu pom_sequencer
-  pom_parallel_api_header Vulkan::Headers)
+  pom_parallel_api_header Vulkan::Headers Threads::Threads)
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(VkLayer_pomegranate MODULE layer_main.cpp)
