@@ -168,8 +168,9 @@ const uint kPathComplSrc = 3u;   // float SUB / REVERSE_SUBTRACT, complementary,
 const uint kPathComplDst = 4u;   // the same, destination factor first
 const uint kPathSameFactor = 5u; // float, equal factors: (s op d) * sf
 
-// Factor of one channel (VkBlendFactor; SRC1 factors are refused on the C++ side).
-uint integer_factor(uint factor, uint k, uvec4 s, uvec4 d, uvec4 c, uint one) {
+// Factor of one channel (VkBlendFactor); s1 is the second source of dual-source blending,
+// converted like the source (lp_build_blend_aos takes both through the same path).
+uint integer_factor(uint factor, uint k, uvec4 s, uvec4 s1, uvec4 d, uvec4 c, uint one) {
   switch (factor) {
     case 0u: return 0u;
     case 1u: return one;
@@ -185,10 +186,14 @@ uint integer_factor(uint factor, uint k, uvec4 s, uvec4 d, uvec4 c, uint one) {
     case 11u: return one - c[k];
     case 12u: return c.a;
     case 13u: return one - c.a;
+    case 15u: return s1[k];
+    case 16u: return one - s1[k];
+    case 17u: return s1.a;
+    case 18u: return one - s1.a;
     default: return k == 3u ? one : min(s.a, one - d.a);  // SRC_ALPHA_SATURATE
   }
 }
-float float_factor(uint factor, uint k, vec4 s, vec4 d, vec4 c, bool has_dst_alpha) {
+float float_factor(uint factor, uint k, vec4 s, vec4 s1, vec4 d, vec4 c, bool has_dst_alpha) {
   switch (factor) {
     case 0u: return 0.0;
     case 1u: return 1.0;
@@ -204,6 +209,10 @@ float float_factor(uint factor, uint k, vec4 s, vec4 d, vec4 c, bool has_dst_alp
     case 11u: return 1.0 - c[k];
     case 12u: return c.a;
     case 13u: return 1.0 - c.a;
+    case 15u: return s1[k];
+    case 16u: return 1.0 - s1[k];
+    case 17u: return s1.a;
+    case 18u: return 1.0 - s1.a;
     default: return k == 3u ? 1.0 : (has_dst_alpha ? min(s.a, 1.0 - d.a) : min(s.a, 0.0));
   }
 }
@@ -232,7 +241,7 @@ uint integer_lerp(uint w, uint v0, uint v1, uint bits) {
   return uint(int(v0) + ((weight * delta + (1 << (bits - 1u))) >> bits)) & ((1u << bits) - 1u);
 }
 
-uvec4 blend_integer(uint word, uint paths, uvec4 s, uvec4 d, uvec4 c, uint bits) {
+uvec4 blend_integer(uint word, uint paths, uvec4 s, uvec4 s1, uvec4 d, uvec4 c, uint bits) {
   uint one = (1u << bits) - 1u;
   uvec4 r;
   for (uint k = 0u; k < 4u; ++k) {
@@ -241,7 +250,7 @@ uvec4 blend_integer(uint word, uint paths, uvec4 s, uvec4 d, uvec4 c, uint bits)
     uint df_code = alpha ? pom_blend_dst_alpha(word) : pom_blend_dst_color(word);
     uint op = alpha ? pom_blend_alpha_op(word) : pom_blend_color_op(word);
     uint path = alpha ? (paths >> 12) & 7u : (paths >> 8) & 7u;
-    uint sf = integer_factor(sf_code, k, s, d, c, one), df = integer_factor(df_code, k, s, d, c, one);
+    uint sf = integer_factor(sf_code, k, s, s1, d, c, one), df = integer_factor(df_code, k, s, s1, d, c, one);
     if (path == kPathLerpSrc) r[k] = integer_lerp(sf, d[k], s[k], bits);
     else if (path == kPathLerpDst) r[k] = integer_lerp(df, s[k], d[k], bits);
     else r[k] = integer_op(op, mul_norm(s[k], sf, bits), mul_norm(d[k], df, bits), one);
@@ -268,7 +277,7 @@ float fused_lerp(float w, float v0, float v1) {
   return exact_fma(w, delta, v0);
 }
 
-vec4 blend_float(uint word, uint paths, vec4 s, vec4 d, vec4 c, bool has_dst_alpha) {
+vec4 blend_float(uint word, uint paths, vec4 s, vec4 s1, vec4 d, vec4 c, bool has_dst_alpha) {
   vec4 r;
   for (uint k = 0u; k < 4u; ++k) {
     bool alpha = k == 3u;
@@ -276,7 +285,8 @@ vec4 blend_float(uint word, uint paths, vec4 s, vec4 d, vec4 c, bool has_dst_alp
     uint df_code = alpha ? pom_blend_dst_alpha(word) : pom_blend_dst_color(word);
     uint op = alpha ? pom_blend_alpha_op(word) : pom_blend_color_op(word);
     uint path = alpha ? (paths >> 12) & 7u : (paths >> 8) & 7u;
-    float sf = float_factor(sf_code, k, s, d, c, has_dst_alpha), df = float_factor(df_code, k, s, d, c, has_dst_alpha);
+    float sf = float_factor(sf_code, k, s, s1, d, c, has_dst_alpha);
+    float df = float_factor(df_code, k, s, s1, d, c, has_dst_alpha);
     precise float v;
     if (path == kPathLerpSrc) {
       v = fused_lerp(sf, d[k], s[k]);
@@ -299,8 +309,9 @@ vec4 blend_float(uint word, uint paths, vec4 s, vec4 d, vec4 c, bool has_dst_alp
 }
 
 // The colour of one covered pixel that passed the tests into attachment `a`, whose pixel
-// words start at memory word `at`; `src` is the shader's output (32-bit words).
-void merge_color(uint a, uint at, uvec4 src) {
+// words start at memory word `at`; `src` is the shader's output (32-bit words), `src1`
+// its second source (zeros without dual-source blending).
+void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
   uint base = kFsWordAttachments + kFsAttachmentWords * a;
   uint f = fs_word(base + kFsAttFormat);
   uint word = fs_word(base + kFsAttBlend);
@@ -317,6 +328,7 @@ void merge_color(uint a, uint at, uvec4 src) {
                        uintBitsToFloat(fs_word(kFsWordBlendConstant + 2u)),
                        uintBitsToFloat(fs_word(kFsWordBlendConstant + 3u)));
   vec4 color = uintBitsToFloat(src);
+  vec4 color1 = uintBitsToFloat(src1);
   if (format_is_integer_blend(f)) {
     uint bits = f == kColorFormatA2B10G10R10 ? 16u : 8u;
     uvec4 s = uvec4(float_to_unorm(color.r, bits), float_to_unorm(color.g, bits), float_to_unorm(color.b, bits),
@@ -329,7 +341,9 @@ void merge_color(uint a, uint at, uvec4 src) {
     } else if ((word & kBlendEnable) != 0u) {
       uvec4 c = uvec4(float_to_unorm(constant.r, bits), float_to_unorm(constant.g, bits),
                       float_to_unorm(constant.b, bits), float_to_unorm(constant.a, bits));
-      r = blend_integer(word, paths, s, d, c, bits);
+      uvec4 s1 = uvec4(float_to_unorm(color1.r, bits), float_to_unorm(color1.g, bits), float_to_unorm(color1.b, bits),
+                       float_to_unorm(color1.a, bits));
+      r = blend_integer(word, paths, s, s1, d, c, bits);
     }
     for (uint k = 0u; k < 4u; ++k)
       if ((mask & (1u << k)) == 0u) r[k] = d[k];
@@ -340,13 +354,15 @@ void merge_color(uint a, uint at, uvec4 src) {
   uvec4 stored = uvec4(0u);
   for (uint k = 0u; k < words; ++k) stored[k] = memory.words[at + k];
   vec4 d = decode_float(f, stored);
-  vec4 s = color;
+  vec4 s = color, s1 = color1;
   if (format_is_srgb(f)) {
     s = clamp(s, 0.0, 1.0);
+    s1 = clamp(s1, 0.0, 1.0);
     constant = clamp(constant, 0.0, 1.0);
   }
   vec4 r = s;
-  if (!logic && (word & kBlendEnable) != 0u) r = blend_float(word, paths, s, d, constant, pom_color_format_channels(f) == 4u);
+  if (!logic && (word & kBlendEnable) != 0u)
+    r = blend_float(word, paths, s, s1, d, constant, pom_color_format_channels(f) == 4u);
   for (uint k = 0u; k < 4u; ++k)
     if ((mask & (1u << k)) == 0u) r[k] = d[k];
   uvec4 packed = encode_float(f, r);

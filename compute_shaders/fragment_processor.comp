@@ -175,8 +175,9 @@ void merge_quad(uint f, uint cursor, uint e) {
   uint coverage = pom_quad_coverage(header);
   uint position = in_rings.words[e + kShadedWordPosition];
   uint qx = pom_unpack_x(position) / 2u, qy = pom_unpack_y(position) / 2u;
+  bool dual = (fs_word(kFsWordFlags) & kFsFlagDualSource) != 0u;
   if (owner_of(qx, qy) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
-      pom_header_size(header) < pom_shaded_quad_words(fs_word(kFsWordColorCount))) {
+      pom_header_size(header) < pom_shaded_quad_words(fs_word(kFsWordColorCount) + (dual ? 1u : 0u))) {
     cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit, or too few colours
     return;
   }
@@ -209,7 +210,13 @@ void merge_quad(uint f, uint cursor, uint e) {
           color = floatBitsToUint(c);
         }
       }
-      merge_color(a, pixel, color);
+      uvec4 color1 = uvec4(0u);
+      if (dual && a == 0u) {  // the second source: the colour block after the attachments'
+        uint src1 = e + kShadedWordColor + kShadedColorWords * colors + 4u * p;
+        color1 = uvec4(in_rings.words[src1], in_rings.words[src1 + 1u], in_rings.words[src1 + 2u],
+                       in_rings.words[src1 + 3u]);
+      }
+      merge_color(a, pixel, color, color1);
     }
   }
   cursors.words[cursor + kFragWordQuads] += 1u;

@@ -5,7 +5,8 @@
 // attachment c from the shader's location c (zeros where the shader writes no such
 // location) and depth from the wrapper's output words of the quad's slot, coverage = the quad's coverage
 // AND, per lane, status bit 0 (covered and not discarded) AND bit 0 of gl_SampleMask when
-// the shader writes it (one sample). Then it clears the batch's wrapper slots (coverage 0)
+// the shader writes it (one sample); with dual-source blending the second source follows
+// the attachments' colours as one more colour block. Then it clears the batch's wrapper slots (coverage 0)
 // so later dispatches shade nothing of it again.
 //
 // Then, like quad_router.comp (the paper's second sort), it sends the batch in order: a
@@ -45,6 +46,7 @@ layout(push_constant) uniform Params {
   uint status_word;       // ::status_word
   uint sample_mask_word;  // ::sample_mask_word, kRouteNoWord when the shader does not write it
   uint colors;            // pom_route_colors(attachments, shader locations)
+  uint src1_word;         // ::src1_word when the run blends with the second source, else kRouteNoWord
 } params;
 
 #include "records/ring_records.h"
@@ -95,8 +97,13 @@ void shade_in_place(uint e, uint slot) {
       uint dst = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
       for (uint k = 0u; k < 4u; ++k) batches.words[dst + k] = a < locations ? shaded.words[pixel + 4u * a + k] : 0u;
     }
+    if (params.src1_word != kRouteNoWord) {
+      uint dst = e + kShadedWordColor + kShadedColorWords * attachments + 4u * p;
+      for (uint k = 0u; k < 4u; ++k) batches.words[dst + k] = shaded.words[pixel + params.src1_word + k];
+    }
   }
-  batches.words[e + kShadedWordHeader] = pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(attachments));
+  uint blocks = attachments + (params.src1_word != kRouteNoWord ? 1u : 0u);
+  batches.words[e + kShadedWordHeader] = pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(blocks));
   batches.words[e + kShadedWordSequence] = sequence;
   batches.words[e + kShadedWordPosition] = position;
   batches.words[e + kShadedWordPrimitiveId] = primitive_id;
@@ -159,7 +166,8 @@ void main() {
   // Loop budget (loop_budget.glsl): the shading of a batch is charged uniformly, for a
   // full batch, and fits half the budget (the machine keeps B <= kMaxBatchQuads); the
   // sends are charged per lane from what is left.
-  uint shade_iterations = params.batch_quads * (1u + 4u * (1u + attachment_count() * 5u));
+  uint blocks = attachment_count() + (params.src1_word != kRouteNoWord ? 1u : 0u);  // dual source: 1 + 1
+  uint shade_iterations = params.batch_quads * (1u + 4u * (1u + blocks * 5u));
   pom_loop_spent = shade_iterations;
   uint send_budget = shade_iterations + (kLoopBudget - shade_iterations) / kLoopLanes;
   if (state == kBatchGathered) {

@@ -59,7 +59,7 @@ std::string resolve_viewports(const GraphicsPipelineState& p, const DynamicState
             &out->scissor_count))
     return not_set("scissor count");
   if (out->viewport_count == 0 || out->scissor_count == 0) return "a draw without a viewport or scissor";
-  // Every viewport and scissor up to the count must be set, though only index 0 is used.
+  // Every viewport and scissor up to the count must be set (a ViewportIndex output uses them).
   for (uint32_t i = 0; i < out->viewport_count; ++i) {
     const bool set = viewports_dynamic ? i < d.viewports.size() && d.viewports[i] : i < p.viewport.viewports.size();
     if (!set) return not_set("viewport");
@@ -70,6 +70,12 @@ std::string resolve_viewports(const GraphicsPipelineState& p, const DynamicState
   }
   out->viewport = viewports_dynamic ? *d.viewports[0] : p.viewport.viewports[0];
   out->scissor = scissors_dynamic ? *d.scissors[0] : p.viewport.scissors[0];
+  out->viewports.clear();
+  out->scissors.clear();
+  for (uint32_t i = 0; i < out->viewport_count; ++i)
+    out->viewports.push_back(viewports_dynamic ? *d.viewports[i] : p.viewport.viewports[i]);
+  for (uint32_t i = 0; i < out->scissor_count; ++i)
+    out->scissors.push_back(scissors_dynamic ? *d.scissors[i] : p.viewport.scissors[i]);
   return "";
 }
 

@@ -21,7 +21,7 @@ std::string stages_reason(const GraphicsPipelineState& p) {
     if (!s.spirv || s.spirv->empty()) return "a shader stage without SPIR-V";
   }
   if (!p.stage(VK_SHADER_STAGE_VERTEX_BIT)) return "no vertex shader";
-  if (!p.stage(VK_SHADER_STAGE_FRAGMENT_BIT)) return "no fragment shader";
+  // Without a fragment shader the executor runs an empty one, as lavapipe does.
   return "";
 }
 
@@ -75,9 +75,10 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
 }
 
 // The fragment machine blends every core factor and op per attachment, with write masks,
-// blend constants and logic ops (machine/fragment_state.h); dual-source factors need a
-// second shader output it does not route. A pipeline without colour attachments (depth or
-// stencil only) has no blend state to apply.
+// blend constants and logic ops (machine/fragment_state.h), and the dual-source factors
+// on the one attachment of a dual-source pass (lavapipe's maxFragmentDualSrcAttachments
+// is 1). A pipeline without colour attachments (depth or stencil only) has no blend state
+// to apply.
 std::string blend_reason(const ColorBlendState& b, size_t color_attachments) {
   if (color_attachments == 0) return "";
   if (!b.present || b.attachments.empty() || b.attachments.size() > 8)
@@ -85,8 +86,11 @@ std::string blend_reason(const ColorBlendState& b, size_t color_attachments) {
   if (b.has_extensions) return "a colour blend state extension (advanced blend, colour write enable)";
   for (const VkPipelineColorBlendAttachmentState& a : b.attachments) {
     if (!a.blendEnable) continue;
-    for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor})
-      if (f >= VK_BLEND_FACTOR_SRC1_COLOR) return "a dual-source blend factor";
+    for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor}) {
+      if (f > VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA) return "blend factor " + number(f);
+      if (f >= VK_BLEND_FACTOR_SRC1_COLOR && color_attachments != 1)
+        return "a dual-source blend factor with more than one colour attachment";
+    }
     if (a.colorBlendOp > VK_BLEND_OP_MAX || a.alphaBlendOp > VK_BLEND_OP_MAX)
       return "an advanced blend op (only ADD, SUBTRACT, REVERSE_SUBTRACT, MIN, MAX)";
   }
@@ -115,6 +119,16 @@ std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& p, con
         return "a destination-dependent blend factor on an sRGB attachment";
   }
   return "";
+}
+
+bool blends_with_second_source(const GraphicsPipelineState& p) {
+  if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return false;
+  for (const VkPipelineColorBlendAttachmentState& a : p.color_blend.attachments) {
+    if (!a.blendEnable) continue;
+    for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor})
+      if (f >= VK_BLEND_FACTOR_SRC1_COLOR && f <= VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA) return true;
+  }
+  return false;
 }
 
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
@@ -148,8 +162,8 @@ std::string draw_state_unsupported_reason(const DrawState& s) {
   if (r.polygon_mode != VK_POLYGON_MODE_FILL && r.depth_bias) return "depth bias with polygon mode LINE or POINT";
   // Depth clamp: the geometry stage then clips no z plane, and the fragment processors
   // clamp depth to the viewport's range as they always do. Several viewports: without a
-  // ViewportIndex output (the vertex translator refuses one) every primitive uses
-  // viewport 0 and scissor 0.
+  // ViewportIndex output every primitive uses viewport 0 and scissor 0; with one, its own
+  // (the geometry stage; prepare_render_pass refuses differing depth ranges).
   // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
   if (s.depth_stencil_present && s.depth_stencil.depthBoundsTestEnable) return "the depth bounds test";
   return "";

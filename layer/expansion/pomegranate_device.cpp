@@ -5,6 +5,8 @@
 
 #include "common/log.h"
 #include "common/settings.h"
+#include "expansion/render_pass_plan.h"
+#include "shader/spirv_tools.h"
 #include "layer_state.h"
 
 namespace pom::expansion {
@@ -165,7 +167,8 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
                                      VkDescriptorSetLayout layer_set_layout, TranslatedPipeline* out) {
   const ShaderStageState* vs = pipeline.stage(VK_SHADER_STAGE_VERTEX_BIT);
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
-  if (!vs || !fs || !vs->spirv || !fs->spirv) return "the pipeline lacks a vertex or fragment shader";
+  if (!vs || !vs->spirv) return "the pipeline lacks a vertex shader";
+  if (fs && !fs->spirv) return "the fragment shader has no SPIR-V";
   if (!pipeline.layout_state) return "the pipeline layout is unknown to the layer";
   if (!pipeline.vertex_input.divisors.empty()) return "vertex attribute divisors";
   const std::vector<VkDescriptorSetLayout>& set_layouts = pipeline.layout_state->set_layouts;
@@ -178,18 +181,47 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
 
   Specialization vs_spec, fs_spec;
   shader::FragmentRequest freq;
-  freq.source = source_of(*fs, &fs_spec);
+  if (fs) {
+    freq.source = source_of(*fs, &fs_spec);
+  } else {
+    // No fragment shader (a shadow map, a depth prepass): an empty one, as lavapipe runs.
+    if (empty_fragment_spirv_.empty()) {
+      std::string log;
+      shader::SpirvWords words;
+      if (!shader::compile_glsl("#version 450\nvoid main() {}\n", shader::GlslStage::fragment, 0x00010000, &words, &log))
+        return "compiling the empty fragment shader failed: " + log;
+      empty_fragment_spirv_.assign(words.begin(), words.end());
+    }
+    freq.source.code = empty_fragment_spirv_.data();
+    freq.source.size_bytes = empty_fragment_spirv_.size() * 4;
+  }
   freq.options.layer_set = layer_set;
   freq.options.count_texel_requests = !settings().stats_path.empty();  // only for POMEGRANATE_STATS
   shader::TranslationResult fragment = translator_.translate_fragment(freq);
   if (!fragment.ok) return "fragment shader: " + fragment.message;
   const shader::FragmentOutputLayout& fl = fragment.fragment_layout;
-  // Without colour attachments (depth or stencil only) the colour outputs go nowhere, and
-  // a shader may have none.
-  if (!pipeline.target.color_formats.empty() &&
-      (fl.color_locations < 1 || fl.color_kind[0] != shader::ScalarKind::f32))
-    return "the fragment shader writes no float colour at location 0";
-  if (fl.writes_sample_mask) return "the fragment shader writes gl_SampleMask";
+  // Every colour attachment the shader has an output for takes that kind of value
+  // (integers for R32_UINT, floats for the others). One without an output gets undefined
+  // values unless its write mask is 0 (then it keeps its contents), and lavapipe's are not
+  // the machine's (fragment_wrapper.h, color_declared). A gl_SampleMask written without
+  // bit 0 drops the fragment (one sample), in texture_route.comp.
+  const ColorBlendState& blend = pipeline.color_blend;
+  for (size_t c = 0; c < pipeline.target.color_formats.size(); ++c) {
+    if ((fl.color_declared & (1u << c)) == 0) {
+      if (c < blend.attachments.size() && blend.attachments[c].colorWriteMask != 0)
+        return "colour attachment " + std::to_string(c) +
+               " has no fragment shader output and a non-zero write mask (undefined values)";
+      continue;
+    }
+    const bool integer = pipeline.target.color_formats[c] == VK_FORMAT_R32_UINT;
+    const shader::ScalarKind kind = fl.color_kind[c];
+    if (integer != (kind == shader::ScalarKind::u32 || kind == shader::ScalarKind::i32))
+      return "the fragment shader's output at location " + std::to_string(c) +
+             " does not match its attachment's format (integer or float)";
+  }
+
+  if (blends_with_second_source(pipeline) && !fl.dual_source)
+    return "a dual-source blend factor without a Location 0 Index 1 fragment output";
 
   shader::VertexRequest vreq;
   vreq.source = source_of(*vs, &vs_spec);

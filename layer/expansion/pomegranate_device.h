@@ -80,6 +80,10 @@ class PomegranateDevice {
   gpu::HostBuffer readback_;  // read_buffer()'s staging, grown on demand
   VkDescriptorSetLayout fragment_layer_set_layout_ = VK_NULL_HANDLE;
   shader::ShaderTranslator translator_;
+  // The fragment shader a pipeline without one runs (compiled on first use): lavapipe
+  // binds an empty one then, so fragments pass through depth, stencil and write masks
+  // and colour attachments keep their contents.
+  std::vector<uint32_t> empty_fragment_spirv_;
   stats::RenderStatistics statistics_;
   // Key: the pipeline and its vertex-input signature (vertex_input_signature()).
   std::map<std::pair<const GraphicsPipelineState*, std::vector<uint32_t>>, std::unique_ptr<TranslatedPipeline>>

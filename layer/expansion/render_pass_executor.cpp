@@ -90,6 +90,15 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   s.scissor_y = d.scissor.offset.y;
   s.scissor_width = d.scissor.extent.width;
   s.scissor_height = d.scissor.extent.height;
+  // gl_ViewportIndex picks among all of them (Vulkan: the counts are equal).
+  if (translated.vertex_layout.viewport_index) {
+    for (size_t i = 1; i < d.viewports.size() && i < d.scissors.size(); ++i) {
+      const VkViewport& v = d.viewports[i];
+      const VkRect2D& r = d.scissors[i];
+      s.extra_viewports.push_back({v.x, v.y, v.width, v.height, v.minDepth, v.maxDepth});
+      s.extra_scissors.push_back({r.offset.x, r.offset.y, r.extent.width, r.extent.height});
+    }
+  }
   // lavapipe renders into the render area's far corner (its framebuffer state).
   s.framebuffer_width = std::min<uint32_t>(plan.framebuffer_width,
                                            uint32_t(plan.render_area.offset.x) + plan.render_area.extent.width);
@@ -149,6 +158,9 @@ machine::FramebufferFormats framebuffer_formats_of(const RenderPassPlan& plan) {
   formats.colors.clear();
   for (const PlannedAttachment& a : plan.color_attachments) formats.colors.push_back(a.format);
   formats.depth_stencil = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
+  // A draw blending with a second source: the fragment rings then carry it with the quads.
+  for (const PlannedDraw& d : plan.draws)
+    formats.dual_source = formats.dual_source || blends_with_second_source(*d.pipeline);
   return formats;
 }
 
@@ -506,6 +518,12 @@ std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& pla
   for (const PlannedDraw& d : plan.draws) {
     const TranslatedPipeline& t = translated(pd, d);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
+    // The fragment processors clamp depth to one range per run; llvmpipe clamps to the
+    // primitive's viewport's.
+    if (t.vertex_layout.viewport_index)
+      for (const VkViewport& v : d.state.viewports)
+        if (v.minDepth != d.state.viewport.minDepth || v.maxDepth != d.state.viewport.maxDepth)
+          return "a ViewportIndex output with viewports of different depth ranges";
     if (!d.push_descriptors.empty() && !pd.context().vk.CmdPushDescriptorSetKHR)
       return "push descriptors without vkCmdPushDescriptorSetKHR";
   }

@@ -36,7 +36,8 @@
 //   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
 //   triangle that needs clipping makes the pass fall back when it executes), depth
 //   clamp, any number of viewports and scissors (without a ViewportIndex output only
-//   viewport 0 and scissor 0 apply; the translator refuses one), depth bias, rasterizer
+//   viewport 0 and scissor 0 apply; with one, each primitive's, all of the same depth
+//   range), depth bias, rasterizer
 //   discard, depth test with any compare op and write on or off, the stencil test with
 //   any ops, no depth bounds test; any core blend factor (not the dual-source ones) and
 //   op per attachment, any colour write mask, logic ops; dynamic states: those of the
@@ -161,9 +162,12 @@ struct DrawState {
   VkPipelineDepthStencilStateCreateInfo depth_stencil{};
   float blend_constants[4] = {0, 0, 0, 0};
   uint32_t viewport_count = 0, scissor_count = 0;
-  // Viewport and scissor 0: the ones every primitive uses (no ViewportIndex output).
+  // Viewport and scissor 0: the ones every primitive uses without a ViewportIndex output.
   VkViewport viewport{};
   VkRect2D scissor{};
+  // All of them (viewport_count, scissor_count), for a vertex shader writing ViewportIndex.
+  std::vector<VkViewport> viewports;
+  std::vector<VkRect2D> scissors;
   // The vertex input: the pipeline's or vkCmdSetVertexInputEXT's, with dynamic strides in.
   std::vector<VkVertexInputBindingDescription> vertex_bindings;
   std::vector<VkVertexInputAttributeDescription> vertex_attributes;
@@ -242,5 +246,7 @@ std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
 std::string draw_state_unsupported_reason(const DrawState& state);
 // What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
 std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);
+// Whether the pipeline blends with a second source (a SRC1 factor on an enabled attachment).
+bool blends_with_second_source(const GraphicsPipelineState& pipeline);
 
 }  // namespace pom

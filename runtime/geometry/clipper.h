@@ -36,6 +36,9 @@ class Clipper {
   void configure(const records::VertexLayout& layout, const ViewportTransform& viewport,
                  bool depth_zero_to_one);
 
+  // Another viewport for the window coordinates of new vertices (gl_ViewportIndex).
+  void set_viewport(const ViewportTransform& viewport) { viewport_ = viewport; }
+
   // Copies a post-transform vertex (and its window position) into clip form.
   void load_vertex(ClipVertex& dst, const float* vertex, const TransformedVertex& transformed,
                    uint32_t id) const;

@@ -23,24 +23,27 @@ void possible_intersection(const PixelRect& a, PixelRect& b) {
 
 }  // namespace
 
-PixelRect compute_draw_region(const RasterState& state, const ViewportTransform& viewport) {
+PixelRect compute_draw_region(const RasterState& state, const ViewportTransform& viewport, uint32_t viewport_index) {
   PixelRect region;
   region.x0 = 0;
   region.y0 = 0;
   region.x1 = static_cast<int32_t>(state.framebuffer_width) - 1;
   region.y1 = static_cast<int32_t>(state.framebuffer_height) - 1;
 
+  RasterState::Scissor s{state.scissor_x, state.scissor_y, state.scissor_width, state.scissor_height};
+  if (viewport_index > 0 && viewport_index <= state.extra_scissors.size()) s = state.extra_scissors[viewport_index - 1];
   // pipe_scissor_state keeps 16-bit fields; lp_setup_set_scissors makes them inclusive.
-  const uint32_t minx = static_cast<uint32_t>(state.scissor_x) & 0xffffu;
-  const uint32_t miny = static_cast<uint32_t>(state.scissor_y) & 0xffffu;
-  const uint32_t maxx = (static_cast<uint32_t>(state.scissor_x) + state.scissor_width) & 0xffffu;
-  const uint32_t maxy = (static_cast<uint32_t>(state.scissor_y) + state.scissor_height) & 0xffffu;
+  const uint32_t minx = static_cast<uint32_t>(s.x) & 0xffffu;
+  const uint32_t miny = static_cast<uint32_t>(s.y) & 0xffffu;
+  const uint32_t maxx = (static_cast<uint32_t>(s.x) + s.width) & 0xffffu;
+  const uint32_t maxy = (static_cast<uint32_t>(s.y) + s.height) & 0xffffu;
   PixelRect scissor;
   scissor.x0 = static_cast<int32_t>(minx);
   scissor.x1 = static_cast<int32_t>(maxx) - 1;
   scissor.y0 = static_cast<int32_t>(miny);
   scissor.y1 = static_cast<int32_t>(maxy) - 1;
   possible_intersection(scissor, region);
+  if (viewport_index > 0) return region;
 
   // The "fake viewport scissor" of lp_setup_set_viewports (point_tri_clip is set by
   // lavapipe, a single viewport is in use).

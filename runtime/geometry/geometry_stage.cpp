@@ -119,13 +119,69 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   clip.depth_zero_to_one = state.depth_zero_to_one;
   clip.clip_distance_count = draw.layout.clip_count;
   if (transformed_.size() < draw.vertex_count) transformed_.resize(draw.vertex_count);
-  transform_vertices(draw.vertices, draw.vertex_count, draw.layout, viewport, clip,
-                     transformed_.data());
-
   deferred_status_ = Status::success();
+  viewport_index_word_ = 0;
+  if (draw.layout.viewport_index) {
+    transform_by_viewport_index(draw, state, clip);
+  } else {
+    transform_vertices(draw.vertices, draw.vertex_count, draw.layout, viewport, clip,
+                       transformed_.data());
+  }
+
   with_fetch(draw, [&](const auto& fetch) { run_assembly(draw, fetch); });
   out_ = nullptr;
   return deferred_status_;
+}
+
+namespace {
+
+constexpr uint32_t kPipeMaxViewports = 16;
+
+// draw_clamp_viewport_idx / lp_clamp_viewport_idx (the index read as unsigned).
+uint32_t clamp_viewport_index(const float* vertex, uint32_t word) {
+  uint32_t index;
+  std::memcpy(&index, vertex + word, sizeof index);
+  return index < kPipeMaxViewports ? index : 0u;
+}
+
+}  // namespace
+
+void GeometryStage::transform_by_viewport_index(const DrawInput& draw, const RasterState& state,
+                                                const ClipTestSettings& clip) {
+  const uint32_t count = 1 + static_cast<uint32_t>(state.extra_viewports.size());
+  viewport_transforms_.resize(count);
+  draw_regions_.resize(count);
+  for (uint32_t i = 0; i < count; ++i) {
+    const Viewport& v = i == 0 ? state.viewport : state.extra_viewports[i - 1];
+    viewport_transforms_[i] = make_viewport_transform(v, state.depth_zero_to_one);
+    draw_regions_[i] = compute_draw_region(state, viewport_transforms_[i], i);
+  }
+  viewport_index_word_ = draw.layout.viewport_index_word();
+  depth_zero_to_one_ = state.depth_zero_to_one;
+  current_viewport_ = 0;
+  for (uint32_t k = 0; k < draw.vertex_count; ++k) {
+    const float* v = draw.vertices + size_t(k) * stride_;
+    uint32_t index = clamp_viewport_index(v, viewport_index_word_);
+    if (index >= count) {
+      if (deferred_status_.ok())
+        deferred_status_ = Status::error(StatusCode::unsupported,
+                                         "a gl_ViewportIndex from viewportCount to 15 (undefined state)");
+      index = 0;
+    }
+    transformed_[k] = transform_vertex_in_c(v, viewport_transforms_[index], clip);
+  }
+}
+
+// Before each primitive of a draw with gl_ViewportIndex: its provoking vertex's viewport
+// for clipping (new vertices' window coordinates) and its draw region for setup.
+void GeometryStage::select_viewport(uint32_t provoking_slot) {
+  if (viewport_index_word_ == 0) return;
+  uint32_t index = clamp_viewport_index(vertices_ + size_t(provoking_slot) * stride_, viewport_index_word_);
+  if (index >= viewport_transforms_.size()) index = 0;  // already reported by transform_by_viewport_index
+  if (index == current_viewport_) return;
+  current_viewport_ = index;
+  ctx_.draw_region = draw_regions_[index];
+  clipper_.set_viewport(viewport_transforms_[index]);
 }
 
 template <typename Fetch>
@@ -190,6 +246,7 @@ bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const fl
 }
 
 void GeometryStage::process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
+  select_viewport(a);
   if (polygon_mode_ != PolygonMode::fill) {
     process_unfilled_triangle(prim_id, a, b, c);
     return;
@@ -334,6 +391,7 @@ void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], cons
 }
 
 void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
+  select_viewport(a);
   ++counters_.input_primitives;
   if (cull_count_) {
     const uint32_t slots[2] = {a, b};
@@ -381,6 +439,7 @@ void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
 }
 
 void GeometryStage::process_point(uint32_t prim_id, uint32_t a) {
+  select_viewport(a);
   ++counters_.input_primitives;
   if (cull_count_ && cull_distance_rejects(&a, 1)) {
     ++counters_.culled_cull_distance;

@@ -18,6 +18,16 @@
 // runs it for the unclipped primitives of a vertex chunk (up to 4096 vertices, size
 // dependent) that contains a clipped vertex; we do not reproduce chunk boundaries, which
 // only matters for triangles whose float and fixed-point areas disagree in sign.
+//
+// A vertex shader writing gl_ViewportIndex: each primitive takes the viewport, scissor and
+// draw region of its provoking (first) vertex's index, as llvmpipe's setup and the draw
+// module's clipper do; each vertex is transformed to window coordinates by its own index
+// (the draw module transforms per vertex, by the index of the first vertex of each group
+// of three in the vertex buffer: identical when the vertices of a primitive agree, which
+// is what a shader choosing the viewport per primitive writes). Indices below 0 or from
+// 16 (PIPE_MAX_VIEWPORTS) mean viewport 0 (draw_clamp_viewport_idx); an index from
+// viewportCount to 15 selects undefined state in Vulkan and lavapipe keeps whatever it
+// last had there, so run_draw() returns `unsupported` for it.
 #pragma once
 
 #include <cstdint>
@@ -76,6 +86,8 @@ class GeometryStage {
   void emit(uint32_t prim_id, PreparedPrimitive& prim);
   void write_setup(const PreparedPrimitive& prim, uint32_t* packet) const;
   SetupVertex vertex(uint32_t slot) const;
+  void transform_by_viewport_index(const DrawInput& draw, const RasterState& state, const ClipTestSettings& clip);
+  void select_viewport(uint32_t provoking_slot);
 
   GeometryConfig config_;
   GeometryCounters counters_;
@@ -95,6 +107,13 @@ class GeometryStage {
   Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;
+  // gl_ViewportIndex written (layout.viewport_index): per viewport its transform and draw
+  // region; each primitive selects by its provoking vertex's index (select_viewport).
+  uint32_t viewport_index_word_ = 0;  // 0: one viewport for the whole draw
+  bool depth_zero_to_one_ = true;
+  uint32_t current_viewport_ = 0;
+  std::vector<ViewportTransform> viewport_transforms_;
+  std::vector<PixelRect> draw_regions_;
   Clipper clipper_;
   ClipVertex loaded_[3];
   std::vector<uint32_t> scratch_packet_;

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "records/vertex_layout.h"
 
@@ -77,6 +78,15 @@ struct RasterState {
   int32_t scissor_x = 0, scissor_y = 0;
   uint32_t scissor_width = 0, scissor_height = 0;
   uint32_t framebuffer_width = 0, framebuffer_height = 0;
+
+  // Viewports and scissors 1 .. n-1 (at [i - 1]; index 0 is `viewport` and scissor_*),
+  // which a vertex shader writing gl_ViewportIndex selects per primitive.
+  struct Scissor {
+    int32_t x = 0, y = 0;
+    uint32_t width = 0, height = 0;
+  };
+  std::vector<Viewport> extra_viewports;
+  std::vector<Scissor> extra_scissors;  // as many as extra_viewports
 };
 
 // One draw (one instance) as vertex shading left it.

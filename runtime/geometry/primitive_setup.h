@@ -71,7 +71,11 @@ struct PreparedPrimitive {
 // llvmpipe's draw region for viewport 0 (lp_setup.c try_update_scene_state with
 // point_tri_clip, which lavapipe sets): framebuffer ∩ scissor ∩ the viewport rectangle
 // rounded as lp_setup_set_viewports() does.
-PixelRect compute_draw_region(const RasterState& state, const ViewportTransform& viewport);
+// With several viewports (a gl_ViewportIndex output), viewport i > 0 takes scissor i and
+// no viewport rectangle: llvmpipe computes that one from viewport 0 and applies it to draw
+// region 0 only.
+PixelRect compute_draw_region(const RasterState& state, const ViewportTransform& viewport,
+                              uint32_t viewport_index = 0);
 
 // Fills the depth-bias members of `ctx` from the state (lp_make_setup_variant_key).
 void set_depth_bias(SetupContext& ctx, const RasterState& state);

@@ -103,6 +103,19 @@ TransformedVertex transform_vertex(const float* vertex, const records::VertexLay
   return transform_one(vertex, viewport, clip);
 }
 
+TransformedVertex transform_vertex_in_c(const float* vertex, const ViewportTransform& viewport,
+                                        const ClipTestSettings& clip) {
+  TransformedVertex out = transform_one(vertex, viewport, clip);
+  // draw_cliptest_tmp.h: position * (1/w) * scale + translate, each operation rounded
+  // (this file is compiled without contraction).
+  const float oow = out.window[3];
+  for (int k = 0; k < 3; ++k) {
+    const float scaled = vertex[k] * oow * viewport.scale[k];
+    out.window[k] = scaled + viewport.translate[k];
+  }
+  return out;
+}
+
 void transform_vertices(const float* vertices, uint32_t count, const records::VertexLayout& layout,
                         const ViewportTransform& viewport, const ClipTestSettings& clip,
                         TransformedVertex* out) {

@@ -53,4 +53,11 @@ void transform_vertices(const float* vertices, uint32_t count, const records::Ve
 TransformedVertex transform_vertex(const float* vertex, const records::VertexLayout& layout,
                                    const ViewportTransform& viewport, const ClipTestSettings& clip);
 
+// The draw module's C viewport transform, which lavapipe runs instead of the generated
+// one when the vertex shader writes gl_ViewportIndex (draw_llvm bypasses the viewport
+// then; draw_pt_post_vs.c applies each vertex's viewport): the clip mask as above, the
+// window coordinates unfused.
+TransformedVertex transform_vertex_in_c(const float* vertex, const ViewportTransform& viewport,
+                                        const ClipTestSettings& clip);
+
 }  // namespace pom::geometry

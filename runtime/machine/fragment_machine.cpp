@@ -124,7 +124,7 @@ VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 6, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 4, &gather_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 8, &route_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 9, &route_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 5, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
@@ -250,7 +250,7 @@ VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {
     add(1, layout.stencil_offset, 0xffu);
   }
   image_bytes = std::max<uint64_t>(image_bytes, 16);
-  const uint32_t entry_words = std::max(rec::kFragmentInputEntryWords, rec::pom_shaded_quad_words(layout.color_count));
+  const uint32_t entry_words = std::max(rec::kFragmentInputEntryWords, rec::pom_shaded_quad_words(layout.shaded_colors()));
   for (uint64_t bytes : {4 * memory_words, image_bytes}) {
     if (bytes > config_.max_buffer_bytes) {
       POM_LOG_ERROR("fragment machine: the framebuffer needs %llu bytes, more than the %llu a storage buffer may hold",

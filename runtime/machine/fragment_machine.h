@@ -204,7 +204,7 @@ class FragmentMachine {
   VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
-  void record_round(VkCommandBuffer cmd, const TextureShader& shader) const;
+  void record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const;
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
                     uint64_t* pushed) const;

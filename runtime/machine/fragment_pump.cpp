@@ -68,13 +68,14 @@ void append_cursors(const uint32_t* words, uint32_t units, uint32_t block, uint3
 
 // What texture_route and the fragment processor need of a shader's outputs: every
 // attachment the shader writes takes that kind of value (floats for UNORM, sRGB and float
-// formats, integers for R32_UINT); a location the shader does not write leaves zeros.
+// formats, integers for R32_UINT); a location the shader does not write leaves zeros
+// (the state's write mask keeps such an attachment unchanged where llvmpipe does).
 std::string unsupported_output(const shader::FragmentOutputLayout& out, const FramebufferLayout& fb) {
   if (out.pixel_words < 4 * out.color_locations + 1 || out.depth_word >= out.pixel_words ||
       out.status_word >= out.pixel_words || out.sample_mask_word >= out.pixel_words)
     return "inconsistent FragmentOutputLayout";
-  if (fb.color_count >= 1 && out.color_locations < 1) return "the shader writes no colour output at location 0";
   for (uint32_t c = 0; c < fb.color_count && c < out.color_locations; ++c) {
+    if ((out.color_declared & (1u << c)) == 0) continue;
     const bool integer = fb.color_format[c] == rec::kColorFormatR32UI;
     const shader::ScalarKind kind = out.color_kind[c];
     if (integer ? (kind != shader::ScalarKind::u32 && kind != shader::ScalarKind::i32) : kind != shader::ScalarKind::f32)
@@ -101,7 +102,8 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   d[2] = 1;
 }
 
-void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader) const {
+// `dual`: the run blends with the shader's second source, which then goes with the quads.
+void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const {
   const gpu::DeviceContext& ctx = *ctx_;
   const uint32_t n = config_.pipelines;
   const uint32_t raster_push[6] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height};
@@ -120,14 +122,15 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   gpu::record_compute_barrier(ctx, cmd);
 
   const shader::FragmentOutputLayout& out = shader.output;
-  const uint32_t route_push[8] = {n,
+  const uint32_t route_push[9] = {n,
                                   frag_net_.ring_words(),
                                   config_.batch_quads,
                                   out.pixel_words,
                                   out.depth_word,
                                   out.status_word,
                                   out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
-                                  rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u))};
+                                  rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u)),
+                                  dual ? out.src1_word : rec::kRouteNoWord};
   gpu::record_dispatch(ctx, cmd, route_, route_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
 
@@ -279,6 +282,11 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
   packet_count_ = pass.packets;
   const std::vector<uint32_t> state_words = encode_fragment_state(state, layout_);
   std::memcpy(state_.mapped, state_words.data(), 4 * state_words.size());  // read by this run's submits only
+  const bool dual = (state_words[rec::kFsWordFlags] & rec::kFsFlagDualSource) != 0;
+  if (dual && !shader.output.dual_source) {
+    POM_LOG_ERROR("fragment machine: the state blends with a second source the shader does not write");
+    return VK_ERROR_UNKNOWN;
+  }
   reset_pass(work.first_rasterizer());
 
   std::vector<size_t> next(n, 0);
@@ -301,7 +309,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     before = std::move(now);
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
-    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader);
+    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader, dual);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
     if (r != VK_SUCCESS) return r;

@@ -95,6 +95,11 @@ bool framebuffer_layout(const FramebufferFormats& formats, FramebufferLayout* la
     words += 4 * rec::pom_color_format_words(code);
   }
   l.color_count = static_cast<uint32_t>(formats.colors.size());
+  if (formats.dual_source && l.color_count != 1) {
+    *why = "dual-source blending with " + std::to_string(l.color_count) + " colour attachments (exactly one)";
+    return false;
+  }
+  l.dual_source = formats.dual_source;
   switch (formats.depth_stencil) {
     case VK_FORMAT_UNDEFINED: break;
     case VK_FORMAT_D16_UNORM: l.depth_format = rec::kDepthFormatD16; break;
@@ -136,7 +141,8 @@ std::string fragment_state_unsupported(const FragmentState& s, const Framebuffer
         if (reads_destination(f)) return "a destination-dependent blend factor on an sRGB attachment";
     }
     for (VkBlendFactor f : {b.src_color, b.dst_color, b.src_alpha, b.dst_alpha}) {
-      if (is_src1(f)) return "dual-source blend factor " + std::to_string(f);
+      if (is_src1(f) && (!layout.dual_source || c != 0))
+        return "dual-source blend factor " + std::to_string(f) + " outside a dual-source framebuffer layout";
       if (uint32_t(f) > VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA) return "blend factor " + std::to_string(f);
     }
     for (VkBlendOp op : {b.color_op, b.alpha_op})
@@ -151,9 +157,20 @@ std::string fragment_state_unsupported(const FragmentState& s, const Framebuffer
   return "";
 }
 
+bool uses_dual_source(const FragmentState& s, uint32_t color_count) {
+  for (uint32_t c = 0; c < color_count && c < s.attachments.size(); ++c) {
+    const AttachmentBlend& b = s.attachments[c];
+    if (b.enable)
+      for (VkBlendFactor f : {b.src_color, b.dst_color, b.src_alpha, b.dst_alpha})
+        if (is_src1(f)) return true;
+  }
+  return false;
+}
+
 std::vector<uint32_t> encode_fragment_state(const FragmentState& s, const FramebufferLayout& layout) {
   std::vector<uint32_t> w(rec::kFsStateWords, 0u);
   uint32_t flags = 0;
+  if (layout.dual_source && uses_dual_source(s, layout.color_count)) flags |= rec::kFsFlagDualSource;
   if (s.depth_test) flags |= rec::kFsFlagDepthTest | (s.depth_write ? rec::kFsFlagDepthWrite : 0u);
   flags |= uint32_t(s.depth_compare) << rec::kFsDepthCompareShift;
   if (s.stencil_test) flags |= rec::kFsFlagStencilTest;

@@ -27,6 +27,9 @@ struct FramebufferFormats {
   // VK_FORMAT_UNDEFINED (none), D16_UNORM, D32_SFLOAT, D24_UNORM_S8_UINT,
   // D32_SFLOAT_S8_UINT or S8_UINT.
   VkFormat depth_stencil = VK_FORMAT_D32_SFLOAT;
+  // Some run of the pass blends with a second source (dual-source blending, one colour
+  // attachment): the fragment rings' entries then hold a second colour block.
+  bool dual_source = false;
 };
 
 // Where each attachment lives in a quad slot of the memory (words), derived from formats.
@@ -38,6 +41,9 @@ struct FramebufferLayout {
   bool stencil = false;
   uint32_t depth_offset = 0, stencil_offset = 0;
   uint32_t slot_words = 0;
+  bool dual_source = false;  // FramebufferFormats::dual_source
+  // Colour blocks a shaded quad may carry (the attachments, plus the second source).
+  uint32_t shaded_colors() const { return color_count + (dual_source ? 1u : 0u); }
 };
 
 // Fills `layout` from `formats`; false with `why` for an unsupported format or count.
@@ -75,9 +81,12 @@ struct FragmentState {
 };
 
 // Why the machine cannot run `state` on `layout` ("" when it can): dual-source (SRC1)
-// factors, destination-dependent factors on sRGB attachments (not within 1 LSB of
-// llvmpipe), out-of-range enums.
+// factors other than on the one attachment of a dual-source layout, destination-dependent
+// factors on sRGB attachments (not within 1 LSB of llvmpipe), out-of-range enums.
 std::string fragment_state_unsupported(const FragmentState& state, const FramebufferLayout& layout);
+
+// True when `state` blends with a second source (SRC1 factors on an enabled attachment).
+bool uses_dual_source(const FragmentState& state, uint32_t color_count);
 
 // The kernels' state words (records::kFsStateWords) for a supported state.
 std::vector<uint32_t> encode_fragment_state(const FragmentState& state, const FramebufferLayout& layout);

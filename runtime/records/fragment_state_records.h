@@ -91,6 +91,9 @@ POM_CONST uint kFsFlagDepthTest = 1u;    // depth test enabled (else: no test, n
 POM_CONST uint kFsFlagDepthWrite = 2u;   // depth writes enabled
 POM_CONST uint kFsFlagStencilTest = 4u;  // stencil test enabled (needs a stencil aspect)
 POM_CONST uint kFsFlagLogicOp = 8u;      // logic op enabled (UNORM and UINT formats)
+// Dual-source blending: shaded quads carry the second source as colour block
+// kFsWordColorCount (after the attachments'), which attachment 0's SRC1 factors read.
+POM_CONST uint kFsFlagDualSource = 4096u;
 POM_CONST uint kFsDepthCompareShift = 4u;  // VkCompareOp in bits 4-6
 POM_CONST uint kFsLogicOpShift = 8u;       // VkLogicOp in bits 8-11
 

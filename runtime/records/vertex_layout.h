@@ -10,6 +10,7 @@
 //   word 5..    clip distances, `clip_count` words       (gl_ClipDistance[0..])
 //   then        cull distances, `cull_count` words       (gl_CullDistance[0..])
 //               clip_count + cull_count <= 8 (lavapipe's maxCombinedClipAndCullDistances)
+//   then        gl_ViewportIndex (int bits), one word, only when `viewport_index` is 1
 //   then        padding up to a multiple of 4 words
 //   varyings    `varying_count` slots of 4 words each (vec4 per Location, unwritten
 //               components are don't-care), at pom_vertex_varyings_offset()
@@ -57,17 +58,20 @@ static_assert(pom_vertex_stride(0, 0, 2) == 16, "");
 struct VertexLayout {
   uint clip_count = 0;
   uint cull_count = 0;
+  uint viewport_index = 0;  // 1: the vertex shader writes gl_ViewportIndex
   uint varying_count = 0;
   uint interpolation[kMaxVaryingSlots] = {};  // kInterp* per slot
 
   constexpr uint cull_offset() const { return kVertexWordDistances + clip_count; }
+  constexpr uint viewport_index_word() const { return kVertexWordDistances + clip_count + cull_count; }
+  // The viewport-index word takes the place of one more distance word.
   constexpr uint varyings_offset() const {
-    return pom_vertex_varyings_offset(clip_count, cull_count);
+    return pom_vertex_varyings_offset(clip_count, cull_count + viewport_index);
   }
-  constexpr uint stride() const { return pom_vertex_stride(clip_count, cull_count, varying_count); }
+  constexpr uint stride() const { return pom_vertex_stride(clip_count, cull_count + viewport_index, varying_count); }
   // True when the counts are within the limits above and every slot has a known mode.
   constexpr bool valid() const {
-    if (clip_count + cull_count > kMaxClipCullDistances || varying_count > kMaxVaryingSlots)
+    if (clip_count + cull_count > kMaxClipCullDistances || varying_count > kMaxVaryingSlots || viewport_index > 1u)
       return false;
     for (uint i = 0; i < varying_count; ++i)
       if (interpolation[i] > kInterpNoPerspective) return false;

@@ -78,16 +78,22 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
     layout.interpolation[ref.leaf->location] = ref.leaf->interpolation;
   }
   for (const ShaderInterface::LeafRef& ref : iface.leaves(false)) {
+    if (ref.leaf->index == 1) {
+      layout.dual_source = true;  // location 0, float (interface_rewriter.cpp)
+      continue;
+    }
     if (ref.leaf->location >= 8) {
       *why = "unsupported: colour output location beyond 7";
       return false;
     }
     layout.color_locations = std::max(layout.color_locations, ref.leaf->location + 1);
     layout.color_kind[ref.leaf->location] = ref.leaf->kind;
+    layout.color_declared |= 1u << ref.leaf->location;
   }
   layout.point_coord = iface.find_builtin(spv::BuiltIn::PointCoord, true, nullptr) != nullptr;
   layout.reads_front_facing = iface.find_builtin(spv::BuiltIn::FrontFacing, true, nullptr) != nullptr;
-  layout.depth_word = 4 * layout.color_locations;
+  layout.src1_word = 4 * layout.color_locations;
+  layout.depth_word = layout.src1_word + (layout.dual_source ? 4 : 0);
   layout.sample_mask_word = layout.depth_word + 1;
   layout.status_word = layout.depth_word + 2;
   layout.pixel_words = layout.depth_word + 4;
@@ -261,8 +267,20 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "  pom_entry();\n";
   g << "  if (!pom_valid) return;\n";
   g << "  uint base = (quad * 4u + pom_lane) * " << layout.pixel_words << "u;\n";
+  // Colour words no output covers (a location without an output below the highest one,
+  // components past a vector's size) are zero, as llvmpipe's output storage starts: the
+  // output buffer is reused between batches, so they would be stale otherwise.
+  // The second source's words follow the colours' (output_word()).
+  const auto output_word = [&layout](const InterfaceLeaf& leaf) {
+    return (leaf.index == 1 ? layout.src1_word : 4 * leaf.location) + leaf.component;
+  };
+  std::vector<bool> covered_word(layout.depth_word, false);
+  for (const ShaderInterface::LeafRef& ref : iface.leaves(false))
+    for (uint32_t c = 0; c < ref.leaf->count; ++c) covered_word[output_word(*ref.leaf) + c] = true;
+  for (uint32_t word = 0; word < covered_word.size(); ++word)
+    if (!covered_word[word]) g << "  pom_out.words[base + " << word << "u] = 0u;\n";
   for (const ShaderInterface::LeafRef& ref : iface.leaves(false)) {
-    uint32_t word = 4 * ref.leaf->location + ref.leaf->component;
+    uint32_t word = output_word(*ref.leaf);
     std::string expr = ref.variable->link_name + ref.leaf->access;
     for (uint32_t c = 0; c < ref.leaf->count; ++c) {
       std::string element = ref.leaf->count == 1 ? expr : expr + "[" + std::to_string(c) + "]";

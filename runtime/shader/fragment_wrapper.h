@@ -79,6 +79,15 @@ struct FragmentWrapperOptions {
 
 struct FragmentOutputLayout {
   uint32_t color_locations = 0;       // outputs at locations [0, color_locations)
+  // Bit l: the shader declares an output at location l. An attachment without one gets
+  // undefined values where its write mask lets them through (lavapipe writes values the
+  // machine cannot know, measured: scene partial_color_outputs' history), so the layer
+  // renders such a pipeline only with write mask 0 there; the wrapper's words for it are 0.
+  uint32_t color_declared = 0;
+  // Dual-source blending: the Location 0 Index 1 output, 4 words at src1_word (after the
+  // colours, before the depth word).
+  bool dual_source = false;
+  uint32_t src1_word = 0;
   ScalarKind color_kind[8] = {};      // per location
   uint32_t input_slots = 0;           // varying slots the primitive records carry
   Interpolation interpolation[32] = {};  // per input slot (for the vertex layout)

@@ -69,7 +69,8 @@ bool builtin_supported(spv::ExecutionModel stage, bool is_input, spv::BuiltIn b)
     if (is_input)
       return b == B::VertexIndex || b == B::InstanceIndex || b == B::BaseVertex || b == B::BaseInstance ||
              b == B::DrawIndex;
-    return b == B::Position || b == B::PointSize || b == B::ClipDistance || b == B::CullDistance;
+    return b == B::Position || b == B::PointSize || b == B::ClipDistance || b == B::CullDistance ||
+           b == B::ViewportIndex;
   }
   if (is_input)
     return b == B::FragCoord || b == B::FrontFacing || b == B::PrimitiveId || b == B::HelperInvocation ||
@@ -412,8 +413,15 @@ RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage,
       if (!flatten_leaves(module, pointee, "", &location, component, interp, centroid, &var.leaves, &why))
         return fail(why);
       if (stage == spv::ExecutionModel::Fragment && !var.is_input &&
-          module.has_decoration(id, spv::Decoration::Index, &value) && value != 0)
-        return fail("unsupported: dual-source blending (Index 1 output)");
+          module.has_decoration(id, spv::Decoration::Index, &value) && value != 0) {
+        // Dual-source blending: the second source, Location 0 Index 1 (lavapipe's
+        // maxFragmentDualSrcAttachments is 1).
+        for (InterfaceLeaf& leaf : var.leaves) {
+          if (value != 1 || leaf.location != 0 || leaf.kind != ScalarKind::f32)
+            return fail("unsupported: an Index 1 output other than a float colour at location 0");
+          leaf.index = 1;
+        }
+      }
     }
     for (const InterfaceBuiltin& b : var.builtins)
       if (b.used && !builtin_supported(stage, var.is_input, b.builtin))

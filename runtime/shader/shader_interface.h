@@ -25,6 +25,7 @@ struct InterfaceLeaf {
   ScalarKind kind = ScalarKind::f32;
   Interpolation interpolation = Interpolation::smooth;
   bool centroid_or_sample = false;  // treated as the pixel centre (DESIGN.md section 4)
+  uint32_t index = 0;  // fragment output Index: 1 is the second source of dual-source blending
 };
 
 // A builtin carried by the variable itself or by one member of its block.

@@ -53,6 +53,11 @@ bool generate_vertex_wrapper(const ShaderInterface& iface, const VertexInputStat
   const InterfaceVariable* cull_var = iface.find_builtin(spv::BuiltIn::CullDistance, false, &cull);
   layout.clip_count = clip_var && clip->used ? clip->array_size : 0;
   layout.cull_count = cull_var && cull->used ? cull->array_size : 0;
+  // gl_ViewportIndex: the geometry stage picks each primitive's viewport and scissor by it.
+  const InterfaceBuiltin* viewport_index = nullptr;
+  const InterfaceVariable* viewport_var = iface.find_builtin(spv::BuiltIn::ViewportIndex, false, &viewport_index);
+  if (viewport_var && !viewport_index->used) viewport_var = nullptr;
+  layout.viewport_index = viewport_var ? 1u : 0u;
   if (layout.clip_count + layout.cull_count > records::kMaxClipCullDistances) {
     *why = "unsupported: more than 8 clip and cull distances";
     return false;
@@ -189,6 +194,7 @@ bool generate_vertex_wrapper(const ShaderInterface& iface, const VertexInputStat
   const InterfaceVariable* point_var = iface.find_builtin(spv::BuiltIn::PointSize, false, &point_size);
   if (position_var) g << "  " << position_var->link_name << position->access << " = vec4(0.0);\n";
   if (point_var) g << "  " << point_var->link_name << point_size->access << " = 1.0;\n";
+  if (viewport_var) g << "  " << viewport_var->link_name << viewport_index->access << " = 0;\n";
   g << "  pom_entry();\n";
   if (position_var) {
     g << "  { uvec4 p = floatBitsToUint(" << position_var->link_name << position->access << ");\n"
@@ -199,6 +205,9 @@ bool generate_vertex_wrapper(const ShaderInterface& iface, const VertexInputStat
   }
   g << "  pom_store(out_base + 4u, floatBitsToUint("
     << (point_var ? point_var->link_name + point_size->access : std::string("1.0")) << "));\n";
+  if (viewport_var)
+    g << "  pom_store(out_base + " << layout.viewport_index_word() << "u, uint(" << viewport_var->link_name
+      << viewport_index->access << "));\n";
   for (uint32_t i = 0; i < layout.clip_count; ++i)
     g << "  pom_store(out_base + " << records::kVertexWordDistances + i << "u, floatBitsToUint(" << clip_var->link_name
       << clip->access << "[" << i << "]));\n";

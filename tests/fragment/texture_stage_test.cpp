@@ -170,10 +170,12 @@ TEST(FragmentMachineInput, RejectsBadConfigurationsAndPassesWithALogLine) {
   EXPECT_EQ(machine.run(open, shader, {}, nullptr), VK_ERROR_UNKNOWN);
   EXPECT_TRUE(logged("end-of-pass"));
 
-  pom::machine::TextureShader no_colour = shader;
-  no_colour.output.color_locations = 0;
-  EXPECT_EQ(machine.run(d, no_colour, {}, nullptr), VK_ERROR_UNKNOWN);
-  EXPECT_TRUE(logged("no colour output"));
+  // A shader without colour outputs is fine (the attachments keep their contents); an
+  // output of the wrong kind for its attachment is not.
+  pom::machine::TextureShader integer_colour = shader;
+  integer_colour.output.color_kind[0] = pom::shader::ScalarKind::u32;
+  EXPECT_EQ(machine.run(d, integer_colour, {}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_TRUE(logged("does not match its attachment's format"));
   pom::set_log_sink(nullptr);
 }
 

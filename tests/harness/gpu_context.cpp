@@ -176,6 +176,9 @@ void GpuContext::create_device() {
   enabled11.pNext = &enabled_vertex_input;
   VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   enabled12.drawIndirectCount = VK_TRUE;
+  // The viewport-index scene (gl_ViewportIndex in the vertex shader).
+  enabled12.shaderOutputViewportIndex = supported12.shaderOutputViewportIndex;
+  enabled12.shaderOutputLayer = supported12.shaderOutputLayer;  // the GLSL extension's capability needs both
   enabled12.pNext = &enabled11;
   VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   enabled13.dynamicRendering = VK_TRUE;
@@ -189,7 +192,7 @@ void GpuContext::create_device() {
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
   enabled.features.depthClamp = supported.features.depthClamp;
   enabled.features.multiViewport = supported.features.multiViewport;
-  // The logic-op scene and the dual-source blending scene (which the layer hands to the driver).
+  // The logic-op and dual-source blending scenes.
   enabled.features.logicOp = supported.features.logicOp;
   enabled.features.dualSrcBlend = supported.features.dualSrcBlend;
   // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.

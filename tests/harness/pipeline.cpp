@@ -387,7 +387,7 @@ VkPipeline PipelineBuilder::build(GpuContext& ctx) const {
 
   VkGraphicsPipelineCreateInfo info{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   info.pNext = dynamic_rendering_ ? &rendering : nullptr;
-  info.stageCount = 2;
+  info.stageCount = fragment_ != VK_NULL_HANDLE ? 2 : 1;  // no fragment shader: depth/stencil only
   info.pStages = stages;
   info.pVertexInputState = &vertex_input;
   info.pInputAssemblyState = &input_assembly;

@@ -65,6 +65,7 @@ VkPipelineColorBlendAttachmentState alpha_over_blend();
 
 class PipelineBuilder {
  public:
+  // `fragment` VK_NULL_HANDLE: a pipeline without a fragment shader.
   PipelineBuilder(VkPipelineLayout layout, VkShaderModule vertex, VkShaderModule fragment);
 
   PipelineBuilder& vertex_binding(uint32_t binding, uint32_t stride,

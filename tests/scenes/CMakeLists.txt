@@ -9,17 +9,21 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/front_facing.frag
   shaders/homogeneous_color.vert
   shaders/instanced.vert
+  shaders/location1_only.frag
   shaders/mrt.frag
   shaders/no_output.frag
   shaders/points.vert
   shaders/pos_color.vert
   shaders/push_constants.frag
   shaders/push_constants.vert
+  shaders/sample_mask.frag
   shaders/textured.frag
   shaders/textured.vert
   shaders/tinted_texture.frag
+  shaders/uint_only.frag
   shaders/uint_output.frag
   shaders/vertex_color.frag
+  shaders/viewport_index.vert
   shaders/wide_range_outputs.frag)
 
 # The scenes themselves, shared by the tests and the render benchmark.
@@ -38,6 +42,7 @@ add_library(pom_scenes STATIC
   scenes_rasterization.cpp
   scenes_rasterization_state.cpp
   scenes_segments.cpp
+  scenes_shader_outputs.cpp
   scenes_textures.cpp)
 add_dependencies(pom_scenes pom_scene_shaders)
 target_include_directories(pom_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} "${CMAKE_CURRENT_BINARY_DIR}/shaders")

@@ -160,6 +160,7 @@ std::vector<Scene> format_scenes();         // scenes_formats.cpp
 std::vector<Scene> rasterization_scenes();  // scenes_rasterization.cpp
 std::vector<Scene> pass_scenes();           // scenes_passes.cpp
 std::vector<Scene> rasterization_state_scenes();  // scenes_rasterization_state.cpp
+std::vector<Scene> shader_output_scenes();  // scenes_shader_outputs.cpp
 
 // Every scene, in a fixed order, built once (scene_tests.cpp).
 const std::vector<Scene>& all_scenes();

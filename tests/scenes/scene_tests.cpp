@@ -23,7 +23,8 @@ namespace {
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
     {"polygon_modes_clipped", "polygon mode line/point on a triangle that needs clipping"},
-    {"dual_source_blending", "a dual-source blend factor"},
+    {"color_without_output", "has no fragment shader output and a non-zero write mask"},
+    {"viewport_index_depth_ranges", "a ViewportIndex output with viewports of different depth ranges"},
 };
 
 // Scenes whose colours the machine can only match to 1 LSB in pomegranate mode, with the

@@ -1,6 +1,6 @@
 // Output-merger scenes, one state per grid cell over a shared gradient background: every
 // core blend factor, every blend op (on UNORM and float attachments), the dual-source
-// factors (which the layer hands to the driver), every logic op, and every colour write
+// factors (UNORM and float), every logic op, and every colour write
 // mask with and without blending.
 #include "scene_common.h"
 
@@ -130,12 +130,13 @@ SceneOutput render_blend_ops(GpuContext& ctx) {
 }
 
 // The four dual-source factors (SRC1_COLOR, ONE_MINUS_SRC1_COLOR, SRC1_ALPHA,
-// ONE_MINUS_SRC1_ALPHA) in two cells; the layer's fragment machine has no second source
-// output, so it must hand the pass to the driver (kExpectedFallbacks) with the same pixels.
-SceneOutput render_dual_source_blending(GpuContext& ctx) {
+// ONE_MINUS_SRC1_ALPHA) in four cells: complementary pairs with ADD (llvmpipe's lerp
+// path) and other pairings and ops (the general multiply-and-add path), on `format`
+// (R8G8B8A8_UNORM blends in 8-bit integers, R16G16B16A16_SFLOAT in fp32).
+SceneOutput render_dual_source_blending(GpuContext& ctx, VkFormat format) {
   require_feature(device_features(ctx).dualSrcBlend, "dualSrcBlend");
-  const uint32_t width = 64, height = 32, columns = 2, rows = 1;
-  RenderTarget target = create_render_target(ctx, width, height);
+  const uint32_t width = 64, height = 64, columns = 2, rows = 2;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_UNDEFINED, format);
   Buffer vertices = background_and_cell_triangles(ctx, 2222, columns, rows, width, height);
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
   VkShaderModule fragment = create_shader(ctx, dual_source_frag_spv);
@@ -148,6 +149,10 @@ SceneOutput render_dual_source_blending(GpuContext& ctx) {
                            VK_BLEND_FACTOR_SRC1_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA, VK_BLEND_OP_ADD)),
       pipeline(blend_state(VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA, VK_BLEND_FACTOR_SRC1_ALPHA, VK_BLEND_OP_ADD,
                            VK_BLEND_FACTOR_ONE_MINUS_SRC1_COLOR, VK_BLEND_FACTOR_SRC1_COLOR, VK_BLEND_OP_ADD)),
+      pipeline(blend_state(VK_BLEND_FACTOR_SRC1_COLOR, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD,
+                           VK_BLEND_FACTOR_SRC1_ALPHA, VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD)),
+      pipeline(blend_state(VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_SRC1_COLOR, VK_BLEND_OP_REVERSE_SUBTRACT,
+                           VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA, VK_BLEND_FACTOR_SRC1_ALPHA, VK_BLEND_OP_SUBTRACT)),
   };
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, target);
@@ -222,8 +227,11 @@ std::vector<Scene> blend_op_scenes() {
       {"blend_ops", "ADD, SUBTRACT, REVERSE_SUBTRACT, MIN, MAX as colour and alpha ops on R8G8B8A8_UNORM and "
                     "R16G16B16A16_SFLOAT (negative and >1 results)",
        render_blend_ops},
-      {"dual_source_blending", "SRC1_COLOR, ONE_MINUS_SRC1_COLOR, SRC1_ALPHA, ONE_MINUS_SRC1_ALPHA (driver fallback)",
-       render_dual_source_blending},
+      {"dual_source_blending", "SRC1_COLOR, ONE_MINUS_SRC1_COLOR, SRC1_ALPHA, ONE_MINUS_SRC1_ALPHA on R8G8B8A8_UNORM "
+                               "(lerp and general paths, ADD, SUBTRACT, REVERSE_SUBTRACT)",
+       [](GpuContext& ctx) { return render_dual_source_blending(ctx, VK_FORMAT_R8G8B8A8_UNORM); }},
+      {"dual_source_blending_float", "the dual-source factors on R16G16B16A16_SFLOAT (fp32 blending)",
+       [](GpuContext& ctx) { return render_dual_source_blending(ctx, VK_FORMAT_R16G16B16A16_SFLOAT); }},
       {"logic_ops", "all 16 logic ops on R8G8B8A8_UNORM", render_logic_ops},
       {"color_write_masks", "all 16 colour write masks on two attachments, independent blend, blending on and off",
        render_color_write_masks},

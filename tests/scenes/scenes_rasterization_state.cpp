@@ -6,6 +6,7 @@
 
 #include "facing_color.frag.h"
 #include "pos_color.vert.h"
+#include "viewport_index.vert.h"
 
 namespace pom::scenes {
 
@@ -176,6 +177,50 @@ SceneOutput render_several_viewports(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// A vertex shader writing gl_ViewportIndex per triangle (viewport_index.vert: 0..3, then
+// out-of-range 17 and -3, which mean viewport 0) over four viewports and scissors, one
+// of them smaller than its viewport; `depth_ranges_differ` gives viewport 2 another depth
+// range, which the layer hands to the driver (its fragment processors clamp depth to one
+// range per run).
+SceneOutput render_viewport_index(GpuContext& ctx, bool depth_ranges_differ) {
+  const uint32_t width = 96, height = 72;
+  VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  VkPhysicalDeviceFeatures2 features{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+  features.pNext = &features12;
+  vkGetPhysicalDeviceFeatures2(ctx.physical_device(), &features);
+  require_feature(features12.shaderOutputViewportIndex && features12.shaderOutputLayer,
+                  "shaderOutputViewportIndex and shaderOutputLayer");
+  require_feature(features.features.multiViewport, "multiViewport");
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices = random_triangles(2718, 36, 0.0f, 1.0f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, VK_NULL_HANDLE,
+                                              create_shader(ctx, viewport_index_vert_spv))
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .dynamic_state(VK_DYNAMIC_STATE_VIEWPORT)
+                            .dynamic_state(VK_DYNAMIC_STATE_SCISSOR)
+                            .viewport_count(4)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    const VkViewport viewports[4] = {{0.0f, 0.0f, 48.0f, 36.0f, 0.0f, 1.0f},
+                                     {48.0f, 0.0f, 48.0f, 36.0f, 0.0f, 1.0f},
+                                     {0.0f, 36.0f, 48.0f, 36.0f, depth_ranges_differ ? 0.25f : 0.0f, 1.0f},
+                                     {40.0f, 30.0f, 56.0f, 42.0f, 0.0f, 1.0f}};
+    const VkRect2D scissors[4] = {{{0, 0}, {width, height}}, {{52, 4}, {40, 28}}, {{0, 36}, {48, 36}},
+                                  {{30, 20}, {66, 52}}};
+    vkCmdSetViewport(cmd, 0, 4, viewports);
+    vkCmdSetScissor(cmd, 0, 4, scissors);
+    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> rasterization_state_scenes() {
@@ -190,6 +235,11 @@ std::vector<Scene> rasterization_state_scenes() {
        render_depth_clamp},
       {"several_viewports", "viewportCount 3 without a ViewportIndex output: viewport 0 and scissor 0 apply",
        render_several_viewports},
+      {"viewport_index", "gl_ViewportIndex written by the vertex shader: per-triangle viewport and scissor out of "
+                         "four, out-of-range indices meaning viewport 0",
+       [](GpuContext& ctx) { return render_viewport_index(ctx, false); }},
+      {"viewport_index_depth_ranges", "gl_ViewportIndex over viewports of different depth ranges (goes to the driver)",
+       [](GpuContext& ctx) { return render_viewport_index(ctx, true); }},
   };
 }
 
