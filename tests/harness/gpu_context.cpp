@@ -176,9 +176,9 @@ void GpuContext::create_device() {
   enabled11.pNext = &enabled_vertex_input;
   VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
   enabled12.drawIndirectCount = VK_TRUE;
-  // The viewport-index scene (gl_ViewportIndex in the vertex shader).
+  // The viewport-index scenes (gl_ViewportIndex in the vertex shader).
   enabled12.shaderOutputViewportIndex = supported12.shaderOutputViewportIndex;
-  enabled12.shaderOutputLayer = supported12.shaderOutputLayer;  // the GLSL extension's capability needs both
+  enabled12.shaderOutputLayer = supported12.shaderOutputLayer;
   enabled12.pNext = &enabled11;
   VkPhysicalDeviceVulkan13Features enabled13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   enabled13.dynamicRendering = VK_TRUE;
@@ -207,6 +207,10 @@ void GpuContext::create_device() {
 
   std::vector<const char*> extensions(std::begin(required_extensions), std::end(required_extensions));
   for (const std::string& name : options_.device_extensions) extensions.push_back(name.c_str());
+  // gl_ViewportIndex in a vertex shader compiled for Vulkan 1.1 SPIR-V declares
+  // ShaderViewportIndexLayerEXT, which needs this extension (the viewport-index scenes).
+  if (has_device_extension(physical_device_, VK_EXT_SHADER_VIEWPORT_INDEX_LAYER_EXTENSION_NAME))
+    extensions.push_back(VK_EXT_SHADER_VIEWPORT_INDEX_LAYER_EXTENSION_NAME);
   VkDeviceCreateInfo info{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
   info.pNext = &enabled;
   info.queueCreateInfoCount = 1;
