@@ -5,6 +5,8 @@
 // input.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <random>
@@ -310,6 +312,51 @@ TEST(GeometryStage, IndexedStripsWithRestartDrawLikeSeparateStrips) {
   EXPECT_EQ(b.counters.input_primitives, 2u);
   const auto ca = counts_of(a), cb = counts_of(b);
   for (const auto& [px, c] : cb) EXPECT_EQ(ca.count(px), 1u);
+}
+
+}  // namespace
+
+namespace {
+
+// A vertex buffer with a gl_ViewportIndex word: one triangle over the whole clip space per
+// entry of `indices`.
+VertexBuffer viewport_index_triangles(std::initializer_list<uint32_t> indices) {
+  VertexBuffer vb;
+  vb.layout.viewport_index = 1;
+  const float corners[3][2] = {{-1, -1}, {1, -1}, {-1, 1}};
+  for (uint32_t index : indices)
+    for (const auto& c : corners) {
+      const uint32_t v = vb.add(c[0], c[1], 0.5f, 1);
+      std::memcpy(vb.vertex(v) + vb.layout.viewport_index_word(), &index, sizeof index);
+    }
+  return vb;
+}
+
+// Whether every covered pixel lies in [x0, x1] x [y0, y1] and some pixel is covered.
+bool covers_only(const DrawResult& r, int x0, int y0, int x1, int y1) {
+  const auto counts = counts_of(r);
+  for (const auto& [px, c] : counts)
+    if (px.first < x0 || px.first > x1 || px.second < y0 || px.second > y1) return false;
+  return !counts.empty();
+}
+
+// gl_ViewportIndex (layout.viewport_index): each primitive takes its provoking vertex's
+// viewport and scissor; indices from 16 mean viewport 0 (lavapipe clamps them); an index
+// from the viewport count to 15 (undefined state in Vulkan) is refused.
+TEST(GeometryStage, ViewportIndexSelectsViewportAndScissorPerPrimitive) {
+  RasterState s = full_state(32, 32);
+  s.viewport = {0, 0, 16, 16, 0, 1};                    // viewport 0: the top-left quarter
+  s.extra_viewports.push_back({16, 16, 16, 16, 0, 1});  // viewport 1: the bottom-right one
+  s.extra_scissors.push_back({20, 16, 12, 16});         // scissor 1 cuts its left 4 columns
+  for (const auto& [index, x0, y0, x1, y1] :
+       {std::array<int, 5>{0, 0, 0, 15, 15}, {1, 20, 16, 31, 31}, {17, 0, 0, 15, 15}}) {
+    const VertexBuffer vb = viewport_index_triangles({uint32_t(index)});
+    const DrawResult r = run_one_draw(vb.draw(Topology::triangle_list), s, 2);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_TRUE(covers_only(r, x0, y0, x1, y1)) << "viewport index " << index;
+  }
+  const VertexBuffer undefined = viewport_index_triangles({0, 5});  // 5: beyond two viewports, below 16
+  EXPECT_EQ(run_one_draw(undefined.draw(Topology::triangle_list), s, 2).status.code, StatusCode::unsupported);
 }
 
 }  // namespace
