@@ -67,6 +67,7 @@ void Clipper::load_vertex(ClipVertex& dst, const float* vertex,
               distance_count_ * sizeof(float));
   std::memcpy(dst.data + 16, vertex + varyings_offset_, 4 * varying_count_ * sizeof(float));
   dst.id = id;
+  dst.edge = true;
 }
 
 float Clipper::plane_distance(const ClipVertex& v, uint32_t plane_index) const {
@@ -128,34 +129,43 @@ void Clipper::interpolate(ClipVertex& dst, float t, const ClipVertex& out,
 }
 
 uint32_t Clipper::clip_triangle(const ClipVertex* v0, const ClipVertex* v1, const ClipVertex* v2,
-                                uint32_t clipmask, const ClipVertex** polygon) {
+                                uint32_t clipmask, const ClipVertex** polygon, bool* edges) {
   const ClipVertex* a[kMaxPolygonVertices];
   const ClipVertex* b[kMaxPolygonVertices];
   const ClipVertex** inlist = a;
   const ClipVertex** outlist = b;
+  bool a_edges[kMaxPolygonVertices + 1], b_edges[kMaxPolygonVertices + 1];
+  bool* in_edges = a_edges;
+  bool* out_edges = b_edges;
   uint32_t n = 3;
   scratch_used_ = 0;
   inlist[0] = v0;
   inlist[1] = v1;
   inlist[2] = v2;
+  in_edges[0] = in_edges[1] = in_edges[2] = true;  // DRAW_PIPE_EDGE_FLAG_ALL
 
   while (clipmask && n >= 3) {
     const uint32_t plane = static_cast<uint32_t>(__builtin_ctz(clipmask));
     clipmask &= ~(1u << plane);
+    const bool user_plane = plane >= kClipFrustumPlanes;
     const ClipVertex* vert_prev = inlist[0];
+    bool edge_prev = in_edges[0];
     float dp_prev = plane_distance(*vert_prev, plane);
     if (is_inf_or_nan(dp_prev)) return 0;  // discard nan
     if (n >= kMaxPolygonVertices) return 0;
     inlist[n] = inlist[0];  // prevent rotation of vertices
+    in_edges[n] = in_edges[0];
     uint32_t outcount = 0;
 
     for (uint32_t i = 1; i <= n; ++i) {
       const ClipVertex* vert = inlist[i];
+      const bool edge = in_edges[i];
       const float dp = plane_distance(*vert, plane);
       if (is_inf_or_nan(dp)) return 0;
       bool different_sign;
       if (dp_prev >= 0.0f) {
         if (outcount >= kMaxPolygonVertices) return 0;
+        out_edges[outcount] = edge_prev;
         outlist[outcount++] = vert_prev;
         different_sign = dp < 0.0f;
       } else {
@@ -165,6 +175,16 @@ uint32_t Clipper::clip_triangle(const ClipVertex* v0, const ClipVertex* v1, cons
         if (scratch_used_ >= kMaxPolygonVertices + 1) return 0;
         if (outcount >= kMaxPolygonVertices) return 0;
         ClipVertex* nv = new_vertex();
+        // Edge flags: going out, the new vertex starts the edge along the plane, drawn
+        // only for a user plane (the draw module copies NVIDIA here); coming back in, it
+        // continues the edge it cuts.
+        if (dp < 0.0f) {
+          out_edges[outcount] = user_plane ? true : edge_prev;
+          nv->edge = user_plane;
+        } else {
+          out_edges[outcount] = edge_prev;
+          nv->edge = vert_prev->edge;
+        }
         outlist[outcount++] = nv;
         const float denom = dp - dp_prev;
         if (dp < 0.0f) {
@@ -184,15 +204,21 @@ uint32_t Clipper::clip_triangle(const ClipVertex* v0, const ClipVertex* v1, cons
         }
       }
       vert_prev = vert;
+      edge_prev = edge;
       dp_prev = dp;
     }
     const ClipVertex** tmp = inlist;
     inlist = outlist;
     outlist = tmp;
+    bool* tmp_edges = in_edges;
+    in_edges = out_edges;
+    out_edges = tmp_edges;
     n = outcount;
   }
   if (n < 3) return 0;
   for (uint32_t i = 0; i < n; ++i) polygon[i] = inlist[i];
+  if (edges)
+    for (uint32_t i = 0; i < n; ++i) edges[i] = in_edges[i];
   return n;
 }
 

@@ -22,6 +22,9 @@ struct ClipVertex {
   // [16..] varyings (4 per slot).
   float data[kMaxFloats];
   uint32_t id;  // post-transform vertex index, or a fresh id for vertices made here
+  // The draw module's per-vertex edge flag: false for a vertex that starts an edge along
+  // a view-volume plane (polygon modes LINE / POINT skip it), see clip_triangle().
+  bool edge = true;
 
   const float* clip() const { return data; }
   const float* window() const { return data + 4; }
@@ -47,8 +50,11 @@ class Clipper {
   // masks). Returns the number of polygon vertices written to `polygon` (0: nothing
   // left, or a NaN / infinite distance discarded it as lavapipe does). The polygon is
   // emitted as the fan (p[0], p[i-1], p[i]).
+  // `edges` (may be null) receives do_clip_tri's edge-flag array: edges[i] for the
+  // polygon edge from vertex i to vertex i + 1 (all set for the input triangle), which
+  // emit_poly turns into the fan triangles' header flags.
   uint32_t clip_triangle(const ClipVertex* v0, const ClipVertex* v1, const ClipVertex* v2,
-                         uint32_t clipmask, const ClipVertex** polygon);
+                         uint32_t clipmask, const ClipVertex** polygon, bool* edges = nullptr);
 
   // Clips line (v0, v1). Returns false when nothing is left; otherwise out[0], out[1]
   // are the (possibly new) end points.

@@ -344,12 +344,11 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
     ++counters_.culled_clip;
     return;
   }
+  const float point_sizes[3] = {vertices_[size_t(a) * stride_ + rec::kVertexWordPointSize],
+                                vertices_[size_t(b) * stride_ + rec::kVertexWordPointSize],
+                                vertices_[size_t(c) * stride_ + rec::kVertexWordPointSize]};
   if (t[0]->clipmask | t[1]->clipmask | t[2]->clipmask) {
-    // The edges and vertices that clipping makes (draw_pipe_clip.c edge flags) differ from
-    // lavapipe's in a few pixels at the viewport's border: the pass goes to the driver.
-    if (deferred_status_.ok())
-      deferred_status_ = Status::error(StatusCode::unsupported,
-                                       "polygon mode line/point on a triangle that needs clipping");
+    process_clipped_unfilled_triangle(prim_id, a, b, c, point_sizes);
     return;
   }
   const SetupVertex v[3] = {vertex(a), vertex(b), vertex(c)};
@@ -359,19 +358,73 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
   }
   const float det = window_determinant(v[0].window, v[1].window, v[2].window);
   const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
-  const float point_sizes[3] = {vertices_[size_t(a) * stride_ + rec::kVertexWordPointSize],
-                                vertices_[size_t(b) * stride_ + rec::kVertexWordPointSize],
-                                vertices_[size_t(c) * stride_ + rec::kVertexWordPointSize]};
-  emit_unfilled(prim_id, v, point_sizes, front);
+  emit_unfilled(prim_id, v, point_sizes, front, 7u, v[0].varyings);
+}
+
+// The draw module's order for an unfilled triangle that needs clipping: the clipper's
+// polygon as a fan (emit_poly), the float-determinant cull of each fan triangle, then the
+// unfilled stage drawing the edges (or vertices) whose header flag and vertex flag are
+// both set. With the first vertex provoking, fan triangle i = (p0, p[i-1], p[i]) has
+// FLAG_0 (edge p0-p1) only when i == 2, FLAG_1 (edge p[i-1]-p[i]) from edges[i-1], and
+// FLAG_2 (edge p[i]-p0) only for the last one, from edges[n-1]; flat attributes come
+// from the original first vertex.
+void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+                                                      const float point_sizes[3]) {
+  // Points: lavapipe draws fewer of the vertices that clipping makes than the edge flags
+  // above imply (measured: points on the right and bottom planes that it leaves out), so
+  // the pass goes to the driver.
+  if (polygon_mode_ == PolygonMode::point) {
+    if (deferred_status_.ok())
+      deferred_status_ = Status::error(StatusCode::unsupported,
+                                       "polygon mode point on a triangle that needs clipping");
+    return;
+  }
+  const uint32_t mask = transformed_[a].clipmask | transformed_[b].clipmask | transformed_[c].clipmask;
+  ++counters_.clipped;
+  clipper_.load_vertex(loaded_[0], vertices_ + size_t(a) * stride_, transformed_[a], a);
+  clipper_.load_vertex(loaded_[1], vertices_ + size_t(b) * stride_, transformed_[b], b);
+  clipper_.load_vertex(loaded_[2], vertices_ + size_t(c) * stride_, transformed_[c], c);
+  const ClipVertex* polygon[Clipper::kMaxPolygonVertices];
+  bool edges[Clipper::kMaxPolygonVertices];
+  const uint32_t n = clipper_.clip_triangle(&loaded_[0], &loaded_[1], &loaded_[2], mask, polygon, edges);
+  if (n < 3) {
+    ++counters_.culled_clip;
+    return;
+  }
+  const float sizes[3] = {point_sizes[0], point_sizes[0], point_sizes[0]};
+  // emit_poly (the version whose intersections interpolate from the closer vertex, as
+  // the clipper here: it emits null fan triangles too, older ones skipped them).
+  uint32_t header = (edges[0] ? 1u : 0u) | 2u;  // edge_first | edge_middle
+  for (uint32_t i = 2; i < n; ++i, header = 2u) {
+    const ClipVertex* p[3] = {polygon[0], polygon[i - 1], polygon[i]};
+    if (!edges[i - 1]) header &= ~2u;
+    if (i == n - 1 && edges[n - 1]) header |= 4u;
+    if (draw_cull_mode_ != CullMode::none && draw_module_culls(p[0]->window(), p[1]->window(), p[2]->window())) {
+      ++counters_.culled_draw_cull;
+      continue;
+    }
+    uint32_t edge_mask = 0;
+    for (uint32_t k = 0; k < 3; ++k)
+      if ((header & (1u << k)) && p[k]->edge) edge_mask |= 1u << k;
+    const SetupVertex v[3] = {{p[0]->window(), p[0]->varyings(), p[0]->id},
+                              {p[1]->window(), p[1]->varyings(), p[1]->id},
+                              {p[2]->window(), p[2]->varyings(), p[2]->id}};
+    const float det = window_determinant(v[0].window, v[1].window, v[2].window);
+    const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
+    emit_unfilled(prim_id, v, sizes, front, edge_mask, loaded_[0].varyings());
+  }
 }
 
 // draw_pipe_unfilled.c lines() / points(): the edges v2-v0, v0-v1, v1-v2, or the vertices
-// v0, v1, v2, in that order (every edge flag is set without clipping), with the
-// triangle's flat attributes (the flatshade stage runs first) and primitive id.
-void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front) {
+// v0, v1, v2, in that order, those whose bit is in `edge_mask` (bit k: edge vk-v(k+1) or
+// vertex vk; all of them without clipping), with the triangle's flat attributes (the
+// flatshade stage runs first) and primitive id.
+void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+                                  uint32_t edge_mask, const float* flat_source) {
   const bool front_facing = unfilled_keeps_facing_ ? front : true;
   for (int k = 0; k < 3; ++k) {
     const int first = polygon_mode_ == PolygonMode::line ? (k + 2) % 3 : k;
+    if ((edge_mask & (1u << first)) == 0) continue;
     PreparedPrimitive p;
     const SetupOutcome outcome = polygon_mode_ == PolygonMode::line
                                      ? prepare_line(ctx_, v[first], v[(first + 1) % 3], &p)
@@ -384,7 +437,7 @@ void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], cons
       ++counters_.culled_outside;
       continue;
     }
-    p.flat_source = v[0].varyings;
+    p.flat_source = flat_source;
     p.front_facing = front_facing;
     emit(prim_id, p);
   }

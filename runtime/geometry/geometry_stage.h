@@ -9,8 +9,9 @@
 // lavapipe runs for every triangle of such a draw: the float-determinant cull, then the
 // triangle's edges as lines (v2-v0, v0-v1, v1-v2) or its vertices as points (v0, v1, v2),
 // set up as llvmpipe sets up lines and points, with the triangle's flat attributes and
-// primitive id. A triangle that needs clipping makes run_draw() return `unsupported`
-// (clipping's edge flags are not reproduced exactly yet).
+// primitive id. A triangle that needs clipping is clipped first and each fan triangle
+// drawn by the clipper's edge flags (process_clipped_unfilled_triangle); points of
+// differing sizes on such a triangle make run_draw() return `unsupported`.
 //
 // Where lavapipe runs its draw-module pipeline (the float-determinant cull of
 // draw_pipe_cull.c in front of llvmpipe's fixed-point one): for every primitive that needs
@@ -76,7 +77,10 @@ class GeometryStage {
   void process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
                                 uint32_t mask);
   void process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
-  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front);
+  void process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+                                         const float point_sizes[3]);
+  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+                     uint32_t edge_mask, const float* flat_source);
   void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
   void process_point(uint32_t prim_id, uint32_t a);
   bool cull_distance_rejects(const uint32_t* slots, uint32_t count) const;

@@ -39,7 +39,8 @@ VertexBuffer full_screen_quad(uint32_t varyings = 1, uint32_t clip = 0, uint32_t
 }
 
 // Polygon modes: an unclipped triangle becomes its three edges (v2-v0, v0-v1, v1-v2) or
-// vertices, with the triangle's primitive id; one that needs clipping is refused.
+// vertices, with the triangle's primitive id; one that needs clipping draws only the
+// edges the clipper flags, none along the view volume's planes (as points it is refused).
 TEST(GeometryStage, UnfilledTrianglesBecomeLinesOrPoints) {
   VertexBuffer vb;
   vb.add(-0.5f, -0.5f, 0.5f, 1);
@@ -61,10 +62,16 @@ TEST(GeometryStage, UnfilledTrianglesBecomeLinesOrPoints) {
   ASSERT_EQ(r.walk.packets.size(), 3u);
   for (const Packet& p : r.walk.packets) EXPECT_EQ(p.kind, rec::kPrimKindPoint);
 
-  vb.add(-1.5f, -0.5f, 0.5f, 1);  // a second triangle crossing the left plane
-  vb.add(0.5f, 0.5f, 0.5f, 1);
-  vb.add(0.0f, -0.8f, 0.5f, 1);
-  r = run_one_draw(vb.draw(Topology::triangle_list), s, 1);
+  VertexBuffer clipped;
+  clipped.add(-1.5f, -0.5f, 0.5f, 1);  // a triangle crossing the left plane: a quadrilateral,
+  clipped.add(0.5f, 0.5f, 0.5f, 1);    // two fan triangles, four edges of which three are
+  clipped.add(0.0f, -0.8f, 0.5f, 1);   // drawn (not the one along the plane)
+  s.polygon_mode = PolygonMode::line;
+  r = run_one_draw(clipped.draw(Topology::triangle_list), s, 1);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.walk.packets.size(), 3u);
+  s.polygon_mode = PolygonMode::point;  // not reproduced: refused
+  r = run_one_draw(clipped.draw(Topology::triangle_list), s, 1);
   EXPECT_EQ(r.status.code, StatusCode::unsupported);
 }
 

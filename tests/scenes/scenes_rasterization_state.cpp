@@ -15,8 +15,8 @@ namespace {
 // Triangles of both windings (inside the view volume, or with `clipped` also crossing its
 // sides and near plane) and a degenerate one; drawn as lines (no culling, then front faces
 // culled with a facing-dependent colour and a stencil that treats front and back faces
-// differently), then as points.
-SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped) {
+// differently), then (`with_points`) as points.
+SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped, bool with_points) {
   const uint32_t width = 96, height = 72;
   RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D24_UNORM_S8_UINT);
 
@@ -77,15 +77,18 @@ SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped) {
     vkCmdDraw(cmd, count, 1, 0, 0);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, culled_facing_lines);
     vkCmdDraw(cmd, 24, 1, 0, 0);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
-    vkCmdDraw(cmd, count, 1, 0, 0);
+    if (with_points) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
+      vkCmdDraw(cmd, count, 1, 0, 0);
+    }
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
 }
 
-SceneOutput render_polygon_modes(GpuContext& ctx) { return render_polygon_modes_in(ctx, false); }
-SceneOutput render_polygon_modes_clipped(GpuContext& ctx) { return render_polygon_modes_in(ctx, true); }
+SceneOutput render_polygon_modes(GpuContext& ctx) { return render_polygon_modes_in(ctx, false, true); }
+SceneOutput render_polygon_modes_clipped(GpuContext& ctx) { return render_polygon_modes_in(ctx, true, true); }
+SceneOutput render_polygon_mode_lines_clipped(GpuContext& ctx) { return render_polygon_modes_in(ctx, true, false); }
 
 // Triangles whose depth crosses the near and far planes, drawn with depth clamp (not
 // clipped in z; depth clamped to the viewport's [0.25, 0.75]) and depth LESS, then the same
@@ -228,8 +231,12 @@ std::vector<Scene> rasterization_state_scenes() {
       {"polygon_modes", "polygon mode LINE (with and without culling, gl_FrontFacing, two-sided stencil) and "
                         "POINT on culled and degenerate triangles",
        render_polygon_modes},
-      {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping",
+      {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping (POINT goes to the "
+                                "driver)",
        render_polygon_modes_clipped},
+      {"polygon_mode_lines_clipped", "polygon mode LINE on triangles that need clipping: the clipper's edge flags, "
+                                     "no edges along the view volume",
+       render_polygon_mode_lines_clipped},
       {"depth_clamp", "depthClampEnable: no near/far clipping, depth clamped to the viewport range (also an "
                       "inverted one)",
        render_depth_clamp},
