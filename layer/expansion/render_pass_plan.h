@@ -30,18 +30,18 @@
 //   vkCmdDraw(Indexed)IndirectCount (records and count read when the pass executes, the
 //   count clamped to maxDrawCount), vkCmdDrawMulti(Indexed)EXT (gl_DrawID = the index
 //   of the record or entry in all of these), vkCmdExecuteCommands, vkCmdClearAttachments;
-// - pipelines with vertex + fragment stages only (without colour attachments the fragment
-//   shader may have no outputs, and its colour outputs go nowhere); per draw, after
-//   dynamic state (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
-//   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; a
-//   triangle that needs clipping makes the pass fall back when it executes), depth
+// - pipelines with a vertex stage and optionally a fragment stage (none: lavapipe's empty
+//   one); a colour attachment the fragment shader has no output for must have write mask
+//   0 (else undefined values: the pass falls back); per draw, after dynamic state
+//   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
+//   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; POINT
+//   on a triangle that needs clipping makes the pass fall back when it executes), depth
 //   clamp, any number of viewports and scissors (without a ViewportIndex output only
 //   viewport 0 and scissor 0 apply; with one, each primitive's, all of the same depth
-//   range), depth bias, rasterizer
-//   discard, depth test with any compare op and write on or off, the stencil test with
-//   any ops, no depth bounds test; any core blend factor (not the dual-source ones) and
-//   op per attachment, any colour write mask, logic ops; dynamic states: those of the
-//   commands above.
+//   range), depth bias, rasterizer discard, depth test with any compare op and write on
+//   or off, the stencil test with any ops, no depth bounds test; any blend factor and op
+//   per attachment (the dual-source ones with one colour attachment), any colour write
+//   mask, logic ops; dynamic states: those of the commands above.
 #pragma once
 
 #include <vulkan/vulkan.h>

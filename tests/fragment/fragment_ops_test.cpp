@@ -12,7 +12,8 @@
 // llvmpipe's rsqrt-based approximation of the sRGB curve, whose last bit depends on the
 // CPU (LAVAPIPE-EXACTNESS.md), so their colour bytes may differ by 1 (never alpha).
 // Not covered: depth bounds (lavapipe 22.3 has no depthBounds feature), dual-source
-// blending (refused), vkCmdClearAttachments (not implemented yet).
+// blending (scenes dual_source_blending and dual_source_blending_float cover it end to
+// end), vkCmdClearAttachments (not implemented yet).
 #include <gtest/gtest.h>
 
 #include <cstring>
