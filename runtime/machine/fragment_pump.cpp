@@ -26,36 +26,48 @@ constexpr uint32_t kMaxSubmits = 1u << 22;  // a safety net only: no-progress de
 
 uint32_t unit_groups(uint32_t n) { return (n + kUnitsPerGroup - 1) / kUnitsPerGroup; }
 
+// Rounds recorded into submit `submit` of a run: few at first, doubling up to `most`.
+// Every round costs its dispatches even when nothing moves, and most runs (a draw or a
+// few) drain within a handful of rounds; a large run reaches `most` after a few submits.
+uint32_t rounds_in_submit(uint32_t submit, uint32_t most) {
+  constexpr uint32_t kFirstSubmitRounds = 2;
+  return std::min(most, kFirstSubmitRounds << std::min(submit, 16u));
+}
+
+// Calls f(source, destination) for every ring of a network.
+template <typename F>
+void for_each_ring(const rings::RingNetwork& net, F&& f) {
+  for (uint32_t s = 0; s < net.spec().sources; ++s)
+    for (uint32_t d = 0; d < net.spec().destinations; ++d) f(s, d);
+}
+
 // Ring positions of every ring of a network (progress and idleness are read from them).
 void append_positions(const rings::RingNetwork& net, const uint32_t* words, std::vector<uint32_t>* out) {
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
-      const uint32_t* ring = words + net.ring_offset(s, d);
-      out->push_back(ring[rec::kRingWordWrite]);
-      out->push_back(ring[rec::kRingWordRead]);
-    }
+  for_each_ring(net, [&](uint32_t s, uint32_t d) {
+    const uint32_t* ring = words + net.ring_offset(s, d);
+    out->push_back(ring[rec::kRingWordWrite]);
+    out->push_back(ring[rec::kRingWordRead]);
+  });
 }
 
 RingFill ring_fill(const rings::RingNetwork& net, const uint32_t* words) {
   RingFill fill;
   fill.capacity = net.capacity();
   uint64_t sum = 0;
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d) {
-      const uint32_t mark = words[net.ring_offset(s, d) + rec::kRingWordHighWater];
-      fill.high_water = std::max(fill.high_water, mark);
-      sum += mark;
-      ++fill.rings;
-    }
+  for_each_ring(net, [&](uint32_t s, uint32_t d) {
+    const uint32_t mark = words[net.ring_offset(s, d) + rec::kRingWordHighWater];
+    fill.high_water = std::max(fill.high_water, mark);
+    sum += mark;
+    ++fill.rings;
+  });
   fill.mean_high_water = fill.rings ? double(sum) / fill.rings : 0.0;
   return fill;
 }
 
 bool network_empty(const rings::RingNetwork& net, const uint32_t* words) {
-  for (uint32_t s = 0; s < net.spec().sources; ++s)
-    for (uint32_t d = 0; d < net.spec().destinations; ++d)
-      if (net.occupancy(words, s, d) != 0) return false;
-  return true;
+  bool empty = true;
+  for_each_ring(net, [&](uint32_t s, uint32_t d) { empty = empty && net.occupancy(words, s, d) == 0; });
+  return empty;
 }
 
 // Cursor words of `units` blocks of `block` words, all but the stall counter.
@@ -309,11 +321,12 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     before = std::move(now);
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
-    for (uint32_t round = 0; round < config_.rounds_per_submit; ++round) record_round(runner_.cmd(), shader, dual);
+    const uint32_t rounds = rounds_in_submit(submit, config_.rounds_per_submit);
+    for (uint32_t round = 0; round < rounds; ++round) record_round(runner_.cmd(), shader, dual);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
     if (r != VK_SUCCESS) return r;
-    out.rounds += config_.rounds_per_submit;
+    out.rounds += rounds;
     ++out.submits;
   }
   collect_stats(&out);
