@@ -299,6 +299,12 @@ std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& pla
   for (const PlannedDraw& d : plan.draws) {
     const TranslatedPipeline& t = translated(pd, d);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
+    // The fragment processors clamp depth to one range per run; llvmpipe clamps to the
+    // primitive's viewport's.
+    if (t.vertex_layout.viewport_index)
+      for (const VkViewport& v : d.state.viewports)
+        if (v.minDepth != d.state.viewport.minDepth || v.maxDepth != d.state.viewport.maxDepth)
+          return "a ViewportIndex output with viewports of different depth ranges";
     if (!d.push_descriptors.empty() && !pd.context().vk.CmdPushDescriptorSetKHR)
       return "push descriptors without vkCmdPushDescriptorSetKHR";
   }

@@ -9,8 +9,9 @@
 // lavapipe runs for every triangle of such a draw: the float-determinant cull, then the
 // triangle's edges as lines (v2-v0, v0-v1, v1-v2) or its vertices as points (v0, v1, v2),
 // set up as llvmpipe sets up lines and points, with the triangle's flat attributes and
-// primitive id. A triangle that needs clipping makes run_draw() return `unsupported`
-// (clipping's edge flags are not reproduced exactly yet).
+// primitive id. A triangle that needs clipping is clipped first and each fan triangle
+// drawn by the clipper's edge flags (process_clipped_unfilled_triangle); points of
+// differing sizes on such a triangle make run_draw() return `unsupported`.
 //
 // Where lavapipe runs its draw-module pipeline (the float-determinant cull of
 // draw_pipe_cull.c in front of llvmpipe's fixed-point one): for every primitive that needs
@@ -18,6 +19,16 @@
 // runs it for the unclipped primitives of a vertex chunk (up to 4096 vertices, size
 // dependent) that contains a clipped vertex; we do not reproduce chunk boundaries, which
 // only matters for triangles whose float and fixed-point areas disagree in sign.
+//
+// A vertex shader writing gl_ViewportIndex: each primitive takes the viewport, scissor and
+// draw region of its provoking (first) vertex's index, as llvmpipe's setup and the draw
+// module's clipper do; each vertex is transformed to window coordinates by its own index
+// (the draw module transforms per vertex, by the index of the first vertex of each group
+// of three in the vertex buffer: identical when the vertices of a primitive agree, which
+// is what a shader choosing the viewport per primitive writes). Indices below 0 or from
+// 16 (PIPE_MAX_VIEWPORTS) mean viewport 0 (draw_clamp_viewport_idx); an index from
+// viewportCount to 15 selects undefined state in Vulkan and lavapipe keeps whatever it
+// last had there, so run_draw() returns `unsupported` for it.
 #pragma once
 
 #include <cstdint>
@@ -66,7 +77,10 @@ class GeometryStage {
   void process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
                                 uint32_t mask);
   void process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
-  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front);
+  void process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+                                         const float point_sizes[3]);
+  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+                     uint32_t edge_mask, const float* flat_source);
   void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
   void process_point(uint32_t prim_id, uint32_t a);
   bool cull_distance_rejects(const uint32_t* slots, uint32_t count) const;
@@ -76,6 +90,8 @@ class GeometryStage {
   void emit(uint32_t prim_id, PreparedPrimitive& prim);
   void write_setup(const PreparedPrimitive& prim, uint32_t* packet) const;
   SetupVertex vertex(uint32_t slot) const;
+  void transform_by_viewport_index(const DrawInput& draw, const RasterState& state, const ClipTestSettings& clip);
+  void select_viewport(uint32_t provoking_slot);
 
   GeometryConfig config_;
   GeometryCounters counters_;
@@ -95,6 +111,13 @@ class GeometryStage {
   Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;
+  // gl_ViewportIndex written (layout.viewport_index): per viewport its transform and draw
+  // region; each primitive selects by its provoking vertex's index (select_viewport).
+  uint32_t viewport_index_word_ = 0;  // 0: one viewport for the whole draw
+  bool depth_zero_to_one_ = true;
+  uint32_t current_viewport_ = 0;
+  std::vector<ViewportTransform> viewport_transforms_;
+  std::vector<PixelRect> draw_regions_;
   Clipper clipper_;
   ClipVertex loaded_[3];
   std::vector<uint32_t> scratch_packet_;
