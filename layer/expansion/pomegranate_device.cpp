@@ -170,6 +170,15 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
   if (!vs || !vs->spirv) return "the pipeline lacks a vertex shader";
   if (fs && !fs->spirv) return "the fragment shader has no SPIR-V";
+  // Application shaders older than SPIR-V 1.3 translate (the translator declares them
+  // 1.3 to link them with its wrappers), but the applications that ship them create
+  // Vulkan 1.0 instances, where SPIR-V 1.3 modules and the wrappers' Float64 capability
+  // are invalid without shaderFloat64, and the layer neither raises the instance version
+  // nor enables the feature yet (docs/end-to-end.md, Known gaps).
+  auto older_than_1_3 = [](const ShaderStageState& s) { return s.spirv->size() < 2 || (*s.spirv)[1] < 0x00010300u; };
+  if (older_than_1_3(*vs) || (fs && older_than_1_3(*fs)))
+    return "an application shader older than SPIR-V 1.3 (the layer does not yet set up the Vulkan 1.1 instance and "
+           "shaderFloat64 its translation needs)";
   if (!pipeline.layout_state) return "the pipeline layout is unknown to the layer";
   if (!pipeline.vertex_input.divisors.empty()) return "vertex attribute divisors";
   const std::vector<VkDescriptorSetLayout>& set_layouts = pipeline.layout_state->set_layouts;

@@ -121,7 +121,19 @@ struct TranslatorInternals {
       std::lock_guard<std::mutex> lock(translator.mutex_);
       translator.wrapper_cache_[glsl] = wrapper_words;
     }
-    return link_spirv({wrapper_words, app.serialize()}, out, message);
+    // The linker needs one version: the wrapper is compiled for at least SPIR-V 1.3 (quad
+    // subgroup operations), applications ship 1.0 modules too (most of the traces). Up to
+    // 1.3 a later version accepts everything an earlier one did, so the application's
+    // module is declared the wrapper's version.
+    std::vector<uint32_t> app_words = app.serialize();
+    if (wrapper_words.size() > 1 && app_words.size() > 1 && app_words[1] < wrapper_words[1]) {
+      if (wrapper_words[1] > 0x00010300u) {
+        *message = "error: the wrapper's SPIR-V version is newer than the application module's beyond 1.3";
+        return false;
+      }
+      app_words[1] = wrapper_words[1];
+    }
+    return link_spirv({wrapper_words, app_words}, out, message);
   }
 };
 

@@ -51,6 +51,25 @@ foreach(name IN LISTS corpus_optimized)
 endforeach()
 add_custom_target(pom_shader_corpus_opt DEPENDS ${opt_headers})
 
+# SPIR-V 1.0 builds (glslang --target-env vulkan1.0) of a few corpus shaders, <name>.v10.h
+# with the array <var>_v10_spv: applications ship such modules (most of the traces), and
+# the translator links them with a wrapper made for SPIR-V 1.3.
+set(corpus_spirv10 fs_varying.frag fs_texture_mips.frag vs_transform.vert)
+set(v10_headers)
+foreach(name IN LISTS corpus_spirv10)
+  string(REPLACE "." "_" var "${name}")
+  set(src ${corpus_dir}/${name})
+  add_custom_command(OUTPUT ${corpus_out}/${name}.v10.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${corpus_out}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.0 -o ${corpus_out}/${name}.v10.spv ${src}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${corpus_out}/${name}.v10.spv -DOUTPUT=${corpus_out}/${name}.v10.h
+            -DVAR=${var}_v10_spv -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/embed_spirv.cmake
+    COMMENT "glslang (SPIR-V 1.0) ${name}" VERBATIM)
+  list(APPEND v10_headers ${corpus_out}/${name}.v10.h)
+endforeach()
+add_custom_target(pom_shader_corpus_v10 DEPENDS ${v10_headers})
+
 add_executable(pom_shader_tests
   shader_gpu.cpp
   xfb_capture.cpp
@@ -63,7 +82,7 @@ add_executable(pom_shader_tests
   unsupported_test.cpp)
 # The CPU reference of llvmpipe's setup must round every float operation on its own.
 set_source_files_properties(fragment_reference.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-add_dependencies(pom_shader_tests pom_shader_corpus_glsl pom_shader_corpus_hlsl pom_shader_corpus_opt)
+add_dependencies(pom_shader_tests pom_shader_corpus_glsl pom_shader_corpus_hlsl pom_shader_corpus_opt pom_shader_corpus_v10)
 target_include_directories(pom_shader_tests PRIVATE ${corpus_out} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_shader_tests PRIVATE pom_shader Vulkan::Vulkan GTest::gtest_main)
 pom_discover_tests(pom_shader_tests LABELS shader ENVIRONMENT ${POMEGRANATE_TEST_ENV})

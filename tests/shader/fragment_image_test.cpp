@@ -45,6 +45,8 @@
 #include "fs_texture_lod.frag.h"
 #include "fs_texture_mips.frag.h"
 #include "fs_texture_mips.frag.opt.h"
+#include "fs_texture_mips.frag.v10.h"
+#include "fs_varying.frag.v10.h"
 #include "fs_texture_variants.frag.h"
 #include "fs_uniform_buffer.frag.h"
 #include "fs_uniform_buffer.frag.opt.h"
@@ -105,6 +107,9 @@ const std::vector<FragmentCase>& cases() {
       {"SeparateSamplerOpt", words_of(fs_separate_sampler_frag_opt_spv), 0.0f, 1.5f, 0},
       {"SideEffectsOpt", words_of(fs_side_effects_frag_opt_spv), 0.0f, 1.0f, 0},
       {"TextureMipsOpt", words_of(fs_texture_mips_frag_opt_spv), -12.0f, 12.0f, 0},
+      // SPIR-V 1.0 builds (applications ship them; the wrapper is SPIR-V 1.3).
+      {"VaryingSpirv10", words_of(fs_varying_frag_v10_spv), -1.0f, 2.0f, 0},
+      {"TextureMipsSpirv10", words_of(fs_texture_mips_frag_v10_spv), -12.0f, 12.0f, 0},
       {"UniformBufferOpt", words_of(fs_uniform_buffer_frag_opt_spv), -1.0f, 2.0f, 0},
   };
   return all;

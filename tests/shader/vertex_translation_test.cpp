@@ -23,6 +23,7 @@
 #include "vs_texture_fetch.vert.h"
 #include "vs_transform.vert.h"
 #include "vs_transform.vert.opt.h"
+#include "vs_transform.vert.v10.h"
 
 namespace pom::shader_test {
 namespace {
@@ -320,6 +321,13 @@ TEST(VertexTranslation, UniformBufferAndPushConstants) { expect_bit_exact(transf
 
 TEST(VertexTranslation, UniformBufferAndPushConstantsOptimized) {
   expect_bit_exact(transform_case(words_of(vs_transform_vert_opt_spv)));
+}
+
+// A SPIR-V 1.0 module (most applications' shaders) linked with the 1.3 wrapper.
+TEST(VertexTranslation, UniformBufferAndPushConstantsSpirv10) {
+  const std::vector<uint32_t> words = words_of(vs_transform_vert_v10_spv);
+  ASSERT_EQ(words[1], 0x00010000u);
+  expect_bit_exact(transform_case(words));
 }
 
 TEST(VertexTranslation, HlslCbufferAndPushConstants) {
