@@ -485,6 +485,28 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     return VK_SUCCESS;
   };
 
+  // Makes draw `d` part of the pending machine run: the same run while the pipeline,
+  // resources and fragment state stay the same, else the pending run is flushed and a
+  // new one begins. Returns with *unsupported set when the flush failed.
+  auto join_run = [&](const PlannedDraw& d, const TranslatedPipeline& t) -> VkResult {
+    AppResources app = app_resources_of(d);
+    const machine::FragmentState fragment_state = fragment_state_of(plan, d);
+    std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
+    if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
+      const VkResult flushed = flush();
+      if (flushed != VK_SUCCESS || !unsupported->empty()) return flushed;
+    }
+    if (pending.draws == 0) {
+      distributor.begin_pass();
+      pending.pipeline = &t;
+      pending.app = std::move(app);
+      pending.fragment_state = fragment_state;
+      pending.fragment_words = std::move(fragment_words);
+    }
+    ++pending.draws;
+    return VK_SUCCESS;
+  };
+
   // Returns with *unsupported set when the pass must go to the driver.
   auto run_draws = [&]() -> VkResult {
     for (size_t k = 0; k < plan.draws.size(); ++k) {
@@ -500,25 +522,12 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       if (r != VK_SUCCESS) return r;
       for (uint32_t call = 0; call < calls.size(); ++call) {
         const TranslatedPipeline& t = translated(pd, d);
-        AppResources app = app_resources_of(d);
-        const machine::FragmentState fragment_state = fragment_state_of(plan, d);
-        std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
-        if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
-          r = flush();
-          if (r != VK_SUCCESS || !unsupported->empty()) return r;
-        }
-        VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
+        VertexDraw vdraw = vertex_draw_of(d, calls[call], app_resources_of(d));
         vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
         r = t.vertex->shade(runner, vdraw);
         if (r != VK_SUCCESS) return r;
-        if (pending.draws == 0) {
-          distributor.begin_pass();
-          pending.pipeline = &t;
-          pending.app = std::move(app);
-          pending.fragment_state = fragment_state;
-          pending.fragment_words = std::move(fragment_words);
-        }
-        ++pending.draws;
+        r = join_run(d, t);
+        if (r != VK_SUCCESS || !unsupported->empty()) return r;
 
         const geometry::RasterState raster = raster_state_of(plan, d, t);
         for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
@@ -653,22 +662,8 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       const uint32_t k = schedule.draw_of_run[i];
       const PlannedDraw& d = plan.draws[k];
       record.parallel.order.push_back({e.ctx, e.work, e.first_block, e.blocks});
-      const TranslatedPipeline& t = translated(pd, d);
-      AppResources app = app_resources_of(d);
-      const machine::FragmentState fragment_state = fragment_state_of(plan, d);
-      std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
-      if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
-        r = flush();
-        if (r != VK_SUCCESS || !unsupported->empty()) return r;
-      }
-      if (pending.draws == 0) {
-        distributor.begin_pass();
-        pending.pipeline = &t;
-        pending.app = std::move(app);
-        pending.fragment_state = fragment_state;
-        pending.fragment_words = std::move(fragment_words);
-      }
-      ++pending.draws;
+      r = join_run(d, translated(pd, d));
+      if (r != VK_SUCCESS || !unsupported->empty()) return r;
       const geometry::DrawGeometry& g = geometry_of[k];
       for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b) {
         const geometry::GeometryBlock& block = g.blocks[b];

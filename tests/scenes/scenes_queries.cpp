@@ -55,21 +55,39 @@ QueryGeometry query_geometry() {
   return g;
 }
 
+// What both scenes draw with: the target (D32 depth), the geometry and a depth-LESS pipeline.
+struct QuerySetup {
+  RenderTarget target;
+  QueryGeometry geometry;
+  Buffer vertex_buffer;
+  VkPipelineLayout layout = VK_NULL_HANDLE;
+  VkPipeline depth_less = VK_NULL_HANDLE;
+};
+
+QuerySetup query_setup(GpuContext& ctx) {
+  QuerySetup q;
+  q.target = create_render_target(ctx, kWidth, kHeight, VK_FORMAT_D32_SFLOAT);
+  q.geometry = query_geometry();
+  q.vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, q.geometry.vertices);
+  q.layout = create_pipeline_layout(ctx, {});
+  q.depth_less = color_vertex_pipeline(ctx, q.layout, kWidth, kHeight)
+                     .depth(true, true, VK_COMPARE_OP_LESS)
+                     .render_pass(q.target.render_pass)
+                     .build(ctx);
+  return q;
+}
+
 // Inside one render pass: query 0 (precise) around the far and near rectangles, query 1
 // around the hidden rectangle (0 samples pass the depth test), query 2 (not precise,
 // lavapipe counts anyway) around the small triangles after a pipeline change, query 3
 // around no draw at all, and a timestamp between draws (its value is not comparable, only
 // that it became available, which is checked).
 SceneOutput render_occlusion_queries(GpuContext& ctx) {
-  RenderTarget target = create_render_target(ctx, kWidth, kHeight, VK_FORMAT_D32_SFLOAT);
-  const QueryGeometry g = query_geometry();
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.vertices);
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline depth_less = color_vertex_pipeline(ctx, layout, kWidth, kHeight)
-                              .depth(true, true, VK_COMPARE_OP_LESS)
-                              .render_pass(target.render_pass)
-                              .build(ctx);
-  VkPipeline depth_always = color_vertex_pipeline(ctx, layout, kWidth, kHeight)
+  QuerySetup q = query_setup(ctx);
+  const RenderTarget& target = q.target;
+  const QueryGeometry& g = q.geometry;
+  VkPipeline depth_less = q.depth_less;
+  VkPipeline depth_always = color_vertex_pipeline(ctx, q.layout, kWidth, kHeight)
                                 .depth(true, false, VK_COMPARE_OP_GREATER_OR_EQUAL)
                                 .render_pass(target.render_pass)
                                 .build(ctx);
@@ -83,7 +101,7 @@ SceneOutput render_occlusion_queries(GpuContext& ctx) {
     clear.depth = 1.0f;
     begin_render_pass(cmd, target, clear);
     const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &q.vertex_buffer.buffer, &zero);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_less);
     vkCmdBeginQuery(cmd, occlusion, 0, VK_QUERY_CONTROL_PRECISE_BIT);
     vkCmdDraw(cmd, 12, 1, 0, 0);
@@ -117,14 +135,9 @@ SceneOutput render_occlusion_queries(GpuContext& ctx) {
 // pass goes to the driver (kExpectedFallbacks in scene_tests.cpp) and the result is the
 // driver's.
 SceneOutput render_occlusion_query_across_pass(GpuContext& ctx) {
-  RenderTarget target = create_render_target(ctx, kWidth, kHeight, VK_FORMAT_D32_SFLOAT);
-  const QueryGeometry g = query_geometry();
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, g.vertices);
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline depth_less = color_vertex_pipeline(ctx, layout, kWidth, kHeight)
-                              .depth(true, true, VK_COMPARE_OP_LESS)
-                              .render_pass(target.render_pass)
-                              .build(ctx);
+  QuerySetup q = query_setup(ctx);
+  const RenderTarget& target = q.target;
+  const QueryGeometry& g = q.geometry;
   VkQueryPool occlusion = create_query_pool(ctx, VK_QUERY_TYPE_OCCLUSION, 1);
 
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
@@ -134,8 +147,8 @@ SceneOutput render_occlusion_query_across_pass(GpuContext& ctx) {
     clear.depth = 1.0f;
     begin_render_pass(cmd, target, clear);
     const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_less);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &q.vertex_buffer.buffer, &zero);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, q.depth_less);
     vkCmdDraw(cmd, static_cast<uint32_t>(g.vertices.size()), 1, 0, 0);
     vkCmdEndRenderPass(cmd);
     vkCmdEndQuery(cmd, occlusion, 0);
