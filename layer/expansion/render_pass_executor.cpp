@@ -488,8 +488,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   // Makes draw `d` part of the pending machine run: the same run while the pipeline,
   // resources and fragment state stay the same, else the pending run is flushed and a
   // new one begins. Returns with *unsupported set when the flush failed.
-  auto join_run = [&](const PlannedDraw& d, const TranslatedPipeline& t) -> VkResult {
-    AppResources app = app_resources_of(d);
+  auto join_run = [&](const PlannedDraw& d, const TranslatedPipeline& t, AppResources app) -> VkResult {
     const machine::FragmentState fragment_state = fragment_state_of(plan, d);
     std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m->framebuffer());
     if (pending.draws && !(pending.pipeline == &t && pending.app == app && pending.fragment_words == fragment_words)) {
@@ -522,11 +521,12 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       if (r != VK_SUCCESS) return r;
       for (uint32_t call = 0; call < calls.size(); ++call) {
         const TranslatedPipeline& t = translated(pd, d);
-        VertexDraw vdraw = vertex_draw_of(d, calls[call], app_resources_of(d));
+        AppResources app = app_resources_of(d);
+        VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
         vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
         r = t.vertex->shade(runner, vdraw);
         if (r != VK_SUCCESS) return r;
-        r = join_run(d, t);
+        r = join_run(d, t, std::move(app));
         if (r != VK_SUCCESS || !unsupported->empty()) return r;
 
         const geometry::RasterState raster = raster_state_of(plan, d, t);
@@ -662,7 +662,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
       const uint32_t k = schedule.draw_of_run[i];
       const PlannedDraw& d = plan.draws[k];
       record.parallel.order.push_back({e.ctx, e.work, e.first_block, e.blocks});
-      r = join_run(d, translated(pd, d));
+      r = join_run(d, translated(pd, d), app_resources_of(d));
       if (r != VK_SUCCESS || !unsupported->empty()) return r;
       const geometry::DrawGeometry& g = geometry_of[k];
       for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b) {

@@ -36,12 +36,20 @@ bool is_query_command(CmdType t) {
          t == CmdType::CmdWriteTimestamp2;
 }
 
+// The pool and query index a query begin or end command names.
+using QueryRef = std::pair<VkQueryPool, uint32_t>;
+template <typename QueryCommand>
+QueryRef query_of(const CommandHeader& cmd) {
+  const auto& q = static_cast<const QueryCommand&>(cmd);
+  return {q.queryPool, q.query};
+}
+
 // Empty when the executor answers the query command (an occlusion begin / end on a pool
 // the layer tracks, or a timestamp), else the reason.
 std::string query_unsupported_reason(const ObjectTracker& objects, const CommandHeader& cmd) {
   VkQueryPool pool = VK_NULL_HANDLE;
-  if (cmd.type == CmdType::CmdBeginQuery) pool = static_cast<const CmdBeginQuery&>(cmd).queryPool;
-  else if (cmd.type == CmdType::CmdEndQuery) pool = static_cast<const CmdEndQuery&>(cmd).queryPool;
+  if (cmd.type == CmdType::CmdBeginQuery) pool = query_of<CmdBeginQuery>(cmd).first;
+  else if (cmd.type == CmdType::CmdEndQuery) pool = query_of<CmdEndQuery>(cmd).first;
   else return "";  // timestamps
   const auto state = objects.query_pools.find(pool);
   if (!state) return "a query pool the layer does not know inside the render pass";
@@ -285,23 +293,15 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
   size_t index = 0;
   const CommandHeader* cmd = list.first();
   // Queries begun and not yet ended (a query begins and ends in one command buffer).
-  std::set<std::pair<VkQueryPool, uint32_t>> active_queries;
+  std::set<QueryRef> active_queries;
   for (; cmd && cmd != begin; cmd = cmd->next, ++index) {
-    if (cmd->type == CmdType::CmdExecuteCommands) state = GraphicsState{};  // undefined afterwards
-    else if (cmd->type == CmdType::CmdBeginQuery) {
-      const auto& q = static_cast<const CmdBeginQuery&>(*cmd);
-      active_queries.insert({q.queryPool, q.query});
-    } else if (cmd->type == CmdType::CmdBeginQueryIndexedEXT) {
-      const auto& q = static_cast<const CmdBeginQueryIndexedEXT&>(*cmd);
-      active_queries.insert({q.queryPool, q.query});
-    } else if (cmd->type == CmdType::CmdEndQuery) {
-      const auto& q = static_cast<const CmdEndQuery&>(*cmd);
-      active_queries.erase({q.queryPool, q.query});
-    } else if (cmd->type == CmdType::CmdEndQueryIndexedEXT) {
-      const auto& q = static_cast<const CmdEndQueryIndexedEXT&>(*cmd);
-      active_queries.erase({q.queryPool, q.query});
-    } else {
-      apply_state_command(objects, *cmd, state);
+    switch (cmd->type) {
+      case CmdType::CmdExecuteCommands: state = GraphicsState{}; break;  // undefined afterwards
+      case CmdType::CmdBeginQuery: active_queries.insert(query_of<CmdBeginQuery>(*cmd)); break;
+      case CmdType::CmdBeginQueryIndexedEXT: active_queries.insert(query_of<CmdBeginQueryIndexedEXT>(*cmd)); break;
+      case CmdType::CmdEndQuery: active_queries.erase(query_of<CmdEndQuery>(*cmd)); break;
+      case CmdType::CmdEndQueryIndexedEXT: active_queries.erase(query_of<CmdEndQueryIndexedEXT>(*cmd)); break;
+      default: apply_state_command(objects, *cmd, state);
     }
   }
   if (!cmd) return unsupported("the begin command is not in the command list");
