@@ -61,6 +61,13 @@ void announce_mode() {
   if (!s.stats_path.empty()) POM_LOG_INFO("statistics go to %s", s.stats_path.c_str());
 }
 
+// The layer's translated shaders are SPIR-V 1.3 modules (the wrappers use subgroup quad
+// operations, and the application's modules are linked into them), valid from Vulkan 1.1
+// on. In pomegranate mode an application that asks for a 1.0 instance is given a 1.1 one;
+// its own use of the API is unchanged by that. (Loaders since 1.1 accept any version; a
+// 1.0 loader refuses it, and the instance is then made as asked.)
+bool raise_to_vulkan_1_1(uint32_t requested) { return pomegranate_mode() && requested < VK_API_VERSION_1_1; }
+
 VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* create_info,
                                               const VkAllocationCallbacks* allocator, VkInstance* instance) {
   announce_mode();
@@ -75,11 +82,34 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateInstance(const VkInstanceCreateInfo* create
   auto next_create = reinterpret_cast<PFN_vkCreateInstance>(next_gipa(VK_NULL_HANDLE, "vkCreateInstance"));
   if (!next_create) return VK_ERROR_INITIALIZATION_FAILED;
   chain->u.pLayerInfo = chain->u.pLayerInfo->pNext;  // the next layer reads its own link
-  VkResult r = next_create(create_info, allocator, instance);
+  VkLayerInstanceLink* const next_link = chain->u.pLayerInfo;
+
+  VkInstanceCreateInfo driver_info = *create_info;
+  VkApplicationInfo app_info{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+  if (create_info->pApplicationInfo) app_info = *create_info->pApplicationInfo;
+  const uint32_t requested = app_info.apiVersion == 0 ? VK_API_VERSION_1_0 : app_info.apiVersion;
+  VkResult r = VK_ERROR_INCOMPATIBLE_DRIVER;
+  if (raise_to_vulkan_1_1(requested)) {
+    app_info.apiVersion = VK_API_VERSION_1_1;
+    driver_info.pApplicationInfo = &app_info;
+    r = next_create(&driver_info, allocator, instance);
+    if (r == VK_SUCCESS)
+      POM_LOG_INFO("instance created as Vulkan 1.1 (the application asked for %u.%u): the layer's shaders need it",
+                   VK_API_VERSION_MAJOR(requested), VK_API_VERSION_MINOR(requested));
+    else if (r == VK_ERROR_INCOMPATIBLE_DRIVER)
+      POM_LOG_WARN("no Vulkan 1.1 instance available; the layer's render passes will go to the driver");
+  }
+  if (r == VK_ERROR_INCOMPATIBLE_DRIVER) {
+    chain->u.pLayerInfo = next_link;  // the layers below advanced it in the failed call
+    app_info.apiVersion = requested;
+    driver_info.pApplicationInfo = create_info->pApplicationInfo;
+    r = next_create(&driver_info, allocator, instance);
+  }
   if (r != VK_SUCCESS) return r;
 
   auto state = std::make_unique<InstanceState>();
   state->handle = *instance;
+  state->api_version = app_info.apiVersion;
   state->dispatch.init(next_gipa, *instance);
   register_instance(std::move(state));
   return VK_SUCCESS;
@@ -130,6 +160,45 @@ VKAPI_ATTR VkResult VKAPI_CALL EnumerateDeviceExtensionProperties(VkPhysicalDevi
   return write_extensions(all, count, properties);
 }
 
+// The fragment processors' and the fragment wrappers' exactly rounded fused multiply-adds
+// are double-precision arithmetic (compute_shaders/exact_fma.glsl): in pomegranate mode
+// the layer enables shaderFloat64 where the device has it and the application did not.
+// A VkPhysicalDeviceFeatures2 in the chain is the application's: it is changed for the
+// driver's call only and restored after it, as the loader's link info is.
+class Float64Enabler {
+ public:
+  Float64Enabler(const InstanceState& inst, VkPhysicalDevice physical_device, VkDeviceCreateInfo* info) {
+    VkPhysicalDeviceFeatures supported{};
+    inst.dispatch.GetPhysicalDeviceFeatures(physical_device, &supported);
+    for (auto* s = static_cast<VkBaseOutStructure*>(const_cast<void*>(info->pNext)); s; s = s->pNext)
+      if (s->sType == VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2)
+        features2_ = reinterpret_cast<VkPhysicalDeviceFeatures2*>(s);
+    VkBool32* flag = nullptr;
+    if (features2_) {
+      flag = &features2_->features.shaderFloat64;
+    } else {
+      if (info->pEnabledFeatures) features_ = *info->pEnabledFeatures;
+      info->pEnabledFeatures = &features_;
+      flag = &features_.shaderFloat64;
+    }
+    enabled_ = *flag == VK_TRUE;
+    if (!pomegranate_mode() || enabled_ || !supported.shaderFloat64) return;
+    restore_ = features2_ != nullptr;
+    *flag = VK_TRUE;
+    enabled_ = true;
+  }
+  ~Float64Enabler() {
+    if (restore_) features2_->features.shaderFloat64 = VK_FALSE;
+  }
+  bool enabled() const { return enabled_; }
+
+ private:
+  VkPhysicalDeviceFeatures features_{};
+  VkPhysicalDeviceFeatures2* features2_ = nullptr;
+  bool enabled_ = false;
+  bool restore_ = false;
+};
+
 VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical_device, const VkDeviceCreateInfo* create_info,
                                             const VkAllocationCallbacks* allocator, VkDevice* device) {
   // The driver does not know the layer's own extension: it is taken out of the list.
@@ -169,13 +238,23 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDevice(VkPhysicalDevice physical_device, co
   auto next_create = reinterpret_cast<PFN_vkCreateDevice>(next_gipa(inst->handle, "vkCreateDevice"));
   if (!next_create) return VK_ERROR_INITIALIZATION_FAILED;
   link->u.pLayerInfo = link->u.pLayerInfo->pNext;
-  VkResult r = next_create(physical_device, &driver_info, allocator, device);
+  VkPhysicalDeviceProperties properties{};
+  inst->dispatch.GetPhysicalDeviceProperties(physical_device, &properties);
+  bool float64 = false;
+  VkResult r;
+  {
+    Float64Enabler float64_enabler(*inst, physical_device, &driver_info);
+    r = next_create(physical_device, &driver_info, allocator, device);
+    float64 = float64_enabler.enabled();
+  }
   if (r != VK_SUCCESS) return r;
 
   auto state = std::make_unique<DeviceState>();
   state->parallel_api_enabled = parallel_api;
   state->handle = *device;
   state->physical_device = physical_device;
+  state->api_version = std::min(inst->api_version, properties.apiVersion);
+  state->float64_enabled = float64;
   state->instance = inst;
   state->set_loader_data = loader_data->u.pfnSetDeviceLoaderData;
   state->dispatch.init(next_gdpa, *device);

@@ -35,6 +35,7 @@ DispatchKey dispatch_key(Handle handle) {
 
 struct InstanceState {
   VkInstance handle = VK_NULL_HANDLE;
+  uint32_t api_version = VK_API_VERSION_1_0;  // as created (the layer may raise the app's)
   InstanceDispatch dispatch;
 };
 
@@ -66,6 +67,8 @@ struct DeviceState {
   InstanceState* instance = nullptr;
   DeviceDispatch dispatch;
   PFN_vkSetDeviceLoaderData set_loader_data = nullptr;
+  uint32_t api_version = VK_API_VERSION_1_0;  // min(instance, physical device)
+  bool float64_enabled = false;               // shaderFloat64 (the layer enables it when it can)
 
   std::mutex queue_mutex;
   std::unordered_map<VkQueue, uint32_t> queue_families;  // queue -> family index

@@ -98,6 +98,8 @@
 // Instance functions the layer calls but does not intercept.
 #define POM_INSTANCE_CALLED_FUNCTIONS(X)  \
   X(GetPhysicalDeviceProperties)          \
+  X(GetPhysicalDeviceProperties2)         \
+  X(GetPhysicalDeviceFeatures)            \
   X(GetPhysicalDeviceMemoryProperties)    \
   X(GetPhysicalDeviceQueueFamilyProperties) \
   X(GetPhysicalDeviceImageFormatProperties) \

@@ -93,6 +93,26 @@ VkResult PomegranateDevice::init(DeviceState& device) {
     POM_LOG_ERROR("the next layer has no %s; render passes go to the driver", missing);
     return VK_ERROR_INITIALIZATION_FAILED;
   }
+  // What the machine's kernels and translated shaders need of the device
+  // (instance.cpp raises the instance version and enables shaderFloat64 where it can).
+  if (device.api_version < VK_API_VERSION_1_1) {
+    POM_LOG_ERROR("the device runs Vulkan 1.0 (the layer's translated shaders are SPIR-V 1.3, which needs 1.1); "
+                  "render passes go to the driver");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  if (!device.float64_enabled) {
+    POM_LOG_ERROR("the device has no shaderFloat64 (the fragment stages' exact fused multiply-adds need it); "
+                  "render passes go to the driver");
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
+  VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+  VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+  device.instance->dispatch.GetPhysicalDeviceProperties2(device.physical_device, &properties);
+  // Without quad operations in compute shaders, the wrappers exchange quad values in
+  // shared memory instead.
+  const bool subgroup_quads = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                              (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_QUAD_BIT) && subgroup.subgroupSize >= 4;
+  quad_operations_ = subgroup_quads ? shader::QuadOperations::subgroup : shader::QuadOperations::shared_memory;
   device.instance->dispatch.GetPhysicalDeviceMemoryProperties(device.physical_device, &ctx_.memory);
   PFN_vkSetDeviceLoaderData set_loader_data = device.set_loader_data;
   VkDevice handle = device.handle;
@@ -170,15 +190,12 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
   if (!vs || !vs->spirv) return "the pipeline lacks a vertex shader";
   if (fs && !fs->spirv) return "the fragment shader has no SPIR-V";
-  // Application shaders older than SPIR-V 1.3 translate (the translator declares them
-  // 1.3 to link them with its wrappers), but the applications that ship them create
-  // Vulkan 1.0 instances, where SPIR-V 1.3 modules and the wrappers' Float64 capability
-  // are invalid without shaderFloat64, and the layer neither raises the instance version
-  // nor enables the feature yet (docs/end-to-end.md, Known gaps).
+  // SPIR-V 1.0-1.2 application shaders translate and run (instance.cpp gives their
+  // applications the Vulkan 1.1 instance and shaderFloat64 the translation needs), but
+  // three traces that ship them still differ from native (docs/end-to-end.md, Known gaps).
   auto older_than_1_3 = [](const ShaderStageState& s) { return s.spirv->size() < 2 || (*s.spirv)[1] < 0x00010300u; };
   if (older_than_1_3(*vs) || (fs && older_than_1_3(*fs)))
-    return "an application shader older than SPIR-V 1.3 (the layer does not yet set up the Vulkan 1.1 instance and "
-           "shaderFloat64 its translation needs)";
+    return "an application shader older than SPIR-V 1.3 (three traces that use them differ from native yet)";
   if (!pipeline.layout_state) return "the pipeline layout is unknown to the layer";
   if (!pipeline.vertex_input.divisors.empty()) return "vertex attribute divisors";
   const std::vector<VkDescriptorSetLayout>& set_layouts = pipeline.layout_state->set_layouts;
@@ -206,6 +223,7 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
     freq.source.size_bytes = empty_fragment_spirv_.size() * 4;
   }
   freq.options.layer_set = layer_set;
+  freq.options.quad_operations = quad_operations_;
   freq.options.count_texel_requests = !settings().stats_path.empty();  // only for POMEGRANATE_STATS
   shader::TranslationResult fragment = translator_.translate_fragment(freq);
   if (!fragment.ok) return "fragment shader: " + fragment.message;

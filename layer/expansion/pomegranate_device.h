@@ -78,6 +78,7 @@ class PomegranateDevice {
 
   DeviceState* device_ = nullptr;
   std::mutex mutex_;
+  shader::QuadOperations quad_operations_ = shader::QuadOperations::subgroup;
   gpu::DeviceContext ctx_;
   gpu::CommandRunner runner_;
   gpu::HostBuffer readback_;  // read_buffer()'s staging, grown on demand
