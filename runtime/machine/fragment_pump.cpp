@@ -282,7 +282,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     return VK_ERROR_UNKNOWN;
   }
   const PassWork& pass = out.pass;
-  const uint32_t primitive_words = wrapper_primitive_words(shader.output.input_slots);
+  const uint32_t primitive_words = shader.output.primitive_words();
   const uint64_t table_words = uint64_t(std::max(pass.packets, 1u)) * primitive_words;
   if (table_words > UINT32_MAX) {
     POM_LOG_ERROR("fragment machine: primitive table of %llu words", static_cast<unsigned long long>(table_words));
@@ -290,7 +290,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
   }
   VkResult r = ensure_shader_buffers(static_cast<uint32_t>(table_words), shader.output.pixel_words);
   if (r != VK_SUCCESS) return r;
-  if (!write_primitive_table(work, pass, shader.output.input_slots, wrapper_primitives_.words(), &problem)) {
+  if (!write_primitive_table(work, pass, shader.output, wrapper_primitives_.words(), &problem)) {
     POM_LOG_ERROR("fragment machine: %s", problem.c_str());
     return VK_ERROR_UNKNOWN;
   }

@@ -50,10 +50,6 @@ bool scan_pass(const distribution::Distributor& work, uint32_t max_record_words,
   return true;
 }
 
-uint32_t wrapper_primitive_words(uint32_t input_slots) {
-  return shader::kFragmentPrimitiveHeaderWords + 16 * input_slots;
-}
-
 namespace {
 
 float as_float(uint32_t bits) {
@@ -67,9 +63,11 @@ uint32_t as_bits(float f) {
   return u;
 }
 
-// One packet into its wrapper record (layout in pass_work.h); `slots` varying slots in
-// the packet, `input_slots` in the record.
-void convert_packet(const uint32_t* packet, uint32_t slots, uint32_t input_slots, uint32_t* record) {
+// One packet into its wrapper record (shader/fragment_wrapper.h, binding 2); `slots`
+// varying slots in the packet.
+void convert_packet(const uint32_t* packet, uint32_t slots, bool point, const shader::FragmentOutputLayout& layout,
+                    uint32_t* record) {
+  const uint32_t input_slots = layout.input_slots;
   const uint32_t flags = rec::pom_header_flags(packet[rec::kPrimWordHeader]);
   record[0] = (flags & rec::kPrimFlagFrontFacing) ? 1u : 0u;
   record[1] = packet[rec::kPrimWordPrimitiveId];
@@ -89,13 +87,17 @@ void convert_packet(const uint32_t* packet, uint32_t slots, uint32_t input_slots
       out[4 * c + 2] = slot[8 + c];  // dady
     }
   }
+  if (point && layout.point_coord) {
+    const uint32_t* sprite = packet + rec::kPrimWordVaryings + slots * rec::kVaryingSlotWords;
+    std::memcpy(record + layout.point_coord_word(), sprite, sizeof(uint32_t) * rec::kPointCoordWords);
+  }
 }
 
 }  // namespace
 
-bool write_primitive_table(const distribution::Distributor& work, const PassWork& pass, uint32_t input_slots,
-                           uint32_t* table, std::string* error) {
-  const uint32_t words = wrapper_primitive_words(input_slots);
+bool write_primitive_table(const distribution::Distributor& work, const PassWork& pass,
+                           const shader::FragmentOutputLayout& layout, uint32_t* table, std::string* error) {
+  const uint32_t words = layout.primitive_words();
   std::memset(table, 0, sizeof(uint32_t) * size_t(pass.packets) * words);
   for (uint32_t r = 0; r < pass.record_offsets.size(); ++r) {
     const uint32_t* data = work.stream(r).data();
@@ -114,7 +116,7 @@ bool write_primitive_table(const distribution::Distributor& work, const PassWork
         return false;
       }
       const uint32_t slots = (size - rec::kPrimFixedWords - extra) / rec::kVaryingSlotWords;
-      convert_packet(packet, slots, input_slots, table + size_t(sequence) * words);
+      convert_packet(packet, slots, kind == rec::kPrimKindPoint, layout, table + size_t(sequence) * words);
     }
   }
   return true;

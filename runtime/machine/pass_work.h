@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "distribution/distributor.h"
+#include "shader/fragment_wrapper.h"
 
 namespace pom::machine {
 
@@ -41,13 +42,12 @@ struct PassWork {
 // overlong size, or one larger than `max_record_words`.
 bool scan_pass(const distribution::Distributor& work, uint32_t max_record_words, PassWork* out, std::string* error);
 
-// Words of one primitive record of the wrapper for `input_slots` varying slots.
-uint32_t wrapper_primitive_words(uint32_t input_slots);
-
-// Writes the primitive table for the packets of `work` (scanned into `pass`) into
-// `table` (pass.packets * wrapper_primitive_words(input_slots) words, zeroed first).
+// Writes the primitive table of the fragment wrapper whose layout is `layout` for the
+// packets of `work` (scanned into `pass`) into `table` (pass.packets *
+// layout.primitive_words() words, zeroed first): the varying slots the shader reads and,
+// when it reads gl_PointCoord, a point's sprite planes (zeros for other primitives).
 // Fails on a packet sequence outside the pass or a packet too short for its kind.
-bool write_primitive_table(const distribution::Distributor& work, const PassWork& pass, uint32_t input_slots,
-                           uint32_t* table, std::string* error);
+bool write_primitive_table(const distribution::Distributor& work, const PassWork& pass,
+                           const shader::FragmentOutputLayout& layout, uint32_t* table, std::string* error);
 
 }  // namespace pom::machine

@@ -13,6 +13,8 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/location1_only.frag
   shaders/mrt.frag
   shaders/no_output.frag
+  shaders/point_sprite.frag
+  shaders/point_sprite.vert
   shaders/points.vert
   shaders/pos_color.vert
   shaders/push_constants.frag

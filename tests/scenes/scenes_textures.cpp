@@ -4,6 +4,8 @@
 #include "scene_common.h"
 
 #include "cube_map.frag.h"
+#include "point_sprite.frag.h"
+#include "point_sprite.vert.h"
 #include "textured.frag.h"
 #include "tinted_texture.frag.h"
 
@@ -310,6 +312,64 @@ SceneOutput render_push_descriptor(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// A particle system's point sprites (as Sascha Willems' computeparticles draws them): many
+// size-8 points at the far plane (z = w = 1), added up (ONE, ONE), each a sprite texture at
+// gl_PointCoord tinted by a gradient ramp; many points straddle the edges.
+SceneOutput render_point_sprites(GpuContext& ctx, uint32_t point_count) {
+  const uint32_t width = 131, height = 77;
+  RenderTarget target = create_render_target(ctx, width, height);
+  Image sprite = mipmapped_checker_texture(ctx, 16);
+  std::vector<uint8_t> ramp;
+  for (uint32_t x = 0; x < 32; ++x)
+    for (uint32_t c = 0; c < 4; ++c) ramp.push_back(uint8_t((x * 8 * (c + 1) + 40 * c) & 0xff));
+  Image gradient = create_texture(ctx, VK_FORMAT_R8G8B8A8_UNORM, 32, 1, {ramp});
+  VkSampler sampler = create_sampler(ctx, {});
+
+  std::vector<ColorVertex> points;
+  SceneRandom random(2026);
+  for (uint32_t k = 0; k < point_count; ++k) {
+    const float x = random.next() * 2.1f - 1.05f, y = random.next() * 2.1f - 1.05f;
+    points.push_back({x, y, 0.0f, x * 0.5f + random.next() * 0.1f, 0, 0, 0});
+  }
+  Buffer buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, points);
+
+  VkDescriptorSetLayout set_layout =
+      create_set_layout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+                              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}, 1);
+  VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
+  write_image_descriptor(ctx, set, 0, sprite.view, sampler);
+  write_image_descriptor(ctx, set, 1, gradient.view, sampler);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+
+  VkPipelineColorBlendAttachmentState additive = opaque_blend();
+  additive.blendEnable = VK_TRUE;
+  additive.srcColorBlendFactor = additive.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;
+  additive.srcAlphaBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+  additive.dstAlphaBlendFactor = VK_BLEND_FACTOR_DST_ALPHA;
+  additive.colorBlendOp = additive.alphaBlendOp = VK_BLEND_OP_ADD;
+  VkPipeline pipeline =
+      PipelineBuilder(layout, create_shader(ctx, point_sprite_vert_spv), create_shader(ctx, point_sprite_frag_spv))
+          .vertex_binding(0, sizeof(ColorVertex))
+          .vertex_attribute(0, 0, VK_FORMAT_R32G32_SFLOAT, 0)
+          .vertex_attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 3 * sizeof(float))
+          .topology(VK_PRIMITIVE_TOPOLOGY_POINT_LIST)
+          .blend(additive)
+          .viewport(width, height)
+          .render_pass(target.render_pass)
+          .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    const VkDeviceSize zero = 0;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer.buffer, &zero);
+    vkCmdDraw(cmd, static_cast<uint32_t>(points.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> texture_scenes() {
@@ -322,6 +382,8 @@ std::vector<Scene> texture_scenes() {
        render_multi_pass},
       {"push_descriptor", "vkCmdPushDescriptorSetKHR with a uniform buffer and a combined image sampler",
        render_push_descriptor},
+      {"point_sprites", "3000 size-8 point sprites at the far plane, gl_PointCoord texture, additive blending",
+       [](GpuContext& ctx) { return render_point_sprites(ctx, 3000); }},
   };
 }
 
