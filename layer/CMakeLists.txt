@@ -37,6 +37,8 @@ add_library(pom_layer_core STATIC
   expansion/vertex_shading.cpp
   expansion/pomegranate_device.cpp
   expansion/render_pass_executor.cpp
+  expansion/pass_attachments.cpp
+  expansion/pass_draw_loop.cpp
   expansion/query_results.cpp
   expansion/parallel_draws.cpp
   expansion/draw_translation.cpp
