@@ -10,10 +10,11 @@
 //     way in 16 bits: its channels widen by bit replication, the source is RNE(x*65535),
 //     and the result narrows by a plain shift (10 bits) or llvmpipe's rounded rescale
 //     (2 bits of alpha). Blend constants convert like the source.
-//   - sRGB and float targets blend in fp32; sRGB clamps source and constants to [0, 1]
-//     and converts with the exact sRGB curves (llvmpipe's own approximations differ by
-//     1 LSB for opaque writes and SRC_ALPHA blending, more where a destination-dependent
-//     factor amplifies the decode's error: the layer refuses blending on sRGB);
+//   - sRGB and float targets blend in fp32; sRGB clamps source and constants to [0, 1],
+//     encodes as llvmpipe does (lp_build_linear_to_srgb on the host CPU's rsqrtps, from a
+//     table of it: linear_to_srgb8) and decodes destinations as llvmpipe does too
+//     (lp_build_srgb_to_linear's cubic: srgb8_to_linear); destination-dependent factors
+//     on sRGB are still refused (fragment_state.cpp, not measured with this decode);
 //     R16G16B16A16_SFLOAT rounds to half toward zero.
 //   - lp_build_blend's rewrites, which change the rounding, are taken when llvmpipe
 //     takes them (the C++ side decides and passes the "path", fragment_state.cpp):
@@ -68,14 +69,61 @@ uint float_to_half_bits(float v) {
   return sign | (uint(exponent) << 10) | (m >> 13);
 }
 
+// sRGB8 to linear as llvmpipe decodes a destination for blending (lp_build_srgb_to_linear,
+// Mesa 22.3): on the integer value x, x * (1.0f / (12.6f * 255.0f)) up to 15, else the cubic
+// 0.0023f + 0.0030f/255 x + 0.6935f/255^2 x^2 + 0.3012f/255^3 x^3 as lp_build_polynomial
+// evaluates it (odd and even terms in x^2, every step an llvm.fmuladd, fused on this host).
 float srgb8_to_linear(uint v) {
-  float c = float(v) / 255.0;
-  return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+  float x = float(v);
+  if (x <= 15.0) {
+    precise float lin = x * uintBitsToFloat(0x39a32d56u);
+    return lin;
+  }
+  precise float x2 = x * x;
+  float odd = exact_fma(x2, uintBitsToFloat(0x329c092bu), uintBitsToFloat(0x37456107u));
+  float even = exact_fma(x2, uintBitsToFloat(0x3732ee61u), uintBitsToFloat(0x3b16bb99u));
+  return exact_fma(odd, x, even);
 }
+
+// The host CPU's rsqrtps of a positive normal float, from the state buffer's table
+// (records/fragment_state_records.h, kFsWordRsqrtTable): x = m * 2^p * 4^k with m in [1, 2),
+// p = 0 or 1, has the estimate of m * 2^p scaled by 2^-k.
+float host_rsqrt(float x) {
+  int bits = floatBitsToInt(x);
+  int e = (bits >> 23) - 127;
+  int p = e & 1;
+  int k = (e - p) / 2;
+  uint entry = uint(p) * 4096u + ((uint(bits) >> 11) & 0xfffu);
+  return intBitsToFloat(int(fs_word(kFsWordRsqrtTable + entry)) - k * 8388608);
+}
+
+// Linear to sRGB8 as llvmpipe encodes a colour for an sRGB target (lp_build_linear_to_srgb,
+// Mesa 22.3): clamp (maxps makes NaN 0), a linear part x * (12.92f * 255.0f) up to
+// 0.0031308f, else the "rational polynomial" a * x^0.375 + (b * x^0.5 + c) with
+// x^0.5 = x * rsqrt(x), x^0.375 = rsqrt(rsqrt(x^0.5 * x)) on rsqrtps without a Newton step,
+// the b term an llvm.fmuladd (fused on this host), then round to nearest even
+// (cvtps2dq). a = float(0.675f * 1.0622 * 255.0f) and b = float(0.325f * 1.0622 * 255.0f)
+// are folded in double, c = -0.0620f * 255.0f in float. Without a verified table of the
+// host's rsqrtps (kFsWordRsqrtValid 0) the exact curve rounded, within 1 LSB of it.
 uint linear_to_srgb8(float x) {
-  x = clamp(x, 0.0, 1.0);
-  float y = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
-  return float_to_unorm(y, 8u);
+  if (!(x > 0.0)) x = 0.0;
+  x = min(x, 1.0);
+  if (fs_word(kFsWordRsqrtValid) == 0u) {
+    float y = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
+    return float_to_unorm(y, 8u);
+  }
+  precise float y;
+  if (x <= uintBitsToFloat(0x3b4d2e1cu)) {  // 0.0031308f
+    y = x * uintBitsToFloat(0x454de99au);    // 12.92f * 255.0f
+  } else {
+    precise float x05 = x * host_rsqrt(x);
+    precise float x1 = x05 * x;
+    float x0375 = host_rsqrt(host_rsqrt(x1));
+    precise float a_term = uintBitsToFloat(0x4336d4c8u) * x0375;  // a = 182.831177
+    float b_term = exact_fma(uintBitsToFloat(0x42b00f45u), x05, uintBitsToFloat(0xc17cf5c2u));  // b, c
+    y = a_term + b_term;
+  }
+  return uint(clamp(roundEven(y), 0.0, 255.0));
 }
 
 // 10 and 2 bit channels to 16 and back (scale_bits of lp_state_fs.c).
@@ -116,7 +164,8 @@ vec4 decode_float(uint f, uvec4 w) {
   if (format_is_srgb(f)) {
     uvec4 b = uvec4(w.x & 0xffu, (w.x >> 8) & 0xffu, (w.x >> 16) & 0xffu, w.x >> 24);
     if (f == kColorFormatBGRA8Srgb) b = b.bgra;
-    return vec4(srgb8_to_linear(b.r), srgb8_to_linear(b.g), srgb8_to_linear(b.b), float(b.a) / 255.0);
+    precise float alpha = float(b.a) * uintBitsToFloat(0x3b808081u);  // float(1.0 / 255), as UNORM8
+    return vec4(srgb8_to_linear(b.r), srgb8_to_linear(b.g), srgb8_to_linear(b.b), alpha);
   }
   if (f == kColorFormatRGBA16F)
     return vec4(half_bits_to_float(w.x & 0xffffu), half_bits_to_float(w.x >> 16), half_bits_to_float(w.y & 0xffffu),

@@ -62,7 +62,7 @@ target_link_libraries(pom_gpu PUBLIC Vulkan::Headers)
 # app's translated fragment shader, fragment processors and display, pumped in rounds.
 # Uses pom_shader's headers only (FragmentOutputLayout) and the stage kernels' headers.
 add_library(pom_machine STATIC machine/pass_work.cpp machine/fragment_machine.cpp machine/fragment_pump.cpp
-            machine/fragment_state.cpp)
+            machine/fragment_state.cpp machine/host_rsqrt.cpp)
 target_include_directories(pom_machine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
   PRIVATE ${CMAKE_BINARY_DIR}/compute_shaders/kernels)
 target_link_libraries(pom_machine PUBLIC pom_gpu pom_geometry pom_rings pom_runtime Vulkan::Headers)

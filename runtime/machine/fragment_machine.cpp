@@ -9,6 +9,7 @@
 #include "common/log.h"
 #include "display.comp.h"
 #include "fragment_processor.comp.h"
+#include "machine/host_rsqrt.h"
 #include "rasterizer.comp.h"
 #include "records/quad_records.h"
 #include "records/texture_records.h"
@@ -100,7 +101,7 @@ VkResult FragmentMachine::create_buffers() {
       {&wrapper_params_, kParamsTexelRequests + n, storage, "shader parameters"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
-      {&state_, rec::kFsStateWords, storage, "fragment state"},
+      {&state_, rec::kFsStateBufferWords, storage, "fragment state"},
   };
   for (const Want& w : wants) {
     if (4 * w.words > config_.max_buffer_bytes) {
@@ -112,6 +113,10 @@ VkResult FragmentMachine::create_buffers() {
     const VkResult r = gpu::create_host_buffer(*ctx_, 4 * w.words, w.usage, w.buffer);
     if (r != VK_SUCCESS) return r;
   }
+  // The host's rsqrtps for the sRGB8 encode (host_rsqrt.h), after the run's state words.
+  const HostRsqrtTable& rsqrt = host_rsqrt_table();
+  state_.words()[rec::kFsWordRsqrtValid] = rsqrt.valid ? 1u : 0u;
+  std::memcpy(state_.words() + rec::kFsWordRsqrtTable, rsqrt.entries.data(), 4 * rsqrt.entries.size());
   wrapper_params_.words()[kParamsQuadCount] = static_cast<uint32_t>(slots);
   wrapper_params_.words()[kParamsPipelines] = n;
   return VK_SUCCESS;

@@ -87,6 +87,19 @@ POM_CONST uint kFsAttWriteMask = 2u;  // VkColorComponentFlags (R 1, G 2, B 4, A
 POM_CONST uint kFsAttOffset = 3u;     // word of the attachment in a slot
 POM_CONST uint kFsStateWords = kFsWordAttachments + kFsAttachmentWords * kMaxColorAttachments;
 
+// After the run's state words, written once when the machine is created: the host CPU's
+// approximate reciprocal square root (rsqrtps) as a table, for llvmpipe's linear-to-sRGB8
+// encode (lp_build_linear_to_srgb: three lp_build_fast_rsqrt, i.e. rsqrtps without a
+// Newton step; lavapipe runs on the host CPU, so the host's instruction is its result).
+// Entry p * 4096 + h holds the float bits of rsqrtps(x) for x = (1 + h / 4096) * 2^p,
+// p = 0, 1; kFsWordRsqrtValid is 1 when the host's rsqrtps was verified to depend on the
+// exponent's parity and the upper 12 mantissa bits only and to scale exactly with the
+// exponent, else 0 (the kernel then rounds the exact sRGB curve, 1 LSB off llvmpipe).
+POM_CONST uint kFsWordRsqrtValid = kFsStateWords;
+POM_CONST uint kFsWordRsqrtTable = kFsStateWords + 1u;
+POM_CONST uint kFsRsqrtEntries = 8192u;
+POM_CONST uint kFsStateBufferWords = kFsWordRsqrtTable + kFsRsqrtEntries;
+
 POM_CONST uint kFsFlagDepthTest = 1u;    // depth test enabled (else: no test, no write)
 POM_CONST uint kFsFlagDepthWrite = 2u;   // depth writes enabled
 POM_CONST uint kFsFlagStencilTest = 4u;  // stencil test enabled (needs a stencil aspect)

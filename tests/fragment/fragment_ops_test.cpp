@@ -8,9 +8,9 @@
 // Both sides start from the same cleared attachments (a native render pass that only
 // clears, copied into the machine's image regions as the layer does), and every aspect of
 // every attachment is compared byte for byte as vkCmdCopyImageToBuffer lays it out.
-// Inherent differences, allowed per case and only there: sRGB targets encode with
-// llvmpipe's rsqrt-based approximation of the sRGB curve, whose last bit depends on the
-// CPU (LAVAPIPE-EXACTNESS.md), so their colour bytes may differ by 1 (never alpha).
+// sRGB targets are exact too: the kernel encodes with llvmpipe's rsqrt-based
+// approximation of the sRGB curve on a table of the host CPU's rsqrtps, and decodes with
+// its cubic (fragment_color.glsl).
 // Not covered: depth bounds (lavapipe 22.3 has no depthBounds feature), dual-source
 // blending (scenes dual_source_blending and dual_source_blending_float cover it end to
 // end), vkCmdClearAttachments (not implemented yet).
@@ -43,7 +43,6 @@ struct OpsCase {
   std::vector<VkFormat> colors;
   VkFormat depth_stencil;
   FragmentState state;
-  bool srgb_lsb = false;  // sRGB encode: 1 LSB allowed on colour bytes (see the header)
 };
 
 constexpr uint32_t kFloatsPerVertex = 12;
@@ -253,17 +252,12 @@ void run_case(const OpsCase& c) {
   for (size_t i = 0; i < spans.size(); ++i) {
     const uint8_t* ours = machine.image_data() + spans[i].offset;
     const std::vector<uint8_t>& want = native[i].bytes;
-    uint32_t exact_diffs = 0, lsb_diffs = 0, changed = 0;
+    uint32_t exact_diffs = 0, changed = 0;
     std::ostringstream report;
     const size_t texel = want.size() / (size_t(c.width) * c.height);
     for (size_t b = 0; b < want.size(); ++b) {
       changed += want[b] != cleared[i].bytes[b];
       if (want[b] == ours[b]) continue;
-      const bool alpha = native[i].srgb && b % 4 == 3;
-      if (c.srgb_lsb && native[i].srgb && !alpha && (want[b] + 1 == ours[b] || ours[b] + 1 == want[b])) {
-        ++lsb_diffs;
-        continue;
-      }
       if (++exact_diffs <= 6) {
         const size_t pixel = b / texel;
         report << "\n  " << native[i].what << " pixel (" << pixel % c.width << ", " << pixel / c.width << ") byte "
@@ -278,7 +272,6 @@ void run_case(const OpsCase& c) {
     if (!unchanged) {
       EXPECT_GT(changed, 0u) << native[i].what << ": the draw should change the attachment";
     }
-    if (lsb_diffs) std::cout << "[ ops ] " << native[i].what << ": " << lsb_diffs << " sRGB bytes 1 LSB off\n";
   }
 }
 
@@ -400,12 +393,10 @@ std::vector<OpsCase> format_cases() {
     const bool srgb = f.format == VK_FORMAT_R8G8B8A8_SRGB || f.format == VK_FORMAT_B8G8R8A8_SRGB;
     labels.push_back(std::string(f.name) + "_opaque");
     OpsCase opaque = make(labels.back().c_str(), k % 3 == 0 ? 1 : k % 3 == 1 ? 4 : 16, depth_less(), {f.format});
-    opaque.srgb_lsb = srgb;
     out.push_back(opaque);
     labels.push_back(std::string(f.name) + "_over");
     OpsCase over = make(labels.back().c_str(), k % 3 == 0 ? 4 : k % 3 == 1 ? 16 : 1,
                         blended(VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA), {f.format});
-    over.srgb_lsb = srgb;
     out.push_back(over);
     if (srgb) {  // blending with destination-dependent factors is refused on sRGB (fragment_color.glsl)
       ++k;
@@ -416,7 +407,6 @@ std::vector<OpsCase> format_cases() {
                        blended(VK_BLEND_FACTOR_CONSTANT_COLOR, VK_BLEND_FACTOR_DST_COLOR, VK_BLEND_OP_SUBTRACT,
                                VK_BLEND_FACTOR_ONE, VK_BLEND_FACTOR_ONE, VK_BLEND_OP_ADD),
                        {f.format});
-    sub.srgb_lsb = srgb;
     out.push_back(sub);
     ++k;
   }

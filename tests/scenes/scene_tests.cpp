@@ -31,13 +31,9 @@ const std::map<std::string, std::string> kExpectedFallbacks = {
 // Scenes whose colours the machine can only match to 1 LSB in pomegranate mode, with the
 // reason the difference is inherent. Every other check stays exact; capture mode replays
 // to the driver and must be identical.
-const std::map<std::string, std::string> kInherentOneLsb = {
-    {"format_srgb",
-     "llvmpipe encodes linear to sRGB8 with a rational approximation built on the CPU's approximate "
-     "reciprocal square root (rsqrtps, lp_build_linear_to_srgb), which a compute kernel cannot "
-     "reproduce; the machine rounds the exact sRGB value, so values near a rounding boundary differ "
-     "by 1 (0.960273 -> 250.494: driver 251, machine 250)"},
-};
+// (format_srgb was here until the machine encoded sRGB8 as llvmpipe does, on the host's
+// rsqrtps: fragment_color.glsl, linear_to_srgb8.)
+const std::map<std::string, std::string> kInherentOneLsb = {};
 
 class LayerStatisticsEnvironment : public testing::Environment {
  public:

@@ -4,6 +4,8 @@
 // integer format, logic-op) ones over them. The read-back compares each format's own texels.
 #include "scene_common.h"
 
+#include <iterator>
+
 #include "uint_output.frag.h"
 #include "wide_range_outputs.frag.h"
 
@@ -76,6 +78,48 @@ SceneOutput render_format_srgb(GpuContext& ctx) {
   return render_format_pass(ctx, pass);
 }
 
+// Smooth colour ramps on sRGB targets, then a translucent ramp blended over them
+// (SRC_ALPHA / ONE_MINUS_SRC_ALPHA): how vkmark draws into its B8G8R8A8_SRGB swapchain
+// (vkmark_6scenes trace). Every encode input between 0 and 1 comes close to some
+// rounding boundary of llvmpipe's lp_build_linear_to_srgb (a rational approximation on the
+// CPU's rsqrtps; the rounded exact curve differed by 1 LSB in 15% of vkmark's pixels), and
+// the blend decodes destination bytes with lp_build_srgb_to_linear's cubic.
+SceneOutput render_format_srgb_ramps(GpuContext& ctx) {
+  const uint32_t width = 128, height = 96;
+  MultiRenderTarget target = create_multi_render_target(ctx, width, height, {VK_FORMAT_B8G8R8A8_SRGB});
+  std::vector<ColorVertex> vertices = {
+      {-1.0f, -1.0f, 0.5f, 0.0f, 0.0f, 0.02f, 1.0f}, {1.0f, -1.0f, 0.5f, 1.0f, 0.1f, 0.5f, 1.0f},
+      {1.0f, 1.0f, 0.5f, 0.6f, 1.0f, 0.0f, 1.0f},   {-1.0f, -1.0f, 0.5f, 0.0f, 0.0f, 0.02f, 1.0f},
+      {1.0f, 1.0f, 0.5f, 0.6f, 1.0f, 0.0f, 1.0f},   {-1.0f, 1.0f, 0.5f, 0.003f, 0.4f, 1.0f, 1.0f},
+  };
+  const uint32_t opaque_count = static_cast<uint32_t>(vertices.size());
+  const ColorVertex over[] = {
+      {-0.9f, -0.8f, 0.5f, 0.9f, 0.2f, 0.0f, 0.1f}, {0.8f, -0.6f, 0.5f, 0.0f, 0.7f, 0.3f, 0.9f},
+      {0.1f, 0.95f, 0.5f, 0.4f, 0.0f, 1.0f, 0.5f},
+  };
+  vertices.insert(vertices.end(), std::begin(over), std::end(over));
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  PipelineBuilder opaque_builder = color_vertex_pipeline(ctx, layout, width, height);
+  PipelineBuilder over_builder = color_vertex_pipeline(ctx, layout, width, height);
+  opaque_builder.blend(opaque_blend());
+  over_builder.blend(alpha_over_blend());
+  VkPipeline opaque = opaque_builder.render_pass(target.render_pass).build(ctx);
+  VkPipeline second = over_builder.render_pass(target.render_pass).build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target, {clear_color(0.5f, 0.5f, 0.5f, 1.0f)});
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, opaque);
+    vkCmdDraw(cmd, opaque_count, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, second);
+    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()) - opaque_count, 1, opaque_count, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 // One- and two-channel UNORM targets with destination-colour factors and REVERSE_SUBTRACT.
 SceneOutput render_format_r8_r8g8(GpuContext& ctx) {
   FormatPass pass;
@@ -146,6 +190,8 @@ std::vector<Scene> format_scenes() {
   return {
       {"format_srgb", "R8G8B8A8_SRGB + B8G8R8A8_SRGB render targets, blending in linear space, independent blend",
        render_format_srgb},
+      {"format_srgb_ramps", "smooth colour ramps on B8G8R8A8_SRGB, alpha-over blended ramps on top (vkmark)",
+       render_format_srgb_ramps},
       {"format_r8_r8g8", "R8_UNORM + R8G8_UNORM render targets, destination-colour factors, REVERSE_SUBTRACT",
        render_format_r8_r8g8},
       {"format_float", "R32_SFLOAT, R32G32_SFLOAT, R32G32B32A32_SFLOAT, R16G16B16A16_SFLOAT render targets "
