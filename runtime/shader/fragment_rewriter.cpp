@@ -43,6 +43,8 @@ class FragmentRewriter {
                 const std::vector<std::pair<uint32_t, uint32_t>>& typed_args);
   // "f1", "v2", ... for a float scalar/vector type.
   bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count);
+  // The pom_half_* helper suffix of a 32-bit float, int or uint scalar or vector type.
+  bool half_helper_suffix(uint32_t type, std::string* suffix);
   bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   bool rewrite_query_lod(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   // OpImageRead of a former input attachment -> OpImageFetch at the pixel plus the offset.
@@ -89,6 +91,27 @@ bool FragmentRewriter::float_type_suffix(uint32_t type, std::string* suffix, uin
   if (t->opcode != Op::OpTypeFloat || t->operands[1] != 32) return false;
   *suffix = n == 1 ? "f1" : "v" + std::to_string(n);
   if (count) *count = n;
+  return true;
+}
+
+bool FragmentRewriter::half_helper_suffix(uint32_t type, std::string* suffix) {
+  const Instruction* t = m_.definition(type);
+  if (!t) return false;
+  uint32_t n = 1;
+  if (t->opcode == Op::OpTypeVector) {
+    n = t->operands[2];
+    t = m_.definition(t->operands[1]);
+  }
+  if (!t || n > 4) return false;
+  std::string prefix;
+  if (t->opcode == Op::OpTypeFloat && t->operands[1] == 32) {
+    prefix = "";
+  } else if (t->opcode == Op::OpTypeInt && t->operands[1] == 32) {
+    prefix = t->operands[2] ? "i" : "u";
+  } else {
+    return false;
+  }
+  *suffix = n == 1 ? (prefix.empty() ? "f" : prefix) + "1" : prefix + "v" + std::to_string(n);
   return true;
 }
 
@@ -350,6 +373,7 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     *message = "unsupported: MinLod with a bias (the sample becomes an explicit-Lod one)";
     return false;
   }
+  bool two_halves = false;
   std::string coord_suffix;
   uint32_t coord_count = 0;
   uint32_t coord_type = m_.definition(coord) ? m_.definition(coord)->result_type() : 0;
@@ -399,6 +423,19 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
     uint32_t dy = call(out, "pom_grady_" + suffix, grad_type, {{grad_type, grad_coord}});
     operand_by_bit[uint32_t(spv::ImageOperandsMask::Grad)] = {dx, dy};
+    // An anisotropic sampler (which the shader cannot see) makes llvmpipe filter a 2D
+    // sample with its EWA path (lp_build_sample_aniso), which takes the footprint from the
+    // coordinates' quad differences and divides the texel positions it visits by the
+    // level's width and height, taken from the level-size vector at elements 0 and 4 for
+    // lanes 0-3 and 4-7. In a fragment shader the LOD is per quad and that vector holds
+    // (w, h, d, _) per quad, so each quad gets its own level's size. In a compute shader an
+    // explicit-gradient LOD is per lane, the vector holds (w, h, d, _) per lane, and lanes
+    // 4-7 get lane 1's level size: the other quad's. Where the two quads' levels differ,
+    // the second quad fetches other texels (Sascha Willems' samples ask for anisotropy 8).
+    // So the sample runs twice, the second time with the vector's quads exchanged, and each
+    // quad takes the result it got in lanes 0-3, as the fragment shader computes it.
+    // Without anisotropy the second run gives the same values (the LOD is per lane).
+    two_halves = dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
   }
   Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
                    : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod
@@ -410,7 +447,48 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   for (const auto& [bit, words] : operand_by_bit) new_mask |= bit;
   operands.push_back(new_mask);
   for (const auto& [bit, words] : operand_by_bit) operands.insert(operands.end(), words.begin(), words.end());
-  out.push_back(Instruction(explicit_op, std::move(operands)));
+  if (!two_halves) {
+    out.push_back(Instruction(explicit_op, std::move(operands)));
+  } else {
+    std::string result_suffix, coord_half, grad_half;
+    if (!half_helper_suffix(result_type, &result_suffix) || !half_helper_suffix(coord_type, &coord_half) ||
+        !half_helper_suffix(grad_type, &grad_half)) {
+      *message = "unsupported: implicit-LOD 2D sample of a result or coordinate type without half helpers";
+      return false;
+    }
+    auto swapped = [&](uint32_t type, const std::string& half, uint32_t value) {
+      return call(out, "pom_half_swap_" + half, type, {{type, value}});
+    };
+    // The swapped run's operands: the other quad's coordinates, reference, gradients and
+    // non-constant image operands (constant offsets stay).
+    std::vector<uint32_t> second = {result_type, m_.allocate_id(), sampled_image, swapped(coord_type, coord_half, coord)};
+    if (dref) second.push_back(swapped(f32, "f1", dref_value));
+    second.push_back(new_mask);
+    for (const auto& [bit, words] : operand_by_bit) {
+      if (bit == uint32_t(spv::ImageOperandsMask::Grad)) {
+        second.push_back(swapped(grad_type, grad_half, words[0]));
+        second.push_back(swapped(grad_type, grad_half, words[1]));
+      } else if (bit == uint32_t(spv::ImageOperandsMask::MinLod) || bit == uint32_t(spv::ImageOperandsMask::Offset)) {
+        const uint32_t type = m_.definition(words[0]) ? m_.definition(words[0])->result_type() : 0;
+        std::string half;
+        if (!half_helper_suffix(type, &half)) {
+          *message = "unsupported: implicit-LOD 2D sample with an image operand of an unexpected type";
+          return false;
+        }
+        second.push_back(swapped(type, half, words[0]));
+      } else {
+        second.insert(second.end(), words.begin(), words.end());
+      }
+    }
+    const uint32_t first_result = m_.allocate_id();
+    operands[1] = first_result;
+    out.push_back(Instruction(explicit_op, std::move(operands)));
+    const uint32_t second_result = second[1];
+    out.push_back(Instruction(explicit_op, std::move(second)));
+    const uint32_t merged = call(out, "pom_half_merge_" + result_suffix, result_type,
+                                 {{result_type, first_result}, {result_type, second_result}});
+    out.push_back(Instruction(Op::OpCopyObject, {result_type, result, merged}));
+  }
   if (options_.count_texel_requests && !cube)
     count_texel_request(out, sampled_image, image_type_id, dims, grad_coord, bias_value);
   return true;

@@ -15,6 +15,53 @@ const char* float_type(uint32_t n) {
   return names[n - 1];
 }
 
+// The two quads of one of lavapipe's 8-lane compute vectors (lanes 0-3 and 4-7, which are
+// subgroup invocations 0-3 and 4-7: subgroupSize 8). An implicit-LOD 2D sample runs twice,
+// the second time with the quads exchanged, so that every quad is sampled in lanes 0-3
+// (rewrite_sample in fragment_rewriter.cpp says why):
+//   pom_half_swap_<s>(v): the value of the lane 4 away (the other quad's same lane);
+//   pom_half_merge_<s>(first, second): first in lanes 0-3, the other half's second in
+//   lanes 4-7.
+// s: f1, v2..v4 (float), i1, iv2..iv4 (int), u1, uv2..uv4 (uint).
+void emit_vector_half_helpers(std::ostringstream& g, const FragmentWrapperOptions& options) {
+  const bool subgroup = options.quad_operations == QuadOperations::subgroup;
+  if (subgroup) {
+    g << "#define POM_HALF_SWAP(v) subgroupShuffleXor(v, 4u)\n"
+         "#define POM_HIGH_HALF ((gl_SubgroupInvocationID & 4u) != 0u)\n";
+  } else {
+    g << "uvec4 pom_exchange_half(uvec4 v) {\n"
+         "  subgroupBarrier();\n"
+         "  pom_share[gl_LocalInvocationIndex] = v;\n"
+         "  subgroupBarrier();\n"
+         "  return pom_share[gl_LocalInvocationIndex ^ 4u];\n"
+         "}\n"
+         "#define POM_HIGH_HALF ((gl_LocalInvocationIndex & 4u) != 0u)\n";
+  }
+  static const char* scalar[3] = {"float", "int", "uint"};
+  static const char* vector[3] = {"vec", "ivec", "uvec"};
+  static const char* prefix[3] = {"", "i", "u"};
+  for (int k = 0; k < 3; ++k)
+    for (uint32_t n = 1; n <= 4; ++n) {
+      const std::string t = n == 1 ? scalar[k] : vector[k] + std::to_string(n);
+      const std::string s = n == 1 ? std::string(k == 0 ? "f" : prefix[k]) + "1" : prefix[k] + ("v" + std::to_string(n));
+      std::string swap;
+      if (subgroup) {
+        swap = "POM_HALF_SWAP(v)";
+      } else {
+        const std::string to_bits = k == 0 ? "floatBitsToUint(v)" : k == 1 ? (n == 1 ? "uint(v)" : "uvec" + std::to_string(n) + "(v)") : "v";
+        const std::string pad = n == 1 ? ", 0u, 0u, 0u" : n == 2 ? ", 0u, 0u" : n == 3 ? ", 0u" : "";
+        const std::string bits = "r." + std::string("xyzw").substr(0, n);
+        const std::string from_bits = k == 0 ? "uintBitsToFloat(" + bits + ")" : k == 1 ? t + "(" + bits + ")" : bits;
+        g << t << " pom_half_read_" << s << "(" << t << " v) { uvec4 r = pom_exchange_half(uvec4(" << to_bits << pad
+          << ")); return " << from_bits << "; }\n";
+        swap = "pom_half_read_" + s + "(v)";
+      }
+      g << t << " pom_half_swap_" << s << "(" << t << " v) { return " << swap << "; }\n";
+      g << t << " pom_half_merge_" << s << "(" << t << " first, " << t << " second) { " << t
+        << " o = pom_half_swap_" << s << "(second); return POM_HIGH_HALF ? o : first; }\n";
+    }
+}
+
 // Quad helpers over T = float/vecN, on subgroup quad operations or shared memory.
 void emit_quad_helpers(std::ostringstream& g, const FragmentWrapperOptions& options) {
   if (options.quad_operations == QuadOperations::subgroup) {
@@ -56,6 +103,7 @@ void emit_quad_helpers(std::ostringstream& g, const FragmentWrapperOptions& opti
     g << t << " pom_gradx_" << s << "(" << t << " v) { return POM_QUAD_READ(v, 1u) - POM_QUAD_READ(v, 0u); }\n";
     g << t << " pom_grady_" << s << "(" << t << " v) { return POM_QUAD_READ(v, 2u) - POM_QUAD_READ(v, 0u); }\n";
   }
+  emit_vector_half_helpers(g, options);
 }
 
 std::string bits_of(const std::string& expr, ScalarKind kind) {
@@ -107,7 +155,8 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "#extension GL_KHR_shader_subgroup_basic : require\n"
        "#extension GL_KHR_shader_subgroup_quad : require\n"
        "#extension GL_KHR_shader_subgroup_ballot : require\n"
-       "layout(local_size_x = "
+    << (options.quad_operations == QuadOperations::subgroup ? "#extension GL_KHR_shader_subgroup_shuffle : require\n" : "")
+    << "layout(local_size_x = "
     << kFragmentWrapperLocalSize << ") in;\n"
     << iface.glsl_structs;
   for (const InterfaceVariable& v : iface.variables) {

@@ -199,6 +199,8 @@ void GpuContext::create_device() {
   // The stage kernels emulate llvmpipe's fused multiply-adds exactly in double precision.
   enabled.features.shaderFloat64 = supported.features.shaderFloat64;
   enabled.features.shaderInt64 = supported.features.shaderInt64;
+  // The anisotropic-filtering scene.
+  enabled.features.samplerAnisotropy = supported.features.samplerAnisotropy;
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -221,6 +221,10 @@ VkSampler create_sampler(GpuContext& ctx, const SamplerDesc& desc) {
   info.addressModeV = desc.address_mode;
   info.addressModeW = desc.address_mode;
   info.maxLod = desc.max_lod;
+  if (desc.max_anisotropy > 1.0f) {
+    info.anisotropyEnable = VK_TRUE;
+    info.maxAnisotropy = desc.max_anisotropy;
+  }
   info.borderColor = VK_BORDER_COLOR_FLOAT_OPAQUE_BLACK;
   VkSampler sampler = VK_NULL_HANDLE;
   POM_CHECK_VK(vkCreateSampler(ctx.device(), &info, nullptr, &sampler));

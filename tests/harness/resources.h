@@ -68,6 +68,7 @@ struct SamplerDesc {
   VkSamplerMipmapMode mipmap_mode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
   VkSamplerAddressMode address_mode = VK_SAMPLER_ADDRESS_MODE_REPEAT;
   float max_lod = VK_LOD_CLAMP_NONE;
+  float max_anisotropy = 0.0f;  // > 1: anisotropyEnable with this maximum (needs samplerAnisotropy)
 };
 VkSampler create_sampler(GpuContext& ctx, const SamplerDesc& desc);
 

@@ -8,6 +8,7 @@
 #include "tinted_texture.frag.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pom::scenes {
 
@@ -98,6 +99,65 @@ SceneOutput render_mipmapped_texture(GpuContext& ctx) {
     vkCmdDraw(cmd, 6, 1, 0, 0);
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &nearest_set, 0, nullptr);
     vkCmdDraw(cmd, 6, 1, 6, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Anisotropic filtering (maxAnisotropy 8, as the Sascha Willems samples ask for): llvmpipe
+// filters such samples with its elliptical (EWA) path, whose footprint it takes from the
+// coordinates' own quad differences. A floor in strong perspective, a strongly minified
+// quad, and a fan of thin slivers whose quads are mostly helper pixels.
+SceneOutput render_anisotropic_texture(GpuContext& ctx) {
+  const uint32_t width = 129, height = 97;
+  RenderTarget target = create_render_target(ctx, width, height);
+  Image texture = mipmapped_checker_texture(ctx, 64);
+  SamplerDesc aniso_desc;
+  aniso_desc.address_mode = VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
+  aniso_desc.max_lod = 11.0f;
+  aniso_desc.max_anisotropy = 8.0f;
+  VkSampler aniso = create_sampler(ctx, aniso_desc);
+
+  const float far_w = 5.0f;
+  std::vector<TexturedVertex> vertices = {
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {1.3f, 1.0f, 0.5f, 1.0f, 5.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 0.0f, 14.0f},
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.98f, 0.5f, 1.0f, 7.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
+  };
+  for (int i = 0; i < 12; ++i) {
+    const float a = 0.13f * float(i), b = a + 0.021f;
+    vertices.push_back({0.55f, -0.6f, 0.3f, 1.0f, 0.3f * float(i), 0.1f});
+    vertices.push_back({0.55f + 0.4f * std::cos(a), -0.6f + 0.5f * std::sin(a), 0.3f, 1.0f, 2.0f, 3.0f + float(i)});
+    vertices.push_back({0.55f + 0.4f * std::cos(b), -0.6f + 0.5f * std::sin(b), 0.3f, 1.0f, 2.5f, 0.5f * float(i)});
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}, 1);
+  VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
+  write_image_descriptor(ctx, set, 0, texture.view, aniso);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    vkCmdDraw(cmd, uint32_t(vertices.size()), 1, 0, 0);
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -316,6 +376,8 @@ std::vector<Scene> texture_scenes() {
   return {
       {"mipmapped_texture", "7-level texture from CPU data, minified in perspective, trilinear and nearest-mip samplers",
        render_mipmapped_texture},
+      {"anisotropic_texture", "maxAnisotropy 8 sampler (llvmpipe's EWA filter): perspective floor, minified quad, slivers",
+       render_anisotropic_texture},
       {"cube_map", "6-level cube map sampled with implicit LOD across face edges, magnified and minified",
        render_cube_map},
       {"multi_pass", "render to an image in pass 1, sample it in pass 2 (same command buffer), mirrored repeat",
