@@ -190,13 +190,6 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
   if (!vs || !vs->spirv) return "the pipeline lacks a vertex shader";
   if (fs && !fs->spirv) return "the fragment shader has no SPIR-V";
-  // SPIR-V 1.0-1.2 application shaders translate and run (instance.cpp gives their
-  // applications the Vulkan 1.1 instance and shaderFloat64 the translation needs), but
-  // two traces that ship them still differ from native (docs/end-to-end.md, Known gaps;
-  // sw_dynamicrendering, the third, is identical without this gate).
-  auto older_than_1_3 = [](const ShaderStageState& s) { return s.spirv->size() < 2 || (*s.spirv)[1] < 0x00010300u; };
-  if (older_than_1_3(*vs) || (fs && older_than_1_3(*fs)))
-    return "an application shader older than SPIR-V 1.3 (three traces that use them differ from native yet)";
   if (!pipeline.layout_state) return "the pipeline layout is unknown to the layer";
   if (!pipeline.vertex_input.divisors.empty()) return "vertex attribute divisors";
   const std::vector<VkDescriptorSetLayout>& set_layouts = pipeline.layout_state->set_layouts;

@@ -115,6 +115,10 @@ VkResult FragmentMachine::create_buffers() {
   }
   // The host's rsqrtps for the sRGB8 encode (host_rsqrt.h), after the run's state words.
   const HostRsqrtTable& rsqrt = host_rsqrt_table();
+  if (!rsqrt.valid)
+    log_once(LogLevel::warn, "host-rsqrt",
+             "%s: sRGB attachments are encoded from the exact curve, up to 1 LSB from lavapipe's encode",
+             kHostRsqrtUntabulated);
   state_.words()[rec::kFsWordRsqrtValid] = rsqrt.valid ? 1u : 0u;
   std::memcpy(state_.words() + rec::kFsWordRsqrtTable, rsqrt.entries.data(), 4 * rsqrt.entries.size());
   wrapper_params_.words()[kParamsQuadCount] = static_cast<uint32_t>(slots);

@@ -22,6 +22,10 @@ struct HostRsqrtTable {
 // Measured once per process.
 const HostRsqrtTable& host_rsqrt_table();
 
+// How the layer's log says that the table is not valid (tests look for it: on such a
+// host the machine's sRGB encode may differ from lavapipe's by 1 LSB).
+constexpr const char* kHostRsqrtUntabulated = "this CPU's rsqrtps cannot be tabulated";
+
 }  // namespace pom::machine
 
 #endif  // POM_MACHINE_HOST_RSQRT_H

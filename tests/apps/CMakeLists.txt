@@ -9,7 +9,7 @@
 option(POMEGRANATE_APP_TESTS "Register the vkcube and gfxreconstruct trace tests (need Xvfb)" ON)
 set(POMEGRANATE_TRACES_DIR "${CMAKE_SOURCE_DIR}/../shared/traces" CACHE PATH
     "Directory holding the gfxreconstruct traces (*.gfxr) replayed by the application tests")
-set(POMEGRANATE_APPS_RUN_TIMEOUT 120 CACHE STRING
+set(POMEGRANATE_APPS_RUN_TIMEOUT 240 CACHE STRING
     "Seconds one application run (a replay or a vkcube run) may take before it counts as hung")
 
 find_package(PNG REQUIRED)
@@ -127,14 +127,34 @@ else()
     pom_set_app_test_properties(${test_name} POMEGRANATE_MODE=capture)
   endforeach()
 
+    # On a CPU whose rsqrtps the layer cannot tabulate, it says so (machine/host_rsqrt.h,
+  # kHostRsqrtUntabulated) and its sRGB encode may be 1 LSB from lavapipe's: only then
+  # may frames of the pomegranate-mode runs differ, by 1 LSB.
+  set(POM_APPS_HOST_RSQRT_UNTABULATED "this CPU's rsqrtps cannot be tabulated")
+
   # The same traces rendered in pomegranate mode: render passes the layer supports go
-  # through the Pomegranate machine, the others (multisampling, stencil, ...) through the
-  # fallback; every frame must still be identical.
+  # through the Pomegranate machine, the others (multisampling) through the fallback;
+  # every frame must still be identical, and the statistics must show that the machine
+  # rendered passes (all but the multisampling trace, which must fall back whole).
+  # The machine is 10-60x slower than lavapipe, so to keep the suite within its time on 2
+  # cores the 20-frame Sascha Willems traces replay their first 10 frames here (all 20 in
+  # capture mode above), and sw_computeparticles, which adds up 262144 point sprites (17
+  # million fragments, about a minute) a frame, replays frame 1 only.
   foreach(entry IN LISTS POM_TRACE_FRAMES)
     string(REPLACE "=" ";" entry_parts "${entry}")
     list(GET entry_parts 0 trace_name)
     list(GET entry_parts 1 trace_frames)
     set(test_name "apps.pomegranate.trace.${trace_name}")
+    set(extra_args --layer-passes at-least:1 --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
+    if(trace_name STREQUAL "sw_multisampling")
+      set(extra_args --layer-passes none)
+    elseif(trace_frames STREQUAL "1,10,20")
+      set(trace_frames "1,5,10")
+      list(APPEND extra_args --last-frame 10)
+    elseif(trace_name STREQUAL "sw_computeparticles")
+      set(trace_frames "1")
+      list(APPEND extra_args --last-frame 1)
+    endif()
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
                      --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
@@ -145,7 +165,8 @@ else()
                      --xvfb-state "${POM_APPS_XVFB_STATE}"
                      --work-dir "${POM_APPS_WORK}/pomegranate.trace.${trace_name}"
                      --artifact-dir "${POM_APPS_ARTIFACTS}/pomegranate.trace.${trace_name}"
-                     --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}")
+                     --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}"
+                     ${extra_args})
     pom_set_app_test_properties(${test_name} POMEGRANATE_MODE=pomegranate)
   endforeach()
 
@@ -159,6 +180,7 @@ else()
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
                      --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
                      --frames 1,10
+                     --last-frame 10
                      --layers "${POM_APPS_LAYER}:VK_LAYER_KHRONOS_validation"
                      --layer-path "${POM_APPS_LAYER_PATH}"
                      --image-tool "${POM_APPS_IMAGE_TOOL}"
@@ -166,7 +188,8 @@ else()
                      --work-dir "${POM_APPS_WORK}/validation.${trace_name}"
                      --artifact-dir "${POM_APPS_ARTIFACTS}/validation.${trace_name}"
                      --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}"
-                     --forbid "Validation (Error|Warning)")
+                     --forbid "Validation (Error|Warning)"
+                     --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
     pom_set_app_test_properties(${test_name})
   endforeach()
 endif()

@@ -107,6 +107,8 @@ show_layer_messages() {
 # converts both images to alpha-free PNGs and compares them exactly; on a difference,
 # keeps the two PNGs and a diff PNG in ARTIFACT_DIR. The labels (default native and
 # layer) name the runs in messages and file names. Returns 0 identical, 1 otherwise.
+# POM_COMPARE_MAX_DELTA (default 0) is the channel delta compare_frame allows; only a
+# documented inherent difference sets it (run_trace_test.sh --one-lsb-if).
 compare_frame() {
   local tool="$1" name="$2" image_a="$3" image_b="$4" work_dir="$5" artifact_dir="$6"
   local label_a="${7:-native}" label_b="${8:-layer}"
@@ -119,7 +121,7 @@ compare_frame() {
   "$tool" convert "$image_b" "$png_b" || { log "$name: FAIL: cannot convert $image_b"; return 1; }
   rm -f "$diff_png"
   set +e
-  verdict="$("$tool" compare "$png_a" "$png_b" "$diff_png")"
+  verdict="$("$tool" compare "$png_a" "$png_b" "$diff_png" "${POM_COMPARE_MAX_DELTA:-0}")"
   status=$?
   set -e
   if [ "$status" -eq 0 ]; then

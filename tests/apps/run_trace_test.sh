@@ -7,9 +7,20 @@
 #   run_trace_test.sh --trace FILE --frames 1,10,20 --layers LAYER[:LAYER...]
 #                     --layer-path DIR[:DIR...] --image-tool PATH --xvfb-state DIR
 #                     --work-dir DIR --artifact-dir DIR --timeout SECONDS
-#                     [--forbid REGEX]
+#                     [--forbid REGEX] [--last-frame N] [--layer-passes at-least:K|none]
+#                     [--one-lsb-if TEXT]
 #   --forbid REGEX   fail when a line of the layer run's log matches REGEX (with the
 #                    validation layer below ours: "Validation Error").
+#   --last-frame N   both replays stop after frame N (a trace too slow to replay whole
+#                    through the machine within the suite's time).
+#   --layer-passes   what the layer run's POMEGRANATE_STATS must say of the render passes
+#                    the layer rendered itself: at least K, or none (all through the
+#                    fallback); a trace test that only ever exercised the fallback would
+#                    otherwise pass unnoticed.
+#   --one-lsb-if TEXT  when the layer run's log contains TEXT (the layer's own statement
+#                    of an inherent difference on this host: sRGB encode on a CPU whose
+#                    rsqrtps it cannot tabulate), frames may differ by 1 LSB, and the
+#                    log says so; otherwise they must be identical.
 #   POM_KEEP_FRAMES=1 keeps the compared PNGs in --work-dir after a pass.
 set -euo pipefail
 
@@ -18,6 +29,7 @@ POM_LOG_TAG="trace_test"
 source "$(dirname "${BASH_SOURCE[0]}")/apps_common.sh"
 
 trace="" frames="" layers="" layer_path="" image_tool="" xvfb_state="" work_dir="" artifact_dir="" timeout_s="" forbid=""
+last_frame="" layer_passes="" one_lsb_if=""
 while [ $# -gt 0 ]; do
   [ $# -ge 2 ] || die "option $1 needs a value"
   case "$1" in
@@ -31,6 +43,9 @@ while [ $# -gt 0 ]; do
     --artifact-dir) artifact_dir="$2" ;;
     --timeout) timeout_s="$2" ;;
     --forbid) forbid="$2" ;;
+    --last-frame) last_frame="$2" ;;
+    --layer-passes) layer_passes="$2" ;;
+    --one-lsb-if) one_lsb_if="$2" ;;
     *) die "unknown option $1" ;;
   esac
   shift 2
@@ -39,6 +54,9 @@ for required in trace frames layers layer_path image_tool xvfb_state work_dir ar
   [ -n "${!required}" ] || die "--${required//_/-} is required"
 done
 [[ "$frames" =~ ^[0-9]+(,[0-9]+)*$ ]] || die "--frames must be a comma-separated list of frame numbers, got '$frames'"
+[ -z "$last_frame" ] || [[ "$last_frame" =~ ^[1-9][0-9]*$ ]] || die "--last-frame must be a frame number, got '$last_frame'"
+[ -z "$layer_passes" ] || [[ "$layer_passes" =~ ^(at-least:[0-9]+|none)$ ]] ||
+  die "--layer-passes must be at-least:K or none, got '$layer_passes'"
 [ -r "$trace" ] || die "trace $trace not found or unreadable (set POMEGRANATE_TRACES_DIR when configuring)"
 [ -x "$image_tool" ] || die "image tool $image_tool not built (build target pom_image_compare)"
 require_command gfxrecon-replay "Debian package gfxreconstruct"
@@ -56,11 +74,15 @@ log "trace $trace, frames $frames, display $DISPLAY, layers $layers"
 
 # replay DIR LOG: one gfxrecon-replay run with screenshots into DIR. The loader's info
 # messages go to the log so the layer checks below can read them.
+# With --last-frame N the replay ends when frame N + 1 begins (the measurement range
+# excludes its end frame).
+stop_args=()
+[ -z "$last_frame" ] || stop_args=(--measurement-frame-range "1-$((last_frame + 1))" --quit-after-measurement-range)
 replay() {
   local out_dir="$1" logfile="$2" label="$3"
   run_timed "$label replay" "$timeout_s" "$logfile" \
     env VK_LOADER_DEBUG=error,warn,info \
-    gfxrecon-replay --screenshots "$frames" --screenshot-dir "$out_dir" "$trace"
+    gfxrecon-replay "${stop_args[@]}" --screenshots "$frames" --screenshot-dir "$out_dir" "$trace"
 }
 
 failed=0
@@ -75,6 +97,7 @@ read -r native_status native_seconds <"$work_dir/native.status"
   export VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS="$layers"
   # The layer's info messages (mode, pipelines) give a failure's log some context.
   export POMEGRANATE_LOG="${POMEGRANATE_LOG:-info}"
+  [ -z "$layer_passes" ] || export POMEGRANATE_STATS="$work_dir/statistics.json"
   replay "$work_dir/layer" "$layer_log" layer
   echo "$RUN_STATUS $RUN_SECONDS" >"$work_dir/layer.status"
 )
@@ -100,6 +123,30 @@ if [ -n "$forbid" ] && grep -E "$forbid" "$layer_log" >/dev/null; then
   log "FAIL: the layer run's log has $(grep -cE "$forbid" "$layer_log") line(s) matching '$forbid', first ones:"
   grep -E "$forbid" "$layer_log" | head -5 | cut -c1-400 | sed 's/^/    /'
   failed=1
+fi
+
+# The statistics' summary: "rendered_by_layer": K (render_statistics.cpp writes it).
+if [ -n "$layer_passes" ]; then
+  stats="$work_dir/statistics.json"
+  by_layer="$(grep -o '"rendered_by_layer": *[0-9]*' "$stats" 2>/dev/null | head -1 | grep -o '[0-9]*$' || true)"
+  if [ -z "$by_layer" ]; then
+    log "FAIL: the layer run wrote no statistics summary to $stats"
+    failed=1
+  elif [ "$layer_passes" = none ] && [ "$by_layer" -ne 0 ]; then
+    log "FAIL: $by_layer render pass(es) rendered by the layer, expected all through the fallback"
+    failed=1
+  elif [ "$layer_passes" != none ] && [ "$by_layer" -lt "${layer_passes#at-least:}" ]; then
+    log "FAIL: $by_layer render pass(es) rendered by the layer, expected at least ${layer_passes#at-least:}"
+    grep -o '"fallback_reason": *"[^"]*"' "$stats" | sort | uniq -c | head -5 | sed 's/^/    /' || true
+    failed=1
+  else
+    log "render passes rendered by the layer: $by_layer"
+  fi
+fi
+
+if [ -n "$one_lsb_if" ] && grep -F "$one_lsb_if" "$layer_log" >/dev/null; then
+  log "the layer says '$one_lsb_if': frames may differ by 1 LSB on this host"
+  export POM_COMPARE_MAX_DELTA=1
 fi
 
 IFS=',' read -r -a frame_list <<<"$frames"

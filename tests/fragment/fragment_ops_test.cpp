@@ -10,11 +10,15 @@
 // every attachment is compared byte for byte as vkCmdCopyImageToBuffer lays it out.
 // sRGB targets are exact too: the kernel encodes with llvmpipe's rsqrt-based
 // approximation of the sRGB curve on a table of the host CPU's rsqrtps, and decodes with
-// its cubic (fragment_color.glsl).
+// its cubic (fragment_color.glsl). Only on a CPU whose rsqrtps cannot be tabulated
+// (machine/host_rsqrt.h) does the kernel round the exact curve, and there the colour
+// bytes of sRGB attachments may differ by 1 (never alpha).
 // Not covered: depth bounds (lavapipe 22.3 has no depthBounds feature), dual-source
 // blending (scenes dual_source_blending and dual_source_blending_float cover it end to
 // end), vkCmdClearAttachments (not implemented yet).
 #include <gtest/gtest.h>
+
+#include "machine/host_rsqrt.h"
 
 #include <cstring>
 #include <sstream>
@@ -252,12 +256,17 @@ void run_case(const OpsCase& c) {
   for (size_t i = 0; i < spans.size(); ++i) {
     const uint8_t* ours = machine.image_data() + spans[i].offset;
     const std::vector<uint8_t>& want = native[i].bytes;
-    uint32_t exact_diffs = 0, changed = 0;
+    uint32_t exact_diffs = 0, lsb_diffs = 0, changed = 0;
+    const bool srgb_lsb = native[i].srgb && !pom::machine::host_rsqrt_table().valid;
     std::ostringstream report;
     const size_t texel = want.size() / (size_t(c.width) * c.height);
     for (size_t b = 0; b < want.size(); ++b) {
       changed += want[b] != cleared[i].bytes[b];
       if (want[b] == ours[b]) continue;
+      if (srgb_lsb && b % 4 != 3 && (want[b] + 1 == ours[b] || ours[b] + 1 == want[b])) {
+        ++lsb_diffs;
+        continue;
+      }
       if (++exact_diffs <= 6) {
         const size_t pixel = b / texel;
         report << "\n  " << native[i].what << " pixel (" << pixel % c.width << ", " << pixel / c.width << ") byte "
@@ -272,6 +281,7 @@ void run_case(const OpsCase& c) {
     if (!unchanged) {
       EXPECT_GT(changed, 0u) << native[i].what << ": the draw should change the attachment";
     }
+    if (lsb_diffs) std::cout << "[ ops ] " << native[i].what << ": " << lsb_diffs << " sRGB bytes 1 LSB off\n";
   }
 }
 

@@ -59,7 +59,7 @@ add_executable(pom_scene_tests
   visualisation_tests.cpp
   statistics_tests.cpp)
 find_package(nlohmann_json 3 REQUIRED)
-target_link_libraries(pom_scene_tests PRIVATE pom_scenes nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(pom_scene_tests PRIVATE pom_scenes pom_machine nlohmann_json::nlohmann_json GTest::gtest_main)
 # The layered runs load the layer from the build tree: build it (and its manifest) first.
 add_dependencies(pom_scene_tests VkLayer_pomegranate)
 

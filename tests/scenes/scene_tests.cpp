@@ -6,9 +6,11 @@
 // In pomegranate mode Capture.Identical also reads the layer's statistics: a scene must be
 // rendered by the Pomegranate machine, or fall back to the driver for exactly the reason
 // kExpectedFallbacks names, and the machine's counters must be consistent. A scene named in
-// kInherentOneLsb may differ by 1 LSB there, for the reason the entry gives, never more.
+// kInherentOneLsbWithoutRsqrtTable may differ by 1 LSB there on hosts the entry names, for
+// the reason it gives, never more.
 #include "check.h"
 #include "layer_statistics.h"
+#include "machine/host_rsqrt.h"
 #include "scene_common.h"
 
 #include <gtest/gtest.h>
@@ -28,12 +30,17 @@ const std::map<std::string, std::string> kExpectedFallbacks = {
     {"occlusion_query_across_pass", "a query begun before the render pass is active in it"},
 };
 
-// Scenes whose colours the machine can only match to 1 LSB in pomegranate mode, with the
-// reason the difference is inherent. Every other check stays exact; capture mode replays
-// to the driver and must be identical.
-// (format_srgb was here until the machine encoded sRGB8 as llvmpipe does, on the host's
-// rsqrtps: fragment_color.glsl, linear_to_srgb8.)
-const std::map<std::string, std::string> kInherentOneLsb = {};
+// Scenes whose colours the machine can match only to 1 LSB in pomegranate mode on some
+// hosts, with the reason the difference is inherent there; everywhere else, and every
+// other check, stays exact (capture mode replays to the driver and must be identical).
+// llvmpipe encodes linear to sRGB8 with a rational approximation on the CPU's approximate
+// reciprocal square root (rsqrtps, lp_build_linear_to_srgb); the machine looks the host's
+// rsqrtps up in a table (machine/host_rsqrt.h) and is then exact, but on a CPU whose
+// rsqrtps it cannot tabulate it rounds the exact sRGB curve instead.
+const std::map<std::string, std::string> kInherentOneLsbWithoutRsqrtTable = {
+    {"format_srgb", "sRGB8 encode from the exact curve on a CPU whose rsqrtps the machine cannot tabulate"},
+    {"format_srgb_ramps", "sRGB8 encode from the exact curve on a CPU whose rsqrtps the machine cannot tabulate"},
+};
 
 class LayerStatisticsEnvironment : public testing::Environment {
  public:
@@ -74,8 +81,9 @@ class Validation : public testing::TestWithParam<std::string> {};
 TEST_P(Capture, Identical) {
   const harness::Scene& scene = scene_named(GetParam());
   RecordProperty("covers", scene.covers);
-  const auto one_lsb = kInherentOneLsb.find(scene.name);
-  const bool exact_colors = !pomegranate_mode_run() || one_lsb == kInherentOneLsb.end();
+  const auto one_lsb = kInherentOneLsbWithoutRsqrtTable.find(scene.name);
+  const bool exact_colors = !pomegranate_mode_run() || machine::host_rsqrt_table().valid ||
+                            one_lsb == kInherentOneLsbWithoutRsqrtTable.end();
   if (!exact_colors) RecordProperty("one_lsb", one_lsb->second);
   const harness::OutputComparison comparison = harness::render_native_and_layer(scene, current_test_name());
   EXPECT_TRUE(comparison.structure_error.empty()) << comparison.structure_error;

@@ -6,8 +6,9 @@
 //
 // Usage:
 //   pom_image_compare convert <in.bmp|in.png> <out.png>
-//   pom_image_compare compare <a> <b> [<diff.png>]
-// Exit status: 0 identical / converted, 1 images differ, 2 error (unreadable input,
+//   pom_image_compare compare <a> <b> [<diff.png> [<max-channel-delta>]]
+// Exit status: 0 identical (or within the given channel delta, which only a documented
+// inherent difference may use) / converted, 1 images differ, 2 error (unreadable input,
 // bad arguments).
 #include <png.h>
 
@@ -152,7 +153,8 @@ RgbImage MakeDiffImage(const RgbImage& a, const RgbImage& b) {
   return diff;
 }
 
-int Compare(const std::string& path_a, const std::string& path_b, const std::string& diff_path) {
+// Exit status 0 when every channel of every pixel is within `max_delta` (0: identical).
+int Compare(const std::string& path_a, const std::string& path_b, const std::string& diff_path, int max_delta) {
   const RgbImage a = LoadImage(path_a);
   const RgbImage b = LoadImage(path_b);
   if (a.width != b.width || a.height != b.height) {
@@ -178,17 +180,19 @@ int Compare(const std::string& path_a, const std::string& path_b, const std::str
     std::printf("identical (%ux%u)\n", a.width, a.height);
     return 0;
   }
-  std::printf("DIFFERENT: %llu of %llu pixels differ, max channel delta %d, first at (%u,%u)\n",
-              static_cast<unsigned long long>(differing_pixels),
-              static_cast<unsigned long long>(uint64_t(a.width) * a.height), max_channel_delta, first_x, first_y);
+  const bool within = max_channel_delta <= max_delta;
+  std::printf("%s: %llu of %llu pixels differ, max channel delta %d (allowed %d), first at (%u,%u)\n",
+              within ? "WITHIN TOLERANCE" : "DIFFERENT", static_cast<unsigned long long>(differing_pixels),
+              static_cast<unsigned long long>(uint64_t(a.width) * a.height), max_channel_delta, max_delta, first_x,
+              first_y);
   if (!diff_path.empty()) WritePng(MakeDiffImage(a, b), diff_path);
-  return 1;
+  return within ? 0 : 1;
 }
 
 void PrintUsage() {
   std::fprintf(stderr,
                "usage: pom_image_compare convert <in.bmp|in.png> <out.png>\n"
-               "       pom_image_compare compare <a> <b> [<diff.png>]\n");
+               "       pom_image_compare compare <a> <b> [<diff.png> [<max-channel-delta>]]\n");
 }
 
 }  // namespace
@@ -200,7 +204,8 @@ int main(int argc, char** argv) {
       WritePng(LoadImage(argv[2]), argv[3]);
       return 0;
     }
-    if (command == "compare" && (argc == 4 || argc == 5)) return Compare(argv[2], argv[3], argc == 5 ? argv[4] : "");
+    if (command == "compare" && argc >= 4 && argc <= 6)
+      return Compare(argv[2], argv[3], argc >= 5 ? argv[4] : "", argc == 6 ? std::stoi(argv[5]) : 0);
     PrintUsage();
     return 2;
   } catch (const std::exception& error) {
