@@ -47,12 +47,49 @@ VkDescriptorSetLayout single_sampler_layout(GpuContext& ctx, VkDescriptorSetLayo
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}, flags);
 }
 
+// Draws ranges of `vertices` (textured.vert's inputs) with textured.frag into a new
+// width x height target, each range sampling `texture` through its own sampler.
+struct SampledRange {
+  VkSampler sampler;
+  uint32_t first_vertex;
+  uint32_t vertex_count;
+};
+SceneOutput render_textured_ranges(GpuContext& ctx, uint32_t width, uint32_t height, const Image& texture,
+                                   const std::vector<TexturedVertex>& vertices,
+                                   const std::vector<SampledRange>& ranges) {
+  RenderTarget target = create_render_target(ctx, width, height);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  const uint32_t count = static_cast<uint32_t>(ranges.size());
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, count}}, count);
+  std::vector<VkDescriptorSet> sets;
+  for (const SampledRange& range : ranges) {
+    sets.push_back(allocate_descriptor_set(ctx, pool, set_layout));
+    write_image_descriptor(ctx, sets.back(), 0, texture.view, range.sampler);
+  }
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    for (size_t i = 0; i < ranges.size(); ++i) {
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &sets[i], 0, nullptr);
+      vkCmdDraw(cmd, ranges[i].vertex_count, 1, ranges[i].first_vertex, 0);
+    }
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 // A 64x64 texture with all 7 levels from the CPU on a floor in perspective (LOD varies across
 // it), sampled trilinearly, plus a flat quad sampled with nearest-mip, nearest filtering and
 // maxLod 2.
 SceneOutput render_mipmapped_texture(GpuContext& ctx) {
   const uint32_t width = 129, height = 97;
-  RenderTarget target = create_render_target(ctx, width, height);
   Image texture = mipmapped_checker_texture(ctx, 64);
   VkSampler trilinear = create_sampler(ctx, {});
   SamplerDesc nearest_desc;
@@ -78,32 +115,7 @@ SceneOutput render_mipmapped_texture(GpuContext& ctx) {
       {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
       {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
   };
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
-
-  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}, 2);
-  VkDescriptorSet trilinear_set = allocate_descriptor_set(ctx, pool, set_layout);
-  VkDescriptorSet nearest_set = allocate_descriptor_set(ctx, pool, set_layout);
-  write_image_descriptor(ctx, trilinear_set, 0, texture.view, trilinear);
-  write_image_descriptor(ctx, nearest_set, 0, texture.view, nearest);
-
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
-  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
-                            .render_pass(target.render_pass)
-                            .build(ctx);
-
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &trilinear_set, 0, nullptr);
-    vkCmdDraw(cmd, 6, 1, 0, 0);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &nearest_set, 0, nullptr);
-    vkCmdDraw(cmd, 6, 1, 6, 0);
-    vkCmdEndRenderPass(cmd);
-  });
-  return read_target(ctx, target);
+  return render_textured_ranges(ctx, width, height, texture, vertices, {{trilinear, 0, 6}, {nearest, 6, 6}});
 }
 
 // Anisotropic filtering (maxAnisotropy 8, as the Sascha Willems samples ask for): llvmpipe
@@ -112,7 +124,6 @@ SceneOutput render_mipmapped_texture(GpuContext& ctx) {
 // quad, and a fan of thin slivers whose quads are mostly helper pixels.
 SceneOutput render_anisotropic_texture(GpuContext& ctx) {
   const uint32_t width = 129, height = 97;
-  RenderTarget target = create_render_target(ctx, width, height);
   Image texture = mipmapped_checker_texture(ctx, 64);
   SamplerDesc aniso_desc;
   aniso_desc.address_mode = VK_SAMPLER_ADDRESS_MODE_MIRRORED_REPEAT;
@@ -141,28 +152,8 @@ SceneOutput render_anisotropic_texture(GpuContext& ctx) {
     vertices.push_back({0.55f + 0.4f * std::cos(a), -0.6f + 0.5f * std::sin(a), 0.3f, 1.0f, 2.0f, 3.0f + float(i)});
     vertices.push_back({0.55f + 0.4f * std::cos(b), -0.6f + 0.5f * std::sin(b), 0.3f, 1.0f, 2.5f, 0.5f * float(i)});
   }
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
-
-  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}}, 1);
-  VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
-  write_image_descriptor(ctx, set, 0, texture.view, aniso);
-
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
-  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
-                            .render_pass(target.render_pass)
-                            .build(ctx);
-
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-    vkCmdDraw(cmd, uint32_t(vertices.size()), 1, 0, 0);
-    vkCmdEndRenderPass(cmd);
-  });
-  return read_target(ctx, target);
+  return render_textured_ranges(ctx, width, height, texture, vertices,
+                                {{aniso, 0, static_cast<uint32_t>(vertices.size())}});
 }
 
 // A 32x32 cube map with all 6 levels, each face and level its own checkerboard colours.
