@@ -85,6 +85,26 @@ SceneOutput render_textured_ranges(GpuContext& ctx, uint32_t width, uint32_t hei
   return read_target(ctx, target);
 }
 
+// A floor in perspective (near edge at the bottom, w = 1; far edge near the top, w = 5)
+// and a flat quad in the top-left corner, strongly minified: 6 vertices each.
+std::vector<TexturedVertex> floor_and_minified_quad() {
+  const float far_w = 5.0f;
+  return {
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {1.3f, 1.0f, 0.5f, 1.0f, 5.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
+      {-0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 0.0f, 14.0f},
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.98f, 0.5f, 1.0f, 7.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
+      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
+      {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
+  };
+}
+
 // A 64x64 texture with all 7 levels from the CPU on a floor in perspective (LOD varies across
 // it), sampled trilinearly, plus a flat quad sampled with nearest-mip, nearest filtering and
 // maxLod 2.
@@ -98,23 +118,8 @@ SceneOutput render_mipmapped_texture(GpuContext& ctx) {
   nearest_desc.max_lod = 2.0f;
   VkSampler nearest = create_sampler(ctx, nearest_desc);
 
-  const float far_w = 5.0f;
-  const std::vector<TexturedVertex> vertices = {
-      // Floor: near edge at the bottom (w = 1), far edge near the top (w = 5).
-      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {1.3f, 1.0f, 0.5f, 1.0f, 5.0f, 0.0f},
-      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
-      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
-      {-0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 0.0f, 14.0f},
-      // Flat quad in the top-left corner, strongly minified.
-      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {-0.45f, -0.98f, 0.5f, 1.0f, 7.0f, 0.0f},
-      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
-      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
-      {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
-  };
+  const std::vector<TexturedVertex> vertices = floor_and_minified_quad();
+
   return render_textured_ranges(ctx, width, height, texture, vertices, {{trilinear, 0, 6}, {nearest, 6, 6}});
 }
 
@@ -131,21 +136,8 @@ SceneOutput render_anisotropic_texture(GpuContext& ctx) {
   aniso_desc.max_anisotropy = 8.0f;
   VkSampler aniso = create_sampler(ctx, aniso_desc);
 
-  const float far_w = 5.0f;
-  std::vector<TexturedVertex> vertices = {
-      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {1.3f, 1.0f, 0.5f, 1.0f, 5.0f, 0.0f},
-      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
-      {-1.3f, 1.0f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 5.0f, 14.0f},
-      {-0.4f * far_w, -0.75f * far_w, 0.5f * far_w, far_w, 0.0f, 14.0f},
-      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {-0.45f, -0.98f, 0.5f, 1.0f, 7.0f, 0.0f},
-      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
-      {-0.98f, -0.98f, 0.5f, 1.0f, 0.0f, 0.0f},
-      {-0.45f, -0.55f, 0.5f, 1.0f, 7.0f, 5.0f},
-      {-0.98f, -0.55f, 0.5f, 1.0f, 0.0f, 5.0f},
-  };
+  std::vector<TexturedVertex> vertices = floor_and_minified_quad();
+
   for (int i = 0; i < 12; ++i) {
     const float a = 0.13f * float(i), b = a + 0.021f;
     vertices.push_back({0.55f, -0.6f, 0.3f, 1.0f, 0.3f * float(i), 0.1f});
