@@ -72,7 +72,7 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   s.cull_mode = cull_mode_of(r.cull_mode);
   s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
                                                          : geometry::FrontFace::counter_clockwise;
-  s.depth_clip_enable = !r.depth_clamp;
+  s.depth_clip_enable = r.depth_clip;
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;

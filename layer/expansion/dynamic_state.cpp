@@ -47,6 +47,20 @@ bool pick(bool dynamic, const std::optional<T>& set, const T& fixed, T* out) {
   return true;
 }
 
+bool is_constant_factor(VkBlendFactor f) {
+  return f == VK_BLEND_FACTOR_CONSTANT_COLOR || f == VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_COLOR ||
+         f == VK_BLEND_FACTOR_CONSTANT_ALPHA || f == VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_ALPHA;
+}
+
+// Whether a blending attachment reads the blend constants.
+bool blends_with_constants(const ColorBlendState& blend) {
+  for (const VkPipelineColorBlendAttachmentState& a : blend.attachments)
+    if (a.blendEnable && (is_constant_factor(a.srcColorBlendFactor) || is_constant_factor(a.dstColorBlendFactor) ||
+                          is_constant_factor(a.srcAlphaBlendFactor) || is_constant_factor(a.dstAlphaBlendFactor)))
+      return true;
+  return false;
+}
+
 std::string not_set(const char* what) { return std::string("a draw whose dynamic ") + what + " is not set"; }
 
 std::string resolve_viewports(const GraphicsPipelineState& p, const DynamicState& d, DrawState* out) {
@@ -128,6 +142,9 @@ std::string resolve_depth_stencil(const GraphicsPipelineState& p, const DynamicS
   ds.stencilTestEnable = value;
   if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_DEPTH_COMPARE_OP), d.depth_compare, fixed.depthCompareOp, &ds.depthCompareOp))
     return not_set("depth compare op");
+  // Without the stencil test no stencil op, value or mask is used, so one the application
+  // never set (vkd3d leaves them unset) is no reason to refuse the draw.
+  if (!ds.stencilTestEnable) return "";
   VkStencilOpState* faces[2] = {&ds.front, &ds.back};
   for (int face = 0; face < 2; ++face) {
     VkStencilOpState& f = *faces[face];
@@ -348,9 +365,11 @@ std::string resolve_draw_state(const GraphicsPipelineState& p, const DynamicStat
   std::array<float, 4> constants;
   const std::array<float, 4> fixed{p.color_blend.blend_constants[0], p.color_blend.blend_constants[1],
                                    p.color_blend.blend_constants[2], p.color_blend.blend_constants[3]};
-  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS), d.blend_constants, fixed, &constants))
-    return not_set("blend constants");
-  for (int k = 0; k < 4; ++k) out->blend_constants[k] = constants[k];
+  if (pick(p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS), d.blend_constants, fixed, &constants)) {
+    for (int k = 0; k < 4; ++k) out->blend_constants[k] = constants[k];
+  } else if (blends_with_constants(p.color_blend)) {
+    return not_set("blend constants");  // unset constants that no blend factor reads are no reason
+  }
   return resolve_vertex_input(p, d, out);
 }
 

@@ -88,7 +88,14 @@ void copy_rasterization(const VkPipelineRasterizationStateCreateInfo& in, Raster
   out.depth_bias_clamp = in.depthBiasClamp;
   out.depth_bias_slope = in.depthBiasSlopeFactor;
   out.line_width = in.lineWidth;
-  out.has_extensions = in.pNext != nullptr;
+  out.depth_clip = !in.depthClampEnable;
+  out.has_extensions = false;
+  for (auto* s = static_cast<const VkBaseInStructure*>(in.pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_DEPTH_CLIP_STATE_CREATE_INFO_EXT)
+      out.depth_clip = reinterpret_cast<const VkPipelineRasterizationDepthClipStateCreateInfoEXT*>(s)->depthClipEnable;
+    else
+      out.has_extensions = true;
+  }
 }
 
 void copy_viewports(const VkPipelineViewportStateCreateInfo& in, const GraphicsPipelineState& p, ViewportState& out) {

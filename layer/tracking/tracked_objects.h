@@ -65,6 +65,9 @@ struct InputAssemblyState {
 
 struct RasterizationState {
   bool depth_clamp = false;
+  // Clipping against the z planes: VkPipelineRasterizationDepthClipStateCreateInfoEXT's
+  // depthClipEnable, else (Vulkan) !depthClampEnable.
+  bool depth_clip = true;
   bool rasterizer_discard = false;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
@@ -75,7 +78,7 @@ struct RasterizationState {
   float depth_bias_slope = 0.0f;
   float line_width = 1.0f;
   // pNext extensions the executor would have to honour (conservative rasterization,
-  // line rasterization, provoking vertex, depth clip, ...): a reason for the planner.
+  // line rasterization, provoking vertex, ...): a reason for the planner.
   bool has_extensions = false;
 };
 

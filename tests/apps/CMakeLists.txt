@@ -135,7 +135,7 @@ else()
   # The same traces rendered in pomegranate mode: render passes the layer supports go
   # through the Pomegranate machine, the others (multisampling) through the fallback;
   # every frame must still be identical, and the statistics must show that the machine
-  # rendered passes (all but the multisampling trace, which must fall back whole).
+  # rendered every pass (the multisampling trace's all fall back).
   # The machine is 10-60x slower than lavapipe, so to keep the suite within its time on 2
   # cores the 20-frame Sascha Willems traces replay their first 10 frames here (all 20 in
   # capture mode above), and sw_computeparticles, which adds up 262144 point sprites (17
@@ -145,7 +145,7 @@ else()
     list(GET entry_parts 0 trace_name)
     list(GET entry_parts 1 trace_frames)
     set(test_name "apps.pomegranate.trace.${trace_name}")
-    set(extra_args --layer-passes at-least:1 --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
+    set(extra_args --layer-passes all --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
     if(trace_name STREQUAL "sw_multisampling")
       set(extra_args --layer-passes none)
     elseif(trace_frames STREQUAL "1,10,20")
@@ -189,6 +189,7 @@ else()
                      --artifact-dir "${POM_APPS_ARTIFACTS}/validation.${trace_name}"
                      --timeout "${POMEGRANATE_APPS_RUN_TIMEOUT}"
                      --forbid "Validation (Error|Warning)"
+                     --layer-passes all
                      --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
     pom_set_app_test_properties(${test_name})
   endforeach()

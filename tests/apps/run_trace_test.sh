@@ -7,15 +7,15 @@
 #   run_trace_test.sh --trace FILE --frames 1,10,20 --layers LAYER[:LAYER...]
 #                     --layer-path DIR[:DIR...] --image-tool PATH --xvfb-state DIR
 #                     --work-dir DIR --artifact-dir DIR --timeout SECONDS
-#                     [--forbid REGEX] [--last-frame N] [--layer-passes at-least:K|none]
+#                     [--forbid REGEX] [--last-frame N] [--layer-passes all|at-least:K|none]
 #                     [--one-lsb-if TEXT]
 #   --forbid REGEX   fail when a line of the layer run's log matches REGEX (with the
 #                    validation layer below ours: "Validation Error").
 #   --last-frame N   both replays stop after frame N (a trace too slow to replay whole
 #                    through the machine within the suite's time).
 #   --layer-passes   what the layer run's POMEGRANATE_STATS must say of the render passes
-#                    the layer rendered itself: at least K, or none (all through the
-#                    fallback); a trace test that only ever exercised the fallback would
+#                    the layer rendered itself: all of them, at least K, or none (all
+#                    through the fallback); a trace test that only ever exercised the fallback would
 #                    otherwise pass unnoticed.
 #   --one-lsb-if TEXT  when the layer run's log contains TEXT (the layer's own statement
 #                    of an inherent difference on this host: sRGB encode on a CPU whose
@@ -55,8 +55,8 @@ for required in trace frames layers layer_path image_tool xvfb_state work_dir ar
 done
 [[ "$frames" =~ ^[0-9]+(,[0-9]+)*$ ]] || die "--frames must be a comma-separated list of frame numbers, got '$frames'"
 [ -z "$last_frame" ] || [[ "$last_frame" =~ ^[1-9][0-9]*$ ]] || die "--last-frame must be a frame number, got '$last_frame'"
-[ -z "$layer_passes" ] || [[ "$layer_passes" =~ ^(at-least:[0-9]+|none)$ ]] ||
-  die "--layer-passes must be at-least:K or none, got '$layer_passes'"
+[ -z "$layer_passes" ] || [[ "$layer_passes" =~ ^(all|at-least:[0-9]+|none)$ ]] ||
+  die "--layer-passes must be all, at-least:K or none, got '$layer_passes'"
 [ -r "$trace" ] || die "trace $trace not found or unreadable (set POMEGRANATE_TRACES_DIR when configuring)"
 [ -x "$image_tool" ] || die "image tool $image_tool not built (build target pom_image_compare)"
 require_command gfxrecon-replay "Debian package gfxreconstruct"
@@ -129,13 +129,18 @@ fi
 if [ -n "$layer_passes" ]; then
   stats="$work_dir/statistics.json"
   by_layer="$(grep -o '"rendered_by_layer": *[0-9]*' "$stats" 2>/dev/null | head -1 | grep -o '[0-9]*$' || true)"
+  by_driver="$(grep -o '"rendered_by_driver": *[0-9]*' "$stats" 2>/dev/null | head -1 | grep -o '[0-9]*$' || true)"
   if [ -z "$by_layer" ]; then
     log "FAIL: the layer run wrote no statistics summary to $stats"
+    failed=1
+  elif [ "$layer_passes" = all ] && { [ "${by_driver:-1}" -ne 0 ] || [ "$by_layer" -eq 0 ]; }; then
+    log "FAIL: $by_layer render pass(es) rendered by the layer and ${by_driver:-?} by the driver, expected all by the layer:"
+    grep -o '"fallback_reason": *"[^"]*"' "$stats" | sort | uniq -c | head -5 | sed 's/^/    /' || true
     failed=1
   elif [ "$layer_passes" = none ] && [ "$by_layer" -ne 0 ]; then
     log "FAIL: $by_layer render pass(es) rendered by the layer, expected all through the fallback"
     failed=1
-  elif [ "$layer_passes" != none ] && [ "$by_layer" -lt "${layer_passes#at-least:}" ]; then
+  elif [[ "$layer_passes" == at-least:* ]] && [ "$by_layer" -lt "${layer_passes#at-least:}" ]; then
     log "FAIL: $by_layer render pass(es) rendered by the layer, expected at least ${layer_passes#at-least:}"
     grep -o '"fallback_reason": *"[^"]*"' "$stats" | sort | uniq -c | head -5 | sed 's/^/    /' || true
     failed=1

@@ -599,6 +599,31 @@ TEST_F(RenderPassPlan, DynamicStateNotSetIsAReason) {
   EXPECT_EQ(plan(cb).unsupported_reason, "a draw whose dynamic cull mode is not set");
 }
 
+// Unset dynamic state that nothing reads is no reason (vkd3d leaves both unset): stencil
+// values without the stencil test, blend constants without a constant blend factor.
+TEST_F(RenderPassPlan, UnsetDynamicStateNothingReadsIsNoReason) {
+  Bindings b = make_bindings();
+  VkRenderPass pass = objects_->render_pass({});
+  VkFramebuffer fb = objects_->framebuffer(
+      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  PipelineDesc desc;
+  desc.layout = b.layout;
+  desc.render_pass = pass;
+  desc.alpha_blend = true;  // SRC_ALPHA / ONE_MINUS_SRC_ALPHA: no constant factor
+  desc.more_dynamic_states = {VK_DYNAMIC_STATE_STENCIL_REFERENCE, VK_DYNAMIC_STATE_STENCIL_COMPARE_MASK,
+                              VK_DYNAMIC_STATE_STENCIL_WRITE_MASK, VK_DYNAMIC_STATE_BLEND_CONSTANTS};
+  VkPipeline pipeline = objects_->pipeline(desc);
+  VkCommandBuffer cb = objects_->command_buffer();
+  begin(cb);
+  bind_basics(cb, pipeline, b);
+  begin_pass(cb, pass, fb, 1);
+  vk().CmdDraw(cb, 3, 1, 0, 0);
+  vk().CmdEndRenderPass(cb);
+  POMTEST_VK(vk().EndCommandBuffer(cb));
+  expect_clean_validation_ = false;  // the validation layer asks for every dynamic state
+  EXPECT_EQ(plan(cb).unsupported_reason, "");
+}
+
 // lavapipe has no depthBounds feature, so an enabled depth bounds test has nothing native
 // to match (only a dynamic enable can reach a draw; it is an application error).
 TEST_F(RenderPassPlan, DepthBoundsTestIsUnsupported) {
