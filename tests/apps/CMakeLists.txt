@@ -173,14 +173,15 @@ else()
   # Our own Vulkan usage must be validation-clean: the validation layer sits below ours,
   # so it sees only the layer's calls (the replay's own invalid usage, such as resetting
   # a pending command buffer, never reaches it). The layer runs in its default mode,
-  # pomegranate: the machine's own dispatches, rings and display pass are checked.
+  # pomegranate: the machine's own dispatches, rings and display pass are checked. Three
+  # frames each: the first creates everything, the later ones reuse it.
   foreach(trace_name IN ITEMS vkcube_50f sw_texture sw_dynamicrendering sw_offscreen)
     set(test_name "apps.validation.${trace_name}")
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
                      --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
-                     --frames 1,10
-                     --last-frame 10
+                     --frames 1,3
+                     --last-frame 3
                      --layers "${POM_APPS_LAYER}:VK_LAYER_KHRONOS_validation"
                      --layer-path "${POM_APPS_LAYER_PATH}"
                      --image-tool "${POM_APPS_IMAGE_TOOL}"

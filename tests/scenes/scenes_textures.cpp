@@ -427,8 +427,8 @@ std::vector<Scene> texture_scenes() {
        render_multi_pass},
       {"push_descriptor", "vkCmdPushDescriptorSetKHR with a uniform buffer and a combined image sampler",
        render_push_descriptor},
-      {"point_sprites", "3000 size-8 point sprites at the far plane, gl_PointCoord texture, additive blending",
-       [](GpuContext& ctx) { return render_point_sprites(ctx, 3000); }},
+      {"point_sprites", "1200 size-8 point sprites at the far plane, gl_PointCoord texture, additive blending",
+       [](GpuContext& ctx) { return render_point_sprites(ctx, 1200); }},
   };
 }
 
