@@ -52,15 +52,6 @@ bool is_constant_factor(VkBlendFactor f) {
          f == VK_BLEND_FACTOR_CONSTANT_ALPHA || f == VK_BLEND_FACTOR_ONE_MINUS_CONSTANT_ALPHA;
 }
 
-// Whether a blending attachment reads the blend constants.
-bool blends_with_constants(const ColorBlendState& blend) {
-  for (const VkPipelineColorBlendAttachmentState& a : blend.attachments)
-    if (a.blendEnable && (is_constant_factor(a.srcColorBlendFactor) || is_constant_factor(a.dstColorBlendFactor) ||
-                          is_constant_factor(a.srcAlphaBlendFactor) || is_constant_factor(a.dstAlphaBlendFactor)))
-      return true;
-  return false;
-}
-
 std::string not_set(const char* what) { return std::string("a draw whose dynamic ") + what + " is not set"; }
 
 std::string resolve_viewports(const GraphicsPipelineState& p, const DynamicState& d, DrawState* out) {
@@ -367,7 +358,7 @@ std::string resolve_draw_state(const GraphicsPipelineState& p, const DynamicStat
                                    p.color_blend.blend_constants[2], p.color_blend.blend_constants[3]};
   if (pick(p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS), d.blend_constants, fixed, &constants)) {
     for (int k = 0; k < 4; ++k) out->blend_constants[k] = constants[k];
-  } else if (blends_with_constants(p.color_blend)) {
+  } else if (blends_with_factor(p.color_blend, is_constant_factor)) {
     return not_set("blend constants");  // unset constants that no blend factor reads are no reason
   }
   return resolve_vertex_input(p, d, out);

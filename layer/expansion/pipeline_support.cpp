@@ -121,14 +121,20 @@ std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& p, con
   return "";
 }
 
-bool blends_with_second_source(const GraphicsPipelineState& p) {
-  if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return false;
-  for (const VkPipelineColorBlendAttachmentState& a : p.color_blend.attachments) {
+bool blends_with_factor(const ColorBlendState& blend, bool (*matches)(VkBlendFactor)) {
+  for (const VkPipelineColorBlendAttachmentState& a : blend.attachments) {
     if (!a.blendEnable) continue;
     for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor})
-      if (f >= VK_BLEND_FACTOR_SRC1_COLOR && f <= VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA) return true;
+      if (matches(f)) return true;
   }
   return false;
+}
+
+bool blends_with_second_source(const GraphicsPipelineState& p) {
+  if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return false;
+  return blends_with_factor(p.color_blend, [](VkBlendFactor f) {
+    return f >= VK_BLEND_FACTOR_SRC1_COLOR && f <= VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA;
+  });
 }
 
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {

@@ -258,6 +258,8 @@ std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
 std::string draw_state_unsupported_reason(const DrawState& state);
 // What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
 std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);
+// Whether an attachment with blending enabled has a factor that `matches`.
+bool blends_with_factor(const ColorBlendState& blend, bool (*matches)(VkBlendFactor));
 // Whether the pipeline blends with a second source (a SRC1 factor on an enabled attachment).
 bool blends_with_second_source(const GraphicsPipelineState& pipeline);
 
