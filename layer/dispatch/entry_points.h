@@ -58,6 +58,8 @@
   X(DestroyImageView, POMEGRANATE)           \
   X(CreateQueryPool, POMEGRANATE)            \
   X(DestroyQueryPool, POMEGRANATE)           \
+  X(CreateSampler, POMEGRANATE)              \
+  X(DestroySampler, POMEGRANATE)             \
   X(CreateBuffer, POMEGRANATE)               \
   X(DestroyBuffer, POMEGRANATE)              \
   X(GetDeviceBufferMemoryRequirements, POMEGRANATE) \

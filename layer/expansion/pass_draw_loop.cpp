@@ -133,8 +133,9 @@ std::string geometry_refusal(const geometry::Status& status) {
 
 }  // namespace
 
-const TranslatedPipeline& translated(PomegranateDevice& pd, const PlannedDraw& d) {
-  return pd.translate(d.pipeline, shader::VertexInputState{d.state.vertex_bindings, d.state.vertex_attributes});
+const TranslatedPipeline& translated(PomegranateDevice& pd, const RenderPassPlan& plan, const PlannedDraw& d) {
+  return pd.translate(d.pipeline, shader::VertexInputState{d.state.vertex_bindings, d.state.vertex_attributes},
+                      plan.anisotropic_samplers);
 }
 
 PassDrawLoop::PassDrawLoop(DeviceState& device, PomegranateDevice& pd, const RenderPassPlan& plan,
@@ -298,7 +299,7 @@ VkResult PassDrawLoop::run_serial() {
     r = resolve_draw_calls(pd_, d.params, &calls);
     if (r != VK_SUCCESS) return r;
     for (uint32_t call = 0; call < calls.size(); ++call) {
-      const TranslatedPipeline& t = translated(pd_, d);
+      const TranslatedPipeline& t = translated(pd_, plan_, d);
       AppResources app = app_resources_of(d);
       VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
       vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
@@ -358,7 +359,7 @@ VkResult PassDrawLoop::run_by_blocks() {
     std::vector<DrawParameters> calls;
     VkResult r = resolve_draw_calls(pd_, d.params, &calls);
     if (r != VK_SUCCESS) return r;
-    const TranslatedPipeline& t = translated(pd_, d);
+    const TranslatedPipeline& t = translated(pd_, plan_, d);
     const AppResources app = app_resources_of(d);
     for (uint32_t call = 0; call < calls.size(); ++call) {
       VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
@@ -428,7 +429,7 @@ VkResult PassDrawLoop::run_by_blocks() {
     const uint32_t k = schedule.draw_of_run[i];
     const PlannedDraw& d = plan_.draws[k];
     record_.parallel.order.push_back({e.ctx, e.work, e.first_block, e.blocks});
-    const VkResult r = join_run(d, translated(pd_, d), app_resources_of(d));
+    const VkResult r = join_run(d, translated(pd_, plan_, d), app_resources_of(d));
     if (r != VK_SUCCESS || stopped()) return r;
     const geometry::DrawGeometry& g = geometry_of[k];
     for (uint32_t b = e.first_block; b < e.first_block + e.blocks; ++b) {

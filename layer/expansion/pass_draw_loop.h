@@ -36,8 +36,9 @@ namespace pom::expansion {
 class PomegranateDevice;
 struct TranslatedPipeline;
 
-// The draw's pipeline translated for its vertex input (cached by the device).
-const TranslatedPipeline& translated(PomegranateDevice& pd, const PlannedDraw& d);
+// The draw's pipeline translated for its vertex input and the pass's samplers (cached by
+// the device).
+const TranslatedPipeline& translated(PomegranateDevice& pd, const RenderPassPlan& plan, const PlannedDraw& d);
 
 class PassDrawLoop {
  public:

@@ -170,13 +170,14 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
 }
 
 const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline,
-                                                       const shader::VertexInputState& input) {
-  auto key = std::make_pair(pipeline.get(), vertex_input_signature(input));
+                                                       const shader::VertexInputState& input,
+                                                       bool anisotropic_samplers) {
+  auto key = std::make_tuple(pipeline.get(), vertex_input_signature(input), anisotropic_samplers);
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return *it->second;
   auto t = std::make_unique<TranslatedPipeline>();
   t->pipeline = pipeline;
-  t->unsupported_reason = build(*pipeline, input, fragment_layer_set_layout_, t.get());
+  t->unsupported_reason = build(*pipeline, input, anisotropic_samplers, fragment_layer_set_layout_, t.get());
   if (!t->unsupported_reason.empty()) {
     t->vertex.reset();
     destroy_compute_stage(ctx_, &t->fragment);
@@ -185,7 +186,8 @@ const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<con
 }
 
 std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, const shader::VertexInputState& input,
-                                     VkDescriptorSetLayout layer_set_layout, TranslatedPipeline* out) {
+                                     bool anisotropic_samplers, VkDescriptorSetLayout layer_set_layout,
+                                     TranslatedPipeline* out) {
   const ShaderStageState* vs = pipeline.stage(VK_SHADER_STAGE_VERTEX_BIT);
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);
   if (!vs || !vs->spirv) return "the pipeline lacks a vertex shader";
@@ -219,6 +221,7 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   freq.options.layer_set = layer_set;
   freq.options.quad_operations = quad_operations_;
   freq.options.count_texel_requests = !settings().stats_path.empty();  // only for POMEGRANATE_STATS
+  freq.options.anisotropic_samplers = anisotropic_samplers;
   shader::TranslationResult fragment = translator_.translate_fragment(freq);
   if (!fragment.ok) return "fragment shader: " + fragment.message;
   const shader::FragmentOutputLayout& fl = fragment.fragment_layout;

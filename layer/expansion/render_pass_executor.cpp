@@ -20,7 +20,7 @@ namespace {
 
 uint32_t max_primitive_words(PomegranateDevice& pd, const RenderPassPlan& plan) {
   uint32_t words = records::pom_prim_packet_words(records::kPrimKindTriangle, 0);
-  for (const PlannedDraw& d : plan.draws) words = std::max(words, translated(pd, d).max_primitive_words);
+  for (const PlannedDraw& d : plan.draws) words = std::max(words, translated(pd, plan, d).max_primitive_words);
   return words;
 }
 
@@ -28,7 +28,7 @@ uint32_t max_primitive_words(PomegranateDevice& pd, const RenderPassPlan& plan) 
 
 std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& plan) {
   for (const PlannedDraw& d : plan.draws) {
-    const TranslatedPipeline& t = translated(pd, d);
+    const TranslatedPipeline& t = translated(pd, plan, d);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
     // The fragment processors clamp depth to one range per run; llvmpipe clamps to the
     // primitive's viewport's.

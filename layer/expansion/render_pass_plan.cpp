@@ -311,6 +311,7 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
   RenderPassPlan plan;
   plan.begin_command = begin;
   plan.begin_index = index;
+  plan.anisotropic_samplers = objects.anisotropic_samplers.any();
   std::string reason = plan_attachments(objects, plan);
   if (!reason.empty()) return unsupported(reason);
 

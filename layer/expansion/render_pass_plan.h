@@ -213,6 +213,9 @@ struct RenderPassPlan {
   std::optional<PlannedAttachment> depth_attachment;  // always set when there is no colour
 
   std::vector<PlannedDraw> draws;  // in recording order
+  // The device had a sampler with anisotropic filtering when the pass was planned (at
+  // submit: every sampler a draw can bind exists then).
+  bool anisotropic_samplers = true;
 
   // vkCmdClearAttachments inside the pass, each before draws[before_draw] (== draws.size():
   // after the last draw).

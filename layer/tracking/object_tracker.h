@@ -11,6 +11,7 @@
 #include <mutex>
 #include <shared_mutex>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "tracking/tracked_objects.h"
 
@@ -48,6 +49,30 @@ class HandleMap {
   std::unordered_map<Handle, std::shared_ptr<const State>> map_;
 };
 
+// The application's samplers with anisotropic filtering. llvmpipe filters those with its
+// EWA path, which the machine must run twice per sample (fragment_wrapper.h,
+// anisotropic_samplers); a pass planned while none exists is translated without it. Any
+// sampler a submitted draw can use exists when the pass is planned.
+class AnisotropicSamplers {
+ public:
+  void created(VkSampler sampler) {
+    std::unique_lock<std::shared_mutex> lock(mutex_);
+    samplers_.insert(sampler);
+  }
+  void destroyed(VkSampler sampler) {
+    std::unique_lock<std::shared_mutex> lock(mutex_);
+    samplers_.erase(sampler);
+  }
+  bool any() const {
+    std::shared_lock<std::shared_mutex> lock(mutex_);
+    return !samplers_.empty();
+  }
+
+ private:
+  mutable std::shared_mutex mutex_;
+  std::unordered_set<VkSampler> samplers_;
+};
+
 struct ObjectTracker {
   HandleMap<VkShaderModule, ShaderModuleState> shader_modules;
   HandleMap<VkDescriptorSetLayout, DescriptorSetLayoutState> descriptor_set_layouts;
@@ -60,6 +85,7 @@ struct ObjectTracker {
   HandleMap<VkBuffer, BufferState> buffers;
   HandleMap<VkSwapchainKHR, SwapchainState> swapchains;
   HandleMap<VkQueryPool, QueryPoolState> query_pools;
+  AnisotropicSamplers anisotropic_samplers;
 };
 
 }  // namespace pom

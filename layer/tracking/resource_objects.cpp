@@ -1,8 +1,8 @@
 // Tracking of the resources a render pass renders to and reads from (pomegranate mode):
 // buffers, images, image views and swapchains and their images, with the usage patches
-// of usage_patches.h applied at creation. vkGetDevice{Buffer,Image}MemoryRequirements
-// apply the same patch, so that memory sized from a create info before creation fits
-// the resource the layer then creates.
+// of usage_patches.h applied at creation, and which samplers filter anisotropically.
+// vkGetDevice{Buffer,Image}MemoryRequirements apply the same patch, so that memory sized
+// from a create info before creation fits the resource the layer then creates.
 #include <vector>
 
 #include "entry_points.h"
@@ -127,6 +127,22 @@ VKAPI_ATTR void VKAPI_CALL DestroyQueryPool(VkDevice device, VkQueryPool pool, c
   state->dispatch.DestroyQueryPool(device, pool, allocator);
 }
 
+VKAPI_ATTR VkResult VKAPI_CALL CreateSampler(VkDevice device, const VkSamplerCreateInfo* info,
+                                             const VkAllocationCallbacks* allocator, VkSampler* sampler) {
+  DeviceState* state = device_of(device);
+  VkResult r = state->dispatch.CreateSampler(device, info, allocator, sampler);
+  if (r != VK_SUCCESS) return r;
+  // Conservative: with maxAnisotropy 1 the machine's second sample is merely redundant.
+  if (info->anisotropyEnable) state->objects.anisotropic_samplers.created(*sampler);
+  return VK_SUCCESS;
+}
+
+VKAPI_ATTR void VKAPI_CALL DestroySampler(VkDevice device, VkSampler sampler, const VkAllocationCallbacks* allocator) {
+  DeviceState* state = device_of(device);
+  state->objects.anisotropic_samplers.destroyed(sampler);
+  state->dispatch.DestroySampler(device, sampler, allocator);
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL CreateSwapchainKHR(VkDevice device, const VkSwapchainCreateInfoKHR* info,
                                                   const VkAllocationCallbacks* allocator, VkSwapchainKHR* swapchain) {
   DeviceState* state = device_of(device);
@@ -192,6 +208,8 @@ PFN_vkCreateImageView const layer_CreateImageView = &CreateImageView;
 PFN_vkDestroyImageView const layer_DestroyImageView = &DestroyImageView;
 PFN_vkCreateQueryPool const layer_CreateQueryPool = &CreateQueryPool;
 PFN_vkDestroyQueryPool const layer_DestroyQueryPool = &DestroyQueryPool;
+PFN_vkCreateSampler const layer_CreateSampler = &CreateSampler;
+PFN_vkDestroySampler const layer_DestroySampler = &DestroySampler;
 PFN_vkCreateSwapchainKHR const layer_CreateSwapchainKHR = &CreateSwapchainKHR;
 PFN_vkDestroySwapchainKHR const layer_DestroySwapchainKHR = &DestroySwapchainKHR;
 PFN_vkGetSwapchainImagesKHR const layer_GetSwapchainImagesKHR = &GetSwapchainImagesKHR;

@@ -434,8 +434,9 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     // the second quad fetches other texels (Sascha Willems' samples ask for anisotropy 8).
     // So the sample runs twice, the second time with the vector's quads exchanged, and each
     // quad takes the result it got in lanes 0-3, as the fragment shader computes it.
-    // Without anisotropy the second run gives the same values (the LOD is per lane).
-    two_halves = dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
+    // Without anisotropy the second run gives the same values (the LOD is per lane), so
+    // it is left out where no sampler of the device filters anisotropically.
+    two_halves = options_.anisotropic_samplers && dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
   }
   Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
                    : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod

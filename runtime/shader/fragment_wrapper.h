@@ -81,6 +81,11 @@ struct FragmentWrapperOptions {
   // Count texel-block requests for the statistics (texel_requests.h); off, the shader
   // has no trace of it (the statistics cost nothing when they are disabled).
   bool count_texel_requests = false;
+  // A sampler the shader can use may filter anisotropically (the layer knows the device's
+  // samplers, not which one a draw binds): every 2D implicit-LOD sample then runs twice
+  // as llvmpipe's EWA path needs in a compute shader (fragment_rewriter.cpp). Off, the
+  // second run would give the same values, so it is left out.
+  bool anisotropic_samplers = true;
   std::vector<SamplerState> samplers;
 };
 

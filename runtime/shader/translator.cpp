@@ -101,10 +101,19 @@ struct TranslatorInternals {
   static bool link_with_wrapper(ShaderTranslator& translator, const SpirvModule& app, uint32_t spirv_version,
                                 const std::string& glsl, const WrapperLinkage& linkage, SpirvWords* out,
                                 std::string* message) {
+    // The linkage changes the wrapper's module (which helpers are exported, which
+    // variables imported), so it is part of the key: two shaders with the same wrapper
+    // text may call different helpers.
+    std::string key = glsl;
+    for (const std::vector<std::string>* names :
+         {&linkage.imported_variables, &linkage.imported_functions, &linkage.exported_functions}) {
+      key += "\n//";
+      for (const std::string& name : *names) key += ' ' + name;
+    }
     SpirvWords wrapper_words;
     {
       std::lock_guard<std::mutex> lock(translator.mutex_);
-      auto it = translator.wrapper_cache_.find(glsl);
+      auto it = translator.wrapper_cache_.find(key);
       if (it != translator.wrapper_cache_.end()) wrapper_words = it->second;
     }
     if (wrapper_words.empty()) {
@@ -119,7 +128,7 @@ struct TranslatorInternals {
       if (!apply_wrapper_linkage(wrapper, linkage, message)) return false;
       wrapper_words = wrapper.serialize();
       std::lock_guard<std::mutex> lock(translator.mutex_);
-      translator.wrapper_cache_[glsl] = wrapper_words;
+      translator.wrapper_cache_[key] = wrapper_words;
     }
     // The linker needs one version: the wrapper is compiled for at least SPIR-V 1.3 (quad
     // subgroup operations), applications ship 1.0 modules too (most of the traces). Up to
@@ -172,7 +181,8 @@ TranslationResult ShaderTranslator::translate_vertex(const VertexRequest& reques
 TranslationResult ShaderTranslator::translate_fragment(const FragmentRequest& request) {
   std::ostringstream key;
   key << source_key(request.source, "fs") << "set" << request.options.layer_set << ";q"
-      << int(request.options.quad_operations) << ";t" << request.options.count_texel_requests;
+      << int(request.options.quad_operations) << ";t" << request.options.count_texel_requests << ";a"
+      << request.options.anisotropic_samplers;
   for (const SamplerState& s : request.options.samplers)
     key << ";s" << s.set << '.' << s.binding << (s.mip_nearest ? 'n' : 'l') << s.mip_lod_bias << ',' << s.min_lod << ','
         << s.max_lod;

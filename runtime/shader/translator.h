@@ -77,7 +77,7 @@ class ShaderTranslator {
 
   mutable std::mutex mutex_;
   std::unordered_map<std::string, std::shared_ptr<const TranslationResult>> cache_;
-  std::unordered_map<std::string, SpirvWords> wrapper_cache_;  // by GLSL text
+  std::unordered_map<std::string, SpirvWords> wrapper_cache_;  // by GLSL text and linkage
   friend struct TranslatorInternals;
 };
 

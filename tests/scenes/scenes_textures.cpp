@@ -148,6 +148,48 @@ SceneOutput render_anisotropic_texture(GpuContext& ctx) {
                                 {{aniso, 0, static_cast<uint32_t>(vertices.size())}});
 }
 
+// One pipeline drawing the anisotropic_texture floor twice: first (its own submit) with a
+// trilinear sampler while the device has no anisotropic one, then, after the anisotropic
+// sampler is created, with it into a second target. The layer translates a pass without
+// the EWA path's second sample only while no sampler filters anisotropically
+// (FragmentWrapperOptions::anisotropic_samplers), so the second pass must not reuse the
+// first one's translation.
+SceneOutput render_anisotropic_sampler_created_later(GpuContext& ctx) {
+  const uint32_t width = 129, height = 97;
+  Image texture = mipmapped_checker_texture(ctx, 64);
+  const std::vector<TexturedVertex> vertices = floor_and_minified_quad();
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}}, 2);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
+  RenderTarget first = create_render_target(ctx, width, height);
+  RenderTarget second = create_render_target(ctx, width, height);
+  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
+                            .render_pass(first.render_pass)
+                            .build(ctx);
+  auto draw_floor = [&](const RenderTarget& target, VkSampler sampler) {
+    VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
+    write_image_descriptor(ctx, set, 0, texture.view, sampler);
+    submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+      begin_render_pass(cmd, target);
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+      const VkDeviceSize zero = 0;
+      vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+      vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+      vkCmdEndRenderPass(cmd);
+    });
+  };
+  draw_floor(first, create_sampler(ctx, {}));
+  SamplerDesc aniso_desc;
+  aniso_desc.max_lod = 11.0f;
+  aniso_desc.max_anisotropy = 8.0f;
+  draw_floor(second, create_sampler(ctx, aniso_desc));
+  SceneOutput output = read_target(ctx, first);
+  output.colors.push_back(read_target(ctx, second).colors.at(0));
+  return output;
+}
+
 // A 32x32 cube map with all 6 levels, each face and level its own checkerboard colours.
 Image checker_cube_texture(GpuContext& ctx, uint32_t size) {
   std::vector<std::vector<uint8_t>> levels;
@@ -421,6 +463,9 @@ std::vector<Scene> texture_scenes() {
        render_mipmapped_texture},
       {"anisotropic_texture", "maxAnisotropy 8 sampler (llvmpipe's EWA filter): perspective floor, minified quad, slivers",
        render_anisotropic_texture},
+      {"anisotropic_sampler_created_later",
+       "one pipeline drawn with a trilinear sampler, then with an anisotropic one created after the first submit",
+       render_anisotropic_sampler_created_later},
       {"cube_map", "6-level cube map sampled with implicit LOD across face edges, magnified and minified",
        render_cube_map},
       {"multi_pass", "render to an image in pass 1, sample it in pass 2 (same command buffer), mirrored repeat",

@@ -1,8 +1,9 @@
 // Fragment translation: every corpus fragment shader translates with both quad-operation
 // paths and the result passes spirv-val; the output layout reflects the shader's outputs.
-// (Image comparison against native rendering is not written yet: see
-// docs/shader-translation.md, "Not done".)
+// (The corpus rendered against native lavapipe: fragment_image_test.cpp.)
 #include <gtest/gtest.h>
+
+#include <spirv/unified1/spirv.hpp11>
 
 #include "fs_demote.frag.h"
 #include "fs_derivatives.frag.h"
@@ -18,14 +19,35 @@ using pom::shader::ShaderTranslator;
 using pom::shader::TranslationResult;
 
 template <size_t N>
-TranslationResult translate(const uint32_t (&code)[N], QuadOperations quads) {
-  ShaderTranslator translator;
+TranslationResult translate_with(ShaderTranslator& translator, const uint32_t (&code)[N], QuadOperations quads,
+                                 bool anisotropic_samplers) {
   pom::shader::FragmentRequest request;
   request.source.code = code;
   request.source.size_bytes = sizeof(code);
   request.options.layer_set = 1;
   request.options.quad_operations = quads;
+  request.options.anisotropic_samplers = anisotropic_samplers;
   return translator.translate_fragment(request);
+}
+
+template <size_t N>
+TranslationResult translate(const uint32_t (&code)[N], QuadOperations quads) {
+  ShaderTranslator translator;
+  return translate_with(translator, code, quads, true);
+}
+
+// How many explicit-LOD sample instructions (plain or projective) the module has.
+size_t explicit_lod_samples(const std::vector<uint32_t>& spirv) {
+  size_t count = 0;
+  for (size_t i = 5; i < spirv.size();) {
+    const uint32_t opcode = spirv[i] & 0xFFFFu, words = spirv[i] >> 16;
+    if (opcode == uint32_t(spv::Op::OpImageSampleExplicitLod) ||
+        opcode == uint32_t(spv::Op::OpImageSampleProjExplicitLod))
+      ++count;
+    if (words == 0) break;
+    i += words;
+  }
+  return count;
 }
 
 class FragmentTranslation : public ::testing::TestWithParam<QuadOperations> {};
@@ -43,6 +65,23 @@ TEST_P(FragmentTranslation, ImplicitLodSamplingValidates) {
   TranslationResult r = translate(fs_texture_mips_frag_spv, GetParam());
   ASSERT_TRUE(r.ok) << r.message;
   EXPECT_EQ(pom::shader::validate_spirv(r.spirv), "");
+}
+
+// With a possibly anisotropic sampler each 2D implicit-LOD sample without bias (here
+// texture() and textureProj()) runs a second time with the SIMD vector's quads exchanged;
+// the biased one takes an explicit LOD, and without anisotropy no sample is repeated. One
+// translator makes both: the second reuses the first's wrapper text but needs other
+// helpers linked (its wrapper cache is keyed by the linkage too).
+TEST_P(FragmentTranslation, OnlyAnisotropicSamplersRepeatTheSample) {
+  ShaderTranslator translator;
+  TranslationResult plain = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), false);
+  TranslationResult anisotropic = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), true);
+  ASSERT_TRUE(plain.ok) << plain.message;
+  ASSERT_TRUE(anisotropic.ok) << anisotropic.message;
+  EXPECT_EQ(pom::shader::validate_spirv(plain.spirv), "");
+  EXPECT_EQ(pom::shader::validate_spirv(anisotropic.spirv), "");
+  EXPECT_EQ(explicit_lod_samples(plain.spirv), 3u);
+  EXPECT_EQ(explicit_lod_samples(anisotropic.spirv), 5u);
 }
 
 TEST_P(FragmentTranslation, DiscardInLoopAndFunctionValidates) {
