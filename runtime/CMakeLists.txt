@@ -19,6 +19,7 @@ add_library(pom_geometry STATIC
   geometry/point_setup.cpp
   geometry/primitive_assembly.cpp
   geometry/triangle_setup.cpp
+  geometry/unfilled_offset.cpp
   geometry/vertex_transform.cpp
   distribution/distributor.cpp
   geometry/context_geometry.cpp)

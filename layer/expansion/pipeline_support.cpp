@@ -163,9 +163,8 @@ std::string draw_state_unsupported_reason(const DrawState& s) {
   if (r.polygon_mode != VK_POLYGON_MODE_FILL && r.polygon_mode != VK_POLYGON_MODE_LINE &&
       r.polygon_mode != VK_POLYGON_MODE_POINT)
     return "polygon mode " + number(r.polygon_mode);
-  // lavapipe offsets unfilled triangles in its draw module (draw_pipe_offset.c), which the
-  // geometry stage does not reproduce.
-  if (r.polygon_mode != VK_POLYGON_MODE_FILL && r.depth_bias) return "depth bias with polygon mode LINE or POINT";
+  // Depth bias with polygon mode LINE or POINT: the geometry stage offsets each triangle's
+  // vertices as lavapipe's draw module does (runtime/geometry/unfilled_offset.h).
   // Depth clamp: the geometry stage then clips no z plane, and the fragment processors
   // clamp depth to the viewport's range as they always do. Several viewports: without a
   // ViewportIndex output every primitive uses viewport 0 and scissor 0; with one, its own

@@ -11,6 +11,7 @@
 #include "geometry/primitive_assembly.h"
 #include "geometry/primitive_setup.h"
 #include "geometry/subdivision.h"
+#include "geometry/unfilled_offset.h"
 #include "records/ring_records.h"
 
 namespace pom::geometry {
@@ -51,10 +52,6 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
     return Status::error(
         StatusCode::invalid_argument,
         "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
-  if (state.polygon_mode != PolygonMode::fill && state.depth_bias_enable)
-    return Status::error(StatusCode::unsupported,
-                         "depth bias with polygon mode line/point (the draw module's offset stage) is "
-                         "not implemented");
   if (state.provoking_vertex != ProvokingVertex::first)
     return Status::error(StatusCode::unsupported, "last-vertex provoking mode is not implemented");
   if (vertices_per_primitive(draw.topology) == 2) {
@@ -99,6 +96,7 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   front_ccw_ = state.front_face == FrontFace::counter_clockwise;
   polygon_mode_ = vertices_per_primitive(draw.topology) == 3 ? state.polygon_mode : PolygonMode::fill;
   unfilled_keeps_facing_ = state.unfilled_keeps_facing;
+  offset_unfilled_ = polygon_mode_ != PolygonMode::fill && state.depth_bias_enable;
 
   const ViewportTransform viewport =
       make_viewport_transform(state.viewport, state.depth_zero_to_one);
@@ -357,8 +355,7 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
     return;
   }
   const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-  const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
-  emit_unfilled(prim_id, v, point_sizes, front, 7u, v[0].varyings);
+  emit_unfilled(prim_id, v, point_sizes, det, 7u, v[0].varyings);
 }
 
 // The draw module's order for an unfilled triangle that needs clipping: the clipper's
@@ -410,18 +407,32 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
                               {p[1]->window(), p[1]->varyings(), p[1]->id},
                               {p[2]->window(), p[2]->varyings(), p[2]->id}};
     const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-    const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
-    emit_unfilled(prim_id, v, sizes, front, edge_mask, loaded_[0].varyings());
+    emit_unfilled(prim_id, v, sizes, det, edge_mask, loaded_[0].varyings());
   }
 }
 
-// draw_pipe_unfilled.c lines() / points(): the edges v2-v0, v0-v1, v1-v2, or the vertices
-// v0, v1, v2, in that order, those whose bit is in `edge_mask` (bit k: edge vk-v(k+1) or
-// vertex vk; all of them without clipping), with the triangle's flat attributes (the
-// flatshade stage runs first) and primitive id.
-void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+// A triangle that survived the draw module's cull (`det` its float determinant) through
+// the offset stage (with depth bias: the triangle's offset added to its vertices' z,
+// unfilled_offset.h), then draw_pipe_unfilled.c lines() / points(): the edges v2-v0,
+// v0-v1, v1-v2, or the vertices v0, v1, v2, in that order, those whose bit is in
+// `edge_mask` (bit k: edge vk-v(k+1) or vertex vk; all of them without clipping), with the
+// triangle's flat attributes (the flatshade stage runs first) and primitive id.
+void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex* v, const float point_sizes[3], float det,
                                   uint32_t edge_mask, const float* flat_source) {
+  const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
   const bool front_facing = unfilled_keeps_facing_ ? front : true;
+  // The offset stage works on copies of the vertices: a vertex shared with the next fan
+  // triangle or the next triangle of a strip keeps its own z there.
+  float offset_windows[3][4];
+  SetupVertex offset_vertices[3];
+  if (offset_unfilled_) {
+    const float z_offset = unfilled_triangle_depth_offset(ctx_, v[0].window, v[1].window, v[2].window, det);
+    for (int k = 0; k < 3; ++k) {
+      offset_window_position(v[k].window, z_offset, offset_windows[k]);
+      offset_vertices[k] = SetupVertex{offset_windows[k], v[k].varyings, v[k].id};
+    }
+    v = offset_vertices;
+  }
   for (int k = 0; k < 3; ++k) {
     const int first = polygon_mode_ == PolygonMode::line ? (k + 2) % 3 : k;
     if ((edge_mask & (1u << first)) == 0) continue;

@@ -9,7 +9,8 @@
 // lavapipe runs for every triangle of such a draw: the float-determinant cull, then the
 // triangle's edges as lines (v2-v0, v0-v1, v1-v2) or its vertices as points (v0, v1, v2),
 // set up as llvmpipe sets up lines and points, with the triangle's flat attributes and
-// primitive id. A triangle that needs clipping is clipped first and each fan triangle
+// primitive id; with depth bias, each triangle's offset in its lines' or points' z
+// (unfilled_offset.h). A triangle that needs clipping is clipped first and each fan triangle
 // drawn by the clipper's edge flags (process_clipped_unfilled_triangle); points of
 // differing sizes on such a triangle make run_draw() return `unsupported`.
 //
@@ -79,7 +80,7 @@ class GeometryStage {
   void process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
   void process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
                                          const float point_sizes[3]);
-  void emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+  void emit_unfilled(uint32_t prim_id, const SetupVertex* v, const float point_sizes[3], float det,
                      uint32_t edge_mask, const float* flat_source);
   void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
   void process_point(uint32_t prim_id, uint32_t a);
@@ -108,6 +109,7 @@ class GeometryStage {
   bool front_ccw_ = true;
   PolygonMode polygon_mode_ = PolygonMode::fill;
   bool unfilled_keeps_facing_ = false;
+  bool offset_unfilled_ = false;  // depth bias on an unfilled draw: the draw module's offset stage
   Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;

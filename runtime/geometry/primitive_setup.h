@@ -150,4 +150,16 @@ inline float bits_float(uint32_t u) {
   return f;
 }
 
+// The depth-bias unit of a float depth buffer at a primitive whose largest |z| is
+// `max_abs_z`: 2^(exponent(max_abs_z) - 23), computed on the float's bits and zero below
+// 2^-103 rather than a denormal. llvmpipe's triangle setup (lp_do_offset_tri) and the
+// draw module's offset stage (draw_pipe_offset.c) agree on this part of the offset; they
+// differ in how they pick the maximum (see their callers).
+inline float float_depth_bias_unit(float max_abs_z) {
+  int32_t e = static_cast<int32_t>(float_bits(max_abs_z) & (0xffu << 23));
+  e = static_cast<int32_t>(static_cast<uint32_t>(e) - (23u << 23));
+  if (e < 0) e = 0;
+  return bits_float(static_cast<uint32_t>(e));
+}
+
 }  // namespace pom::geometry

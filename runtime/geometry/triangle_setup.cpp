@@ -107,10 +107,7 @@ float triangle_depth_offset(const SetupContext& ctx, const float dxyz01[3], cons
     const float a0 = std::fabs(z0), a1 = std::fabs(z1), a2 = std::fabs(z2);
     const float max01 = a0 > a1 ? a0 : a1;
     const float maxz = a2 > max01 ? a2 : max01;
-    int32_t e = static_cast<int32_t>(float_bits(maxz) & (0xffu << 23));
-    e = wrap_sub(e, 23 << 23);
-    if (e < 0) e = 0;
-    const float bias = bits_float(static_cast<uint32_t>(e)) * ctx.bias_units;
+    const float bias = float_depth_bias_unit(maxz) * ctx.bias_units;
     zoffset = bias + mult;
   } else {
     zoffset = ctx.bias_units + mult;

@@ -12,6 +12,7 @@ add_executable(pom_geometry_tests
   subdivision_test.cpp
   transform_test.cpp
   triangle_setup_test.cpp
+  unfilled_offset_test.cpp
   context_geometry_test.cpp)
 target_link_libraries(pom_geometry_tests PRIVATE pom_geometry GTest::gtest_main)
 # The reference implementations in the tests must not fuse either.

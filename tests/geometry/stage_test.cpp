@@ -205,10 +205,6 @@ TEST(GeometryStage, BadAndUnsupportedInputGetClearStatuses) {
   VertexBuffer vb = full_screen_quad();
   const RasterState ok = full_state(16, 16);
   RasterState s = ok;
-  s.polygon_mode = PolygonMode::line;
-  s.depth_bias_enable = true;
-  expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "polygon mode with depth bias");
-  s = ok;
   s.provoking_vertex = ProvokingVertex::last;
   expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "provoking last");
   s = ok;

@@ -191,6 +191,7 @@ void GpuContext::create_device() {
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
   enabled.features.depthClamp = supported.features.depthClamp;
+  enabled.features.depthBiasClamp = supported.features.depthBiasClamp;  // the polygon-mode bias scenes
   enabled.features.occlusionQueryPrecise = supported.features.occlusionQueryPrecise;
   enabled.features.multiViewport = supported.features.multiViewport;
   // The logic-op and dual-source blending scenes.

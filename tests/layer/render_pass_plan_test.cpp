@@ -448,12 +448,14 @@ TEST_F(RenderPassPlan, PolygonModeLineIsPlanned) {
   EXPECT_EQ(reason_for({}, desc), "");
 }
 
-// lavapipe offsets unfilled triangles in its draw module, which the machine does not model.
-TEST_F(RenderPassPlan, PolygonModeWithDepthBiasIsUnsupported) {
+// The geometry stage offsets unfilled triangles as lavapipe's draw module does.
+TEST_F(RenderPassPlan, PolygonModeWithDepthBiasIsPlanned) {
   PipelineDesc desc;
-  desc.polygon_mode = VK_POLYGON_MODE_POINT;
   desc.depth_bias = true;
-  EXPECT_EQ(reason_for({}, desc), "depth bias with polygon mode LINE or POINT");
+  for (VkPolygonMode mode : {VK_POLYGON_MODE_LINE, VK_POLYGON_MODE_POINT}) {
+    desc.polygon_mode = mode;
+    EXPECT_EQ(reason_for({}, desc), "") << "polygon mode " << mode;
+  }
 }
 
 TEST_F(RenderPassPlan, MultisamplingIsUnsupported) {

@@ -1,7 +1,8 @@
 // Rasterization-state scenes: polygon modes LINE and POINT (lavapipe's draw-module
-// unfilled stage: culling first, clipped edges, the triangle's facing for gl_FrontFacing),
-// depth clamp, and several viewports without a ViewportIndex output. (Clipping,
-// subdivision and culling scenes are in scenes_rasterization.cpp.)
+// unfilled stage: culling first, clipped edges, the triangle's facing for gl_FrontFacing,
+// and its offset stage's depth bias), depth clamp, and several viewports without a
+// ViewportIndex output. (Clipping, subdivision and culling scenes are in
+// scenes_rasterization.cpp.)
 #include "scene_common.h"
 
 #include "facing_color.frag.h"
@@ -81,6 +82,108 @@ SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped, bool with_poi
       vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
       vkCmdDraw(cmd, count, 1, 0, 0);
     }
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Depth bias on polygon modes LINE and POINT (lavapipe: the draw module's offset stage, one
+// offset per triangle in its vertices' z): triangles drawn filled first, then the same
+// triangles again as lines and points with bias, so that per pixel the bias (against the
+// filled plane, which a line's z does not follow across its width) decides which wins and
+// the depth buffer holds the biased z. Constant, slope and clamped bias, pulling and
+// pushing; lines also on triangles crossing the side and near planes (each fan triangle
+// offset on its own) and on two zero-area triangles, whose slope is infinite or NaN and
+// whose offset the clamp decides.
+SceneOutput render_polygon_mode_depth_bias(GpuContext& ctx, VkFormat depth_format) {
+  VkPhysicalDeviceFeatures features{};
+  vkGetPhysicalDeviceFeatures(ctx.physical_device(), &features);
+  require_feature(features.depthBiasClamp, "depthBiasClamp");
+  const uint32_t width = 96, height = 72;
+  RenderTarget target = create_render_target(ctx, width, height, depth_format);
+
+  SceneRandom random(5150);
+  std::vector<ColorVertex> vertices;
+  auto add_triangles = [&](int count, bool crossing) {
+    for (int triangle = 0; triangle < count; ++triangle) {
+      const float shade = 0.15f + 0.3f * random.next();
+      for (int corner = 0; corner < 3; ++corner)
+        if (crossing)
+          vertices.push_back({random.next() * 2.8f - 1.4f, random.next() * 2.8f - 1.4f, random.next() * 1.25f - 0.15f,
+                              shade, shade, shade + 0.1f, 1.0f});
+        else
+          vertices.push_back({random.next() * 1.9f - 0.95f, random.next() * 1.9f - 0.95f, 0.05f + 0.9f * random.next(),
+                              shade, shade, shade + 0.1f, 1.0f});
+    }
+  };
+  add_triangles(10, false);
+  const uint32_t inside_count = static_cast<uint32_t>(vertices.size());
+  add_triangles(8, true);
+  const uint32_t crossing_count = static_cast<uint32_t>(vertices.size()) - inside_count;
+  // Zero area: one at one depth (slope 0 / 0), one sloped in depth (slope x / 0).
+  const float grey = 0.5f;
+  vertices.push_back({-0.6f, 0.8f, 0.5f, grey, grey, grey, 1});
+  vertices.push_back({0.0f, 0.8f, 0.5f, grey, grey, grey, 1});
+  vertices.push_back({0.6f, 0.8f, 0.5f, grey, grey, grey, 1});
+  vertices.push_back({-0.7f, -0.85f, 0.2f, grey, grey, grey, 1});
+  vertices.push_back({0.1f, -0.85f, 0.45f, grey, grey, grey, 1});
+  vertices.push_back({0.7f, -0.85f, 0.8f, grey, grey, grey, 1});
+  const uint32_t filled_count = static_cast<uint32_t>(vertices.size());
+  // The same geometry again in a colour per biased draw.
+  auto recolored = [&](float r, float g, float b) {
+    const uint32_t first = static_cast<uint32_t>(vertices.size());
+    for (uint32_t k = 0; k < filled_count; ++k) {
+      ColorVertex v = vertices[k];
+      v.r = r, v.g = g, v.b = b;
+      vertices.push_back(v);
+    }
+    return first;
+  };
+  const uint32_t pulled_first = recolored(1.0f, 0.8f, 0.2f);
+  const uint32_t pushed_first = recolored(0.2f, 0.9f, 1.0f);
+  const uint32_t clamped_first = recolored(1.0f, 0.3f, 0.6f);
+  const uint32_t slope_first = recolored(0.4f, 1.0f, 0.3f);
+  const uint32_t points_first = recolored(1.0f, 1.0f, 1.0f);
+  const uint32_t pushed_points_first = recolored(0.6f, 0.4f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  auto build = [&](VkPolygonMode mode, float constant, float slope, float clamp, VkCompareOp compare) {
+    return color_vertex_pipeline(ctx, layout, width, height)
+        .polygon_mode(mode)
+        .depth(true, true, compare)
+        .depth_bias(constant, slope, clamp)
+        .render_pass(target.render_pass)
+        .build(ctx);
+  };
+  VkPipeline filled = color_vertex_pipeline(ctx, layout, width, height)
+                          .depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL)
+                          .render_pass(target.render_pass)
+                          .build(ctx);
+  VkPipeline pulled_lines = build(VK_POLYGON_MODE_LINE, -1.0f, -0.75f, 0.0f, VK_COMPARE_OP_LESS);
+  VkPipeline pushed_lines = build(VK_POLYGON_MODE_LINE, 1.0f, 0.25f, 0.0f, VK_COMPARE_OP_LESS_OR_EQUAL);
+  VkPipeline clamped_lines = build(VK_POLYGON_MODE_LINE, -6.0f, -3.0f, -0.002f, VK_COMPARE_OP_LESS);
+  VkPipeline slope_lines = build(VK_POLYGON_MODE_LINE, 0.0f, -1.0f, 0.0f, VK_COMPARE_OP_LESS);
+  VkPipeline pulled_points = build(VK_POLYGON_MODE_POINT, -2.0f, -1.0f, -0.001f, VK_COMPARE_OP_LESS);
+  VkPipeline pushed_points = build(VK_POLYGON_MODE_POINT, 3.0f, 0.5f, 0.0005f, VK_COMPARE_OP_LESS_OR_EQUAL);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, filled);
+    vkCmdDraw(cmd, filled_count, 1, 0, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pulled_lines);
+    vkCmdDraw(cmd, inside_count, 1, pulled_first, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pushed_lines);
+    vkCmdDraw(cmd, inside_count, 1, pushed_first, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, clamped_lines);
+    vkCmdDraw(cmd, filled_count - inside_count, 1, clamped_first + inside_count, 0);  // crossing and zero area
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, slope_lines);
+    vkCmdDraw(cmd, crossing_count, 1, slope_first + inside_count, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pulled_points);
+    vkCmdDraw(cmd, inside_count, 1, points_first, 0);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pushed_points);
+    vkCmdDraw(cmd, inside_count, 1, pushed_points_first, 0);
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -234,6 +337,14 @@ std::vector<Scene> rasterization_state_scenes() {
       {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping (POINT goes to the "
                                 "driver)",
        render_polygon_modes_clipped},
+      {"polygon_mode_depth_bias_d24", "depth bias (constant, slope, clamp; pulling and pushing) on polygon modes "
+                                      "LINE (also clipped and zero-area triangles) and POINT over the filled "
+                                      "triangles, on D24_UNORM_S8_UINT",
+       [](GpuContext& ctx) { return render_polygon_mode_depth_bias(ctx, VK_FORMAT_D24_UNORM_S8_UINT); }},
+      {"polygon_mode_depth_bias_d32", "depth bias (constant, slope, clamp; pulling and pushing) on polygon modes "
+                                      "LINE (also clipped and zero-area triangles) and POINT over the filled "
+                                      "triangles, on D32_SFLOAT",
+       [](GpuContext& ctx) { return render_polygon_mode_depth_bias(ctx, VK_FORMAT_D32_SFLOAT); }},
       {"polygon_mode_lines_clipped", "polygon mode LINE on triangles that need clipping: the clipper's edge flags, "
                                      "no edges along the view volume",
        render_polygon_mode_lines_clipped},

@@ -164,8 +164,8 @@ SceneOutput render_points(GpuContext& ctx) {
 
 // Depth bias: a floor drawn with depth LESS_OR_EQUAL, then coplanar decals drawn again
 // with constant and slope-scaled bias so that only the bias decides which wins; on
-// D32_SFLOAT and D16_UNORM (the bias units differ per format). (A bias clamp needs the
-// depthBiasClamp feature, which the harness does not enable.)
+// D32_SFLOAT and D16_UNORM (the bias units differ per format). (Bias clamps are in the
+// polygon_mode_depth_bias scenes.)
 SceneOutput render_depth_bias(GpuContext& ctx, VkFormat depth_format) {
   const uint32_t width = 69, height = 51;
   RenderTarget target = create_render_target(ctx, width, height, depth_format);
