@@ -330,6 +330,12 @@ void GeometryStage::setup_triangle(uint32_t prim_id, const SetupVertex& v0, cons
   emit(prim_id, p);
 }
 
+// clip_point_guard_xy's test for a vertex it does not clip in x/y: w > 0 and finite x, y.
+bool GeometryStage::all_finite_in_front(uint32_t slot) const {
+  const float* clip = vertices_ + size_t(slot) * stride_;
+  return clip[3] > 0.0f && std::isfinite(clip[0]) && std::isfinite(clip[1]);
+}
+
 void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
   ++counters_.input_primitives;
   const uint32_t slots[3] = {a, b, c};
@@ -345,8 +351,23 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
   const float point_sizes[3] = {vertices_[size_t(a) * stride_ + rec::kVertexWordPointSize],
                                 vertices_[size_t(b) * stride_ + rec::kVertexWordPointSize],
                                 vertices_[size_t(c) * stride_ + rec::kVertexWordPointSize]};
-  if (t[0]->clipmask | t[1]->clipmask | t[2]->clipmask) {
-    process_clipped_unfilled_triangle(prim_id, a, b, c, point_sizes);
+  const uint32_t outside = t[0]->clipmask | t[1]->clipmask | t[2]->clipmask;
+  // Polygon mode POINT: lavapipe clips such a triangle against every plane but the four
+  // x/y ones, as it clips a point list (clip_point_guard_xy), so a vertex outside the
+  // viewport stays an ordinary vertex (setup culls it, or draws the part of a wide point
+  // that overlaps) and no vertex is made on an x/y plane (measured; the triangle is still
+  // culled when all its vertices are outside one plane, x/y included).
+  const uint32_t clip_planes = polygon_mode_ == PolygonMode::point ? outside & ~kClipXyMask : outside;
+  if (clip_planes) {
+    process_clipped_unfilled_triangle(prim_id, a, b, c, clip_planes, point_sizes);
+    return;
+  }
+  if (outside && !(all_finite_in_front(a) && all_finite_in_front(b) && all_finite_in_front(c))) {
+    // Outside only x/y planes but behind the eye or not finite: lavapipe's setup would get
+    // such a position unclipped, which is not reproduced.
+    if (deferred_status_.ok())
+      deferred_status_ = Status::error(StatusCode::unsupported,
+                                       "polygon mode point on a vertex with w <= 0 or a non-finite position");
     return;
   }
   const SetupVertex v[3] = {vertex(a), vertex(b), vertex(c)};
@@ -364,19 +385,11 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
 // both set. With the first vertex provoking, fan triangle i = (p0, p[i-1], p[i]) has
 // FLAG_0 (edge p0-p1) only when i == 2, FLAG_1 (edge p[i-1]-p[i]) from edges[i-1], and
 // FLAG_2 (edge p[i]-p0) only for the last one, from edges[n-1]; flat attributes come
-// from the original first vertex.
+// from the original first vertex. `mask` holds the planes to clip against. Points keep
+// their vertices' sizes; one the clipper makes gets the size interpolated between two
+// vertices, which is reproduced only when all three sizes are equal.
 void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
-                                                      const float point_sizes[3]) {
-  // Points: lavapipe draws fewer of the vertices that clipping makes than the edge flags
-  // above imply (measured: points on the right and bottom planes that it leaves out), so
-  // the pass goes to the driver.
-  if (polygon_mode_ == PolygonMode::point) {
-    if (deferred_status_.ok())
-      deferred_status_ = Status::error(StatusCode::unsupported,
-                                       "polygon mode point on a triangle that needs clipping");
-    return;
-  }
-  const uint32_t mask = transformed_[a].clipmask | transformed_[b].clipmask | transformed_[c].clipmask;
+                                                      uint32_t mask, const float point_sizes[3]) {
   ++counters_.clipped;
   clipper_.load_vertex(loaded_[0], vertices_ + size_t(a) * stride_, transformed_[a], a);
   clipper_.load_vertex(loaded_[1], vertices_ + size_t(b) * stride_, transformed_[b], b);
@@ -388,7 +401,7 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
     ++counters_.culled_clip;
     return;
   }
-  const float sizes[3] = {point_sizes[0], point_sizes[0], point_sizes[0]};
+  const bool one_size = point_sizes[0] == point_sizes[1] && point_sizes[1] == point_sizes[2];
   // emit_poly (the version whose intersections interpolate from the closer vertex, as
   // the clipper here: it emits null fan triangles too, older ones skipped them).
   uint32_t header = (edges[0] ? 1u : 0u) | 2u;  // edge_first | edge_middle
@@ -406,6 +419,21 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
     const SetupVertex v[3] = {{p[0]->window(), p[0]->varyings(), p[0]->id},
                               {p[1]->window(), p[1]->varyings(), p[1]->id},
                               {p[2]->window(), p[2]->varyings(), p[2]->id}};
+    float sizes[3] = {point_sizes[0], point_sizes[0], point_sizes[0]};
+    if (polygon_mode_ == PolygonMode::point) {
+      for (uint32_t k = 0; k < 3; ++k) {
+        uint32_t original = 0;
+        while (original < 3 && p[k] != &loaded_[original]) ++original;
+        if (original < 3) {
+          sizes[k] = point_sizes[original];
+        } else if ((edge_mask & (1u << k)) && !one_size) {
+          if (deferred_status_.ok())
+            deferred_status_ = Status::error(StatusCode::unsupported,
+                                             "polygon mode point on a clipped triangle with differing point sizes");
+          return;
+        }
+      }
+    }
     const float det = window_determinant(v[0].window, v[1].window, v[2].window);
     emit_unfilled(prim_id, v, sizes, det, edge_mask, loaded_[0].varyings());
   }

@@ -11,8 +11,11 @@
 // set up as llvmpipe sets up lines and points, with the triangle's flat attributes and
 // primitive id; with depth bias, each triangle's offset in its lines' or points' z
 // (unfilled_offset.h). A triangle that needs clipping is clipped first and each fan triangle
-// drawn by the clipper's edge flags (process_clipped_unfilled_triangle); points of
-// differing sizes on such a triangle make run_draw() return `unsupported`.
+// drawn by the clipper's edge flags (process_clipped_unfilled_triangle); as points it is
+// clipped against the z and user planes only, never x/y (lavapipe's guard band for
+// points). run_draw() returns `unsupported` for a point the clipper makes on a triangle of
+// differing point sizes, and for a POINT-mode vertex outside x/y with w <= 0 or a
+// non-finite position.
 //
 // Where lavapipe runs its draw-module pipeline (the float-determinant cull of
 // draw_pipe_cull.c in front of llvmpipe's fixed-point one): for every primitive that needs
@@ -78,8 +81,9 @@ class GeometryStage {
   void process_clipped_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
                                 uint32_t mask);
   void process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c);
-  void process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
+  void process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c, uint32_t mask,
                                          const float point_sizes[3]);
+  bool all_finite_in_front(uint32_t slot) const;
   void emit_unfilled(uint32_t prim_id, const SetupVertex* v, const float point_sizes[3], float det,
                      uint32_t edge_mask, const float* flat_source);
   void process_line(uint32_t prim_id, uint32_t a, uint32_t b);

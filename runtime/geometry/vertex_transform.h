@@ -24,6 +24,7 @@ constexpr uint32_t kClipFar = 1u << 5;     // z > w
 constexpr uint32_t kClipFrustumPlanes = 6;
 constexpr uint32_t kClipFirstUserBit = 6;  // clip distance i is bit 6 + i
 constexpr uint32_t kClipFrustumMask = 0x3fu;
+constexpr uint32_t kClipXyMask = kClipRight | kClipLeft | kClipBottom | kClipTop;
 
 // pipe_viewport_state as lavapipe fills it (lvp_execute.c get_viewport_xform and
 // set_viewport_depth_xform).

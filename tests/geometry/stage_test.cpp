@@ -40,7 +40,7 @@ VertexBuffer full_screen_quad(uint32_t varyings = 1, uint32_t clip = 0, uint32_t
 
 // Polygon modes: an unclipped triangle becomes its three edges (v2-v0, v0-v1, v1-v2) or
 // vertices, with the triangle's primitive id; one that needs clipping draws only the
-// edges the clipper flags, none along the view volume's planes (as points it is refused).
+// edges the clipper flags, none along the view volume's planes.
 TEST(GeometryStage, UnfilledTrianglesBecomeLinesOrPoints) {
   VertexBuffer vb;
   vb.add(-0.5f, -0.5f, 0.5f, 1);
@@ -70,9 +70,43 @@ TEST(GeometryStage, UnfilledTrianglesBecomeLinesOrPoints) {
   r = run_one_draw(clipped.draw(Topology::triangle_list), s, 1);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.walk.packets.size(), 3u);
-  s.polygon_mode = PolygonMode::point;  // not reproduced: refused
+  // As points it is not clipped in x/y (lavapipe's guard band for points): its own three
+  // vertices, of which setup culls the one left of the viewport.
+  s.polygon_mode = PolygonMode::point;
   r = run_one_draw(clipped.draw(Topology::triangle_list), s, 1);
-  EXPECT_EQ(r.status.code, StatusCode::unsupported);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.counters.clipped, 0u);
+  EXPECT_EQ(r.walk.packets.size(), 2u);
+}
+
+// Polygon mode POINT across the near plane: clipped in z; of the two vertices the clipper
+// makes, the one where the polygon comes back inside is drawn (its edge flag is the
+// outside vertex's), the other not. With differing point sizes that vertex's size would be
+// interpolated, which is refused; so is a vertex outside x/y with w <= 0.
+TEST(GeometryStage, PointModeClipsOnlyInDepth) {
+  VertexBuffer near;
+  near.add(-0.5f, -0.5f, 0.5f, 1);
+  near.add(0.5f, -0.5f, -0.5f, 1);  // behind the near plane
+  near.add(0.0f, 0.5f, 0.5f, 1);
+  for (uint32_t k = 0; k < 3; ++k) near.vertex(k)[rec::kVertexWordPointSize] = 3.0f;
+  RasterState s = full_state(32, 32);
+  s.polygon_mode = PolygonMode::point;
+  DrawResult r = run_one_draw(near.draw(Topology::triangle_list), s, 1);
+  ASSERT_TRUE(r.status.ok()) << r.status.message;
+  EXPECT_EQ(r.counters.clipped, 1u);
+  EXPECT_EQ(r.walk.packets.size(), 3u);  // v0, the vertex coming back inside, v2
+  for (const Packet& p : r.walk.packets) EXPECT_EQ(p.kind, rec::kPrimKindPoint);
+
+  near.vertex(2)[rec::kVertexWordPointSize] = 4.0f;
+  r = run_one_draw(near.draw(Topology::triangle_list), s, 1);
+  EXPECT_EQ(r.status.code, StatusCode::unsupported) << r.status.message;
+
+  VertexBuffer behind;
+  behind.add(-0.5f, -0.5f, 0.0f, 1);
+  behind.add(0.5f, -0.5f, 0.0f, 0.0f);  // w = 0, z = 0: outside x/y only
+  behind.add(0.0f, 0.5f, 0.5f, 1);
+  r = run_one_draw(behind.draw(Topology::triangle_list), s, 1);
+  EXPECT_EQ(r.status.code, StatusCode::unsupported) << r.status.message;
 }
 
 class FullScreen : public ::testing::TestWithParam<std::tuple<uint32_t, uint32_t, uint32_t>> {};

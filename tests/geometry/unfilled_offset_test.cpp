@@ -137,8 +137,9 @@ TEST(UnfilledOffset, LinesAndPointsCarryTheirTrianglesOffset) {
     ASSERT_EQ(p.kind, rec::kPrimKindPoint);
     const float z = packet_floats(p)[rec::kPrimWordZPlane];
     EXPECT_EQ(z, expected[k] > 1.0f ? 1.0f : expected[k]) << "point " << k;
-    if (k != 4)  // the vertex at z = 1 stays there
+    if (k != 4) {  // the vertex at z = 1 stays there
       EXPECT_NE(z, packet_floats(plain_points.walk.packets[k])[rec::kPrimWordZPlane]) << "point " << k;
+    }
     EXPECT_EQ(packet_floats(p)[rec::kPrimWordDepthOffset], 0.0f);
   }
 

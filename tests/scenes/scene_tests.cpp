@@ -24,7 +24,6 @@ namespace {
 // Scenes whose render passes the layer cannot render yet, with (part of) the reason it
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
-    {"polygon_modes_clipped", "polygon mode point on a triangle that needs clipping"},
     {"color_without_output", "has no fragment shader output and a non-zero write mask"},
     {"viewport_index_depth_ranges", "a ViewportIndex output with viewports of different depth ranges"},
     {"occlusion_query_across_pass", "a query begun before the render pass is active in it"},

@@ -6,7 +6,9 @@
 #include "scene_common.h"
 
 #include "facing_color.frag.h"
+#include "points.vert.h"
 #include "pos_color.vert.h"
+#include "vertex_color.frag.h"
 #include "viewport_index.vert.h"
 
 namespace pom::scenes {
@@ -92,9 +94,9 @@ SceneOutput render_polygon_modes_in(GpuContext& ctx, bool clipped, bool with_poi
 // triangles again as lines and points with bias, so that per pixel the bias (against the
 // filled plane, which a line's z does not follow across its width) decides which wins and
 // the depth buffer holds the biased z. Constant, slope and clamped bias, pulling and
-// pushing; lines also on triangles crossing the side and near planes (each fan triangle
-// offset on its own) and on two zero-area triangles, whose slope is infinite or NaN and
-// whose offset the clamp decides.
+// pushing; lines and points also on triangles crossing the side and near planes (each fan
+// triangle offset on its own) and lines on two zero-area triangles, whose slope is
+// infinite or NaN and whose offset the clamp decides.
 SceneOutput render_polygon_mode_depth_bias(GpuContext& ctx, VkFormat depth_format) {
   VkPhysicalDeviceFeatures features{};
   vkGetPhysicalDeviceFeatures(ctx.physical_device(), &features);
@@ -181,9 +183,80 @@ SceneOutput render_polygon_mode_depth_bias(GpuContext& ctx, VkFormat depth_forma
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, slope_lines);
     vkCmdDraw(cmd, crossing_count, 1, slope_first + inside_count, 0);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pulled_points);
-    vkCmdDraw(cmd, inside_count, 1, points_first, 0);
+    vkCmdDraw(cmd, inside_count + crossing_count, 1, points_first, 0);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pushed_points);
     vkCmdDraw(cmd, inside_count, 1, pushed_points_first, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Polygon mode POINT on triangles outside the viewport, with wide points (points.vert:
+// sizes 1 to 7.5 by vertex index, chosen through the index buffer): lavapipe clips them
+// against the near and far planes only (the vertices made there are drawn when the
+// clipper's edge flags say so), never against x/y, so a vertex just outside the viewport
+// shows the part of its point that overlaps, one far outside (beyond the 2w guard band of
+// the C clip test too) is culled by setup, and a triangle with all vertices outside one
+// plane is culled. Depth LESS with writes, so the order of overlapping points counts.
+SceneOutput render_polygon_mode_points_clipped(GpuContext& ctx) {
+  const uint32_t width = 96, height = 72;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+  // points.vert: size(i) = 1 + 0.5 (i % 14) + 0.125 (i % 3); i and i + 42 have one size.
+  struct Corner {
+    float x, y, z;
+    uint32_t size_index;
+  };
+  const Corner triangles[][3] = {
+      {{0.5f, -0.8f, 0.5f, 27}, {1.04f, -0.7f, 0.4f, 13}, {0.6f, -0.5f, 0.6f, 5}},    // just outside right
+      {{0.5f, -0.2f, 0.5f, 27}, {2.5f, 0.0f, 0.5f, 9}, {1.06f, 0.2f, 0.3f, 26}},      // far and just outside
+      {{-0.8f, 0.5f, 0.5f, 12}, {-0.7f, 1.05f, 0.5f, 27}, {-0.5f, 0.6f, 0.5f, 20}},   // just outside bottom
+      {{-1.03f, -0.3f, 0.5f, 25}, {-0.6f, 0.2f, 0.5f, 3}, {-3.0f, -0.1f, 0.5f, 11}},  // left
+      {{-0.2f, -1.04f, 0.5f, 13}, {0.1f, -2.0f, 0.5f, 27}, {0.3f, -0.5f, 0.5f, 7}},   // top
+      {{1.04f, 0.6f, 0.5f, 27}, {1.6f, 0.5f, 0.5f, 27}, {1.3f, 0.9f, 0.5f, 27}},      // all right: culled
+      // Crossing the near plane (and the right one): equal sizes, the clipper's vertices drawn.
+      {{0.4f, 0.5f, -0.5f, 27}, {1.04f, 0.6f, 0.5f, 69}, {0.5f, 0.8f, 0.5f, 111}},
+      {{-0.4f, -0.5f, 0.2f, 12}, {-0.1f, -0.6f, -0.6f, 54}, {-0.3f, -0.1f, 0.9f, 96}},
+      // Crossing the far plane, with a vertex just outside the top.
+      {{0.0f, -1.04f, 0.9f, 26}, {0.3f, -0.4f, 1.6f, 68}, {-0.2f, -0.3f, 0.7f, 110}},
+  };
+  std::vector<ColorVertex> vertices;
+  std::vector<bool> used;
+  std::vector<uint32_t> indices;
+  SceneRandom random(7001);
+  for (const auto& triangle : triangles) {
+    const float color[3] = {0.3f + 0.7f * random.next(), 0.3f + 0.7f * random.next(), random.next()};
+    for (const Corner& c : triangle) {
+      // Each corner its own vertex, at the first free index with the size it asks for.
+      uint32_t index = c.size_index;
+      while (index < used.size() && used[index]) index += 42;
+      if (index >= vertices.size()) {
+        vertices.resize(index + 1, ColorVertex{0, 0, 0.5f, 0, 0, 0, 1});
+        used.resize(index + 1, false);
+      }
+      used[index] = true;
+      vertices[index] = ColorVertex{c.x, c.y, c.z, color[0], color[1], color[2], 1};
+      indices.push_back(index);
+    }
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  Buffer index_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, indices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline points =
+      PipelineBuilder(layout, create_shader(ctx, points_vert_spv), create_shader(ctx, vertex_color_frag_spv))
+          .vertex_binding(0, sizeof(ColorVertex))
+          .vertex_attribute(0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0)
+          .vertex_attribute(1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, 3 * sizeof(float))
+          .polygon_mode(VK_POLYGON_MODE_POINT)
+          .depth(true, true, VK_COMPARE_OP_LESS)
+          .viewport(width, height)
+          .render_pass(target.render_pass)
+          .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindIndexBuffer(cmd, index_buffer.buffer, 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points);
+    vkCmdDrawIndexed(cmd, static_cast<uint32_t>(indices.size()), 1, 0, 0, 0);
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -334,9 +407,11 @@ std::vector<Scene> rasterization_state_scenes() {
       {"polygon_modes", "polygon mode LINE (with and without culling, gl_FrontFacing, two-sided stencil) and "
                         "POINT on culled and degenerate triangles",
        render_polygon_modes},
-      {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping (POINT goes to the "
-                                "driver)",
+      {"polygon_modes_clipped", "polygon modes LINE and POINT on triangles that need clipping",
        render_polygon_modes_clipped},
+      {"polygon_mode_points_clipped", "polygon mode POINT with wide points on triangles outside the viewport and "
+                                      "across the near and far planes: clipped in z only, never in x/y",
+       render_polygon_mode_points_clipped},
       {"polygon_mode_depth_bias_d24", "depth bias (constant, slope, clamp; pulling and pushing) on polygon modes "
                                       "LINE (also clipped and zero-area triangles) and POINT over the filled "
                                       "triangles, on D24_UNORM_S8_UINT",
