@@ -36,8 +36,8 @@
 //   one); a colour attachment the fragment shader has no output for must have write mask
 //   0 (else undefined values: the pass falls back); per draw, after dynamic state
 //   (DrawState): triangle list / strip / fan, line list / strip, point list, primitive
-//   restart, polygon modes FILL, LINE and POINT (LINE / POINT without depth bias; POINT
-//   on a triangle that needs clipping makes the pass fall back when it executes), depth
+//   restart, polygon modes FILL, LINE and POINT (with or without depth bias; the rare POINT
+//   cases the geometry stage does not reproduce fall back when the pass executes), depth
 //   clamp, any number of viewports and scissors (without a ViewportIndex output only
 //   viewport 0 and scissor 0 apply; with one, each primitive's, all of the same depth
 //   range), depth bias, rasterizer discard, depth test with any compare op and write on
