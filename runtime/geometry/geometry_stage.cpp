@@ -11,6 +11,7 @@
 #include "geometry/primitive_assembly.h"
 #include "geometry/primitive_setup.h"
 #include "geometry/subdivision.h"
+#include "geometry/unfilled_offset.h"
 #include "records/ring_records.h"
 
 namespace pom::geometry {
@@ -51,10 +52,6 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
     return Status::error(
         StatusCode::invalid_argument,
         "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
-  if (state.polygon_mode != PolygonMode::fill && state.depth_bias_enable)
-    return Status::error(StatusCode::unsupported,
-                         "depth bias with polygon mode line/point (the draw module's offset stage) is "
-                         "not implemented");
   if (state.provoking_vertex != ProvokingVertex::first)
     return Status::error(StatusCode::unsupported, "last-vertex provoking mode is not implemented");
   if (vertices_per_primitive(draw.topology) == 2) {
@@ -99,6 +96,7 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   front_ccw_ = state.front_face == FrontFace::counter_clockwise;
   polygon_mode_ = vertices_per_primitive(draw.topology) == 3 ? state.polygon_mode : PolygonMode::fill;
   unfilled_keeps_facing_ = state.unfilled_keeps_facing;
+  offset_unfilled_ = polygon_mode_ != PolygonMode::fill && state.depth_bias_enable;
 
   const ViewportTransform viewport =
       make_viewport_transform(state.viewport, state.depth_zero_to_one);
@@ -332,6 +330,12 @@ void GeometryStage::setup_triangle(uint32_t prim_id, const SetupVertex& v0, cons
   emit(prim_id, p);
 }
 
+// clip_point_guard_xy's test for a vertex it does not clip in x/y: w > 0 and finite x, y.
+bool GeometryStage::all_finite_in_front(uint32_t slot) const {
+  const float* clip = vertices_ + size_t(slot) * stride_;
+  return clip[3] > 0.0f && std::isfinite(clip[0]) && std::isfinite(clip[1]);
+}
+
 void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
   ++counters_.input_primitives;
   const uint32_t slots[3] = {a, b, c};
@@ -347,8 +351,23 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
   const float point_sizes[3] = {vertices_[size_t(a) * stride_ + rec::kVertexWordPointSize],
                                 vertices_[size_t(b) * stride_ + rec::kVertexWordPointSize],
                                 vertices_[size_t(c) * stride_ + rec::kVertexWordPointSize]};
-  if (t[0]->clipmask | t[1]->clipmask | t[2]->clipmask) {
-    process_clipped_unfilled_triangle(prim_id, a, b, c, point_sizes);
+  const uint32_t outside = t[0]->clipmask | t[1]->clipmask | t[2]->clipmask;
+  // Polygon mode POINT: lavapipe clips such a triangle against every plane but the four
+  // x/y ones, as it clips a point list (clip_point_guard_xy), so a vertex outside the
+  // viewport stays an ordinary vertex (setup culls it, or draws the part of a wide point
+  // that overlaps) and no vertex is made on an x/y plane (measured; the triangle is still
+  // culled when all its vertices are outside one plane, x/y included).
+  const uint32_t clip_planes = polygon_mode_ == PolygonMode::point ? outside & ~kClipXyMask : outside;
+  if (clip_planes) {
+    process_clipped_unfilled_triangle(prim_id, a, b, c, clip_planes, point_sizes);
+    return;
+  }
+  if (outside && !(all_finite_in_front(a) && all_finite_in_front(b) && all_finite_in_front(c))) {
+    // Outside only x/y planes but behind the eye or not finite: lavapipe's setup would get
+    // such a position unclipped, which is not reproduced.
+    if (deferred_status_.ok())
+      deferred_status_ = Status::error(StatusCode::unsupported,
+                                       "polygon mode point on a vertex with w <= 0 or a non-finite position");
     return;
   }
   const SetupVertex v[3] = {vertex(a), vertex(b), vertex(c)};
@@ -357,8 +376,7 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
     return;
   }
   const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-  const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
-  emit_unfilled(prim_id, v, point_sizes, front, 7u, v[0].varyings);
+  emit_unfilled(prim_id, v, point_sizes, det, 7u, v[0].varyings);
 }
 
 // The draw module's order for an unfilled triangle that needs clipping: the clipper's
@@ -367,19 +385,11 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
 // both set. With the first vertex provoking, fan triangle i = (p0, p[i-1], p[i]) has
 // FLAG_0 (edge p0-p1) only when i == 2, FLAG_1 (edge p[i-1]-p[i]) from edges[i-1], and
 // FLAG_2 (edge p[i]-p0) only for the last one, from edges[n-1]; flat attributes come
-// from the original first vertex.
+// from the original first vertex. `mask` holds the planes to clip against. Points keep
+// their vertices' sizes; one the clipper makes gets the size interpolated between two
+// vertices, which is reproduced only when all three sizes are equal.
 void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
-                                                      const float point_sizes[3]) {
-  // Points: lavapipe draws fewer of the vertices that clipping makes than the edge flags
-  // above imply (measured: points on the right and bottom planes that it leaves out), so
-  // the pass goes to the driver.
-  if (polygon_mode_ == PolygonMode::point) {
-    if (deferred_status_.ok())
-      deferred_status_ = Status::error(StatusCode::unsupported,
-                                       "polygon mode point on a triangle that needs clipping");
-    return;
-  }
-  const uint32_t mask = transformed_[a].clipmask | transformed_[b].clipmask | transformed_[c].clipmask;
+                                                      uint32_t mask, const float point_sizes[3]) {
   ++counters_.clipped;
   clipper_.load_vertex(loaded_[0], vertices_ + size_t(a) * stride_, transformed_[a], a);
   clipper_.load_vertex(loaded_[1], vertices_ + size_t(b) * stride_, transformed_[b], b);
@@ -391,7 +401,7 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
     ++counters_.culled_clip;
     return;
   }
-  const float sizes[3] = {point_sizes[0], point_sizes[0], point_sizes[0]};
+  const bool one_size = point_sizes[0] == point_sizes[1] && point_sizes[1] == point_sizes[2];
   // emit_poly (the version whose intersections interpolate from the closer vertex, as
   // the clipper here: it emits null fan triangles too, older ones skipped them).
   uint32_t header = (edges[0] ? 1u : 0u) | 2u;  // edge_first | edge_middle
@@ -409,19 +419,48 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
     const SetupVertex v[3] = {{p[0]->window(), p[0]->varyings(), p[0]->id},
                               {p[1]->window(), p[1]->varyings(), p[1]->id},
                               {p[2]->window(), p[2]->varyings(), p[2]->id}};
+    float sizes[3] = {point_sizes[0], point_sizes[0], point_sizes[0]};
+    if (polygon_mode_ == PolygonMode::point) {
+      for (uint32_t k = 0; k < 3; ++k) {
+        uint32_t original = 0;
+        while (original < 3 && p[k] != &loaded_[original]) ++original;
+        if (original < 3) {
+          sizes[k] = point_sizes[original];
+        } else if ((edge_mask & (1u << k)) && !one_size) {
+          if (deferred_status_.ok())
+            deferred_status_ = Status::error(StatusCode::unsupported,
+                                             "polygon mode point on a clipped triangle with differing point sizes");
+          return;
+        }
+      }
+    }
     const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-    const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
-    emit_unfilled(prim_id, v, sizes, front, edge_mask, loaded_[0].varyings());
+    emit_unfilled(prim_id, v, sizes, det, edge_mask, loaded_[0].varyings());
   }
 }
 
-// draw_pipe_unfilled.c lines() / points(): the edges v2-v0, v0-v1, v1-v2, or the vertices
-// v0, v1, v2, in that order, those whose bit is in `edge_mask` (bit k: edge vk-v(k+1) or
-// vertex vk; all of them without clipping), with the triangle's flat attributes (the
-// flatshade stage runs first) and primitive id.
-void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex v[3], const float point_sizes[3], bool front,
+// A triangle that survived the draw module's cull (`det` its float determinant) through
+// the offset stage (with depth bias: the triangle's offset added to its vertices' z,
+// unfilled_offset.h), then draw_pipe_unfilled.c lines() / points(): the edges v2-v0,
+// v0-v1, v1-v2, or the vertices v0, v1, v2, in that order, those whose bit is in
+// `edge_mask` (bit k: edge vk-v(k+1) or vertex vk; all of them without clipping), with the
+// triangle's flat attributes (the flatshade stage runs first) and primitive id.
+void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex* v, const float point_sizes[3], float det,
                                   uint32_t edge_mask, const float* flat_source) {
+  const bool front = front_ccw_ ? det < 0.0f : det > 0.0f;
   const bool front_facing = unfilled_keeps_facing_ ? front : true;
+  // The offset stage works on copies of the vertices: a vertex shared with the next fan
+  // triangle or the next triangle of a strip keeps its own z there.
+  float offset_windows[3][4];
+  SetupVertex offset_vertices[3];
+  if (offset_unfilled_) {
+    const float z_offset = unfilled_triangle_depth_offset(ctx_, v[0].window, v[1].window, v[2].window, det);
+    for (int k = 0; k < 3; ++k) {
+      offset_window_position(v[k].window, z_offset, offset_windows[k]);
+      offset_vertices[k] = SetupVertex{offset_windows[k], v[k].varyings, v[k].id};
+    }
+    v = offset_vertices;
+  }
   for (int k = 0; k < 3; ++k) {
     const int first = polygon_mode_ == PolygonMode::line ? (k + 2) % 3 : k;
     if ((edge_mask & (1u << first)) == 0) continue;
