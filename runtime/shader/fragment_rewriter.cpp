@@ -46,6 +46,16 @@ class FragmentRewriter {
   // The pom_half_* helper suffix of a 32-bit float, int or uint scalar or vector type.
   bool half_helper_suffix(uint32_t type, std::string* suffix);
   bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+  // The application's own explicit-LOD 2D samples through a possibly anisotropic sampler
+  // (options_.anisotropic_samplers): gradients as rewrite_sample's, a LOD by quad pairs.
+  bool rewrite_explicit_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
+  // Emits the sample `op` (`operands` as the instruction's: result type, result, sampled
+  // image, coordinate, [reference,] image-operand mask and words) twice, the second time
+  // with the 8-lane vector's quads exchanged, each quad keeping its lanes-0-3 result
+  // (rewrite_sample says why). `grad_type`: the Grad words' type (0: their definitions').
+  bool emit_sample_per_vector_half(std::vector<Instruction>& out, Op op, std::vector<uint32_t> operands, bool dref,
+                                   const std::map<uint32_t, std::vector<uint32_t>>& operand_by_bit, uint32_t grad_type,
+                                   std::string* message);
   bool rewrite_query_lod(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   // OpImageRead of a former input attachment -> OpImageFetch at the pixel plus the offset.
   bool rewrite_subpass_read(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
@@ -331,15 +341,12 @@ bool FragmentRewriter::rewrite_subpass_read(const Instruction& inst, std::vector
   return true;
 }
 
-bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
-  const bool dref = inst.opcode == Op::OpImageSampleDrefImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
-  const bool proj = inst.opcode == Op::OpImageSampleProjImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
-  uint32_t result_type = inst.operands[0], result = inst.operands[1], sampled_image = inst.operands[2];
-  uint32_t coord = inst.operands[3];
-  size_t at = 4;
-  uint32_t dref_value = 0;
-  if (dref) dref_value = inst.operands[at++];
-  uint32_t mask = at < inst.operands.size() ? inst.operands[at++] : 0u;
+namespace {
+
+// The image operands of a sample instruction by mask bit, after the reference if `dref`.
+std::map<uint32_t, std::vector<uint32_t>> image_operands_by_bit(const Instruction& inst, bool dref) {
+  size_t at = dref ? 5 : 4;
+  const uint32_t mask = at < inst.operands.size() ? inst.operands[at++] : 0u;
   std::map<uint32_t, std::vector<uint32_t>> operand_by_bit;
   for (uint32_t bit = 1; bit != 0 && bit <= mask; bit <<= 1) {
     if (!(mask & bit)) continue;
@@ -347,6 +354,18 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     at += image_operand_words(bit);
     operand_by_bit[bit] = words;
   }
+  return operand_by_bit;
+}
+
+}  // namespace
+
+bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message) {
+  const bool dref = inst.opcode == Op::OpImageSampleDrefImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
+  const bool proj = inst.opcode == Op::OpImageSampleProjImplicitLod || inst.opcode == Op::OpImageSampleProjDrefImplicitLod;
+  uint32_t result_type = inst.operands[0], result = inst.operands[1], sampled_image = inst.operands[2];
+  uint32_t coord = inst.operands[3];
+  const uint32_t dref_value = dref ? inst.operands[4] : 0u;
+  std::map<uint32_t, std::vector<uint32_t>> operand_by_bit = image_operands_by_bit(inst, dref);
 
   // The image's dimensionality decides how many coordinates take gradients.
   const Instruction* si_value = m_.definition(sampled_image);
@@ -450,48 +469,91 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   for (const auto& [bit, words] : operand_by_bit) operands.insert(operands.end(), words.begin(), words.end());
   if (!two_halves) {
     out.push_back(Instruction(explicit_op, std::move(operands)));
-  } else {
-    std::string result_suffix, coord_half, grad_half;
-    if (!half_helper_suffix(result_type, &result_suffix) || !half_helper_suffix(coord_type, &coord_half) ||
-        !half_helper_suffix(grad_type, &grad_half)) {
-      *message = "unsupported: implicit-LOD 2D sample of a result or coordinate type without half helpers";
-      return false;
-    }
-    auto swapped = [&](uint32_t type, const std::string& half, uint32_t value) {
-      return call(out, "pom_half_swap_" + half, type, {{type, value}});
-    };
-    // The swapped run's operands: the other quad's coordinates, reference, gradients and
-    // non-constant image operands (constant offsets stay).
-    std::vector<uint32_t> second = {result_type, m_.allocate_id(), sampled_image, swapped(coord_type, coord_half, coord)};
-    if (dref) second.push_back(swapped(f32, "f1", dref_value));
-    second.push_back(new_mask);
-    for (const auto& [bit, words] : operand_by_bit) {
-      if (bit == uint32_t(spv::ImageOperandsMask::Grad)) {
-        second.push_back(swapped(grad_type, grad_half, words[0]));
-        second.push_back(swapped(grad_type, grad_half, words[1]));
-      } else if (bit == uint32_t(spv::ImageOperandsMask::MinLod) || bit == uint32_t(spv::ImageOperandsMask::Offset)) {
-        const uint32_t type = m_.definition(words[0]) ? m_.definition(words[0])->result_type() : 0;
-        std::string half;
-        if (!half_helper_suffix(type, &half)) {
-          *message = "unsupported: implicit-LOD 2D sample with an image operand of an unexpected type";
-          return false;
-        }
-        second.push_back(swapped(type, half, words[0]));
-      } else {
-        second.insert(second.end(), words.begin(), words.end());
-      }
-    }
-    const uint32_t first_result = m_.allocate_id();
-    operands[1] = first_result;
-    out.push_back(Instruction(explicit_op, std::move(operands)));
-    const uint32_t second_result = second[1];
-    out.push_back(Instruction(explicit_op, std::move(second)));
-    const uint32_t merged = call(out, "pom_half_merge_" + result_suffix, result_type,
-                                 {{result_type, first_result}, {result_type, second_result}});
-    out.push_back(Instruction(Op::OpCopyObject, {result_type, result, merged}));
+  } else if (!emit_sample_per_vector_half(out, explicit_op, std::move(operands), dref, operand_by_bit, grad_type,
+                                          message)) {
+    return false;
   }
   if (options_.count_texel_requests && !cube)
     count_texel_request(out, sampled_image, image_type_id, dims, grad_coord, bias_value);
+  return true;
+}
+
+bool FragmentRewriter::emit_sample_per_vector_half(std::vector<Instruction>& out, Op op, std::vector<uint32_t> operands,
+                                                   bool dref,
+                                                   const std::map<uint32_t, std::vector<uint32_t>>& operand_by_bit,
+                                                   uint32_t grad_type, std::string* message) {
+  const uint32_t result_type = operands[0], result = operands[1], sampled_image = operands[2], coord = operands[3];
+  const uint32_t coord_type = m_.definition(coord) ? m_.definition(coord)->result_type() : 0;
+  auto type_of = [&](uint32_t id) { return m_.definition(id) ? m_.definition(id)->result_type() : 0u; };
+  std::string result_suffix, coord_half;
+  if (!half_helper_suffix(result_type, &result_suffix) || !half_helper_suffix(coord_type, &coord_half)) {
+    *message = "unsupported: 2D sample of a result or coordinate type without half helpers";
+    return false;
+  }
+  bool unexpected_type = false;
+  auto swapped = [&](uint32_t type, uint32_t value) {
+    std::string half;
+    if (!half_helper_suffix(type, &half)) {
+      unexpected_type = true;
+      return value;
+    }
+    return call(out, "pom_half_swap_" + half, type, {{type, value}});
+  };
+  // The swapped run's operands: the other quad's coordinates, reference, gradients, LOD
+  // and non-constant image operands (constant offsets stay).
+  std::vector<uint32_t> second = {result_type, m_.allocate_id(), sampled_image, swapped(coord_type, coord)};
+  size_t at = 4;
+  if (dref) {
+    second.push_back(swapped(m_.type_float(32), operands[at]));
+    ++at;
+  }
+  second.push_back(operands[at]);  // the mask
+  for (const auto& [bit, words] : operand_by_bit) {
+    if (bit == uint32_t(spv::ImageOperandsMask::Grad)) {
+      second.push_back(swapped(grad_type ? grad_type : type_of(words[0]), words[0]));
+      second.push_back(swapped(grad_type ? grad_type : type_of(words[1]), words[1]));
+    } else if (bit == uint32_t(spv::ImageOperandsMask::MinLod) || bit == uint32_t(spv::ImageOperandsMask::Offset) ||
+               (bit == uint32_t(spv::ImageOperandsMask::Lod) && type_of(words[0]))) {
+      second.push_back(swapped(type_of(words[0]), words[0]));
+    } else {
+      second.insert(second.end(), words.begin(), words.end());
+    }
+  }
+  if (unexpected_type) {
+    *message = "unsupported: 2D sample with an image operand of an unexpected type";
+    return false;
+  }
+  const uint32_t first_result = m_.allocate_id();
+  operands[1] = first_result;
+  out.push_back(Instruction(op, std::move(operands)));
+  const uint32_t second_result = second[1];
+  out.push_back(Instruction(op, std::move(second)));
+  const uint32_t merged = call(out, "pom_half_merge_" + result_suffix, result_type,
+                               {{result_type, first_result}, {result_type, second_result}});
+  out.push_back(Instruction(Op::OpCopyObject, {result_type, result, merged}));
+  return true;
+}
+
+bool FragmentRewriter::rewrite_explicit_sample(const Instruction& inst, std::vector<Instruction>& out,
+                                               std::string* message) {
+  const Instruction* image_type = image_type_of(inst.operands[2]);
+  if (!options_.anisotropic_samplers || !image_type || spv::Dim(image_type->operands[2]) != spv::Dim::Dim2D) {
+    out.push_back(inst);
+    return true;
+  }
+  const bool dref = inst.opcode == Op::OpImageSampleDrefExplicitLod || inst.opcode == Op::OpImageSampleProjDrefExplicitLod;
+  const std::map<uint32_t, std::vector<uint32_t>> operand_by_bit = image_operands_by_bit(inst, dref);
+  // An anisotropic sample takes the EWA path whatever the LOD's origin. With gradients it
+  // ignores them and takes its LOD from the coordinates' quad differences, as for an
+  // implicit LOD: a fragment shader's is per quad, a compute shader's per lane, hence
+  // the vector halves of rewrite_sample.
+  if (operand_by_bit.count(uint32_t(spv::ImageOperandsMask::Grad)))
+    return emit_sample_per_vector_half(out, inst.opcode, inst.operands, dref, operand_by_bit, 0, message);
+  // With a LOD, both stages take it per lane, and lanes 0-3 and 4-7 divide their texel
+  // positions by lane 0's and lane 1's level size: the same arithmetic, where the machine
+  // shades llvmpipe's 8-lane vectors (FragmentOutputLayout::simd_quad_pairs).
+  if (operand_by_bit.count(uint32_t(spv::ImageOperandsMask::Lod))) helpers_->simd_quad_pairs = true;
+  out.push_back(inst);
   return true;
 }
 
@@ -585,6 +647,12 @@ bool FragmentRewriter::run(std::string* message) {
       case Op::OpImageSampleProjImplicitLod:
       case Op::OpImageSampleProjDrefImplicitLod:
         if (!rewrite_sample(inst, out, message)) return false;
+        continue;
+      case Op::OpImageSampleExplicitLod:
+      case Op::OpImageSampleDrefExplicitLod:
+      case Op::OpImageSampleProjExplicitLod:
+      case Op::OpImageSampleProjDrefExplicitLod:
+        if (!rewrite_explicit_sample(inst, out, message)) return false;
         continue;
       case Op::OpImageSparseSampleImplicitLod:
       case Op::OpImageSparseSampleDrefImplicitLod:

@@ -140,7 +140,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   }
   layout.point_coord = iface.find_builtin(spv::BuiltIn::PointCoord, true, nullptr) != nullptr;
   layout.reads_front_facing = iface.find_builtin(spv::BuiltIn::FrontFacing, true, nullptr) != nullptr;
-  layout.simd_quad_pairs = helpers.cube_maps;
+  layout.simd_quad_pairs = helpers.cube_maps || helpers.simd_quad_pairs;
   layout.src1_word = 4 * layout.color_locations;
   layout.depth_word = layout.src1_word + (layout.dual_source ? 4 : 0);
   layout.sample_mask_word = layout.depth_word + 1;

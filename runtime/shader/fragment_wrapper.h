@@ -109,9 +109,11 @@ struct FragmentOutputLayout {
   bool point_coord = false;  // the records carry the sprite planes (8 words, see above)
   bool reads_front_facing = false;  // gl_FrontFacing (llvmpipe's uses_frontface)
   uint32_t input_attachments = 0;  // bit k: binding 4 + k holds input attachment k
-  // The shader samples or queries a cube map: llvmpipe's seamless cube filter decides per
-  // 8-wide SIMD vector (the two side-by-side quads of a 4x2 half of a 4-aligned 4x4
-  // block), so the machine must shade such quad pairs in one 8-lane group.
+  // The shader samples or queries a cube map (llvmpipe's seamless cube filter decides per
+  // 8-wide SIMD vector: the two side-by-side quads of a 4x2 half of a 4-aligned 4x4
+  // block), or samples a 2D image with an explicit LOD through a possibly anisotropic
+  // sampler (the EWA filter takes level sizes from the vector's lanes 0 and 1): the
+  // machine must shade such quad pairs in one 8-lane group.
   bool simd_quad_pairs = false;
   uint32_t point_coord_word() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
   uint32_t primitive_words() const { return point_coord_word() + (point_coord ? 8u : 0u); }
@@ -122,6 +124,9 @@ struct FragmentHelperUse {
   std::vector<std::string> functions;  // link names, e.g. "pom_dpdx_v2"
   uint32_t input_attachments = 0;      // bit k: input attachment index k is read
   bool cube_maps = false;              // a cube map is sampled or queried
+  // An explicit-LOD 2D sample through a possibly anisotropic sampler (the EWA path's level
+  // sizes come from lanes 0 and 1 of the 8-lane vector).
+  bool simd_quad_pairs = false;
 };
 
 struct FragmentWrapper {

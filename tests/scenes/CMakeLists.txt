@@ -7,6 +7,7 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/discard.frag
   shaders/draw_id_color.vert
   shaders/dual_source.frag
+  shaders/explicit_lod_texture.frag
   shaders/front_facing.frag
   shaders/homogeneous_color.vert
   shaders/instanced.vert

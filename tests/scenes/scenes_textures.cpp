@@ -4,6 +4,7 @@
 #include "scene_common.h"
 
 #include "cube_map.frag.h"
+#include "explicit_lod_texture.frag.h"
 #include "point_sprite.frag.h"
 #include "point_sprite.vert.h"
 #include "textured.frag.h"
@@ -47,8 +48,8 @@ VkDescriptorSetLayout single_sampler_layout(GpuContext& ctx, VkDescriptorSetLayo
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}, flags);
 }
 
-// Draws ranges of `vertices` (textured.vert's inputs) with textured.frag into a new
-// width x height target, each range sampling `texture` through its own sampler.
+// Draws ranges of `vertices` (textured.vert's inputs) with textured.frag (or `fragment`)
+// into a new width x height target, each range sampling `texture` through its own sampler.
 struct SampledRange {
   VkSampler sampler;
   uint32_t first_vertex;
@@ -56,7 +57,8 @@ struct SampledRange {
 };
 SceneOutput render_textured_ranges(GpuContext& ctx, uint32_t width, uint32_t height, const Image& texture,
                                    const std::vector<TexturedVertex>& vertices,
-                                   const std::vector<SampledRange>& ranges) {
+                                   const std::vector<SampledRange>& ranges,
+                                   VkShaderModule fragment = VK_NULL_HANDLE) {
   RenderTarget target = create_render_target(ctx, width, height);
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   VkDescriptorSetLayout set_layout = single_sampler_layout(ctx);
@@ -68,7 +70,8 @@ SceneOutput render_textured_ranges(GpuContext& ctx, uint32_t width, uint32_t hei
     write_image_descriptor(ctx, sets.back(), 0, texture.view, range.sampler);
   }
   VkPipelineLayout layout = create_pipeline_layout(ctx, {set_layout});
-  VkPipeline pipeline = textured_pipeline(ctx, layout, create_shader(ctx, textured_frag_spv), width, height)
+  if (!fragment) fragment = create_shader(ctx, textured_frag_spv);
+  VkPipeline pipeline = textured_pipeline(ctx, layout, fragment, width, height)
                             .render_pass(target.render_pass)
                             .build(ctx);
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
@@ -147,6 +150,24 @@ SceneOutput render_anisotropic_texture(GpuContext& ctx) {
   return render_textured_ranges(ctx, width, height, texture, vertices,
                                 {{aniso, 0, static_cast<uint32_t>(vertices.size())}});
 }
+
+// Explicit LODs (textureLod with a LOD varying per pixel, textureGrad with stretched
+// gradients) on the anisotropic_texture floor and quad, through a trilinear sampler or an
+// anisotropic one (maxAnisotropy 8).
+SceneOutput render_explicit_lod_in(GpuContext& ctx, float max_anisotropy) {
+  const uint32_t width = 129, height = 97;
+  Image texture = mipmapped_checker_texture(ctx, 64);
+  SamplerDesc desc;
+  desc.max_lod = 11.0f;
+  desc.max_anisotropy = max_anisotropy;
+  VkSampler sampler = create_sampler(ctx, desc);
+  const std::vector<TexturedVertex> vertices = floor_and_minified_quad();
+  return render_textured_ranges(ctx, width, height, texture, vertices,
+                                {{sampler, 0, static_cast<uint32_t>(vertices.size())}},
+                                create_shader(ctx, explicit_lod_texture_frag_spv));
+}
+SceneOutput render_explicit_lod_texture(GpuContext& ctx) { return render_explicit_lod_in(ctx, 1.0f); }
+SceneOutput render_anisotropic_explicit_lod(GpuContext& ctx) { return render_explicit_lod_in(ctx, 8.0f); }
 
 // One pipeline drawing the anisotropic_texture floor twice: first (its own submit) with a
 // trilinear sampler while the device has no anisotropic one, then, after the anisotropic
@@ -463,6 +484,10 @@ std::vector<Scene> texture_scenes() {
        render_mipmapped_texture},
       {"anisotropic_texture", "maxAnisotropy 8 sampler (llvmpipe's EWA filter): perspective floor, minified quad, slivers",
        render_anisotropic_texture},
+      {"explicit_lod_texture", "textureLod (LOD varying per pixel) and textureGrad (stretched gradients)",
+       render_explicit_lod_texture},
+      {"anisotropic_explicit_lod", "textureLod and textureGrad through a maxAnisotropy 8 sampler",
+       render_anisotropic_explicit_lod},
       {"anisotropic_sampler_created_later",
        "one pipeline drawn with a trilinear sampler, then with an anisotropic one created after the first submit",
        render_anisotropic_sampler_created_later},
