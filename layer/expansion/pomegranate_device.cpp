@@ -171,7 +171,7 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
 
 const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline,
                                                        const shader::VertexInputState& input,
-                                                       bool anisotropic_samplers) {
+                                                       shader::AnisotropicSamplers anisotropic_samplers) {
   auto key = std::make_tuple(pipeline.get(), vertex_input_signature(input), anisotropic_samplers);
   auto it = pipelines_.find(key);
   if (it != pipelines_.end()) return *it->second;
@@ -186,7 +186,8 @@ const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<con
 }
 
 std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, const shader::VertexInputState& input,
-                                     bool anisotropic_samplers, VkDescriptorSetLayout layer_set_layout,
+                                     shader::AnisotropicSamplers anisotropic_samplers,
+                                     VkDescriptorSetLayout layer_set_layout,
                                      TranslatedPipeline* out) {
   const ShaderStageState* vs = pipeline.stage(VK_SHADER_STAGE_VERTEX_BIT);
   const ShaderStageState* fs = pipeline.stage(VK_SHADER_STAGE_FRAGMENT_BIT);

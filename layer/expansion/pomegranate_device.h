@@ -69,14 +69,16 @@ class PomegranateDevice {
   // runtime value). Failures are cached too. The fragment stage's layer set layout is
   // defined exactly as every fragment machine's, so the machines' sets can be bound with
   // it (Vulkan: identically defined set layouts are compatible). `anisotropic_samplers`:
-  // the device may have a sampler with anisotropic filtering the draw binds
+  // which of the device's samplers filter anisotropically
   // (FragmentWrapperOptions::anisotropic_samplers), also part of the key.
   const TranslatedPipeline& translate(const std::shared_ptr<const GraphicsPipelineState>& pipeline,
-                                      const shader::VertexInputState& input, bool anisotropic_samplers);
+                                      const shader::VertexInputState& input,
+                                      shader::AnisotropicSamplers anisotropic_samplers);
 
  private:
   std::string build(const GraphicsPipelineState& pipeline, const shader::VertexInputState& input,
-                    bool anisotropic_samplers, VkDescriptorSetLayout layer_set_layout, TranslatedPipeline* out);
+                    shader::AnisotropicSamplers anisotropic_samplers, VkDescriptorSetLayout layer_set_layout,
+                    TranslatedPipeline* out);
 
   DeviceState* device_ = nullptr;
   std::mutex mutex_;
@@ -92,9 +94,10 @@ class PomegranateDevice {
   std::vector<uint32_t> empty_fragment_spirv_;
   stats::RenderStatistics statistics_;
   QueryResultWriter query_writer_;
-  // Key: the pipeline, its vertex-input signature (vertex_input_signature()) and whether
-  // samplers may be anisotropic.
-  std::map<std::tuple<const GraphicsPipelineState*, std::vector<uint32_t>, bool>, std::unique_ptr<TranslatedPipeline>>
+  // Key: the pipeline, its vertex-input signature (vertex_input_signature()) and the
+  // samplers' anisotropy.
+  std::map<std::tuple<const GraphicsPipelineState*, std::vector<uint32_t>, shader::AnisotropicSamplers>,
+           std::unique_ptr<TranslatedPipeline>>
       pipelines_;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::unique_ptr<machine::FragmentMachine>> machines_;
 };

@@ -311,7 +311,7 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
   RenderPassPlan plan;
   plan.begin_command = begin;
   plan.begin_index = index;
-  plan.anisotropic_samplers = objects.anisotropic_samplers.any();
+  plan.anisotropic_samplers = objects.samplers.anisotropy();
   std::string reason = plan_attachments(objects, plan);
   if (!reason.empty()) return unsupported(reason);
 

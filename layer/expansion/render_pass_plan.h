@@ -56,6 +56,7 @@
 #include <vector>
 
 #include "commands.gen.h"
+#include "shader/fragment_wrapper.h"
 #include "tracking/tracked_objects.h"
 
 namespace pom {
@@ -213,9 +214,9 @@ struct RenderPassPlan {
   std::optional<PlannedAttachment> depth_attachment;  // always set when there is no colour
 
   std::vector<PlannedDraw> draws;  // in recording order
-  // The device had a sampler with anisotropic filtering when the pass was planned (at
+  // Which of the device's samplers filtered anisotropically when the pass was planned (at
   // submit: every sampler a draw can bind exists then).
-  bool anisotropic_samplers = true;
+  shader::AnisotropicSamplers anisotropic_samplers = shader::AnisotropicSamplers::some;
 
   // vkCmdClearAttachments inside the pass, each before draws[before_draw] (== draws.size():
   // after the last draw).

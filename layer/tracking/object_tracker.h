@@ -11,8 +11,8 @@
 #include <mutex>
 #include <shared_mutex>
 #include <unordered_map>
-#include <unordered_set>
 
+#include "shader/fragment_wrapper.h"
 #include "tracking/tracked_objects.h"
 
 namespace pom {
@@ -49,28 +49,34 @@ class HandleMap {
   std::unordered_map<Handle, std::shared_ptr<const State>> map_;
 };
 
-// The application's samplers with anisotropic filtering. llvmpipe filters those with its
-// EWA path, which the machine must run twice per sample (fragment_wrapper.h,
-// anisotropic_samplers); a pass planned while none exists is translated without it. Any
-// sampler a submitted draw can use exists when the pass is planned.
-class AnisotropicSamplers {
+// The application's live samplers, and which of them filter anisotropically: llvmpipe
+// filters those with its EWA path, which the translation must know of
+// (shader::AnisotropicSamplers). Any sampler a submitted draw can use exists when the
+// pass is planned.
+class SamplerCensus {
  public:
-  void created(VkSampler sampler) {
+  void created(VkSampler sampler, bool anisotropic) {
     std::unique_lock<std::shared_mutex> lock(mutex_);
-    samplers_.insert(sampler);
+    samplers_[sampler] = anisotropic;
+    if (anisotropic) ++anisotropic_;
   }
   void destroyed(VkSampler sampler) {
     std::unique_lock<std::shared_mutex> lock(mutex_);
-    samplers_.erase(sampler);
+    auto it = samplers_.find(sampler);
+    if (it == samplers_.end()) return;
+    if (it->second) --anisotropic_;
+    samplers_.erase(it);
   }
-  bool any() const {
+  shader::AnisotropicSamplers anisotropy() const {
     std::shared_lock<std::shared_mutex> lock(mutex_);
-    return !samplers_.empty();
+    if (anisotropic_ == 0) return shader::AnisotropicSamplers::none;
+    return anisotropic_ == samplers_.size() ? shader::AnisotropicSamplers::all : shader::AnisotropicSamplers::some;
   }
 
  private:
   mutable std::shared_mutex mutex_;
-  std::unordered_set<VkSampler> samplers_;
+  std::unordered_map<VkSampler, bool> samplers_;  // sampler -> anisotropyEnable
+  size_t anisotropic_ = 0;
 };
 
 struct ObjectTracker {
@@ -85,7 +91,7 @@ struct ObjectTracker {
   HandleMap<VkBuffer, BufferState> buffers;
   HandleMap<VkSwapchainKHR, SwapchainState> swapchains;
   HandleMap<VkQueryPool, QueryPoolState> query_pools;
-  AnisotropicSamplers anisotropic_samplers;
+  SamplerCensus samplers;
 };
 
 }  // namespace pom

@@ -132,14 +132,15 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateSampler(VkDevice device, const VkSamplerCre
   DeviceState* state = device_of(device);
   VkResult r = state->dispatch.CreateSampler(device, info, allocator, sampler);
   if (r != VK_SUCCESS) return r;
-  // Conservative: with maxAnisotropy 1 the machine's second sample is merely redundant.
-  if (info->anisotropyEnable) state->objects.anisotropic_samplers.created(*sampler);
+  // lavapipe passes maxAnisotropy on only with anisotropyEnable (else 1), and llvmpipe
+  // takes the EWA path only for a value above 1 (lp_sampler_static_sampler_state).
+  state->objects.samplers.created(*sampler, info->anisotropyEnable && info->maxAnisotropy > 1.0f);
   return VK_SUCCESS;
 }
 
 VKAPI_ATTR void VKAPI_CALL DestroySampler(VkDevice device, VkSampler sampler, const VkAllocationCallbacks* allocator) {
   DeviceState* state = device_of(device);
-  state->objects.anisotropic_samplers.destroyed(sampler);
+  state->objects.samplers.destroyed(sampler);
   state->dispatch.DestroySampler(device, sampler, allocator);
 }
 

@@ -9,7 +9,9 @@
 //     pom_query_lod_cube_s<k>(P, size, levels) the same for a cube map, with the cube
 //     map's per-pixel LOD (pom_lod_cube_bias without the bias);
 //   - pom_lod_cube_bias(P, size, bias) -> float: the LOD of an implicit-LOD cube-map sample
-//     with a shader bias (see "Cube maps" below), sampled with explicit Lod.
+//     with a shader bias (see "Cube maps" below), sampled with explicit Lod;
+//   - pom_lod_aniso_bias_d2(P, size, bias) -> float: pom_lod_bias_d2 for a sampler that may
+//     filter anisotropically (see "Anisotropic samplers" below).
 //
 // What llvmpipe does by default (no GALLIVM_PERF flags: rho_approx and brilinear off):
 //   gradients: per quad, P[TR] - P[TL] and P[BL] - P[TL] (pom_gradx/pom_grady);
@@ -37,6 +39,13 @@
 //   Without a bias the rewriter needs none of this: an explicit-gradient sample with the
 //   fine derivatives of P makes llvmpipe run exactly that computation itself (and keeps
 //   its level rounding, which depends on the sampler's mip mode).
+//
+// Anisotropic samplers (lp_build_pmin, in place of lp_build_rho): the same per-quad sums
+//   rx = sum_i (dPi/dx * size_i)^2 and ry = sum_i (dPi/dy * size_i)^2, but the smaller one
+//   (lp_build_min) is the squared rho; the maxAnisotropy clamp there selects
+//   max(rx, ry) / maxAniso^2 only when min > min * maxAniso^2, which never holds for
+//   maxAniso >= 1, so the sampler's value does not enter. Lod = fast_log2(rho^2) * 0.5 +
+//   bias as above.
 //
 // Header-only (inline): included by fragment_wrapper.cpp, the one user, so that the
 // library's source list (runtime/CMakeLists.txt) needs no new entry.
@@ -98,6 +107,22 @@ inline void emit_rho(std::ostringstream& g, uint32_t n) {
   g << "}\n";
 }
 
+// The squared rho of an anisotropic 2D sample (lp_build_pmin, see the header comment).
+inline void emit_aniso_rho(std::ostringstream& g) {
+  g << "float pom_lp_pmin2_d2(vec2 p, ivec2 size) {\n"
+       "  vec2 dx = pom_gradx_v2(p), dy = pom_grady_v2(p);\n"
+       "  vec2 s = vec2(size);\n"
+       "  precise vec2 ax = dx * s;\n"
+       "  precise vec2 ay = dy * s;\n"
+       "  precise vec2 ax2 = ax * ax;\n"
+       "  precise vec2 ay2 = ay * ay;\n"
+       "  precise float rx = ax2.x + ax2.y;\n"
+       "  precise float ry = ay2.x + ay2.y;\n"
+       // lp_build_min: x < y ? x : y.
+       "  return rx < ry ? rx : ry;\n"
+       "}\n";
+}
+
 // rho^2 of a cube-map sample at direction p with derivatives dx, dy (see the header comment).
 inline void emit_cube_rho(std::ostringstream& g) {
   g << "float pom_lp_cube_rho2(vec3 p, vec3 dx, vec3 dy, ivec2 size) {\n"
@@ -151,6 +176,7 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
   std::vector<std::pair<std::string, uint32_t>> bias_helpers;
   std::vector<Query> queries;
   std::vector<std::string> cube_helpers;
+  bool aniso_bias = false;
   for (const std::string& f : functions) {
     unsigned dims = 0, sampler = 0;
     if (std::sscanf(f.c_str(), "pom_query_lod_d%u_s%u", &dims, &sampler) == 2) {
@@ -168,6 +194,9 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
     } else if (f == "pom_lod_cube_bias") {
       cube_helpers.push_back(f);
       fast_log2 = true;
+    } else if (f == "pom_lod_aniso_bias_d2") {
+      aniso_bias = true;
+      fast_log2 = true;
     }
   }
   using namespace lod_detail;
@@ -181,6 +210,14 @@ inline void emit_lod_helpers(std::ostringstream& g, const std::vector<std::strin
          "  float m = uintBitsToFloat((b & 0x7fffffu) | 0x3f800000u);\n"
          "  precise float r = e + m;\n"
          "  return r;\n"
+         "}\n";
+  }
+  if (aniso_bias) {
+    emit_aniso_rho(g);
+    g << "float pom_lod_aniso_bias_d2(vec2 p, ivec2 size, float bias) {\n"
+         "  precise float lod = pom_lp_fast_log2(pom_lp_pmin2_d2(p, size)) * 0.5;\n"
+         "  precise float biased = lod + bias;\n"
+         "  return biased;\n"
          "}\n";
   }
   for (const auto& [name, n] : bias_helpers) {

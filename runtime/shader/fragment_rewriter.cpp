@@ -433,10 +433,20 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
       return false;
     }
     const uint32_t size_type = dims == 1 ? m_.type_int(32, true) : m_.type_vector(m_.type_int(32, true), dims);
-    uint32_t lod = call(out, "pom_lod_bias_d" + std::to_string(dims), f32,
-                        {{grad_type, grad_coord}, {size_type, size}, {f32, bias->second[0]}});
+    // Through an anisotropic sampler llvmpipe takes the LOD from lp_build_pmin and
+    // filters with its EWA path, whose level sizes need the vector halves (below).
+    const bool aniso = options_.anisotropic_samplers != AnisotropicSamplers::none && dims == 2 &&
+                       spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
+    if (aniso && options_.anisotropic_samplers == AnisotropicSamplers::some) {
+      *message = "unsupported: a biased 2D sample while the device has samplers with and without anisotropy "
+                 "(the LOD differs, and which one the draw binds is not known)";
+      return false;
+    }
+    uint32_t lod = call(out, aniso ? std::string("pom_lod_aniso_bias_d2") : "pom_lod_bias_d" + std::to_string(dims),
+                        f32, {{grad_type, grad_coord}, {size_type, size}, {f32, bias->second[0]}});
     operand_by_bit.erase(bias);
     operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
+    two_halves = aniso;
   } else {
     std::string suffix = dims == 1 ? "f1" : "v" + std::to_string(dims);
     uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
@@ -454,8 +464,8 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     // So the sample runs twice, the second time with the vector's quads exchanged, and each
     // quad takes the result it got in lanes 0-3, as the fragment shader computes it.
     // Without anisotropy the second run gives the same values (the LOD is per lane), so
-    // it is left out where no sampler of the device filters anisotropically.
-    two_halves = options_.anisotropic_samplers && dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
+    // it is left out only where no sampler of the device filters anisotropically.
+    two_halves = options_.anisotropic_samplers != AnisotropicSamplers::none && dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
   }
   Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
                    : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod
@@ -512,8 +522,9 @@ bool FragmentRewriter::emit_sample_per_vector_half(std::vector<Instruction>& out
     if (bit == uint32_t(spv::ImageOperandsMask::Grad)) {
       second.push_back(swapped(grad_type ? grad_type : type_of(words[0]), words[0]));
       second.push_back(swapped(grad_type ? grad_type : type_of(words[1]), words[1]));
-    } else if (bit == uint32_t(spv::ImageOperandsMask::MinLod) || bit == uint32_t(spv::ImageOperandsMask::Offset) ||
-               (bit == uint32_t(spv::ImageOperandsMask::Lod) && type_of(words[0]))) {
+    } else if (bit == uint32_t(spv::ImageOperandsMask::Lod)) {
+      second.push_back(swapped(m_.type_float(32), words[0]));  // a float for sampling
+    } else if (bit == uint32_t(spv::ImageOperandsMask::MinLod) || bit == uint32_t(spv::ImageOperandsMask::Offset)) {
       second.push_back(swapped(type_of(words[0]), words[0]));
     } else {
       second.insert(second.end(), words.begin(), words.end());
@@ -537,7 +548,7 @@ bool FragmentRewriter::emit_sample_per_vector_half(std::vector<Instruction>& out
 bool FragmentRewriter::rewrite_explicit_sample(const Instruction& inst, std::vector<Instruction>& out,
                                                std::string* message) {
   const Instruction* image_type = image_type_of(inst.operands[2]);
-  if (!options_.anisotropic_samplers || !image_type || spv::Dim(image_type->operands[2]) != spv::Dim::Dim2D) {
+  if (options_.anisotropic_samplers == AnisotropicSamplers::none || !image_type || spv::Dim(image_type->operands[2]) != spv::Dim::Dim2D) {
     out.push_back(inst);
     return true;
   }

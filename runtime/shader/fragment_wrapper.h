@@ -75,17 +75,26 @@ struct SamplerState {
   float mip_lod_bias = 0.0f, min_lod = 0.0f, max_lod = 1000.0f;
 };
 
+// Which of the device's samplers filter anisotropically: the layer knows the device's
+// samplers, not which one a draw binds (descriptor contents are not tracked).
+enum class AnisotropicSamplers : uint8_t {
+  none,  // no sampler does: every sample is translated for isotropic filtering
+  some,  // a sample may go either way: translated so that both give llvmpipe's values
+         // where that exists, else unsupported (a biased 2D sample)
+  all,   // every sampler does
+};
+
 struct FragmentWrapperOptions {
   uint32_t layer_set = 0;
   QuadOperations quad_operations = QuadOperations::subgroup;
   // Count texel-block requests for the statistics (texel_requests.h); off, the shader
   // has no trace of it (the statistics cost nothing when they are disabled).
   bool count_texel_requests = false;
-  // A sampler the shader can use may filter anisotropically (the layer knows the device's
-  // samplers, not which one a draw binds): every 2D implicit-LOD sample then runs twice
-  // as llvmpipe's EWA path needs in a compute shader (fragment_rewriter.cpp). Off, the
-  // second run would give the same values, so it is left out.
-  bool anisotropic_samplers = true;
+  // Whether a sampler the shader uses may filter anisotropically. llvmpipe's EWA path
+  // then needs every 2D sample with a LOD from the quad run twice (fragment_rewriter.cpp),
+  // which gives the same values without anisotropy, and a biased one another LOD, which
+  // does not (so with `some` it is unsupported).
+  AnisotropicSamplers anisotropic_samplers = AnisotropicSamplers::none;
   std::vector<SamplerState> samplers;
 };
 

@@ -182,7 +182,7 @@ TranslationResult ShaderTranslator::translate_fragment(const FragmentRequest& re
   std::ostringstream key;
   key << source_key(request.source, "fs") << "set" << request.options.layer_set << ";q"
       << int(request.options.quad_operations) << ";t" << request.options.count_texel_requests << ";a"
-      << request.options.anisotropic_samplers;
+      << int(request.options.anisotropic_samplers);
   for (const SamplerState& s : request.options.samplers)
     key << ";s" << s.set << '.' << s.binding << (s.mip_nearest ? 'n' : 'l') << s.mip_lod_bias << ',' << s.min_lod << ','
         << s.max_lod;

@@ -151,16 +151,22 @@ SceneOutput render_anisotropic_texture(GpuContext& ctx) {
                                 {{aniso, 0, static_cast<uint32_t>(vertices.size())}});
 }
 
-// Explicit LODs (textureLod with a LOD varying per pixel, textureGrad with stretched
-// gradients) on the anisotropic_texture floor and quad, through a trilinear sampler or an
-// anisotropic one (maxAnisotropy 8).
-SceneOutput render_explicit_lod_in(GpuContext& ctx, float max_anisotropy) {
+// LODs the shader gives (textureLod with a LOD varying per pixel, textureGrad with
+// stretched gradients, texture() with a bias) on the anisotropic_texture floor and quad,
+// through a trilinear sampler or an anisotropic one (maxAnisotropy 8); with
+// `unused_other_kind` the device also has a sampler of the other kind, which no draw uses.
+SceneOutput render_explicit_lod_in(GpuContext& ctx, float max_anisotropy, bool unused_other_kind = false) {
   const uint32_t width = 129, height = 97;
   Image texture = mipmapped_checker_texture(ctx, 64);
   SamplerDesc desc;
   desc.max_lod = 11.0f;
   desc.max_anisotropy = max_anisotropy;
   VkSampler sampler = create_sampler(ctx, desc);
+  if (unused_other_kind) {
+    SamplerDesc other = desc;
+    other.max_anisotropy = max_anisotropy > 1.0f ? 1.0f : 8.0f;
+    create_sampler(ctx, other);
+  }
   const std::vector<TexturedVertex> vertices = floor_and_minified_quad();
   return render_textured_ranges(ctx, width, height, texture, vertices,
                                 {{sampler, 0, static_cast<uint32_t>(vertices.size())}},
@@ -168,6 +174,9 @@ SceneOutput render_explicit_lod_in(GpuContext& ctx, float max_anisotropy) {
 }
 SceneOutput render_explicit_lod_texture(GpuContext& ctx) { return render_explicit_lod_in(ctx, 1.0f); }
 SceneOutput render_anisotropic_explicit_lod(GpuContext& ctx) { return render_explicit_lod_in(ctx, 8.0f); }
+// The layer knows the device's samplers, not the one a draw binds, and a biased sample's
+// LOD differs with anisotropy: with samplers of both kinds the pass goes to the driver.
+SceneOutput render_biased_sample_mixed_samplers(GpuContext& ctx) { return render_explicit_lod_in(ctx, 1.0f, true); }
 
 // One pipeline drawing the anisotropic_texture floor twice: first (its own submit) with a
 // trilinear sampler while the device has no anisotropic one, then, after the anisotropic
@@ -484,10 +493,13 @@ std::vector<Scene> texture_scenes() {
        render_mipmapped_texture},
       {"anisotropic_texture", "maxAnisotropy 8 sampler (llvmpipe's EWA filter): perspective floor, minified quad, slivers",
        render_anisotropic_texture},
-      {"explicit_lod_texture", "textureLod (LOD varying per pixel) and textureGrad (stretched gradients)",
+      {"explicit_lod_texture", "textureLod (LOD varying per pixel), textureGrad (stretched gradients), bias",
        render_explicit_lod_texture},
-      {"anisotropic_explicit_lod", "textureLod and textureGrad through a maxAnisotropy 8 sampler",
+      {"anisotropic_explicit_lod", "textureLod, textureGrad and a bias through a maxAnisotropy 8 sampler",
        render_anisotropic_explicit_lod},
+      {"biased_sample_mixed_samplers",
+       "explicit_lod_texture while the device also has an anisotropic sampler (goes to the driver)",
+       render_biased_sample_mixed_samplers},
       {"anisotropic_sampler_created_later",
        "one pipeline drawn with a trilinear sampler, then with an anisotropic one created after the first submit",
        render_anisotropic_sampler_created_later},

@@ -20,7 +20,7 @@ using pom::shader::TranslationResult;
 
 template <size_t N>
 TranslationResult translate_with(ShaderTranslator& translator, const uint32_t (&code)[N], QuadOperations quads,
-                                 bool anisotropic_samplers) {
+                                 pom::shader::AnisotropicSamplers anisotropic_samplers) {
   pom::shader::FragmentRequest request;
   request.source.code = code;
   request.source.size_bytes = sizeof(code);
@@ -33,7 +33,7 @@ TranslationResult translate_with(ShaderTranslator& translator, const uint32_t (&
 template <size_t N>
 TranslationResult translate(const uint32_t (&code)[N], QuadOperations quads) {
   ShaderTranslator translator;
-  return translate_with(translator, code, quads, true);
+  return translate_with(translator, code, quads, pom::shader::AnisotropicSamplers::none);
 }
 
 // How many explicit-LOD sample instructions (plain or projective) the module has.
@@ -68,20 +68,26 @@ TEST_P(FragmentTranslation, ImplicitLodSamplingValidates) {
 }
 
 // With a possibly anisotropic sampler each 2D implicit-LOD sample without bias (here
-// texture() and textureProj()) runs a second time with the SIMD vector's quads exchanged;
-// the biased one takes an explicit LOD, and without anisotropy no sample is repeated. One
-// translator makes both: the second reuses the first's wrapper text but needs other
-// helpers linked (its wrapper cache is keyed by the linkage too).
-TEST_P(FragmentTranslation, OnlyAnisotropicSamplersRepeatTheSample) {
+// texture() and textureProj()) runs a second time with the SIMD vector's quads exchanged,
+// and with only anisotropic samplers the biased one too (its LOD is lp_build_pmin's);
+// without anisotropy no sample is repeated, and with samplers of both kinds the biased
+// sample is unsupported (its LOD depends on the sampler). One translator makes all: they
+// share the wrapper text but need other helpers linked (the wrapper cache is keyed by the
+// linkage too).
+TEST_P(FragmentTranslation, AnisotropicSamplersRepeatTheSample) {
+  using pom::shader::AnisotropicSamplers;
   ShaderTranslator translator;
-  TranslationResult plain = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), false);
-  TranslationResult anisotropic = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), true);
-  ASSERT_TRUE(plain.ok) << plain.message;
-  ASSERT_TRUE(anisotropic.ok) << anisotropic.message;
-  EXPECT_EQ(pom::shader::validate_spirv(plain.spirv), "");
-  EXPECT_EQ(pom::shader::validate_spirv(anisotropic.spirv), "");
-  EXPECT_EQ(explicit_lod_samples(plain.spirv), 3u);
-  EXPECT_EQ(explicit_lod_samples(anisotropic.spirv), 5u);
+  TranslationResult none = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), AnisotropicSamplers::none);
+  TranslationResult all = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), AnisotropicSamplers::all);
+  TranslationResult some = translate_with(translator, fs_texture_mips_frag_spv, GetParam(), AnisotropicSamplers::some);
+  ASSERT_TRUE(none.ok) << none.message;
+  ASSERT_TRUE(all.ok) << all.message;
+  EXPECT_EQ(pom::shader::validate_spirv(none.spirv), "");
+  EXPECT_EQ(pom::shader::validate_spirv(all.spirv), "");
+  EXPECT_EQ(explicit_lod_samples(none.spirv), 3u);
+  EXPECT_EQ(explicit_lod_samples(all.spirv), 6u);
+  EXPECT_FALSE(some.ok);
+  EXPECT_NE(some.message.find("unsupported: a biased 2D sample"), std::string::npos) << some.message;
 }
 
 TEST_P(FragmentTranslation, DiscardInLoopAndFunctionValidates) {
