@@ -41,10 +41,15 @@ class FragmentRewriter {
   // Emits a call of helper `name` with value arguments, returning the result id.
   uint32_t call(std::vector<Instruction>& out, const std::string& name, uint32_t return_type,
                 const std::vector<std::pair<uint32_t, uint32_t>>& typed_args);
-  // "f1", "v2", ... for a float scalar/vector type.
-  bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count);
-  // The pom_half_* helper suffix of a 32-bit float, int or uint scalar or vector type.
-  bool half_helper_suffix(uint32_t type, std::string* suffix);
+  // The helpers' suffix of a 32-bit scalar or vector type: "f1", "v2".."v4" for floats,
+  // "i1"/"iv2".. and "u1"/"uv2".. for ints and uints (not with `float_only`); `count`:
+  // its components.
+  bool type_suffix(uint32_t type, bool float_only, std::string* suffix, uint32_t* count = nullptr);
+  bool float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count) {
+    return type_suffix(type, true, suffix, count);
+  }
+  // The pom_half_* helper suffix (any 32-bit scalar or vector kind).
+  bool half_helper_suffix(uint32_t type, std::string* suffix) { return type_suffix(type, false, suffix); }
   bool rewrite_sample(const Instruction& inst, std::vector<Instruction>& out, std::string* message);
   // The application's own explicit-LOD 2D samples through a possibly anisotropic sampler
   // (options_.anisotropic_samplers): gradients as rewrite_sample's, a LOD by quad pairs.
@@ -90,21 +95,7 @@ class FragmentRewriter {
   InputAttachmentRewrite input_attachments_;
 };
 
-bool FragmentRewriter::float_type_suffix(uint32_t type, std::string* suffix, uint32_t* count) {
-  const Instruction* t = m_.definition(type);
-  if (!t) return false;
-  uint32_t n = 1;
-  if (t->opcode == Op::OpTypeVector) {
-    n = t->operands[2];
-    t = m_.definition(t->operands[1]);
-  }
-  if (t->opcode != Op::OpTypeFloat || t->operands[1] != 32) return false;
-  *suffix = n == 1 ? "f1" : "v" + std::to_string(n);
-  if (count) *count = n;
-  return true;
-}
-
-bool FragmentRewriter::half_helper_suffix(uint32_t type, std::string* suffix) {
+bool FragmentRewriter::type_suffix(uint32_t type, bool float_only, std::string* suffix, uint32_t* count) {
   const Instruction* t = m_.definition(type);
   if (!t) return false;
   uint32_t n = 1;
@@ -116,12 +107,13 @@ bool FragmentRewriter::half_helper_suffix(uint32_t type, std::string* suffix) {
   std::string prefix;
   if (t->opcode == Op::OpTypeFloat && t->operands[1] == 32) {
     prefix = "";
-  } else if (t->opcode == Op::OpTypeInt && t->operands[1] == 32) {
+  } else if (!float_only && t->opcode == Op::OpTypeInt && t->operands[1] == 32) {
     prefix = t->operands[2] ? "i" : "u";
   } else {
     return false;
   }
   *suffix = n == 1 ? (prefix.empty() ? "f" : prefix) + "1" : prefix + "v" + std::to_string(n);
+  if (count) *count = n;
   return true;
 }
 
