@@ -48,6 +48,21 @@ VkDescriptorSetLayout single_sampler_layout(GpuContext& ctx, VkDescriptorSetLayo
       ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}, flags);
 }
 
+// One pass over `target`: `pipeline` with descriptor set 0 = `set` and vertex buffer 0,
+// drawing `vertex_count` vertices; submitted and waited for.
+void draw_one_set(GpuContext& ctx, const RenderTarget& target, VkPipeline pipeline, VkPipelineLayout layout,
+                  VkDescriptorSet set, const Buffer& vertex_buffer, uint32_t vertex_count) {
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
+    vkCmdDraw(cmd, vertex_count, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+}
+
 // Draws ranges of `vertices` (textured.vert's inputs) with textured.frag (or `fragment`)
 // into a new width x height target, each range sampling `texture` through its own sampler.
 struct SampledRange {
@@ -200,15 +215,7 @@ SceneOutput render_anisotropic_sampler_created_later(GpuContext& ctx) {
   auto draw_floor = [&](const RenderTarget& target, VkSampler sampler) {
     VkDescriptorSet set = allocate_descriptor_set(ctx, pool, set_layout);
     write_image_descriptor(ctx, set, 0, texture.view, sampler);
-    submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-      begin_render_pass(cmd, target);
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-      const VkDeviceSize zero = 0;
-      vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
-      vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-      vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
-      vkCmdEndRenderPass(cmd);
-    });
+    draw_one_set(ctx, target, pipeline, layout, set, vertex_buffer, static_cast<uint32_t>(vertices.size()));
   };
   draw_floor(first, create_sampler(ctx, {}));
   SamplerDesc aniso_desc;
@@ -270,15 +277,7 @@ SceneOutput render_cube_map(GpuContext& ctx) {
   VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, cube_map_frag_spv))
                             .render_pass(target.render_pass)
                             .build(ctx);
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-    vkCmdDraw(cmd, 9, 1, 0, 0);
-    vkCmdEndRenderPass(cmd);
-  });
+  draw_one_set(ctx, target, pipeline, layout, set, vertex_buffer, 9);
   return read_target(ctx, target);
 }
 
@@ -473,15 +472,7 @@ SceneOutput render_point_sprites(GpuContext& ctx, uint32_t point_count) {
           .viewport(width, height)
           .render_pass(target.render_pass)
           .build(ctx);
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    const VkDeviceSize zero = 0;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &set, 0, nullptr);
-    vkCmdBindVertexBuffers(cmd, 0, 1, &buffer.buffer, &zero);
-    vkCmdDraw(cmd, static_cast<uint32_t>(points.size()), 1, 0, 0);
-    vkCmdEndRenderPass(cmd);
-  });
+  draw_one_set(ctx, target, pipeline, layout, set, buffer, static_cast<uint32_t>(points.size()));
   return read_target(ctx, target);
 }
 
