@@ -9,7 +9,14 @@
 option(POMEGRANATE_APP_TESTS "Register the vkcube and gfxreconstruct trace tests (need Xvfb)" ON)
 set(POMEGRANATE_TRACES_DIR "${CMAKE_SOURCE_DIR}/../shared/traces" CACHE PATH
     "Directory holding the gfxreconstruct traces (*.gfxr) replayed by the application tests")
-set(POMEGRANATE_APPS_RUN_TIMEOUT 240 CACHE STRING
+# AddressSanitizer and UBSan make the layer's replays several times slower (measured: the
+# heavy traces passed 240 s in pomegranate mode under the sanitizers on 2 shared cores).
+if(POMEGRANATE_SANITIZE)
+  set(POM_APPS_DEFAULT_RUN_TIMEOUT 900)
+else()
+  set(POM_APPS_DEFAULT_RUN_TIMEOUT 240)
+endif()
+set(POMEGRANATE_APPS_RUN_TIMEOUT ${POM_APPS_DEFAULT_RUN_TIMEOUT} CACHE STRING
     "Seconds one application run (a replay or a vkcube run) may take before it counts as hung")
 
 find_package(PNG REQUIRED)
