@@ -50,6 +50,11 @@ class RenderPassPlan : public PlanFixture {
     vk().CmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, b.layout, 0, 1, &b.set, 1, &dynamic_offset);
   }
 
+  // A 64 x 48 framebuffer of one RGBA8 colour attachment for `pass`.
+  VkFramebuffer color_framebuffer(VkRenderPass pass) {
+    return objects_->framebuffer(pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  }
+
   void begin_pass(VkCommandBuffer cb, VkRenderPass pass, VkFramebuffer fb, uint32_t clear_count,
                   VkSubpassContents contents = VK_SUBPASS_CONTENTS_INLINE) {
     VkClearValue clears[3]{};
@@ -101,8 +106,7 @@ class RenderPassPlan : public PlanFixture {
     SimplePass p;
     p.bindings = make_bindings();
     p.pass = objects_->render_pass({});
-    p.framebuffer = objects_->framebuffer(
-        p.pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+    p.framebuffer = color_framebuffer(p.pass);
     PipelineDesc desc;
     desc.layout = p.bindings.layout;
     desc.render_pass = p.pass;
@@ -486,8 +490,7 @@ TEST_F(RenderPassPlan, MultisampledPipelineIsUnsupported) {
 TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  VkFramebuffer fb = color_framebuffer(pass);
   PipelineDesc desc;
   desc.layout = b.layout;
   desc.render_pass = pass;
@@ -540,8 +543,7 @@ TEST_F(RenderPassPlan, SecondaryCommandBuffersArePlannedInline) {
 TEST_F(RenderPassPlan, ExtendedDynamicStateIsResolvedPerDraw) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  VkFramebuffer fb = color_framebuffer(pass);
   PipelineDesc desc;
   desc.layout = b.layout;
   desc.render_pass = pass;
@@ -579,8 +581,7 @@ TEST_F(RenderPassPlan, ExtendedDynamicStateIsResolvedPerDraw) {
 TEST_F(RenderPassPlan, DynamicStateNotSetIsAReason) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  VkFramebuffer fb = color_framebuffer(pass);
   PipelineDesc desc;
   desc.layout = b.layout;
   desc.render_pass = pass;
@@ -606,8 +607,7 @@ TEST_F(RenderPassPlan, DynamicStateNotSetIsAReason) {
 TEST_F(RenderPassPlan, UnsetDynamicStateNothingReadsIsNoReason) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  VkFramebuffer fb = color_framebuffer(pass);
   PipelineDesc desc;
   desc.layout = b.layout;
   desc.render_pass = pass;
@@ -683,8 +683,7 @@ TEST_F(RenderPassPlan, ClearAttachmentsArePlannedBetweenDraws) {
 TEST_F(RenderPassPlan, StateAfterExecuteCommandsIsUndefined) {
   Bindings b = make_bindings();
   VkRenderPass pass = objects_->render_pass({});
-  VkFramebuffer fb = objects_->framebuffer(
-      pass, {objects_->image(VK_FORMAT_R8G8B8A8_UNORM, 64, 48, kColorUsage).view}, 64, 48);
+  VkFramebuffer fb = color_framebuffer(pass);
   PipelineDesc desc;
   desc.layout = b.layout;
   desc.render_pass = pass;
