@@ -360,9 +360,7 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
   std::map<uint32_t, std::vector<uint32_t>> operand_by_bit = image_operands_by_bit(inst, dref);
 
   // The image's dimensionality decides how many coordinates take gradients.
-  const Instruction* si_value = m_.definition(sampled_image);
-  const Instruction* si_type = si_value ? m_.definition(si_value->operands[0]) : nullptr;
-  const Instruction* image_type = si_type && si_type->opcode == Op::OpTypeSampledImage ? m_.definition(si_type->operands[1]) : nullptr;
+  const Instruction* image_type = image_type_of(sampled_image);
   if (!image_type) {
     *message = "error: implicit-LOD sample of an unknown image type";
     return false;
@@ -378,6 +376,10 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     case spv::Dim::Cube: dims = 3; break;  // a cube's LOD comes from the 3D direction
     default: *message = "unsupported: implicit-LOD sampling of this image dimension"; return false;
   }
+  // A 2D sample through a sampler that may filter anisotropically: llvmpipe's EWA path
+  // (below, where each kind of sample says what it needs).
+  const bool anisotropic_2d = options_.anisotropic_samplers != AnisotropicSamplers::none && dims == 2 &&
+                              spv::Dim(image_type->operands[2]) == spv::Dim::Dim2D;
   auto bias = operand_by_bit.find(uint32_t(spv::ImageOperandsMask::Bias));
   const uint32_t bias_value = bias != operand_by_bit.end() ? bias->second[0] : 0u;
   if (bias != operand_by_bit.end() && operand_by_bit.count(uint32_t(spv::ImageOperandsMask::MinLod))) {
@@ -427,18 +429,16 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     const uint32_t size_type = dims == 1 ? m_.type_int(32, true) : m_.type_vector(m_.type_int(32, true), dims);
     // Through an anisotropic sampler llvmpipe takes the LOD from lp_build_pmin and
     // filters with its EWA path, whose level sizes need the vector halves (below).
-    const bool aniso = options_.anisotropic_samplers != AnisotropicSamplers::none && dims == 2 &&
-                       spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
-    if (aniso && options_.anisotropic_samplers == AnisotropicSamplers::some) {
+    if (anisotropic_2d && options_.anisotropic_samplers == AnisotropicSamplers::some) {
       *message = "unsupported: a biased 2D sample while the device has samplers with and without anisotropy "
                  "(the LOD differs, and which one the draw binds is not known)";
       return false;
     }
-    uint32_t lod = call(out, aniso ? std::string("pom_lod_aniso_bias_d2") : "pom_lod_bias_d" + std::to_string(dims),
+    uint32_t lod = call(out, anisotropic_2d ? std::string("pom_lod_aniso_bias_d2") : "pom_lod_bias_d" + std::to_string(dims),
                         f32, {{grad_type, grad_coord}, {size_type, size}, {f32, bias->second[0]}});
     operand_by_bit.erase(bias);
     operand_by_bit[uint32_t(spv::ImageOperandsMask::Lod)] = {lod};
-    two_halves = aniso;
+    two_halves = anisotropic_2d;
   } else {
     std::string suffix = dims == 1 ? "f1" : "v" + std::to_string(dims);
     uint32_t dx = call(out, "pom_gradx_" + suffix, grad_type, {{grad_type, grad_coord}});
@@ -457,7 +457,7 @@ bool FragmentRewriter::rewrite_sample(const Instruction& inst, std::vector<Instr
     // quad takes the result it got in lanes 0-3, as the fragment shader computes it.
     // Without anisotropy the second run gives the same values (the LOD is per lane), so
     // it is left out only where no sampler of the device filters anisotropically.
-    two_halves = options_.anisotropic_samplers != AnisotropicSamplers::none && dims == 2 && spv::Dim(m_.definition(image_type_id)->operands[2]) == spv::Dim::Dim2D;
+    two_halves = anisotropic_2d;
   }
   Op explicit_op = inst.opcode == Op::OpImageSampleImplicitLod       ? Op::OpImageSampleExplicitLod
                    : inst.opcode == Op::OpImageSampleDrefImplicitLod ? Op::OpImageSampleDrefExplicitLod
