@@ -5,9 +5,25 @@
 
 #include "check.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cstring>
+#include <vector>
 
 namespace pom::harness {
+
+namespace {
+uint32_t g_steady_repeats = 0;  // set_steady_state_repeats: benchmark processes only
+ResubmitTotals g_resubmit_totals;
+}  // namespace
+
+void set_steady_state_repeats(uint32_t repeats) { g_steady_repeats = repeats; }
+
+ResubmitTotals take_resubmit_totals() {
+  const ResubmitTotals out = g_resubmit_totals;
+  g_resubmit_totals = ResubmitTotals{};
+  return out;
+}
 
 VkCommandBuffer allocate_command_buffer(GpuContext& ctx, VkCommandBufferLevel level) {
   VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -21,7 +37,8 @@ VkCommandBuffer allocate_command_buffer(GpuContext& ctx, VkCommandBufferLevel le
 
 void begin_command_buffer(VkCommandBuffer cmd, VkCommandBufferUsageFlags flags) {
   VkCommandBufferBeginInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  info.flags = flags;
+  // Resubmitted buffers must not be one-time-submit (the layer invalidates those, as Vulkan says).
+  info.flags = g_steady_repeats ? (flags & ~VkCommandBufferUsageFlags(VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT)) : flags;
   POM_CHECK_VK(vkBeginCommandBuffer(cmd, &info));
 }
 
@@ -37,8 +54,22 @@ void submit_and_wait(GpuContext& ctx, VkCommandBuffer cmd) {
   submit.pCommandBuffers = &cmd;
   VkResult result = vkQueueSubmit(ctx.queue(), 1, &submit, fence);
   if (result == VK_SUCCESS) result = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+  std::vector<double> repeat_ms;
+  for (uint32_t i = 0; i < g_steady_repeats && result == VK_SUCCESS; ++i) {
+    result = vkResetFences(device, 1, &fence);
+    const auto start = std::chrono::steady_clock::now();
+    if (result == VK_SUCCESS) result = vkQueueSubmit(ctx.queue(), 1, &submit, fence);
+    if (result == VK_SUCCESS) result = vkWaitForFences(device, 1, &fence, VK_TRUE, UINT64_MAX);
+    repeat_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  }
   vkDestroyFence(device, fence, nullptr);
   POM_CHECK_VK(result);
+  if (!repeat_ms.empty()) {
+    std::sort(repeat_ms.begin(), repeat_ms.end());
+    const size_t n = repeat_ms.size();
+    g_resubmit_totals.median_ms_sum += n % 2 ? repeat_ms[n / 2] : 0.5 * (repeat_ms[n / 2 - 1] + repeat_ms[n / 2]);
+    ++g_resubmit_totals.submits;
+  }
 }
 
 void submit_one_shot(GpuContext& ctx, const std::function<void(VkCommandBuffer)>& record) {

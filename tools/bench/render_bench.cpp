@@ -5,7 +5,15 @@
 // layer / native, for each pipeline count n, plus the path the layer took (its own
 // machine or the driver after a fallback).
 //
-//   pom_render_bench [--runs N] [--warmup W] [--pipelines 1,4,16] [--scene NAME]...
+//   pom_render_bench [--runs N] [--warmup W] [--steady R] [--pipelines 1,4,16] [--scene NAME]...
+//
+// --steady R measures the steady state instead, as applications run: each scene is
+// rendered once, and every command buffer it submits through the harness is submitted R
+// more times, unchanged (pom::harness::set_steady_state_repeats); a scene's time is the sum
+// over its submits of the median of their repeats (uploads and read-backs included, the
+// same on both sides). Scenes that submit nothing through the harness are listed as such.
+// Both modes end with the geometric mean and the largest ratio over the scenes the layer
+// rendered itself.
 //
 // The layer reads POMEGRANATE_PIPELINES once per process, so each n runs in a child
 // process (this program re-executed with the setting); a child measures native and
@@ -16,6 +24,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -23,6 +32,7 @@
 #include <string>
 #include <vector>
 
+#include "commands.h"
 #include "layer_statistics.h"
 #include "scene_common.h"
 
@@ -37,6 +47,7 @@ using pom::harness::Scene;
 struct Options {
   int runs = 10;
   int warmup = 2;
+  int steady = 0;  // --steady R: resubmissions per submit (0: whole renderings)
   std::vector<int> pipelines = {1, 4, 16};
   std::vector<std::string> scenes;  // empty: all
   bool child = false;
@@ -63,6 +74,18 @@ double time_scene(const Scene& scene, const ContextOptions& options, const Optio
   return median(times);
 }
 
+// --steady: the scene's submits each repeated o.steady times; -1 when it made none through
+// the harness.
+double time_scene_steady(const Scene& scene, const ContextOptions& options, const Options& o) {
+  GpuContext ctx(options);
+  pom::harness::set_steady_state_repeats(static_cast<uint32_t>(o.steady));
+  pom::harness::take_resubmit_totals();
+  scene.render(ctx);
+  pom::harness::set_steady_state_repeats(0);
+  const pom::harness::ResubmitTotals totals = pom::harness::take_resubmit_totals();
+  return totals.submits ? totals.median_ms_sum : -1.0;
+}
+
 std::vector<const Scene*> selected_scenes(const Options& o) {
   std::vector<const Scene*> out;
   for (const Scene& s : pom::scenes::all_scenes())
@@ -76,10 +99,11 @@ int run_child(const Options& o) {
   for (const Scene* s : selected_scenes(o)) {
     ContextOptions native, layered;
     layered.through_layer = true;
-    const double native_ms = time_scene(*s, native, o);
-    const double layer_ms = time_scene(*s, layered, o);
+    const double native_ms = o.steady ? time_scene_steady(*s, native, o) : time_scene(*s, native, o);
+    const double layer_ms = o.steady ? time_scene_steady(*s, layered, o) : time_scene(*s, layered, o);
     const pom::scenes::LayerRunSummary stats = pom::scenes::read_layer_statistics();
     const char* path = !stats.read ? "unknown" : stats.driver_passes == 0 ? "layer" : stats.layer_passes ? "mixed" : "driver";
+    if (native_ms < 0 || layer_ms < 0) path = "unrepeated";  // submits outside the harness
     std::printf("RESULT %s %.3f %.3f %s\n", s->name.c_str(), native_ms, layer_ms, path);
     std::fflush(stdout);
   }
@@ -93,7 +117,8 @@ struct Row {
 };
 
 bool run_parent_for(const Options& o, int n, const char* self, std::map<std::string, Row>* rows) {
-  std::vector<std::string> args = {self, "--child", "--runs", std::to_string(o.runs), "--warmup", std::to_string(o.warmup)};
+  std::vector<std::string> args = {self,     "--child", "--runs", std::to_string(o.runs), "--warmup", std::to_string(o.warmup),
+                                   "--steady", std::to_string(o.steady)};
   for (const std::string& s : o.scenes) {
     args.push_back("--scene");
     args.push_back(s);
@@ -135,7 +160,7 @@ bool run_parent_for(const Options& o, int n, const char* self, std::map<std::str
     if (std::sscanf(line, "RESULT %127s %lf %lf %31s", name, &native_ms, &layer_ms, path) != 4) continue;
     Row& row = (*rows)[name];
     if (row.native_ms == 0) row.native_ms = native_ms;
-    row.ratio[n] = native_ms > 0 ? layer_ms / native_ms : 0.0;
+    if (native_ms > 0 && layer_ms > 0) row.ratio[n] = layer_ms / native_ms;
     row.path = path;
     std::fprintf(stderr, "  n=%d %-28s native %8.2f ms  layer %8.2f ms  (%s)\n", n, name, native_ms, layer_ms, path);
   }
@@ -154,7 +179,10 @@ int run_parent(const Options& o, const char* self) {
       return 1;
     }
   }
-  std::printf("\nMedian scene time, layer / native (same run per n; lavapipe on this machine)\n\n");
+  std::printf(o.steady ? "\nSteady state: median time of a submit repeated %d times, summed per scene, layer / native "
+                         "(same run per n; lavapipe on this machine)\n\n"
+                       : "\nMedian scene time, layer / native (same run per n; lavapipe on this machine)\n\n",
+              o.steady);
   std::printf("| scene | native ms |");
   for (int n : o.pipelines) std::printf(" n=%d |", n);
   std::printf(" path |\n|---|---|");
@@ -169,6 +197,33 @@ int run_parent(const Options& o, const char* self) {
     }
     std::printf(" %s |\n", row.path.c_str());
   }
+  // Over the scenes the machine rendered: the figure issue 15's acceptance reads.
+  std::printf("\n| over the scenes the layer rendered | scenes |");
+  for (int n : o.pipelines) std::printf(" n=%d |", n);
+  std::printf("\n|---|---|");
+  for (size_t i = 0; i < o.pipelines.size(); ++i) std::printf("---|");
+  std::printf("\n");
+  for (const char* what : {"geometric mean", "largest"}) {
+    const bool mean = what[0] == 'g';
+    int scenes = 0;
+    std::string cells;
+    for (int n : o.pipelines) {
+      double log_sum = 0, most = 0;
+      int count = 0;
+      for (const auto& [name, row] : rows) {
+        auto it = row.ratio.find(n);
+        if (row.path != "layer" || it == row.ratio.end()) continue;
+        log_sum += std::log(it->second);
+        most = std::max(most, it->second);
+        ++count;
+      }
+      scenes = std::max(scenes, count);
+      char cell[32];
+      std::snprintf(cell, sizeof cell, " %.1fx |", count ? (mean ? std::exp(log_sum / count) : most) : 0.0);
+      cells += cell;
+    }
+    std::printf("| %s | %d |%s\n", what, scenes, cells.c_str());
+  }
   return 0;
 }
 
@@ -178,6 +233,10 @@ bool parse(int argc, char** argv, Options* o) {
     auto value = [&]() -> const char* { return i + 1 < argc ? argv[++i] : nullptr; };
     if (a == "--child") {
       o->child = true;
+    } else if (a == "--steady") {
+      const char* v = value();
+      if (!v || std::atoi(v) < 1) return false;
+      o->steady = std::atoi(v);
     } else if (a == "--runs" || a == "--warmup") {
       const char* v = value();
       if (!v || std::atoi(v) < (a == "--runs" ? 1 : 0)) return false;
@@ -210,7 +269,7 @@ bool parse(int argc, char** argv, Options* o) {
 int main(int argc, char** argv) {
   Options o;
   if (!parse(argc, argv, &o)) {
-    std::fprintf(stderr, "usage: pom_render_bench [--runs N] [--warmup W] [--pipelines 1,4,16] [--scene NAME]...\n");
+    std::fprintf(stderr, "usage: pom_render_bench [--runs N] [--warmup W] [--steady R] [--pipelines 1,4,16] [--scene NAME]...\n");
     return 2;
   }
   try {
