@@ -55,7 +55,7 @@ target_include_directories(pom_rings PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # The runtime's Vulkan plumbing for its GPU stages (device-function table, host buffers,
 # storage-buffer kernels, a command runner); used by the layer and by tests alike.
-add_library(pom_gpu STATIC vulkan/device_functions.cpp vulkan/device_context.cpp)
+add_library(pom_gpu STATIC vulkan/device_functions.cpp vulkan/device_context.cpp vulkan/kernel_timer.cpp)
 target_include_directories(pom_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pom_gpu PUBLIC Vulkan::Headers)
 

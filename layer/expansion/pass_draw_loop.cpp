@@ -12,6 +12,7 @@
 #include "expansion/pomegranate_device.h"
 #include "geometry/context_geometry.h"
 #include "layer_state.h"
+#include "common/clock.h"
 #include "parallel/merged_pass.h"
 #include "stats/traffic_model.h"
 
@@ -44,6 +45,8 @@ void add_run(const machine::FragmentRunStats& run, stats::RenderPassRecord* reco
   record->state_copies += run.pass.state_copies;
   record->rounds += run.rounds;
   record->submits += run.submits;
+  record->time.machine_submit_ns += run.submit_ns;
+  for (uint32_t k = 0; k < run.kernel_ns.size(); ++k) record->time.kernel_ns[machine::kernel_name(k)] += run.kernel_ns[k];
   const auto fuller = [](const machine::RingFill& fill, stats::RingFillWork* work) {
     work->rings = fill.rings;
     work->capacity = fill.capacity;
@@ -207,7 +210,11 @@ VkResult PassDrawLoop::flush() {
     record_bind_app_resources(*ctx, c, *fragment_stage, *app);
   };
   machine::FragmentRunStats stats;
-  const VkResult r = m_.run(distributor_, shader, pending_.fragment_state, &stats);
+  VkResult r;
+  {
+    ScopedWallTime timed(&record_.time.machine_ns);
+    r = m_.run(distributor_, shader, pending_.fragment_state, &stats);
+  }
   if (r != VK_SUCCESS) {
     *unsupported_ = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
     return VK_SUCCESS;
@@ -303,7 +310,10 @@ VkResult PassDrawLoop::run_serial() {
       AppResources app = app_resources_of(d);
       VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
       vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
-      r = t.vertex->shade(runner, vdraw);
+      {
+        ScopedWallTime timed(&record_.time.vertex_ns);
+        r = t.vertex->shade(runner, vdraw);
+      }
       if (r != VK_SUCCESS) return r;
       r = join_run(d, t, std::move(app));
       if (r != VK_SUCCESS || stopped()) return r;
@@ -322,7 +332,9 @@ VkResult PassDrawLoop::run_serial() {
           input.index_positional = true;
           input.primitive_restart = vdraw.primitive_restart;
         }
+        const uint64_t geometry_start = wall_ns();
         const geometry::Status status = stage_.run_draw(input, raster, distributor_);
+        record_.time.geometry_ns += wall_ns() - geometry_start;
         if (!status.ok()) {
           *unsupported_ = geometry_refusal(status);
           return VK_SUCCESS;

@@ -114,6 +114,7 @@ VkResult PomegranateDevice::init(DeviceState& device) {
                               (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_QUAD_BIT) && subgroup.subgroupSize >= 4;
   quad_operations_ = subgroup_quads ? shader::QuadOperations::subgroup : shader::QuadOperations::shared_memory;
   device.instance->dispatch.GetPhysicalDeviceMemoryProperties(device.physical_device, &ctx_.memory);
+  ctx_.timestamp_period_ns = properties.properties.limits.timestampPeriod;
   PFN_vkSetDeviceLoaderData set_loader_data = device.set_loader_data;
   VkDevice handle = device.handle;
   ctx_.init_command_buffer = [set_loader_data, handle](VkCommandBuffer cb) {
@@ -161,6 +162,7 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
   config.max_primitive_words = max_primitive_words;
   // The texture processor i shades rasterizer i's quads, so both pictures are the same.
   config.visualisation = s.vis == Visualisation::fragment ? 2u : s.vis == Visualisation::off ? 0u : 1u;
+  config.time_kernels = s.profile == Profile::kernels;
   auto m = std::make_unique<machine::FragmentMachine>();
   VkResult r = m->create(ctx_, config);
   if (r != VK_SUCCESS) return r;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "capture/replay.h"
+#include "common/clock.h"
 #include "common/settings.h"
 #include "distribution/architecture.h"
 #include "expansion/draw_translation.h"
@@ -45,6 +46,7 @@ std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& pla
 VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue queue, const RenderPassPlan& plan,
                              std::string* unsupported, const MergedPassInfo* merged_pass) {
   unsupported->clear();
+  const uint64_t start_wall = wall_ns(), start_cpu = process_cpu_ns();
   gpu::DeviceContext& ctx = pd.context();
   ctx.queue = queue;
   gpu::CommandRunner& runner = pd.runner();
@@ -75,6 +77,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true);
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
+  const uint64_t load_ns = wall_ns() - start_wall;
 
   // 2. The draws, each through vertex shading, the CPU geometry stage and the machine.
   PassDrawLoop draws(device, pd, plan, *m, attachments, merged_pass);
@@ -86,6 +89,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   pd.statistics().set_architecture(distribution::architecture_name(settings().architecture));
 
   // 3. Display: the machine's memory back into the attachments.
+  const uint64_t display_start = wall_ns();
   r = runner.begin();
   if (r != VK_SUCCESS) return r;
   cmd = runner.cmd();
@@ -94,6 +98,11 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   if (r != VK_SUCCESS) return r;
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
+  record.time.planning_ns = plan.planning_ns;
+  record.time.load_ns = load_ns;
+  record.time.display_ns = wall_ns() - display_start;
+  record.time.wall_ns = wall_ns() - start_wall;
+  record.time.cpu_ns = process_cpu_ns() - start_cpu;
   stats::RenderPassRecord& kept = pd.statistics().begin_pass(plan.framebuffer_width, plan.framebuffer_height);
   record.index = kept.index;
   record.frame = kept.frame;

@@ -195,6 +195,7 @@ struct PlannedDraw {
 };
 
 struct RenderPassPlan {
+  uint64_t planning_ns = 0;  // host wall time the planner took (statistics' time_ns.planning)
   // The begin command itself (CmdBeginRenderPass, CmdBeginRenderPass2 or
   // CmdBeginRendering): the executor can replay it with the end command, with no draw in
   // between, so the driver does loadOp / clears / storeOp and the layout transitions.

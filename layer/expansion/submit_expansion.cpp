@@ -5,6 +5,7 @@
 
 #include "capture/command_kinds.h"
 #include "capture/replay.h"
+#include "common/clock.h"
 #include "common/log.h"
 #include "expansion/pomegranate_device.h"
 #include "expansion/render_pass_executor.h"
@@ -60,8 +61,10 @@ void segment_command_buffer(DeviceState& device, PomegranateDevice& pd, const Co
   const CommandHeader* native_first = cb.recorder.first();
   for (const CommandHeader* c = cb.recorder.first(); c; c = c->next) {
     if (!is_render_pass_begin(c->type)) continue;
+    const uint64_t planning_start = wall_ns();
     RenderPassPlanResult planned = plan_render_pass(device.objects, cb.recorder, c);
     std::string reason = planned.supported() ? prepare_render_pass(pd, *planned.plan) : planned.unsupported_reason;
+    if (planned.supported()) planned.plan->planning_ns = wall_ns() - planning_start;
     if (!reason.empty()) {
       log_once(LogLevel::warn, "fallback:" + reason, "render pass goes to the driver: %s", reason.c_str());
       pd.statistics().record_fallback(0, 0, reason);

@@ -70,6 +70,8 @@ const std::pair<const char*, Visualisation> kVisNames[] = {{"off", Visualisation
                                                            {"fragment", Visualisation::fragment},
                                                            {"texture", Visualisation::texture}};
 
+const std::pair<const char*, Profile> kProfileNames[] = {{"off", Profile::off}, {"kernels", Profile::kernels}};
+
 using distribution::Architecture;
 const std::pair<const char*, Architecture> kArchitectureNames[] = {
     {"pomegranate", Architecture::pomegranate},
@@ -108,6 +110,7 @@ Settings parse_settings(const SettingLookup& lookup, std::vector<std::string>* e
   parse_uint(lookup, "POMEGRANATE_FIFO_FRAGMENT", 1, 1u << 20, &s.fifo_fragment, errors);
   parse_enum(lookup, "POMEGRANATE_VIS", kVisNames, &s.vis, errors);
   parse_enum(lookup, "POMEGRANATE_ARCH", kArchitectureNames, &s.architecture, errors);
+  parse_enum(lookup, "POMEGRANATE_PROFILE", kProfileNames, &s.profile, errors);
   return s;
 }
 

@@ -23,6 +23,11 @@ enum class Mode {
 
 enum class Visualisation { off, rasterizer, fragment, texture };
 
+// POMEGRANATE_PROFILE: `kernels` times every machine kernel with timestamps between its
+// dispatches (statistics' time_ns.kernels). Off by default: lavapipe flushes at each
+// timestamp (about 50 us each, five a round), which slows the machine it measures.
+enum class Profile { off, kernels };
+
 // Paper Table 2: total FIFO entries of each kind, divided among the n sources.
 constexpr uint32_t kPrimitiveFifoEntries = 4096;
 constexpr uint32_t kTextureFifoEntries = 256;
@@ -41,6 +46,7 @@ struct Settings {
   // POMEGRANATE_ARCH: the architecture whose work distribution the machine models
   // (paper section 5.4; runtime/distribution/architecture.h).
   distribution::Architecture architecture = distribution::Architecture::pomegranate;
+  Profile profile = Profile::off;
 };
 
 // Returns the value of a setting, or nullptr when it is not set.

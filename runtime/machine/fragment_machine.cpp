@@ -72,6 +72,8 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
   VkResult r = create_buffers();
   if (r == VK_SUCCESS) r = create_kernels();
   if (r == VK_SUCCESS) r = runner_.create(ctx);
+  if (r == VK_SUCCESS && config_.time_kernels)
+    r = timer_.create(ctx, kKernelCount * config_.rounds_per_submit, ctx.timestamp_period_ns);
   if (r == VK_SUCCESS) r = set_framebuffer(FramebufferFormats{});
   if (r != VK_SUCCESS) {
     POM_LOG_ERROR("fragment machine: creation failed (VkResult %d)", int(r));
@@ -165,6 +167,7 @@ void FragmentMachine::destroy() {
   if (!ctx_) return;
   const gpu::DeviceContext& ctx = *ctx_;
   runner_.destroy();
+  timer_.destroy();
   for (gpu::StorageKernel* k : {&raster_, &gather_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
   if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
   if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);

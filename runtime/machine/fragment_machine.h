@@ -66,6 +66,7 @@
 #include "rings/ring_network.h"
 #include "shader/fragment_wrapper.h"
 #include "vulkan/device_context.h"
+#include "vulkan/kernel_timer.h"
 
 namespace pom::machine {
 
@@ -90,6 +91,8 @@ struct FragmentMachineConfig {
   // POMEGRANATE_VIS: 0 off, 1 tint by rasterizer (= texture processor), 2 by fragment
   // processor (fragment_processor.comp). Not the app's image: for pictures only.
   uint32_t visualisation = 0;
+  // POMEGRANATE_PROFILE=kernels: timestamps between the kernels (FragmentRunStats::kernel_ns).
+  bool time_kernels = false;
 };
 
 // The app's translated fragment shader, created by the caller.
@@ -131,8 +134,23 @@ struct RingFill {
   double mean_high_water = 0;        // the rings' marks on average
 };
 
+// The machine's kernels, in the order a round runs them (FragmentRunStats::kernel_ns).
+enum Kernel : uint32_t {
+  kKernelRasterizer,
+  kKernelTextureGather,
+  kKernelShader,  // the app's translated fragment shader
+  kKernelTextureRoute,
+  kKernelFragmentProcessor,
+  kKernelCount
+};
+const char* kernel_name(uint32_t kernel);  // "rasterizer", "texture_gather", ...
+
 struct FragmentRunStats {
   uint32_t rounds = 0, submits = 0;
+  // Device wall time per Kernel (lavapipe's queue thread, timestamps between dispatches),
+  // and the host's wall time in the run's submits (recording, submit, wait).
+  std::vector<uint64_t> kernel_ns;
+  uint64_t submit_ns = 0;
   RingFill primitive_rings, texture_rings, fragment_rings;  // geometry->raster, raster->texture, texture->fragment
   PassWork pass;  // what the streams held (packets, NextR, barriers, state copies)
   std::vector<UnitStats> units;
@@ -231,6 +249,7 @@ class FragmentMachine {
   VkDescriptorPool layer_pool_ = VK_NULL_HANDLE;
   VkDescriptorSet layer_set_ = VK_NULL_HANDLE;
   gpu::CommandRunner runner_;
+  mutable gpu::KernelTimer timer_;  // marked while rounds are recorded
 
   // Per run: push constants of the kernels whose values depend on the pass or shader.
   uint32_t packet_count_ = 0;

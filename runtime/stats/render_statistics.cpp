@@ -198,6 +198,17 @@ std::string RenderStatistics::to_json() const {
           << w.order[i].blocks << "]";
       o << "]}";
     }
+    const TimeWork& t = p.time;
+    o << ",\n      \"time_ns\": {\"planning\": " << t.planning_ns << ", \"load\": " << t.load_ns
+      << ", \"vertex_shading\": " << t.vertex_ns << ", \"geometry\": " << t.geometry_ns << ", \"machine\": " << t.machine_ns
+      << ", \"machine_submits\": " << t.machine_submit_ns << ", \"display\": " << t.display_ns << ", \"wall\": " << t.wall_ns
+      << ", \"cpu\": " << t.cpu_ns << ", \"kernels\": {";
+    bool first_kernel = true;
+    for (const auto& [name, ns] : t.kernel_ns) {
+      o << (first_kernel ? "" : ", ") << "\"" << escaped(name) << "\": " << ns;
+      first_kernel = false;
+    }
+    o << "}}";
     o << ",\n      \"rings\": {\"raster_stalls\": " << stall_total(p.rasterizers)
       << ", \"texture_stalls\": " << stall_total(p.textures) << ", \"fragment_stalls\": " << stall_total(p.fragments);
     write_ring_fill(o, "primitive", p.primitive_rings);

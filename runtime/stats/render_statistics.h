@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,20 @@ struct ParallelWork {
   bool block_granular = false;  // Start/Yield/Execute count blocks, not draws
 };
 
+// Where the layer's time went in a pass it rendered (issue 15 item 6): host wall time per
+// phase (nanoseconds), the process's CPU time over the pass (lavapipe's worker threads
+// included), and the device time per machine kernel (timestamps between dispatches on
+// lavapipe's queue thread). Phases: planning (at submit), load (the driver's begin/end and
+// the copies into fragment memory), vertex shading, the CPU geometry stage and
+// distribution, the fragment machine's runs (machine_submit: of that, recording,
+// submitting and waiting for rounds), display (fragment memory back and query results).
+struct TimeWork {
+  uint64_t planning_ns = 0, load_ns = 0, vertex_ns = 0, geometry_ns = 0, machine_ns = 0, machine_submit_ns = 0,
+           display_ns = 0;
+  uint64_t wall_ns = 0, cpu_ns = 0;           // the whole pass, planning excluded
+  std::map<std::string, uint64_t> kernel_ns;  // by kernel name (machine/fragment_machine.h Kernel)
+};
+
 struct RenderPassRecord {
   uint32_t index = 0;  // in the device's order of execution
   uint32_t frame = 0;
@@ -87,6 +102,7 @@ struct RenderPassRecord {
   RingFillWork primitive_rings, texture_rings, fragment_rings;
   TrafficWork traffic;
   ParallelWork parallel;
+  TimeWork time;
 };
 
 // min/max over average of one per-unit quantity (1.0 = perfect balance); 0 when the

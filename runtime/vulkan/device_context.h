@@ -21,6 +21,7 @@ struct DeviceContext {
   VkQueue queue = VK_NULL_HANDLE;
   uint32_t queue_family = 0;
   VkPhysicalDeviceMemoryProperties memory{};
+  float timestamp_period_ns = 1.0f;  // VkPhysicalDeviceLimits::timestampPeriod (kernel timing)
   DeviceFunctions vk;
   // Called for every command buffer the runtime allocates (a layer sets its loader data
   // there); may be empty.

@@ -51,6 +51,11 @@ namespace pom::gpu {
   X(DestroyFence)                   \
   X(WaitForFences)                  \
   X(ResetFences)                    \
+  X(CreateQueryPool)                \
+  X(DestroyQueryPool)               \
+  X(CmdResetQueryPool)              \
+  X(CmdWriteTimestamp)              \
+  X(GetQueryPoolResults)            \
   X(QueueSubmit)
 
 struct DeviceFunctions {

@@ -48,10 +48,11 @@ nlohmann::json run_child(const std::string& environment, const std::string& stat
   return nlohmann::json::parse(file);
 }
 
-// Drops the fields that legitimately depend on the FIFO sizes.
+// Drops the fields that legitimately depend on the FIFO sizes (and the times, which differ
+// from run to run).
 void drop_fifo_dependent(nlohmann::json& j) {
   if (j.is_object()) {
-    for (const char* key : {"rounds", "submits", "stalls", "rings"}) j.erase(key);
+    for (const char* key : {"rounds", "submits", "stalls", "rings", "time_ns"}) j.erase(key);
     for (auto& [key, value] : j.items()) drop_fifo_dependent(value);
   } else if (j.is_array()) {
     for (auto& value : j) drop_fifo_dependent(value);
