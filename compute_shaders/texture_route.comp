@@ -1,5 +1,5 @@
-// Texture stage, part 3 of 3 (records/texture_records.h): invocation i is texture
-// processor i, after the app's fragment shader has shaded its batch. On the first visit
+// Texture stage, part 3 of 3 (records/texture_records.h): workgroup i is texture
+// processor i (its lanes share the batch's work, below), after the app's fragment shader has shaded its batch. On the first visit
 // after shading (batch state kBatchGathered) it turns every quad of the batch into a
 // shaded-quad record in place (records/fragment_records.h): the colour of every
 // attachment c from the shader's location c (zeros where the shader writes no such
@@ -18,7 +18,7 @@
 // at once can deadlock with small rings). When the whole batch is out the batch is empty
 // again and texture_gather refills it.
 //
-// Invocation 0 also sets the shader's indirect dispatch back to 0: the dispatch of this
+// Invocation 0 of workgroup 0 also sets the shader's indirect dispatch back to 0: the dispatch of this
 // round has read it (a pipeline barrier separates the two), the gather of the next round
 // raises it again.
 //
@@ -28,11 +28,12 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
-layout(local_size_x = 16) in;
+layout(local_size_x = 16) in;  // kLanes
 
-layout(std430, binding = 0) buffer Batches { uint words[]; } batches;
-layout(std430, binding = 1) buffer OutRings { uint words[]; } out_rings;
-layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;
+// coherent: the lanes of a workgroup read what the others wrote (shaded records, positions).
+layout(std430, binding = 0) coherent buffer Batches { uint words[]; } batches;
+layout(std430, binding = 1) coherent buffer OutRings { uint words[]; } out_rings;
+layout(std430, binding = 2) coherent buffer Cursors { uint words[]; } cursors;
 layout(std430, binding = 3) readonly buffer WrapperOutput { uint words[]; } shaded;
 layout(std430, binding = 4) buffer WrapperQuads { uvec4 quads[]; } wrapper;
 layout(std430, binding = 5) buffer Dispatch { uint words[]; } dispatch;
@@ -109,26 +110,6 @@ void shade_in_place(uint e, uint slot) {
   batches.words[e + kShadedWordPrimitiveId] = primitive_id;
 }
 
-// Sends the shaded quad at batch entry `e` to its owner; false when that ring is full.
-bool send_quad(uint i, uint cursor, uint e) {
-  uint coverage = pom_quad_coverage(batches.words[e]);
-  if (coverage == 0u) {
-    cursors.words[cursor + kTexWordKilled] += 1u;
-    return true;
-  }
-  uint position = batches.words[e + kShadedWordPosition];
-  uint owner = pom_fragment_owner(pom_unpack_x(position) / 2u, pom_unpack_y(position) / 2u, params.units);
-  uint ring = out_ring(i, owner);
-  if (!out_has_room(ring)) return false;
-  uint dst = out_entry(ring);
-  uint size = pom_header_size(batches.words[e]);  // fits: the machine sizes the entries for it
-  for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
-  out_commit(ring);
-  cursors.words[cursor + kTexWordRouted] += 1u;
-  cursors.words[cursor + kTexWordRoutedFragments] += bitCount(coverage);
-  return true;
-}
-
 // Broadcasts the record at batch entry `e` to every ring that has room and lacks it;
 // true when every fragment processor has it.
 bool send_broadcast(uint i, uint cursor, uint e, uint size) {
@@ -153,25 +134,46 @@ bool send_broadcast(uint i, uint cursor, uint e, uint size) {
   return all;
 }
 
+// ---- The sends, spread over the workgroup's lanes -----------------------------------------
+// The batch goes out in windows: a broadcast record alone (lane 0, as it may stall half
+// way), or up to kLanes consecutive shaded quads and paddings. Lane k takes entry
+// next + k; its place in its owner's ring is its rank among the window's earlier quads
+// with the same owner, and the window is cut at the first quad whose ring has no room for
+// it, which is where a one-by-one send in batch order would have stopped. So every ring
+// receives exactly the records, in exactly the order, of a serial send.
+const uint kLanes = 16u;
+const uint kNoOwner = 0xffffffffu;
+shared uint s_owner[kLanes];  // owner of window entry k, kNoOwner for nothing to send
+shared uint s_kind;           // what the window is (below)
+shared uint s_window;         // entries in the window
+shared uint s_cut;            // entries of the window sent
+const uint kWindowQuads = 0u, kWindowBroadcast = 1u, kWindowStop = 2u;
+
+uint g_stride;  // pom_fragment_interleave_stride, computed once (its loop counts against the budget)
+uint owner_of_position(uint position) {
+  return (pom_unpack_x(position) / 2u + g_stride * (pom_unpack_y(position) / 2u)) % params.units;
+}
+
 void main() {
-  uint i = gl_GlobalInvocationID.x;
-  if (i == 0u) dispatch.words[0] = 0u;
-  if (i >= params.units) return;
+  uint i = gl_WorkGroupID.x;
+  uint lane = gl_LocalInvocationID.x;
+  if (i == 0u && lane == 0u) dispatch.words[0] = 0u;
+  if (i >= params.units) return;  // uniform across the workgroup
   uint cursor = i * kTextureCursorWords;
   uint state = cursors.words[cursor + kTexWordBatchState];
   if (state == kBatchEmpty) return;
+  g_stride = pom_fragment_interleave_stride(params.units);
   uint first_slot = i * params.batch_quads;
   uint count = cursors.words[cursor + kTexWordBatchCount];
   uint entry_words = out_rings.words[out_ring(i, 0u) + kRingWordEntryWords];
-  // Loop budget (loop_budget.glsl): the shading of a batch is charged uniformly, for a
-  // full batch, and fits half the budget (the machine keeps B <= kMaxBatchQuads); the
-  // sends are charged per lane from what is left.
+  // Loop budget (loop_budget.glsl), charged uniformly: the shading of a whole batch (each
+  // lane's entries, at most ceil(B / kLanes) passes of one entry's loops), then per window
+  // the rank loop and one record's copy, or one broadcast.
   uint blocks = attachment_count() + (params.src1_word != kRouteNoWord ? 1u : 0u);  // dual source: 1 + 1
-  uint shade_iterations = params.batch_quads * (1u + 4u * (1u + blocks * 5u));
+  uint shade_iterations = ((params.batch_quads + kLanes - 1u) / kLanes) * (1u + 4u * (1u + blocks * 5u));
   pom_loop_spent = shade_iterations;
-  uint send_budget = shade_iterations + (kLoopBudget - shade_iterations) / kLoopLanes;
   if (state == kBatchGathered) {
-    for (uint k = 0u; k < count; ++k) {
+    for (uint k = lane; k < count; k += kLanes) {
       uint e = (first_slot + k) * kBatchEntryWords;
       if (pom_header_type(batches.words[e]) != kRecordQuad) continue;
       // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
@@ -180,40 +182,107 @@ void main() {
       else shade_in_place(e, first_slot + k);
       wrapper.quads[first_slot + k][kWrapperQuadCoverage] = 0u;
     }
-    cursors.words[cursor + kTexWordBatchState] = kBatchShaded;
+    memoryBarrierBuffer();
+    barrier();
+    if (lane == 0u) cursors.words[cursor + kTexWordBatchState] = kBatchShaded;
   }
 
   uint next = cursors.words[cursor + kTexWordBatchNext];
+  // Per window, uniformly: lane 0's search, the rank and last-sender loops, one record's copy.
+  uint window_iterations = 2u + 3u * kLanes + kBatchEntryWords;
+  uint broadcast_iterations = 2u + kLanes + params.units * (1u + entry_words);
+  uint routed = 0u, routed_fragments = 0u, killed = 0u;  // this lane's
+  bool stalled = false;
   while (next < count) {
-    uint e = (first_slot + next) * kBatchEntryWords;
-    uint header = batches.words[e];
-    uint type = pom_header_type(header);
-    uint size = pom_header_size(header);
-    // A quad is copied once, anything else to every fragment processor.
-    uint iterations = type == kRecordShadedQuad ? 1u + size
-                    : type == kRecordPadding    ? 1u
-                                                : 1u + params.units * (1u + size);
-    if (!pom_loop_charge_within(iterations, send_budget)) {
-      cursors.words[cursor + kTexWordBatchNext] = next;
-      return;  // resumes in the next round
+    if (lane == 0u) {
+      uint e = (first_slot + next) * kBatchEntryWords;
+      uint type = pom_header_type(batches.words[e]);
+      bool quadlike = type == kRecordShadedQuad || type == kRecordPadding;
+      uint window = 1u;
+      if (quadlike)
+        while (window < kLanes && next + window < count) {
+          uint t = pom_header_type(batches.words[(first_slot + next + window) * kBatchEntryWords]);
+          if (t != kRecordShadedQuad && t != kRecordPadding) break;
+          window += 1u;
+        }
+      s_kind = quadlike ? kWindowQuads : kWindowBroadcast;
+      s_window = window;
+      s_cut = window;
     }
-    bool done;
-    if (type == kRecordShadedQuad) {
-      done = send_quad(i, cursor, e);
-    } else if (type == kRecordPadding) {
-      done = true;
-    } else if (size >= 1u && size <= entry_words) {
-      done = send_broadcast(i, cursor, e, size);
+    barrier();
+    uint kind = s_kind;
+    uint window = s_window;
+    // The same charge in every lane (they all spent the same so far): a uniform decision.
+    if (!pom_loop_charge(kind == kWindowQuads ? window_iterations : broadcast_iterations)) break;  // next round
+    if (kind == kWindowBroadcast) {
+      if (lane == 0u) {
+        uint e = (first_slot + next) * kBatchEntryWords;
+        uint size = pom_header_size(batches.words[e]);
+        bool done = true;
+        if (size >= 1u && size <= entry_words) done = send_broadcast(i, cursor, e, size);
+        else cursors.words[cursor + kTexWordDropped] += 1u;  // texture_gather only keeps records that fit
+        s_cut = done ? 1u : 0u;
+      }
     } else {
-      cursors.words[cursor + kTexWordDropped] += 1u;  // texture_gather only keeps records that fit
-      done = true;
+      uint e = (first_slot + next + lane) * kBatchEntryWords;
+      uint owner = kNoOwner;
+      bool quad = lane < window && pom_header_type(batches.words[e]) == kRecordShadedQuad;
+      if (quad && pom_quad_coverage(batches.words[e]) != 0u) owner = owner_of_position(batches.words[e + kShadedWordPosition]);
+      s_owner[lane] = owner;
+      barrier();
+      uint rank = 0u;
+      for (uint k = 0u; k < kLanes; ++k)
+        if (k < lane && s_owner[k] == owner) rank += 1u;
+      uint ring = owner != kNoOwner ? out_ring(i, owner) : 0u;
+      uint cap = owner != kNoOwner ? out_capacity(ring) : 1u;
+      uint write = owner != kNoOwner ? out_rings.words[ring + kRingWordWrite] : 0u;
+      if (owner != kNoOwner &&
+          rank >= cap - pom_ring_occupancy(write, out_rings.words[ring + kRingWordRead], cap))
+        atomicMin(s_cut, lane);
+      barrier();
+      uint cut = s_cut;
+      if (lane < cut && owner != kNoOwner) {
+        uint position = (write + rank) % (2u * cap);
+        uint dst = ring + kRingWordEntries + pom_ring_slot(position, cap) * out_rings.words[ring + kRingWordEntryWords];
+        uint size = pom_header_size(batches.words[e]);  // fits: the machine sizes the entries for it
+        for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
+        routed += 1u;
+        routed_fragments += bitCount(pom_quad_coverage(batches.words[e]));
+      } else if (lane < cut && quad) {
+        killed += 1u;  // left without a pixel (discard): not sent
+      }
+      // Every lane has read the write positions above: the last sender of each ring publishes.
+      barrier();
+      bool last = lane < cut && owner != kNoOwner;
+      for (uint k = 0u; k < kLanes; ++k)
+        if (k > lane && k < cut && s_owner[k] == owner) last = false;
+      if (last) {
+        uint end = (write + rank + 1u) % (2u * cap);
+        out_rings.words[ring + kRingWordWrite] = end;
+        out_rings.words[ring + kRingWordHighWater] = pom_ring_high_water(
+            out_rings.words[ring + kRingWordHighWater], end, out_rings.words[ring + kRingWordRead], cap);
+      }
     }
-    if (!done) {
-      cursors.words[cursor + kTexWordBatchNext] = next;
-      cursors.words[cursor + kTexWordStalls] += 1u;
-      return;
+    memoryBarrierBuffer();
+    barrier();
+    uint cut = s_cut;
+    next += cut;
+    if (cut < window) {
+      stalled = true;
+      break;
     }
-    next += 1u;
+    barrier();  // s_kind, s_cut and s_owner are written again by the next window
+  }
+  if (routed != 0u) {
+    atomicAdd(cursors.words[cursor + kTexWordRouted], routed);
+    atomicAdd(cursors.words[cursor + kTexWordRoutedFragments], routed_fragments);
+  }
+  if (killed != 0u) atomicAdd(cursors.words[cursor + kTexWordKilled], killed);
+  if (lane != 0u) return;
+  if (next < count) {
+    cursors.words[cursor + kTexWordBatchNext] = next;
+    if (stalled) cursors.words[cursor + kTexWordStalls] += 1u;
+    return;
   }
   cursors.words[cursor + kTexWordBatchState] = kBatchEmpty;
   cursors.words[cursor + kTexWordBatchCount] = 0u;

@@ -7,6 +7,7 @@
 // changes none of them can never be followed by one that does, so the run stops with an
 // error instead of hanging.
 #include <algorithm>
+#include <chrono>
 #include <cstring>
 #include <sstream>
 
@@ -99,6 +100,12 @@ std::string unsupported_output(const shader::FragmentOutputLayout& out, const Fr
 
 }  // namespace
 
+const char* kernel_name(uint32_t kernel) {
+  static const char* const kNames[kKernelCount] = {"rasterizer", "texture_gather", "shader", "texture_route",
+                                                   "fragment_processor"};
+  return kernel < kKernelCount ? kNames[kernel] : "unknown";
+}
+
 void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   prim_net_.initialize(prim_rings_.words());
   raster_net_.initialize(raster_rings_.words());
@@ -124,10 +131,12 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                    pairs};
   gpu::record_dispatch(ctx, cmd, raster_, raster_push, n);  // one workgroup per rasterizer
   gpu::record_compute_barrier(ctx, cmd);
+  timer_.mark(cmd, kKernelRasterizer);
 
   const uint32_t gather_push[5] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_, pairs};
   gpu::record_dispatch(ctx, cmd, gather_, gather_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);  // also makes the dispatch count readable as an indirect argument
+  timer_.mark(cmd, kKernelTextureGather);
 
   ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.pipeline);
   if (shader.bind_app_resources) shader.bind_app_resources(cmd);
@@ -135,6 +144,7 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                nullptr);
   ctx.vk.CmdDispatchIndirect(cmd, dispatch_.buffer, 0);
   gpu::record_compute_barrier(ctx, cmd);
+  timer_.mark(cmd, kKernelShader);
 
   const shader::FragmentOutputLayout& out = shader.output;
   const uint32_t route_push[9] = {n,
@@ -146,12 +156,14 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                   out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
                                   rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u)),
                                   dual ? out.src1_word : rec::kRouteNoWord};
-  gpu::record_dispatch(ctx, cmd, route_, route_push, unit_groups(n));
+  gpu::record_dispatch(ctx, cmd, route_, route_push, n);  // one workgroup per texture processor
   gpu::record_compute_barrier(ctx, cmd);
+  timer_.mark(cmd, kKernelTextureRoute);
 
   const uint32_t fragment_push[5] = {n, frag_net_.ring_words(), config_.width, config_.height, config_.visualisation};
   gpu::record_dispatch(ctx, cmd, fragment_, fragment_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
+  timer_.mark(cmd, kKernelFragmentProcessor);
 }
 
 bool FragmentMachine::push_streams(const distribution::Distributor& work, const PassWork& pass,
@@ -322,13 +334,18 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
       return VK_ERROR_UNKNOWN;
     }
     before = std::move(now);
+    const auto submit_start = std::chrono::steady_clock::now();
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
+    timer_.begin(runner_.cmd());
     const uint32_t rounds = rounds_in_submit(submit, config_.rounds_per_submit);
     for (uint32_t round = 0; round < rounds; ++round) record_round(runner_.cmd(), shader, dual);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
+    if (r == VK_SUCCESS) r = timer_.collect(&out.kernel_ns);
     if (r != VK_SUCCESS) return r;
+    out.submit_ns += static_cast<uint64_t>(
+        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - submit_start).count());
     out.rounds += rounds;
     ++out.submits;
   }
