@@ -74,9 +74,15 @@ double time_scene(const Scene& scene, const ContextOptions& options, const Optio
   return median(times);
 }
 
+// Scenes whose draws are submitted with vkQueueSubmit directly (not through
+// submit_and_wait), so --steady would repeat only their read-backs.
+const char* const kSubmitsOutsideHarness[] = {"submit_batches"};
+
 // --steady: the scene's submits each repeated o.steady times; -1 when it made none through
 // the harness.
 double time_scene_steady(const Scene& scene, const ContextOptions& options, const Options& o) {
+  for (const char* name : kSubmitsOutsideHarness)
+    if (scene.name == name) return -1.0;
   GpuContext ctx(options);
   pom::harness::set_steady_state_repeats(static_cast<uint32_t>(o.steady));
   pom::harness::take_resubmit_totals();
