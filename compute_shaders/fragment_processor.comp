@@ -168,7 +168,7 @@ uint pass_iterations() {
 // pom_fragment_owner with the interleave stride computed once (its loop would otherwise
 // run for every quad and count against the loop budget).
 uint g_stride;
-uint owner_of(uint qx, uint qy) { return (qx + g_stride * qy) % params.units; }
+uint owner_of(uint qx, uint qy) { return pom_fragment_owner_strided(qx, qy, g_stride, params.units); }
 
 void merge_quad(uint f, uint cursor, uint e) {
   uint header = in_rings.words[e];

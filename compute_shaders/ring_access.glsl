@@ -40,19 +40,6 @@ uint pom_ring_read_entry(uint ring) {
   return ring + kRingWordEntries + slot * POM_RING_WORDS[ring + kRingWordEntryWords];
 }
 
-// The entry `k` places after the read position (k < pom_ring_used(ring)).
-uint pom_ring_read_entry_at(uint ring, uint k) {
-  uint capacity = pom_ring_capacity(ring);
-  uint slot = pom_ring_slot((POM_RING_WORDS[ring + kRingWordRead] + k) % (2u * capacity), capacity);
-  return ring + kRingWordEntries + slot * POM_RING_WORDS[ring + kRingWordEntryWords];
-}
-
-// Consumes `count` entries at once (count <= pom_ring_used(ring)).
-void pom_ring_commit_reads(uint ring, uint count) {
-  uint capacity = pom_ring_capacity(ring);
-  POM_RING_WORDS[ring + kRingWordRead] = (POM_RING_WORDS[ring + kRingWordRead] + count) % (2u * capacity);
-}
-
 void pom_ring_commit_read(uint ring) {
   POM_RING_WORDS[ring + kRingWordRead] = pom_ring_advance(POM_RING_WORDS[ring + kRingWordRead],
                                                           pom_ring_capacity(ring));

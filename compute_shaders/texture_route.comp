@@ -1,6 +1,6 @@
 // Texture stage, part 3 of 3 (records/texture_records.h): workgroup i is texture
-// processor i (its lanes share the batch's work, below), after the app's fragment shader has shaded its batch. On the first visit
-// after shading (batch state kBatchGathered) it turns every quad of the batch into a
+// processor i (its lanes share the batch's work, below), after the app's fragment shader
+// has shaded its batch. On the first visit after shading (batch state kBatchGathered) it turns every quad of the batch into a
 // shaded-quad record in place (records/fragment_records.h): the colour of every
 // attachment c from the shader's location c (zeros where the shader writes no such
 // location) and depth from the wrapper's output words of the quad's slot, coverage = the quad's coverage
@@ -18,8 +18,8 @@
 // at once can deadlock with small rings). When the whole batch is out the batch is empty
 // again and texture_gather refills it.
 //
-// Invocation 0 of workgroup 0 also sets the shader's indirect dispatch back to 0: the dispatch of this
-// round has read it (a pipeline barrier separates the two), the gather of the next round
+// Invocation 0 of workgroup 0 also sets the shader's indirect dispatch back to 0: the
+// dispatch of this round has read it (a pipeline barrier separates the two), the gather of the next round
 // raises it again.
 //
 // Bindings: 0 batches, 1 fragment rings (ring (i, f) at (i * units + f) * out_ring_words),
@@ -147,11 +147,11 @@ shared uint s_owner[kLanes];  // owner of window entry k, kNoOwner for nothing t
 shared uint s_kind;           // what the window is (below)
 shared uint s_window;         // entries in the window
 shared uint s_cut;            // entries of the window sent
-const uint kWindowQuads = 0u, kWindowBroadcast = 1u, kWindowStop = 2u;
+const uint kWindowQuads = 0u, kWindowBroadcast = 1u;
 
 uint g_stride;  // pom_fragment_interleave_stride, computed once (its loop counts against the budget)
 uint owner_of_position(uint position) {
-  return (pom_unpack_x(position) / 2u + g_stride * (pom_unpack_y(position) / 2u)) % params.units;
+  return pom_fragment_owner_strided(pom_unpack_x(position) / 2u, pom_unpack_y(position) / 2u, g_stride, params.units);
 }
 
 void main() {

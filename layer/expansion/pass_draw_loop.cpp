@@ -5,6 +5,7 @@
 #include <memory>
 #include <system_error>
 
+#include "common/clock.h"
 #include "common/log.h"
 #include "common/settings.h"
 #include "distribution/make_policy.h"
@@ -12,7 +13,6 @@
 #include "expansion/pomegranate_device.h"
 #include "geometry/context_geometry.h"
 #include "layer_state.h"
-#include "common/clock.h"
 #include "parallel/merged_pass.h"
 #include "stats/traffic_model.h"
 
@@ -376,7 +376,10 @@ VkResult PassDrawLoop::run_by_blocks() {
     for (uint32_t call = 0; call < calls.size(); ++call) {
       VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
       vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
-      r = t.vertex->shade(runner, vdraw);
+      {
+        ScopedWallTime timed(&record_.time.vertex_ns);
+        r = t.vertex->shade(runner, vdraw);
+      }
       if (r != VK_SUCCESS) return r;
       record_.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
       if (vdraw.count == 0 || vdraw.instance_count == 0) continue;

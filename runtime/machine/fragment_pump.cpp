@@ -7,10 +7,10 @@
 // changes none of them can never be followed by one that does, so the run stops with an
 // error instead of hanging.
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <sstream>
 
+#include "common/clock.h"
 #include "common/log.h"
 #include "machine/fragment_machine.h"
 #include "records/quad_records.h"
@@ -334,7 +334,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
       return VK_ERROR_UNKNOWN;
     }
     before = std::move(now);
-    const auto submit_start = std::chrono::steady_clock::now();
+    const uint64_t submit_start = wall_ns();
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
     timer_.begin(runner_.cmd());
@@ -344,8 +344,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     r = runner_.submit_and_wait();
     if (r == VK_SUCCESS) r = timer_.collect(&out.kernel_ns);
     if (r != VK_SUCCESS) return r;
-    out.submit_ns += static_cast<uint64_t>(
-        std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - submit_start).count());
+    out.submit_ns += wall_ns() - submit_start;
     out.rounds += rounds;
     ++out.submits;
   }

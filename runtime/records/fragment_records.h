@@ -63,8 +63,11 @@ POM_FN uint pom_fragment_interleave_stride(uint n) {
   while ((s + 1u) * (s + 1u) <= n) s = s + 1u;
   return s;
 }
+// The owner for a stride computed once (kernels: the stride's loop counts against their
+// loop budget, loop_budget.glsl).
+POM_FN uint pom_fragment_owner_strided(uint qx, uint qy, uint stride, uint n) { return (qx + stride * qy) % n; }
 POM_FN uint pom_fragment_owner(uint qx, uint qy, uint n) {
-  return (qx + pom_fragment_interleave_stride(n) * qy) % n;
+  return pom_fragment_owner_strided(qx, qy, pom_fragment_interleave_stride(n), n);
 }
 
 // ---- Fragment-processor memory ----------------------------------------------------------

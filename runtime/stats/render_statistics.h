@@ -73,10 +73,12 @@ struct ParallelWork {
 // Where the layer's time went in a pass it rendered (issue 15 item 6): host wall time per
 // phase (nanoseconds), the process's CPU time over the pass (lavapipe's worker threads
 // included), and the device time per machine kernel (timestamps between dispatches on
-// lavapipe's queue thread). Phases: planning (at submit), load (the driver's begin/end and
-// the copies into fragment memory), vertex shading, the CPU geometry stage and
-// distribution, the fragment machine's runs (machine_submit: of that, recording,
-// submitting and waiting for rounds), display (fragment memory back and query results).
+// lavapipe's queue thread). Phases: planning (at submit, first-use translations
+// included), load (the driver's begin/end and the copies into fragment memory), vertex
+// shading, the CPU geometry stage and distribution (not measured in a block-granular
+// parallel pass, where it runs on the contexts' threads), the fragment machine's runs
+// (machine_submit: of that, recording, submitting and waiting for rounds), display
+// (fragment memory back and query results).
 struct TimeWork {
   uint64_t planning_ns = 0, load_ns = 0, vertex_ns = 0, geometry_ns = 0, machine_ns = 0, machine_submit_ns = 0,
            display_ns = 0;

@@ -5,25 +5,21 @@
 
 #include "check.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <utility>
 #include <vector>
 
 namespace pom::harness {
 
 namespace {
 uint32_t g_steady_repeats = 0;  // set_steady_state_repeats: benchmark processes only
-ResubmitTotals g_resubmit_totals;
+std::vector<std::vector<double>> g_resubmit_times_ms;
 }  // namespace
 
 void set_steady_state_repeats(uint32_t repeats) { g_steady_repeats = repeats; }
 
-ResubmitTotals take_resubmit_totals() {
-  const ResubmitTotals out = g_resubmit_totals;
-  g_resubmit_totals = ResubmitTotals{};
-  return out;
-}
+std::vector<std::vector<double>> take_resubmit_times_ms() { return std::exchange(g_resubmit_times_ms, {}); }
 
 VkCommandBuffer allocate_command_buffer(GpuContext& ctx, VkCommandBufferLevel level) {
   VkCommandBufferAllocateInfo info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -64,12 +60,7 @@ void submit_and_wait(GpuContext& ctx, VkCommandBuffer cmd) {
   }
   vkDestroyFence(device, fence, nullptr);
   POM_CHECK_VK(result);
-  if (!repeat_ms.empty()) {
-    std::sort(repeat_ms.begin(), repeat_ms.end());
-    const size_t n = repeat_ms.size();
-    g_resubmit_totals.median_ms_sum += n % 2 ? repeat_ms[n / 2] : 0.5 * (repeat_ms[n / 2 - 1] + repeat_ms[n / 2]);
-    ++g_resubmit_totals.submits;
-  }
+  if (!repeat_ms.empty()) g_resubmit_times_ms.push_back(std::move(repeat_ms));
 }
 
 void submit_one_shot(GpuContext& ctx, const std::function<void(VkCommandBuffer)>& record) {

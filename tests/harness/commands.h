@@ -27,13 +27,9 @@ void submit_and_wait(GpuContext& ctx, VkCommandBuffer cmd);
 // `repeats` > 0, begin_command_buffer drops ONE_TIME_SUBMIT and submit_and_wait, after the
 // first submission, submits the same command buffer `repeats` more times, as an
 // application submits a recorded frame again, timing each (submit to fence signalled).
-// The median of each submit's repeats is added to the process's steady-state total.
-struct ResubmitTotals {
-  double median_ms_sum = 0;  // sum over submits of the median of their repeats
-  uint32_t submits = 0;      // submits that were repeated
-};
 void set_steady_state_repeats(uint32_t repeats);
-ResubmitTotals take_resubmit_totals();  // and reset them
+// The times of the repeats since the last call, one list per repeated submit (and clears them).
+std::vector<std::vector<double>> take_resubmit_times_ms();
 // Allocates a command buffer, lets `record` fill it, submits, waits and frees it.
 void submit_one_shot(GpuContext& ctx, const std::function<void(VkCommandBuffer)>& record);
 

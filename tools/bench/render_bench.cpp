@@ -85,11 +85,13 @@ double time_scene_steady(const Scene& scene, const ContextOptions& options, cons
     if (scene.name == name) return -1.0;
   GpuContext ctx(options);
   pom::harness::set_steady_state_repeats(static_cast<uint32_t>(o.steady));
-  pom::harness::take_resubmit_totals();
+  pom::harness::take_resubmit_times_ms();
   scene.render(ctx);
   pom::harness::set_steady_state_repeats(0);
-  const pom::harness::ResubmitTotals totals = pom::harness::take_resubmit_totals();
-  return totals.submits ? totals.median_ms_sum : -1.0;
+  const std::vector<std::vector<double>> submits = pom::harness::take_resubmit_times_ms();
+  double sum = 0;
+  for (const std::vector<double>& repeats : submits) sum += median(repeats);
+  return submits.empty() ? -1.0 : sum;
 }
 
 std::vector<const Scene*> selected_scenes(const Options& o) {
