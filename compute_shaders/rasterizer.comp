@@ -20,7 +20,11 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
-layout(local_size_x = 64) in;
+// One SIMD vector of llvmpipe (8 lanes of 32 bits): a workgroup larger than its vector
+// runs as several coroutines that switch at every barrier, which cost about 5 us a
+// primitive at 64 lanes (tiny_triangles: 108 of 197 ms); the lanes take a chunk's quads
+// in turns instead.
+layout(local_size_x = 8) in;
 
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
 layout(std430, binding = 1) buffer OutRings { uint words[]; } out_rings;
@@ -43,9 +47,11 @@ layout(push_constant) uniform Params {
 #include "rasterizer_edge.glsl"
 #include "loop_budget.glsl"
 
-const uint kLanes = 64u;
+const uint kLanes = 8u;
+const uint kQuadsPerLane = 8u;
+const uint kChunk = kLanes * kQuadsPerLane;  // quads of a primitive evaluated per pass
 const uint kActionStop = 0u;
-const uint kActionChunk = 1u;   // evaluate quads [s_chunk, s_chunk + 64) of the current primitive
+const uint kActionChunk = 1u;   // evaluate quads [s_chunk, s_chunk + kChunk) of the current primitive
 const uint kActionRecord = 2u;  // lane 0 handled a non-primitive record; look again
 
 // Decisions of lane 0 and the current primitive, shared with the other lanes.
@@ -57,7 +63,7 @@ shared ivec2 s_quad0;  // top-left pixel of quad 0 (even)
 shared ivec4 s_box;    // x0, y0, x1, y1 inclusive
 shared uvec2 s_c[4];
 shared ivec2 s_step[4];  // dcdx, dcdy
-shared uint s_masks[kLanes];
+shared uint s_masks[kChunk];
 
 // Output ring operations (ring_access.glsl serves the input buffer).
 uint out_capacity(uint ring) { return out_rings.words[ring + kRingWordCapacity]; }
@@ -80,10 +86,11 @@ uint in_ring_of(uint source, uint r) { return (source * params.rasterizers + r) 
 // Upper bound of the loop iterations of one pass of main's loop in any lane's invocation
 // group (loop_budget.glsl; the loop is uniform, lane 0 decides): decide's search of the
 // sources, plane copy and record copy, quad_mask's loops, emit's loops over the chunk
-// (at most kLanes passes of the outer one and kLanes of the inner one in all).
+// (at most kChunk passes of the outer one and kChunk of the inner one in all); quad_mask
+// runs kQuadsPerLane times in each lane.
 uint round_iterations(uint out_ring) {
   return 1u + params.sources + kPrimPlaneCount + out_rings.words[out_ring + kRingWordEntryWords] +
-         4u * (1u + kPrimPlaneCount) + 2u * kLanes;
+         kQuadsPerLane * (1u + 4u * (1u + kPrimPlaneCount)) + 2u * kChunk;
 }
 
 // Lane 0: look at the next input record and decide what the workgroup does.
@@ -183,7 +190,7 @@ uint quad_mask(uint index) {
 // of a 4x2 half of a 4-aligned 4x4 block (one 8-wide SIMD vector of llvmpipe) go out
 // together when either is covered, the uncovered partner with coverage 0 (texture_gather
 // shades them in one 8-lane group; texture_route sends the partner nowhere). Columns come
-// in pairs and a chunk is 64 quads, so a pair never straddles two chunks.
+// in pairs and a chunk is an even number of quads, so a pair never straddles two chunks.
 void emit(uint r, uint cursor, uint out_ring) {
   uint ring = in_ring_of(cursors.words[cursor + kCursorWordSource], r);
   uint entry = pom_ring_read_entry(ring);
@@ -196,9 +203,10 @@ void emit(uint r, uint cursor, uint out_ring) {
   uint capacity = out_capacity(out_ring);
   uint quads = 0u;
   uint fragments = 0u;
-  uint next = s_chunk + kLanes;
+  uint next = s_chunk + kChunk;
   uint group = params.pair_quads != 0u ? 2u : 1u;
-  for (uint k = 0u; k < kLanes; k += group) {
+  uint chunk = min(kChunk, s_total - s_chunk);  // the masks quad_mask wrote this pass
+  for (uint k = 0u; k < chunk; k += group) {
     uint masks = s_masks[k] | (group == 2u ? s_masks[k + 1u] : 0u);
     if (masks == 0u) continue;
     if (free_entries < group) {
@@ -244,7 +252,10 @@ void main() {
     uint action = s_action;
     if (action == kActionStop) break;
     if (action == kActionChunk) {
-      s_masks[lane] = quad_mask(s_chunk + lane);
+      // Lanes take the chunk's quads in turn, for as many turns as the primitive's box
+      // needs (a small primitive's chunk is one turn, not kQuadsPerLane).
+      uint turns = min(kQuadsPerLane, (s_total - s_chunk + kLanes - 1u) / kLanes);
+      for (uint j = 0u; j < turns; ++j) s_masks[j * kLanes + lane] = quad_mask(s_chunk + j * kLanes + lane);
       barrier();
       if (lane == 0u) emit(r, cursor, out_ring);
     }

@@ -37,6 +37,7 @@ class KernelTimer {
   VkResult collect(std::vector<uint64_t>* ns);
 
  private:
+  void write_pair(VkCommandBuffer cmd, uint32_t mark);
   const DeviceContext* ctx_ = nullptr;
   VkQueryPool pool_ = VK_NULL_HANDLE;
   uint32_t capacity_ = 0;  // queries
