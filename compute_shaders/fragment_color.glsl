@@ -1,7 +1,8 @@
 // Colour formats and blending of the fragment processor (included by
 // fragment_processor.comp, which defines fs_word(i) reading the state buffer of
-// records/fragment_state_records.h). Arithmetic as llvmpipe (Mesa 22.3.6) does it, read
-// from lp_state_fs.c (generate_unswizzled_blend, convert_to/from_blend_type, scale_bits),
+// records/fragment_state_records.h, and spec_color_format(a), spec_blends(a) and
+// spec_flag(f) from its specialization constants). Arithmetic as llvmpipe (Mesa 22.3.6)
+// does it, read from lp_state_fs.c (generate_unswizzled_blend, convert_to/from_blend_type, scale_bits),
 // lp_bld_blend_aos.c and lp_bld_blend.c, and measured against native lavapipe
 // (tests/fragment/fragment_ops_test.cpp):
 //   - UNORM8 targets (R8G8B8A8, B8G8R8A8, R8, R8G8) blend in 8-bit integers: the source
@@ -362,12 +363,12 @@ vec4 blend_float(uint word, uint paths, vec4 s, vec4 s1, vec4 d, vec4 c, bool ha
 // its second source (zeros without dual-source blending).
 void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
   uint base = kFsWordAttachments + kFsAttachmentWords * a;
-  uint f = fs_word(base + kFsAttFormat);
+  uint f = spec_color_format(a);
   uint word = fs_word(base + kFsAttBlend);
   uint paths = fs_word(base + kFsAttWriteMask);
   uint mask = paths & 15u;
   if (mask == 0u) return;
-  bool logic = (fs_word(kFsWordFlags) & kFsFlagLogicOp) != 0u;
+  bool logic = spec_flag(kFsSpecFlagLogicOp);
   uint op = (fs_word(kFsWordFlags) >> kFsLogicOpShift) & 15u;
   if (f == kColorFormatR32UI) {
     memory.words[at] = logic ? logic_op(op, src.x, memory.words[at]) : src.x;
@@ -387,7 +388,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     if (logic) {
       uint one = (1u << bits) - 1u;
       for (uint k = 0u; k < 4u; ++k) r[k] = logic_op(op, s[k], d[k]) & one;
-    } else if ((word & kBlendEnable) != 0u) {
+    } else if (spec_blends(a)) {
       uvec4 c = uvec4(float_to_unorm(constant.r, bits), float_to_unorm(constant.g, bits),
                       float_to_unorm(constant.b, bits), float_to_unorm(constant.a, bits));
       uvec4 s1 = uvec4(float_to_unorm(color1.r, bits), float_to_unorm(color1.g, bits), float_to_unorm(color1.b, bits),
@@ -410,7 +411,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     constant = clamp(constant, 0.0, 1.0);
   }
   vec4 r = s;
-  if (!logic && (word & kBlendEnable) != 0u)
+  if (!logic && spec_blends(a))
     r = blend_float(word, paths, s, s1, d, constant, pom_color_format_channels(f) == 4u);
   for (uint k = 0u; k < 4u; ++k)
     if ((mask & (1u << k)) == 0u) r[k] = d[k];

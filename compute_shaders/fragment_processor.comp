@@ -34,11 +34,11 @@ layout(push_constant) uniform Params {
   uint ring_words;
   uint width;
   uint height;
-  uint visualisation;  // kVisualise* (POMEGRANATE_VIS): tint colours by the unit that made them
 } params;
 
-// POMEGRANATE_VIS: 0 off; 1 the rasterizer (= texture processor: texture unit i shades
-// rasterizer i's quads) whose stream the quad came in; 2 the fragment processor.
+// POMEGRANATE_VIS (specialized: spec_visualisation): 0 off; 1 the rasterizer (= texture
+// processor: texture unit i shades rasterizer i's quads) whose stream the quad came in;
+// 2 the fragment processor.
 const uint kVisualiseOff = 0u;
 const uint kVisualiseRasterizer = 1u;
 const uint kVisualiseFragment = 2u;
@@ -59,6 +59,18 @@ vec3 unit_color(uint unit) {
 #include "records/fragment_state_records.h"
 
 uint fs_word(uint i) { return fs_state.words[i]; }
+
+// The run's structure as specialization constants (fragment_state_records.h): paths the
+// run cannot take are compiled out instead of masked off on every pixel.
+layout(constant_id = kFsSpecColorCount) const uint kSpecColorCount = 0u;
+layout(constant_id = kFsSpecFormats) const uint kSpecFormats = 0u;
+layout(constant_id = kFsSpecBlend) const uint kSpecBlend = 0u;
+layout(constant_id = kFsSpecFlags) const uint kSpecFlags = 0u;
+uint spec_color_format(uint a) { return pom_fs_spec_format(kSpecFormats, a); }
+bool spec_blends(uint a) { return ((kSpecBlend >> a) & 1u) != 0u; }
+bool spec_flag(uint flag) { return (kSpecFlags & flag) != 0u; }
+uint spec_depth_format() { return (kSpecFlags >> kFsSpecDepthFormatShift) & 3u; }
+uint spec_visualisation() { return (kSpecFlags >> kFsSpecVisualisationShift) & 3u; }
 
 #include "fragment_color.glsl"
 
@@ -119,9 +131,9 @@ uint depth_value(float z, uint format) {
 // whether the fragment survives them.
 bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
   uint flags = fs_word(kFsWordFlags);
-  uint format = fs_word(kFsWordDepthFormat);
-  bool depth_test = (flags & kFsFlagDepthTest) != 0u && format != kDepthFormatNone;
-  bool stencil_test = (flags & kFsFlagStencilTest) != 0u && fs_word(kFsWordHasStencil) != 0u;
+  uint format = spec_depth_format();
+  bool depth_test = spec_flag(kFsSpecFlagDepthTest);
+  bool stencil_test = spec_flag(kFsSpecFlagStencil);
   uint ops = 0u, masks = 0u, stored_stencil = 0u;
   if (stencil_test) {
     ops = fs_word(front ? kFsWordStencilFront : kFsWordStencilBack);
@@ -160,7 +172,7 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
 // call (one entry per ring at most), since the lanes of a group may take both paths.
 const uint kMergeColorIterations = 48u;
 uint pass_iterations() {
-  uint merge = 4u * (1u + fs_word(kFsWordColorCount) * (1u + kMergeColorIterations));
+  uint merge = 4u * (1u + kSpecColorCount * (1u + kMergeColorIterations));
   uint barrier = 2u * params.units;
   return 1u + merge + barrier;
 }
@@ -175,9 +187,9 @@ void merge_quad(uint f, uint cursor, uint e) {
   uint coverage = pom_quad_coverage(header);
   uint position = in_rings.words[e + kShadedWordPosition];
   uint qx = pom_unpack_x(position) / 2u, qy = pom_unpack_y(position) / 2u;
-  bool dual = (fs_word(kFsWordFlags) & kFsFlagDualSource) != 0u;
+  bool dual = spec_flag(kFsSpecFlagDualSource);
   if (owner_of(qx, qy) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
-      pom_header_size(header) < pom_shaded_quad_words(fs_word(kFsWordColorCount) + (dual ? 1u : 0u))) {
+      pom_header_size(header) < pom_shaded_quad_words(kSpecColorCount + (dual ? 1u : 0u))) {
     cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit, or too few colours
     return;
   }
@@ -185,7 +197,7 @@ void merge_quad(uint f, uint cursor, uint e) {
   uint base = (f * pom_fragment_slots(params.width, params.height, params.units) +
                pom_fragment_slot(qx, qy, params.width, params.units)) * slot_words;
   bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
-  uint colors = fs_word(kFsWordColorCount);
+  uint colors = kSpecColorCount;
   uint passed = 0u;
   for (uint p = 0u; p < 4u; ++p) {
     if ((coverage & (1u << p)) == 0u) continue;
@@ -195,15 +207,15 @@ void merge_quad(uint f, uint cursor, uint e) {
     passed += 1u;
     for (uint a = 0u; a < colors; ++a) {
       uint at = kFsWordAttachments + kFsAttachmentWords * a;
-      uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(fs_word(at + kFsAttFormat));
+      uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(spec_color_format(a));
       uint src = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
       uvec4 color = uvec4(in_rings.words[src], in_rings.words[src + 1u], in_rings.words[src + 2u],
                           in_rings.words[src + 3u]);
-      if (params.visualisation != kVisualiseOff) {
+      if (spec_visualisation() != kVisualiseOff) {
         // The picture of the work distribution (not the app's image): the shaded colour,
         // as floats, mixed with the unit's colour; integer formats keep their values.
-        uint unit = params.visualisation == kVisualiseFragment ? f : cursors.words[cursor + kFragWordListen];
-        uint format = fs_word(kFsWordAttachments + kFsAttachmentWords * a + kFsAttFormat);
+        uint unit = spec_visualisation() == kVisualiseFragment ? f : cursors.words[cursor + kFragWordListen];
+        uint format = spec_color_format(a);
         if (format != kColorFormatR32UI) {
           vec4 c = uintBitsToFloat(color);
           c.rgb = mix(clamp(c.rgb, 0.0, 1.0), unit_color(unit), 0.65);

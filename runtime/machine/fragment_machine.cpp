@@ -138,7 +138,8 @@ VkResult FragmentMachine::create_kernels() {
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 7, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 5, &gather_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 9, &route_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, fragment_processor_comp_spv, 4, 5, &fragment_);
+  // Its pipelines are made per state structure (select_fragment_pipeline).
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, nullptr, 0, 4, 4, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_, {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer});
@@ -163,11 +164,39 @@ VkResult FragmentMachine::create_kernels() {
   return ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &layer_set_);
 }
 
+// A pass's structure rarely changes within an application; the bound only keeps a
+// program that cycles through many from holding pipelines without end.
+constexpr size_t kMaxFragmentPipelines = 64;
+
+VkResult FragmentMachine::select_fragment_pipeline(const FragmentSpecialization& spec) {
+  auto it = fragment_pipelines_.find(spec);
+  if (it == fragment_pipelines_.end()) {
+    if (fragment_pipelines_.size() >= kMaxFragmentPipelines) destroy_fragment_pipelines();  // none in flight
+    VkSpecializationMapEntry entries[rec::kFsSpecWords];
+    for (uint32_t i = 0; i < rec::kFsSpecWords; ++i) entries[i] = {i, 4 * i, 4};
+    VkSpecializationInfo info{rec::kFsSpecWords, entries, sizeof(spec), spec.data()};
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = gpu::create_compute_pipeline(*ctx_, fragment_.layout, fragment_processor_comp_spv,
+                                                    sizeof(fragment_processor_comp_spv), &pipeline, &info);
+    if (r != VK_SUCCESS) return r;
+    it = fragment_pipelines_.emplace(spec, pipeline).first;
+  }
+  fragment_pipeline_ = it->second;
+  return VK_SUCCESS;
+}
+
+void FragmentMachine::destroy_fragment_pipelines() {
+  for (auto& [spec, pipeline] : fragment_pipelines_) ctx_->vk.DestroyPipeline(ctx_->device, pipeline, nullptr);
+  fragment_pipelines_.clear();
+  fragment_pipeline_ = VK_NULL_HANDLE;
+}
+
 void FragmentMachine::destroy() {
   if (!ctx_) return;
   const gpu::DeviceContext& ctx = *ctx_;
   runner_.destroy();
   timer_.destroy();
+  destroy_fragment_pipelines();
   for (gpu::StorageKernel* k : {&raster_, &gather_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
   if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
   if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);

@@ -54,6 +54,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -220,6 +221,8 @@ class FragmentMachine {
   void bind_kernels();
   VkResult create_kernels();
   VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);
+  VkResult select_fragment_pipeline(const FragmentSpecialization& spec);
+  void destroy_fragment_pipelines();
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
   void record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const;
@@ -245,6 +248,9 @@ class FragmentMachine {
   int32_t depth_region_ = -1, stencil_region_ = -1;
 
   gpu::StorageKernel raster_, gather_, route_, fragment_, display_;
+  // fragment_processor.comp per state structure (fragment_ holds only its layout and set).
+  std::map<FragmentSpecialization, VkPipeline> fragment_pipelines_;
+  VkPipeline fragment_pipeline_ = VK_NULL_HANDLE;  // this run's
   VkDescriptorSetLayout layer_set_layout_ = VK_NULL_HANDLE;
   VkDescriptorPool layer_pool_ = VK_NULL_HANDLE;
   VkDescriptorSet layer_set_ = VK_NULL_HANDLE;

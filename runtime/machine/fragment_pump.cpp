@@ -160,8 +160,8 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelTextureRoute);
 
-  const uint32_t fragment_push[5] = {n, frag_net_.ring_words(), config_.width, config_.height, config_.visualisation};
-  gpu::record_dispatch(ctx, cmd, fragment_, fragment_push, unit_groups(n));
+  const uint32_t fragment_push[4] = {n, frag_net_.ring_words(), config_.width, config_.height};
+  gpu::record_dispatch_with(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, unit_groups(n));
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelFragmentProcessor);
 }
@@ -314,6 +314,8 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     POM_LOG_ERROR("fragment machine: the state blends with a second source the shader does not write");
     return VK_ERROR_UNKNOWN;
   }
+  r = select_fragment_pipeline(fragment_specialization(state_words, config_.visualisation));
+  if (r != VK_SUCCESS) return r;
   reset_pass(work.first_rasterizer());
 
   std::vector<size_t> next(n, 0);

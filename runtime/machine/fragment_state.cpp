@@ -226,4 +226,26 @@ std::vector<uint32_t> encode_fragment_state(const FragmentState& s, const Frameb
   return w;
 }
 
+FragmentSpecialization fragment_specialization(const std::vector<uint32_t>& w, uint32_t visualisation) {
+  FragmentSpecialization spec{};
+  const uint32_t colors = std::min(w[rec::kFsWordColorCount], rec::kMaxColorAttachments);
+  spec[rec::kFsSpecColorCount] = colors;
+  for (uint32_t c = 0; c < colors; ++c) {
+    const uint32_t base = rec::kFsWordAttachments + rec::kFsAttachmentWords * c;
+    spec[rec::kFsSpecFormats] |= (w[base + rec::kFsAttFormat] & 15u) << (4 * c);
+    if (w[base + rec::kFsAttBlend] & rec::kBlendEnable) spec[rec::kFsSpecBlend] |= 1u << c;
+  }
+  const uint32_t flags = w[rec::kFsWordFlags];
+  const uint32_t depth_format = w[rec::kFsWordDepthFormat];
+  uint32_t f = 0;
+  if (flags & rec::kFsFlagLogicOp) f |= rec::kFsSpecFlagLogicOp;
+  if ((flags & rec::kFsFlagDepthTest) && depth_format != rec::kDepthFormatNone) f |= rec::kFsSpecFlagDepthTest;
+  if ((flags & rec::kFsFlagStencilTest) && w[rec::kFsWordHasStencil]) f |= rec::kFsSpecFlagStencil;
+  if (flags & rec::kFsFlagDualSource) f |= rec::kFsSpecFlagDualSource;
+  f |= (depth_format & 3u) << rec::kFsSpecDepthFormatShift;
+  f |= (visualisation & 3u) << rec::kFsSpecVisualisationShift;
+  spec[rec::kFsSpecFlags] = f;
+  return spec;
+}
+
 }  // namespace pom::machine

@@ -91,4 +91,9 @@ bool uses_dual_source(const FragmentState& state, uint32_t color_count);
 // The kernels' state words (records::kFsStateWords) for a supported state.
 std::vector<uint32_t> encode_fragment_state(const FragmentState& state, const FramebufferLayout& layout);
 
+// fragment_processor.comp's specialization constants (records::kFsSpec*) for state words
+// of encode_fragment_state and a POMEGRANATE_VIS code (0..2).
+using FragmentSpecialization = std::array<uint32_t, records::kFsSpecWords>;
+FragmentSpecialization fragment_specialization(const std::vector<uint32_t>& state_words, uint32_t visualisation);
+
 }  // namespace pom::machine

@@ -132,9 +132,30 @@ POM_FN uint pom_stencil_masks(uint compare_mask, uint write_mask, uint reference
   return (compare_mask & 0xffu) | ((write_mask & 0xffu) << 8) | ((reference & 0xffu) << 16);
 }
 
+// ---- Specialization of fragment_processor.comp (its constant_id values) ------------------
+// The kernel is compiled per run for the state's structure: llvmpipe runs every path of
+// a kernel with lanes masked off rather than branching, so a kernel that reads formats,
+// blend enables and tests from the state buffer pays for all of them on every pixel
+// (tiny_triangles: the fragment processors twice as slow). Factors, ops, compare ops,
+// masks and references stay in the state buffer; these words must agree with it
+// (pom_fs_spec_* of the same encoding, fragment_state.cpp).
+POM_CONST uint kFsSpecColorCount = 0u;  // = kFsWordColorCount
+POM_CONST uint kFsSpecFormats = 1u;     // attachment a's kColorFormat* in bits 4a..4a+3
+POM_CONST uint kFsSpecBlend = 2u;       // bit a: attachment a blends (kBlendEnable)
+POM_CONST uint kFsSpecFlags = 3u;       // kFsSpecFlag*, the depth format and visualisation
+POM_CONST uint kFsSpecWords = 4u;
+POM_CONST uint kFsSpecFlagLogicOp = 1u;     // kFsFlagLogicOp
+POM_CONST uint kFsSpecFlagDepthTest = 2u;   // kFsFlagDepthTest and a depth aspect
+POM_CONST uint kFsSpecFlagStencil = 4u;     // kFsFlagStencilTest and a stencil aspect
+POM_CONST uint kFsSpecFlagDualSource = 8u;  // kFsFlagDualSource
+POM_CONST uint kFsSpecDepthFormatShift = 4u;     // kDepthFormat* in bits 4-5
+POM_CONST uint kFsSpecVisualisationShift = 8u;   // POMEGRANATE_VIS code in bits 8-9
+POM_FN uint pom_fs_spec_format(uint formats, uint a) { return (formats >> (4u * a)) & 15u; }
+
 #ifdef __cplusplus
 static_assert(kFsWordStencilBackMasks < kFsWordAttachments, "state words overlap");
 static_assert(pom_color_format_words(kColorFormatRGBA32F) == 4 && pom_color_format_words(kColorFormatR8) == 1, "");
+static_assert(kColorFormatCount <= 16 && kMaxColorAttachments * 4 <= 32, "formats fit kFsSpecFormats");
 }  // namespace pom::records
 #endif
 

@@ -67,7 +67,7 @@ VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkD
 }
 
 VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layout, const uint32_t* code,
-                                 size_t code_bytes, VkPipeline* out) {
+                                 size_t code_bytes, VkPipeline* out, const VkSpecializationInfo* spec) {
   VkShaderModuleCreateInfo module_info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
   module_info.codeSize = code_bytes;
   module_info.pCode = code;
@@ -79,6 +79,7 @@ VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layo
   info.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
   info.stage.module = module;
   info.stage.pName = "main";
+  info.stage.pSpecializationInfo = spec;
   info.layout = layout;
   r = ctx.vk.CreateComputePipelines(ctx.device, VK_NULL_HANDLE, 1, &info, nullptr, out);
   ctx.vk.DestroyShaderModule(ctx.device, module, nullptr);
@@ -100,8 +101,10 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
   layout_info.pPushConstantRanges = &range;
   r = ctx.vk.CreatePipelineLayout(ctx.device, &layout_info, nullptr, &out->layout);
   if (r != VK_SUCCESS) return r;
-  r = create_compute_pipeline(ctx, out->layout, code, code_bytes, &out->pipeline);
-  if (r != VK_SUCCESS) return r;
+  if (code) {
+    r = create_compute_pipeline(ctx, out->layout, code, code_bytes, &out->pipeline);
+    if (r != VK_SUCCESS) return r;
+  }
   VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, binding_count ? binding_count : 1};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
@@ -137,7 +140,12 @@ void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel,
 
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,
                      uint32_t groups_x) {
-  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.pipeline);
+  record_dispatch_with(ctx, cmd, kernel, kernel.pipeline, push, groups_x);
+}
+
+void record_dispatch_with(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
+                          VkPipeline pipeline, const uint32_t* push, uint32_t groups_x) {
+  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
   ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &kernel.set, 0, nullptr);
   if (kernel.push_words)
     ctx.vk.CmdPushConstants(cmd, kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4 * kernel.push_words, push);

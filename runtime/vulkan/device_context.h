@@ -58,6 +58,8 @@ struct StorageKernel {
   uint32_t binding_count = 0;
   uint32_t push_words = 0;
 };
+// `code` null: the layout and set only, for a kernel whose pipelines are specialized per
+// use (create_compute_pipeline with the kernel's layout, record_dispatch_with).
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, size_t code_bytes,
                                uint32_t binding_count, uint32_t push_words, StorageKernel* out);
 template <size_t N>
@@ -70,11 +72,15 @@ void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel,
 // Binds the kernel and its set, pushes `push` (kernel.push_words words) and dispatches.
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
                      const uint32_t* push, uint32_t groups_x);
+// The same with `pipeline`, one of the kernel's specializations, instead of its own.
+void record_dispatch_with(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
+                          VkPipeline pipeline, const uint32_t* push, uint32_t groups_x);
 void destroy_storage_kernel(const DeviceContext& ctx, StorageKernel* kernel);
 
-// A compute pipeline from SPIR-V with a given layout (entry point "main").
+// A compute pipeline from SPIR-V with a given layout (entry point "main"), with
+// specialization constants when `spec` is not null.
 VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layout, const uint32_t* code,
-                                 size_t code_bytes, VkPipeline* out);
+                                 size_t code_bytes, VkPipeline* out, const VkSpecializationInfo* spec = nullptr);
 
 // Full barrier between compute dispatches (shader writes before shader reads/writes).
 void record_compute_barrier(const DeviceContext& ctx, VkCommandBuffer cmd);

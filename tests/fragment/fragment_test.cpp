@@ -199,7 +199,9 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   pom::machine::FramebufferLayout layout;
   std::string layout_error;
   EXPECT_TRUE(pom::machine::framebuffer_layout(pom::machine::FramebufferFormats{}, &layout, &layout_error));
-  Buffer state = create_buffer_from(ctx, usage, pom::machine::encode_fragment_state(fs, layout));
+  const std::vector<uint32_t> state_words = pom::machine::encode_fragment_state(fs, layout);
+  Buffer state = create_buffer_from(ctx, usage, state_words);
+  const pom::machine::FragmentSpecialization spec = pom::machine::fragment_specialization(state_words, 0);
   auto* prim_words = static_cast<uint32_t*>(prim_rings.mapped);
   auto* raster_words = static_cast<uint32_t*>(raster_rings.mapped);
   auto* frag_words = static_cast<uint32_t*>(frag_rings.mapped);
@@ -227,7 +229,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
       {n, raster_net.ring_words(), frag_net.ring_words(), pass.packets, uint32_t(scene.colors.size() / 4)});
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer},
-                                      {n, frag_net.ring_words(), width, height});
+                                      {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()});
   // One display dispatch per region: {units, width, height, direction, slot words,
   // component, first image word, bytes per pixel, value mask, image words}.
   StorageKernel display_color = create_storage_kernel(

@@ -7,10 +7,15 @@
 
 namespace pom::harness {
 
-VkPipeline create_compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module) {
+VkPipeline create_compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module,
+                                   const std::vector<uint32_t>& specialization) {
+  std::vector<VkSpecializationMapEntry> entries;
+  for (uint32_t i = 0; i < specialization.size(); ++i) entries.push_back({i, 4 * i, 4});
+  const VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), 4 * specialization.size(),
+                                  specialization.data()};
   VkComputePipelineCreateInfo info{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT,
-                module, "main", nullptr};
+                module, "main", specialization.empty() ? nullptr : &spec};
   info.layout = layout;
   VkPipeline pipeline;
   POM_CHECK_VK(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &info, nullptr, &pipeline));
@@ -27,7 +32,8 @@ void StorageKernel::record(VkCommandBuffer cmd, uint32_t groups) const {
 }
 
 StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t* code, size_t code_bytes,
-                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push) {
+                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push,
+                                    const std::vector<uint32_t>& specialization) {
   std::vector<VkDescriptorSetLayoutBinding> bindings;
   for (uint32_t b = 0; b < buffers.size(); ++b)
     bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
@@ -36,7 +42,7 @@ StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, cons
   if (!push.empty()) ranges.push_back({VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push.size() * sizeof(uint32_t))});
   StorageKernel k;
   k.layout = create_pipeline_layout(ctx, {set_layout}, ranges);
-  k.pipeline = create_compute_pipeline(ctx, k.layout, create_shader(ctx, code, code_bytes));
+  k.pipeline = create_compute_pipeline(ctx, k.layout, create_shader(ctx, code, code_bytes), specialization);
   k.set = allocate_descriptor_set(ctx, pool, set_layout);
   for (uint32_t b = 0; b < buffers.size(); ++b)
     write_buffer_descriptor(ctx, k.set, b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers[b], 0, VK_WHOLE_SIZE);

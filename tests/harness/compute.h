@@ -9,10 +9,11 @@
 
 namespace pom::harness {
 
-VkPipeline create_compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module);
+VkPipeline create_compute_pipeline(GpuContext& ctx, VkPipelineLayout layout, VkShaderModule module,
+                                   const std::vector<uint32_t>& specialization = {});
 
 // A kernel with buffers[i] at storage-buffer binding i of set 0 and `push` as its push
-// constants.
+// constants; `specialization` word i is constant_id i.
 struct StorageKernel {
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;
@@ -24,11 +25,13 @@ struct StorageKernel {
 };
 
 StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t* code, size_t code_bytes,
-                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push);
+                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push,
+                                    const std::vector<uint32_t>& specialization = {});
 template <size_t N>
 StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t (&code)[N],
-                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push) {
-  return create_storage_kernel(ctx, pool, code, sizeof(code), buffers, std::move(push));
+                                    const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push,
+                                    const std::vector<uint32_t>& specialization = {}) {
+  return create_storage_kernel(ctx, pool, code, sizeof(code), buffers, std::move(push), specialization);
 }
 
 }  // namespace pom::harness

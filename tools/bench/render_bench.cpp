@@ -125,8 +125,11 @@ struct Row {
 };
 
 bool run_parent_for(const Options& o, int n, const char* self, std::map<std::string, Row>* rows) {
-  std::vector<std::string> args = {self,     "--child", "--runs", std::to_string(o.runs), "--warmup", std::to_string(o.warmup),
-                                   "--steady", std::to_string(o.steady)};
+  std::vector<std::string> args = {self, "--child", "--runs", std::to_string(o.runs), "--warmup", std::to_string(o.warmup)};
+  if (o.steady > 0) {  // 0: whole renderings (the child refuses --steady 0)
+    args.push_back("--steady");
+    args.push_back(std::to_string(o.steady));
+  }
   for (const std::string& s : o.scenes) {
     args.push_back("--scene");
     args.push_back(s);
