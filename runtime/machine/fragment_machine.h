@@ -86,7 +86,9 @@ struct FragmentMachineConfig {
   // Largest primitive record a pass may carry (words of a primitive-ring entry).
   uint32_t max_primitive_words =
       records::pom_prim_packet_words(records::kPrimKindPoint, records::kMaxVaryingSlots);
-  uint32_t batch_quads = 32;         // B: records a texture processor gathers per batch (<= kMaxBatchQuads)
+  // B: records a texture processor gathers per batch (<= kMaxBatchQuads). Rounds are
+  // bounded by it where the rings are not (giant_triangles: 156 rounds at 32, 44 at 128).
+  uint32_t batch_quads = kMaxBatchQuads;
   uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
   uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
   // POMEGRANATE_VIS: 0 off, 1 tint by rasterizer (= texture processor), 2 by fragment
