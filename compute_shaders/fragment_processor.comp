@@ -8,7 +8,9 @@
 // state records allowed before it; then the kernel resumes with rasterizer `resume`. It
 // returns when the ring it needs is empty, or its loop budget is spent (loop_budget.glsl),
 // and resumes in the next round from the cursor it keeps in device memory
-// (records/fragment_records.h). No spinning.
+// (records/fragment_records.h). No spinning. The last unit through a round ends the
+// submit's rounds when none of the round's kernels moved a record (end_round,
+// records/schedule_records.h).
 //
 // Per covered pixel of a shaded quad, in API order and as lavapipe does it: the window
 // depth clamped to the viewport's depth range and converted to the depth format (D16:
@@ -28,6 +30,7 @@ layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;  // (r, f
 layout(std430, binding = 1) buffer Memory { uint words[]; } memory;     // all units' framebuffer memory
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;   // kFragmentCursorWords each
 layout(std430, binding = 3) readonly buffer State { uint words[]; } fs_state;  // kFsStateWords
+layout(std430, binding = 4) coherent buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
 
 layout(push_constant) uniform Params {
   uint units;
@@ -57,6 +60,7 @@ vec3 unit_color(uint unit) {
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
+#include "records/schedule_records.h"
 
 uint fs_word(uint i) { return fs_state.words[i]; }
 
@@ -241,6 +245,7 @@ void merge_quad(uint f, uint cursor, uint e) {
 const uint kBarrierComplete = 0u;  // the kernel goes on after the barrier
 const uint kBarrierProgress = 1u;  // entries were taken: call again
 const uint kBarrierWaiting = 2u;   // nothing to take: stop this round
+bool g_moved = false;  // this unit consumed a record this round (schedule_records.h)
 uint collect_barrier(uint f, uint cursor) {
   uvec2 mask = uvec2(cursors.words[cursor + kFragWordBarrierLo], cursors.words[cursor + kFragWordBarrierHi]);
   uint sequence = cursors.words[cursor + kFragWordBarrierSeq];
@@ -265,6 +270,7 @@ uint collect_barrier(uint f, uint cursor) {
         cursors.words[cursor + kFragWordOrderErrors] += 1u;
       }
       pom_ring_commit_read(ring);
+      g_moved = true;
     }
     if (found) {
       if (r < 32u) mask.x |= bit; else mask.y |= bit;
@@ -276,6 +282,7 @@ uint collect_barrier(uint f, uint cursor) {
   cursors.words[cursor + kFragWordBarrierHi] = mask.y;
   if (!complete) return took ? kBarrierProgress : kBarrierWaiting;
   uint action = cursors.words[cursor + kFragWordBarrier] - 1u;
+  g_moved = true;
   cursors.words[cursor + kFragWordBarrier] = 0u;
   cursors.words[cursor + kFragWordBarriers] += 1u;
   // Actions take effect once every copy is in; end of pass is the only one of this slice.
@@ -286,9 +293,7 @@ uint collect_barrier(uint f, uint cursor) {
   return kBarrierComplete;
 }
 
-void main() {
-  uint f = gl_GlobalInvocationID.x;
-  if (f >= params.units) return;
+void run_unit(uint f) {
   uint cursor = f * kFragmentCursorWords;
   g_stride = pom_fragment_interleave_stride(params.units);
   uint iterations = pass_iterations();
@@ -329,5 +334,26 @@ void main() {
       cursors.words[cursor + kFragWordDropped] += 1u;
     }
     pom_ring_commit_read(ring);
+    g_moved = true;
   }
+}
+
+// The last unit through the round ends the submit's rounds when none moved a record
+// (schedule_records.h): the later rounds' dispatches get 0 groups.
+void end_round() {
+  if (g_moved) atomicOr(schedule.words[kScheduleProgress], 1u);
+  memoryBarrierBuffer();
+  if (atomicAdd(schedule.words[kScheduleFinished], 1u) != params.units - 1u) return;
+  memoryBarrierBuffer();
+  schedule.words[kScheduleFinished] = 0u;
+  schedule.words[kScheduleRoundsRun] += 1u;
+  if (atomicExchange(schedule.words[kScheduleProgress], 0u) != 0u) return;
+  for (uint k = 0u; k < kScheduleDispatches; ++k) schedule.words[3u * k] = 0u;
+}
+
+void main() {
+  uint f = gl_GlobalInvocationID.x;
+  if (f >= params.units) return;
+  run_unit(f);
+  end_round();
 }

@@ -29,6 +29,7 @@ layout(local_size_x = 8) in;
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
 layout(std430, binding = 1) buffer OutRings { uint words[]; } out_rings;
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;  // kRasterCursorWords each
+layout(std430, binding = 3) buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
 
 layout(push_constant) uniform Params {
   uint rasterizers;
@@ -44,6 +45,7 @@ layout(push_constant) uniform Params {
 #include "ring_access.glsl"
 #include "records/ring_records.h"
 #include "records/quad_records.h"
+#include "records/schedule_records.h"
 #include "rasterizer_edge.glsl"
 #include "loop_budget.glsl"
 
@@ -82,6 +84,9 @@ uint out_entry(uint ring, uint position) {
 }
 
 uint in_ring_of(uint source, uint r) { return (source * params.rasterizers + r) * params.in_ring_words; }
+
+// This round moved a record (schedule_records.h).
+void report_progress() { schedule.words[kScheduleProgress] = 1u; }
 
 // Upper bound of the loop iterations of one pass of main's loop in any lane's invocation
 // group (loop_budget.glsl; the loop is uniform, lane 0 decides): decide's search of the
@@ -133,6 +138,7 @@ uint decide(uint r, uint cursor, uint out_ring) {
       pom_ring_commit_read(ring);
       cursors.words[cursor + kCursorWordQuad] = 0u;
       cursors.words[cursor + kCursorWordPrimitives] += 1u;
+      report_progress();
       return kActionRecord;
     }
     // With pair_quads the columns start at a multiple of 4 pixels and come in pairs.
@@ -166,6 +172,7 @@ uint decide(uint r, uint cursor, uint out_ring) {
     cursors.words[cursor + kCursorWordDropped] += 1u;
   }
   pom_ring_commit_read(ring);
+  report_progress();
   return kActionRecord;
 }
 
@@ -228,6 +235,7 @@ void emit(uint r, uint cursor, uint out_ring) {
       fragments += bitCount(mask);
     }
   }
+  if (position != out_rings.words[out_ring + kRingWordWrite] || next != s_chunk) report_progress();
   out_publish(out_ring, position);
   cursors.words[cursor + kCursorWordQuads] += quads;
   cursors.words[cursor + kCursorWordFragments] += fragments;

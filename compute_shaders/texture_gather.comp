@@ -18,7 +18,8 @@
 // raised (atomicMax) to cover the highest slot filled.
 //
 // Bindings: 0 raster output rings (ring i at i * in_ring_words), 1 batches, 2 cursors
-// (kTextureCursorWords per unit), 3 wrapper quad list, 4 indirect dispatch arguments.
+// (kTextureCursorWords per unit), 3 wrapper quad list, 4 indirect dispatch arguments,
+// 5 the schedule (records/schedule_records.h: progress of the round).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
@@ -29,6 +30,7 @@ layout(std430, binding = 1) buffer Batches { uint words[]; } batches;
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;
 layout(std430, binding = 3) buffer WrapperQuads { uvec4 quads[]; } wrapper;
 layout(std430, binding = 4) buffer Dispatch { uint words[]; } dispatch;
+layout(std430, binding = 5) buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
 
 layout(push_constant) uniform Params {
   uint units;
@@ -43,6 +45,7 @@ layout(push_constant) uniform Params {
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/texture_records.h"
+#include "records/schedule_records.h"
 #include "loop_budget.glsl"
 
 void main() {
@@ -97,6 +100,7 @@ void main() {
       cursors.words[cursor + kTexWordDropped] += 1u;
     }
     pom_ring_commit_read(ring);
+    schedule.words[kScheduleProgress] = 1u;  // a record moved (dropped ones too)
   }
   if (count == 0u) return;
   cursors.words[cursor + kTexWordBatchState] = kBatchGathered;

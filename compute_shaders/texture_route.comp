@@ -24,7 +24,8 @@
 //
 // Bindings: 0 batches, 1 fragment rings (ring (i, f) at (i * units + f) * out_ring_words),
 // 2 cursors, 3 wrapper output (pixel_words per pixel, pixel = 4 * slot + lane), 4 wrapper
-// quad list, 5 indirect dispatch arguments.
+// quad list, 5 indirect dispatch arguments, 6 the schedule (records/schedule_records.h:
+// progress of the round).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
@@ -37,6 +38,7 @@ layout(std430, binding = 2) coherent buffer Cursors { uint words[]; } cursors;
 layout(std430, binding = 3) readonly buffer WrapperOutput { uint words[]; } shaded;
 layout(std430, binding = 4) buffer WrapperQuads { uvec4 quads[]; } wrapper;
 layout(std430, binding = 5) buffer Dispatch { uint words[]; } dispatch;
+layout(std430, binding = 6) buffer Schedule { uint words[]; } schedule;
 
 layout(push_constant) uniform Params {
   uint units;
@@ -56,6 +58,7 @@ layout(push_constant) uniform Params {
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
 #include "records/texture_records.h"
+#include "records/schedule_records.h"
 #include "loop_budget.glsl"
 
 uint out_ring(uint i, uint f) { return (i * params.units + f) * params.out_ring_words; }
@@ -112,6 +115,7 @@ void shade_in_place(uint e, uint slot) {
 
 // Broadcasts the record at batch entry `e` to every ring that has room and lacks it;
 // true when every fragment processor has it.
+bool g_broadcast_moved = false;  // lane 0: a broadcast reached a ring this dispatch
 bool send_broadcast(uint i, uint cursor, uint e, uint size) {
   uvec2 sent = uvec2(cursors.words[cursor + kTexWordSentLo], cursors.words[cursor + kTexWordSentHi]);
   bool all = true;
@@ -126,6 +130,7 @@ bool send_broadcast(uint i, uint cursor, uint e, uint size) {
     uint dst = out_entry(ring);
     for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
     out_commit(ring);
+    g_broadcast_moved = true;
     if (f < 32u) sent.x |= bit; else sent.y |= bit;
   }
   cursors.words[cursor + kTexWordSentLo] = all ? 0u : sent.x;
@@ -188,6 +193,7 @@ void main() {
   }
 
   uint next = cursors.words[cursor + kTexWordBatchNext];
+  uint first_next = next;
   // Per window, uniformly: lane 0's search, the rank and last-sender loops, one record's copy.
   uint window_iterations = 2u + 3u * kLanes + kBatchEntryWords;
   uint broadcast_iterations = 2u + kLanes + params.units * (1u + entry_words);
@@ -279,6 +285,8 @@ void main() {
   }
   if (killed != 0u) atomicAdd(cursors.words[cursor + kTexWordKilled], killed);
   if (lane != 0u) return;
+  // Progress of the round (schedule_records.h): shaded, sent, or a broadcast part-sent.
+  if (state == kBatchGathered || next != first_next || g_broadcast_moved) schedule.words[kScheduleProgress] = 1u;
   if (next < count) {
     cursors.words[cursor + kTexWordBatchNext] = next;
     if (stalled) cursors.words[cursor + kTexWordStalls] += 1u;

@@ -103,6 +103,7 @@ VkResult FragmentMachine::create_buffers() {
       {&wrapper_params_, kParamsTexelRequests + n, storage, "shader parameters"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
+      {&schedule_, rec::kScheduleWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "schedule"},
       {&state_, rec::kFsStateBufferWords, storage, "fragment state"},
   };
   for (const Want& w : wants) {
@@ -135,16 +136,17 @@ VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescr
 
 VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
-  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 3, 7, &raster_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 5, 5, &gather_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 6, 9, &route_);
+  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 4, 7, &raster_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 6, 5, &gather_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 7, 9, &route_);
   // Its pipelines are made per state structure (select_fragment_pipeline).
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, nullptr, 0, 4, 4, &fragment_);
+  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
-  gpu::bind_storage_buffers(ctx, raster_, {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer});
+  gpu::bind_storage_buffers(ctx, raster_,
+                            {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer});
   gpu::bind_storage_buffers(ctx, gather_, {raster_rings_.buffer, batches_.buffer, texture_cursors_.buffer,
-                                           wrapper_quads_.buffer, dispatch_.buffer});
+                                           wrapper_quads_.buffer, dispatch_.buffer, schedule_.buffer});
   // The fragment processor and display are bound by set_framebuffer (bind_kernels),
   // texture_route once the shader's output buffer exists too.
 
@@ -204,7 +206,7 @@ void FragmentMachine::destroy() {
   layer_set_layout_ = VK_NULL_HANDLE;
   layer_set_ = VK_NULL_HANDLE;
   for (gpu::HostBuffer* b : {&prim_rings_, &raster_rings_, &frag_rings_, &raster_cursors_, &texture_cursors_,
-                             &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_,
+                             &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_, &schedule_,
                              &wrapper_primitives_, &wrapper_output_, &memory_, &images_, &state_})
     gpu::destroy_host_buffer(ctx, b);
   regions_.clear();
@@ -246,11 +248,13 @@ VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32
 }
 
 void FragmentMachine::bind_kernels() {
-  gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer, state_.buffer});
+  gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer,
+                                               state_.buffer, schedule_.buffer});
   gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer});
   if (wrapper_output_.buffer)
     gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
-                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
+                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer,
+                                              schedule_.buffer});
 }
 
 VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {

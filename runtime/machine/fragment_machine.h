@@ -63,6 +63,7 @@
 #include "machine/pass_work.h"
 #include "records/fragment_records.h"
 #include "records/ring_records.h"
+#include "records/schedule_records.h"
 #include "records/vertex_layout.h"
 #include "rings/ring_network.h"
 #include "shader/fragment_wrapper.h"
@@ -228,6 +229,7 @@ class FragmentMachine {
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
   void record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const;
+  void reset_schedule();
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
                     uint64_t* pushed) const;
@@ -243,6 +245,7 @@ class FragmentMachine {
   gpu::HostBuffer prim_rings_, raster_rings_, frag_rings_;
   gpu::HostBuffer raster_cursors_, texture_cursors_, fragment_cursors_;
   gpu::HostBuffer batches_, wrapper_params_, wrapper_quads_, dispatch_;
+  gpu::HostBuffer schedule_;  // records/schedule_records.h
   gpu::HostBuffer wrapper_primitives_, wrapper_output_;  // sized per run
   gpu::HostBuffer memory_, images_, state_;
   FramebufferLayout layout_;

@@ -27,11 +27,14 @@ constexpr uint32_t kMaxSubmits = 1u << 22;  // a safety net only: no-progress de
 
 uint32_t unit_groups(uint32_t n) { return (n + kUnitsPerGroup - 1) / kUnitsPerGroup; }
 
-// Rounds recorded into submit `submit` of a run: few at first, doubling up to `most`.
-// Every round costs its dispatches even when nothing moves, and most runs (a draw or a
-// few) drain within a handful of rounds; a large run reaches `most` after a few submits.
+// Rounds recorded into submit `submit` of a run: one at first, doubling up to `most`.
+// Most runs (a draw or a few) drain within a round or two, and a submit costs less than a
+// round; the rounds of a submit after one that moved nothing cost only their empty
+// indirect dispatches (records/schedule_records.h), so a large run's doubling overshoots
+// cheaply. (Measured at n = 4, steady state: first submits of 1, 2 and 16 rounds gave
+// geometric means of 32.7x, 37.2x and 35.0x over the scenes.)
 uint32_t rounds_in_submit(uint32_t submit, uint32_t most) {
-  constexpr uint32_t kFirstSubmitRounds = 2;
+  constexpr uint32_t kFirstSubmitRounds = 1;
   return std::min(most, kFirstSubmitRounds << std::min(submit, 16u));
 }
 
@@ -106,6 +109,19 @@ const char* kernel_name(uint32_t kernel) {
   return kernel < kKernelCount ? kNames[kernel] : "unknown";
 }
 
+// Every kernel's full dispatch and no progress yet (schedule_records.h), before a submit.
+void FragmentMachine::reset_schedule() {
+  const uint32_t n = config_.pipelines;
+  uint32_t* s = schedule_.words();
+  std::memset(s, 0, 4 * rec::kScheduleWords);
+  const uint32_t groups[rec::kScheduleDispatches] = {n, unit_groups(n), n, unit_groups(n)};
+  for (uint32_t k = 0; k < rec::kScheduleDispatches; ++k) {
+    s[3 * k] = groups[k];
+    s[3 * k + 1] = 1;
+    s[3 * k + 2] = 1;
+  }
+}
+
 void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   prim_net_.initialize(prim_rings_.words());
   raster_net_.initialize(raster_rings_.words());
@@ -129,12 +145,16 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   const uint32_t pairs = shader.output.simd_quad_pairs ? 1u : 0u;
   const uint32_t raster_push[7] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height,
                                    pairs};
-  gpu::record_dispatch(ctx, cmd, raster_, raster_push, n);  // one workgroup per rasterizer
+  // Indirect: the schedule ends the submit's rounds once one moves nothing (reset_schedule).
+  const auto args = [](uint32_t word) { return VkDeviceSize(4) * word; };
+  gpu::record_dispatch_indirect(ctx, cmd, raster_, VK_NULL_HANDLE, raster_push, schedule_.buffer,
+                                args(rec::kScheduleRasterizer));  // one workgroup per rasterizer
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelRasterizer);
 
   const uint32_t gather_push[5] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_, pairs};
-  gpu::record_dispatch(ctx, cmd, gather_, gather_push, unit_groups(n));
+  gpu::record_dispatch_indirect(ctx, cmd, gather_, VK_NULL_HANDLE, gather_push, schedule_.buffer,
+                                args(rec::kScheduleGather));
   gpu::record_compute_barrier(ctx, cmd);  // also makes the dispatch count readable as an indirect argument
   timer_.mark(cmd, kKernelTextureGather);
 
@@ -156,12 +176,14 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                   out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
                                   rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u)),
                                   dual ? out.src1_word : rec::kRouteNoWord};
-  gpu::record_dispatch(ctx, cmd, route_, route_push, n);  // one workgroup per texture processor
+  gpu::record_dispatch_indirect(ctx, cmd, route_, VK_NULL_HANDLE, route_push, schedule_.buffer,
+                                args(rec::kScheduleRoute));  // one workgroup per texture processor
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelTextureRoute);
 
   const uint32_t fragment_push[4] = {n, frag_net_.ring_words(), config_.width, config_.height};
-  gpu::record_dispatch_with(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, unit_groups(n));
+  gpu::record_dispatch_indirect(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, schedule_.buffer,
+                                args(rec::kScheduleFragment));
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelFragmentProcessor);
 }
@@ -337,6 +359,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     }
     before = std::move(now);
     const uint64_t submit_start = wall_ns();
+    reset_schedule();
     r = runner_.begin();
     if (r != VK_SUCCESS) return r;
     timer_.begin(runner_.cmd());
@@ -347,7 +370,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     if (r == VK_SUCCESS) r = timer_.collect(&out.kernel_ns);
     if (r != VK_SUCCESS) return r;
     out.submit_ns += wall_ns() - submit_start;
-    out.rounds += rounds;
+    out.rounds += schedule_.words()[rec::kScheduleRoundsRun];  // of the `rounds` recorded
     ++out.submits;
   }
   collect_stats(&out);

@@ -38,7 +38,9 @@ void RingNetwork::initialize(uint32_t* words) const {
   for (uint32_t s = 0; s < spec_.sources; ++s) {
     for (uint32_t d = 0; d < spec_.destinations; ++d) {
       uint32_t* ring = words + ring_offset(s, d);
-      std::memset(ring, 0, sizeof(uint32_t) * ring_words_);
+      // The header only: an entry is read only after it was written, and clearing every
+      // entry cost a run up to ~1 ms (megabytes of fragment rings) before every draw.
+      std::memset(ring, 0, sizeof(uint32_t) * kRingWordEntries);
       for (uint32_t i = 0; i < kRingCanaryWords; ++i) {
         ring[i] = kRingCanaryHead;
         ring[pom_ring_tail_canary(capacity_, spec_.entry_words) + i] = kRingCanaryTail;

@@ -37,7 +37,8 @@ class RingNetwork {
     return (source * spec_.destinations + destination) * ring_words_;
   }
 
-  // Writes canaries, zero counters, capacity and entry size for every ring.
+  // Writes canaries, zero counters, capacity and entry size for every ring (the entries
+  // keep whatever they held).
   void initialize(uint32_t* words) const;
   // One line per ring whose canaries or fixed fields are damaged; empty when all are intact.
   std::vector<std::string> check(const uint32_t* words) const;

@@ -59,7 +59,7 @@ struct StorageKernel {
   uint32_t push_words = 0;
 };
 // `code` null: the layout and set only, for a kernel whose pipelines are specialized per
-// use (create_compute_pipeline with the kernel's layout, record_dispatch_with).
+// use (create_compute_pipeline with the kernel's layout, record_dispatch_indirect).
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, size_t code_bytes,
                                uint32_t binding_count, uint32_t push_words, StorageKernel* out);
 template <size_t N>
@@ -72,9 +72,10 @@ void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel,
 // Binds the kernel and its set, pushes `push` (kernel.push_words words) and dispatches.
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
                      const uint32_t* push, uint32_t groups_x);
-// The same with `pipeline`, one of the kernel's specializations, instead of its own.
-void record_dispatch_with(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
-                          VkPipeline pipeline, const uint32_t* push, uint32_t groups_x);
+// Binds the kernel (`pipeline`: its own when null), its set and `push`, and dispatches the
+// VkDispatchIndirectCommand at `offset` of `args`.
+void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
+                              VkPipeline pipeline, const uint32_t* push, VkBuffer args, VkDeviceSize offset);
 void destroy_storage_kernel(const DeviceContext& ctx, StorageKernel* kernel);
 
 // A compute pipeline from SPIR-V with a given layout (entry point "main"), with

@@ -49,6 +49,7 @@
 #include "records/fragment_records.h"
 #include "records/quad_records.h"
 #include "records/ring_records.h"
+#include "records/schedule_records.h"
 #include "resources.h"
 #include "random_triangles.h"
 #include "rings/ring_network.h"
@@ -194,6 +195,9 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   Buffer packets = create_buffer_from(ctx, usage, table);
   Buffer colors = create_buffer_from(ctx, usage, scene.colors);
   Buffer memory = create_buffer(ctx, 4ull * memory_words, usage);
+  // The machine's schedule (records/schedule_records.h): the kernels report their progress
+  // there; this test dispatches them directly, every round in full.
+  Buffer schedule = create_buffer(ctx, 4ull * rec::kScheduleWords, usage);
   // The image regions display.comp moves: colour words at 0, depth words after them.
   Buffer images = create_buffer(ctx, 8ull * pixels, usage);
   pom::machine::FramebufferLayout layout;
@@ -219,16 +223,17 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(color_words, color_words + pixels, kClearColorPacked);
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 16}}, 4);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 24}}, 4);
   const StorageKernel raster = create_storage_kernel(ctx, pool, rasterizer_comp_spv,
-                                    {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer},
+                                    {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer, schedule.buffer},
                                     {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u});  // no quad pairs
   const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},
       {n, raster_net.ring_words(), frag_net.ring_words(), pass.packets, uint32_t(scene.colors.size() / 4)});
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
-                                      {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer},
+                                      {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer,
+                                       schedule.buffer},
                                       {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()});
   // One display dispatch per region: {units, width, height, direction, slot words,
   // component, first image word, bytes per pixel, value mask, image words}.

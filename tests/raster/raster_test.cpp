@@ -36,6 +36,7 @@
 #include "rasterizer.comp.h"
 #include "records/quad_records.h"
 #include "records/ring_records.h"
+#include "records/schedule_records.h"
 #include "resources.h"
 #include "rings/ring_network.h"
 
@@ -352,6 +353,9 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   Buffer out_rings = create_buffer(ctx, sizeof(uint32_t) * out_net.total_words(), usage);
   Buffer cursors = create_buffer(ctx, sizeof(uint32_t) * n * rec::kRasterCursorWords, usage);
   Buffer log = create_buffer(ctx, sizeof(uint32_t) * n * log_stride, usage);
+  // The machine's schedule (records/schedule_records.h): the kernel reports its progress
+  // there; this test dispatches it directly.
+  Buffer schedule = create_buffer(ctx, sizeof(uint32_t) * rec::kScheduleWords, usage);
   auto* in_words = static_cast<uint32_t*>(in_rings.mapped);
   auto* out_words = static_cast<uint32_t*>(out_rings.mapped);
   in_net.initialize(in_words);
@@ -360,7 +364,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   auto binding = [](uint32_t b) {
     return VkDescriptorSetLayoutBinding{b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   };
-  VkDescriptorSetLayout raster_set_layout = create_set_layout(ctx, {binding(0), binding(1), binding(2)});
+  VkDescriptorSetLayout raster_set_layout = create_set_layout(ctx, {binding(0), binding(1), binding(2), binding(3)});
   VkDescriptorSetLayout sink_set_layout = create_set_layout(ctx, {binding(0), binding(1)});
   VkPipelineLayout raster_layout =
       create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 7 * sizeof(uint32_t)}});
@@ -368,13 +372,14 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
       create_pipeline_layout(ctx, {sink_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 3 * sizeof(uint32_t)}});
   VkPipeline raster = create_compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
   VkPipeline sink = create_compute_pipeline(ctx, sink_layout, create_shader(ctx, quad_sink_comp_spv));
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 5}}, 2);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6}}, 2);
   VkDescriptorSet raster_set = allocate_descriptor_set(ctx, pool, raster_set_layout);
   VkDescriptorSet sink_set = allocate_descriptor_set(ctx, pool, sink_set_layout);
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   write_buffer_descriptor(ctx, raster_set, 0, storage, in_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, raster_set, 1, storage, out_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, raster_set, 2, storage, cursors.buffer, 0, VK_WHOLE_SIZE);
+  write_buffer_descriptor(ctx, raster_set, 3, storage, schedule.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, sink_set, 0, storage, out_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, sink_set, 1, storage, log.buffer, 0, VK_WHOLE_SIZE);
 
