@@ -17,7 +17,7 @@ VKAPI_ATTR void VKAPI_CALL DestroyDevice(VkDevice device, const VkAllocationCall
   std::unique_ptr<DeviceState> state = unregister_device(dispatch_key(device));
   if (!state) return;
   {
-    // The application must have waited for its work; the layer's buffers are then idle too.
+    // The application must have waited for its work; destroy() waits for the layer's own.
     std::lock_guard<std::mutex> lock(state->submits.mutex());
     state->submits.destroy();
   }

@@ -116,7 +116,25 @@ void SubmitTracker::recycle_where(VkQueue idle_queue, bool idle) {
 }
 
 void SubmitTracker::destroy() {
-  recycle_idle(VK_NULL_HANDLE);
+  // The application waited for its own work, which may end before the layer's tracking
+  // submits behind it: wait for those (a wait also tells validation below that they
+  // completed), then destroy every fence without resetting it.
+  std::vector<VkFence> pending;
+  bool untracked = false;
+  for (const Batch& b : pending_) {
+    if (b.fence != VK_NULL_HANDLE) pending.push_back(b.fence);
+    else untracked = true;
+  }
+  VkResult r = VK_SUCCESS;
+  if (!pending.empty())
+    r = dispatch_->WaitForFences(device_, static_cast<uint32_t>(pending.size()), pending.data(), VK_TRUE, UINT64_MAX);
+  if (r != VK_SUCCESS || untracked) {
+    if (r != VK_SUCCESS) POM_LOG_ERROR("waiting for the layer's submits at vkDestroyDevice failed (%d)", r);
+    r = dispatch_->DeviceWaitIdle(device_);
+    if (r != VK_SUCCESS) POM_LOG_ERROR("vkDeviceWaitIdle at vkDestroyDevice failed (%d)", r);
+  }
+  for (VkFence f : pending) dispatch_->DestroyFence(device_, f, nullptr);
+  pending_.clear();
   for (VkFence f : free_fences_) dispatch_->DestroyFence(device_, f, nullptr);
   free_fences_.clear();
   for (auto& entry : families_) {

@@ -34,7 +34,8 @@ class SubmitTracker {
   void recycle() { recycle_where(VK_NULL_HANDLE, false); }
   // After vkQueueWaitIdle(queue) (or vkDeviceWaitIdle, queue null): that work is finished.
   void recycle_idle(VkQueue queue) { recycle_where(queue, true); }
-  // Frees everything; the device must be idle.
+  // Waits for the layer's own submits and frees everything (at vkDestroyDevice: the
+  // application's work has completed, the layer's tracking submits behind it may not).
   void destroy();
 
   size_t pending_batches() const { return pending_.size(); }

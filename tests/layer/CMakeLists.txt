@@ -9,6 +9,13 @@ foreach(mode capture passthrough)
                      ENVIRONMENT ${POMEGRANATE_TEST_ENV} POMEGRANATE_MODE=${mode})
 endforeach()
 
+# The device destroyed right after a fence wait, with validation below the layer, also in
+# the default mode (whose device tears down the machine's objects too).
+add_test(NAME pomegranate/Replay.DestroyingTheDeviceRightAfterAFenceWaitIsValidationClean
+  COMMAND pom_layer_tests --gtest_filter=Replay.DestroyingTheDeviceRightAfterAFenceWaitIsValidationClean)
+set_tests_properties(pomegranate/Replay.DestroyingTheDeviceRightAfterAFenceWaitIsValidationClean PROPERTIES
+  ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_MODE=pomegranate" LABELS layer)
+
 # An invalid setting is reported with the variable's name and the default taken.
 add_test(NAME settings/InvalidValueIsLogged
   COMMAND pom_layer_tests --gtest_filter=LayerLoader.LayerIsListedAndInstancesChain)

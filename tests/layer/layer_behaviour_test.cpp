@@ -11,6 +11,7 @@
 #include <functional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "vulkan_fixture.h"
 
@@ -375,6 +376,76 @@ TEST(Replay, SubmittingACommandBufferStillRecordingFailsCleanly) {
   vkDestroyCommandPool(d.device, pool, nullptr);
   pomtest::destroy_device(d);
   vkDestroyInstance(instance, nullptr);
+}
+
+// VK_LAYER_KHRONOS_validation below the layer: ERROR messages counted.
+struct ValidatedInstance {
+  VkInstance instance = VK_NULL_HANDLE;
+  VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+  std::vector<std::string> errors;
+
+  ValidatedInstance() {
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.apiVersion = VK_API_VERSION_1_3;
+    const char* layers[] = {pomtest::kLayerName, "VK_LAYER_KHRONOS_validation"};  // ours on top
+    const char* extensions[] = {VK_EXT_DEBUG_UTILS_EXTENSION_NAME};
+    VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    info.pApplicationInfo = &app;
+    info.enabledLayerCount = 2;
+    info.ppEnabledLayerNames = layers;
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = extensions;
+    POMTEST_CHECK(vkCreateInstance(&info, nullptr, &instance));
+    VkDebugUtilsMessengerCreateInfoEXT m{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    m.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    m.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT;
+    m.pfnUserCallback = &on_message;
+    m.pUserData = this;
+    auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    if (!create) throw std::runtime_error("no vkCreateDebugUtilsMessengerEXT");
+    POMTEST_CHECK(create(instance, &m, nullptr, &messenger));
+  }
+  ~ValidatedInstance() {
+    auto destroy = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(
+        vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    if (destroy && messenger) destroy(instance, messenger, nullptr);
+    vkDestroyInstance(instance, nullptr);
+  }
+  static VKAPI_ATTR VkBool32 VKAPI_CALL on_message(VkDebugUtilsMessageSeverityFlagBitsEXT,
+                                                   VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+    static_cast<ValidatedInstance*>(self)->errors.push_back(data->pMessage ? data->pMessage : "");
+    return VK_FALSE;
+  }
+  std::string joined() const {
+    std::string all;
+    for (const std::string& e : errors) all += e + "\n";
+    return all;
+  }
+};
+
+// As Amber does: the application waits on the fence of its last submit and destroys the
+// device at once, without vkDeviceWaitIdle. The layer's own tracking fences were submitted
+// after the application's batch and must not be reset or destroyed while still pending
+// (VUID-vkResetFences-pFences-01123, VUID-vkDestroyFence-fence-01120).
+TEST(Replay, DestroyingTheDeviceRightAfterAFenceWaitIsValidationClean) {
+  ValidatedInstance validated;
+  Device d = pomtest::create_device(validated.instance);
+  HostBuffer buffer = pomtest::create_host_buffer(d, kBufferBytes);
+  VkCommandPool pool = pomtest::create_pool(d);
+  for (int submit = 0; submit < 3; ++submit) {  // several batches tracked at once
+    VkCommandBuffer cb = pomtest::allocate(d, pool);
+    pomtest::begin(cb);
+    vkCmdFillBuffer(cb, buffer.buffer, 0, VK_WHOLE_SIZE, 0x50u + submit);
+    POMTEST_CHECK(vkEndCommandBuffer(cb));
+    pomtest::submit_and_wait(d, {cb});
+  }
+  EXPECT_EQ(pomtest::read_words(buffer)[0], 0x52u);
+  vkDestroyCommandPool(d.device, pool, nullptr);
+  pomtest::destroy_host_buffer(d, buffer);
+  pomtest::destroy_device(d);
+  EXPECT_TRUE(validated.errors.empty()) << validated.errors.size() << " validation errors:\n" << validated.joined();
 }
 
 }  // namespace
