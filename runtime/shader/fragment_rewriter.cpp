@@ -598,6 +598,16 @@ bool FragmentRewriter::run(std::string* message) {
   }();
   std::vector<std::pair<size_t, std::vector<Instruction>>> variable_insertions;
   bool discards = false;
+  // GLSL.std.450's result ids (its InterpolateAt* instructions read an input by pointer).
+  std::vector<uint32_t> glsl_std_450;
+  for (const Instruction& i : m_.instructions()) {
+    if (i.opcode != Op::OpExtInstImport || i.operands.size() < 2) continue;
+    std::string name;
+    for (size_t w = 1; w < i.operands.size(); ++w)
+      for (int b = 0; b < 4; ++b)
+        if (char c = char((i.operands[w] >> (8 * b)) & 0xffu)) name += c;
+    if (name == "GLSL.std.450") glsl_std_450.push_back(i.operands[0]);
+  }
 
   for (size_t i = 0; i < input.size(); ++i) {
     const Instruction& inst = input[i];
@@ -687,6 +697,26 @@ bool FragmentRewriter::run(std::string* message) {
         discards = true;
         continue;
       }
+      case Op::OpExtInst: {
+        // Inputs are private copies the wrapper interpolated at the pixel centre, which is
+        // also the centroid of the machine's single sample; a load then reads the value
+        // InterpolateAtCentroid would (lavapipe crashed on it applied to the copy). Other
+        // samples and offsets need the input's plane, which the shader no longer has.
+        constexpr uint32_t kInterpolateAtCentroid = 76, kInterpolateAtSample = 77, kInterpolateAtOffset = 78;
+        const bool glsl = inst.operands.size() >= 5 &&
+                          std::find(glsl_std_450.begin(), glsl_std_450.end(), inst.operands[2]) != glsl_std_450.end();
+        if (glsl && inst.operands[3] == kInterpolateAtCentroid) {
+          out.push_back(Instruction(Op::OpLoad, {inst.operands[0], inst.operands[1], inst.operands[4]}));
+          continue;
+        }
+        if (glsl && (inst.operands[3] == kInterpolateAtSample || inst.operands[3] == kInterpolateAtOffset)) {
+          *message = inst.operands[3] == kInterpolateAtSample ? "unsupported: interpolateAtSample"
+                                                              : "unsupported: interpolateAtOffset";
+          return false;
+        }
+        out.push_back(inst);
+        continue;
+      }
       case Op::OpIsHelperInvocationEXT: {
         uint32_t value = call(out, "pom_is_helper", inst.operands[0], {});
         out.push_back(Instruction(Op::OpCopyObject, {inst.operands[0], inst.operands[1], value}));
@@ -699,6 +729,7 @@ bool FragmentRewriter::run(std::string* message) {
     out.insert(out.begin() + long(it->first), it->second.begin(), it->second.end());
 
   const HelperDeclarer bool_helper = [this](const std::string& name) { return helper(name, m_.type_bool(), {}); };
+  helpers_->discards = discards;
   if (discards && !rewrite_discard_control_flow(m_, out, bool_helper, message)) return false;
   if (!suppress_helper_side_effects(m_, out, bool_helper, message)) return false;
 

@@ -117,6 +117,17 @@ std::string bits_of(const std::string& expr, ScalarKind kind) {
 bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelperUse& helpers,
                                const FragmentWrapperOptions& options, FragmentWrapper* out, std::string* why) {
   FragmentOutputLayout layout;
+  // EarlyFragmentTests: lavapipe tests and writes depth and stencil before the shader, so
+  // a fragment the shader then drops (discard, demote, gl_SampleMask) has still written
+  // them, which the machine's fragment processors, testing after shading, cannot do.
+  if (iface.early_fragment_tests && helpers.discards) {
+    *why = "unsupported: discard or demote with EarlyFragmentTests (depth and stencil are written before the shader)";
+    return false;
+  }
+  if (iface.early_fragment_tests && iface.find_builtin(spv::BuiltIn::SampleMask, false, nullptr)) {
+    *why = "unsupported: gl_SampleMask written with EarlyFragmentTests (depth and stencil are written before the shader)";
+    return false;
+  }
   for (const ShaderInterface::LeafRef& ref : iface.leaves(true)) {
     if (ref.leaf->location >= 32) {
       *why = "unsupported: fragment input location beyond 31";
@@ -312,7 +323,10 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   // Outputs start at zero so unwritten ones are deterministic.
   const InterfaceBuiltin* depth = nullptr;
   const InterfaceBuiltin* mask = nullptr;
-  const InterfaceVariable* depth_var = iface.find_builtin(spv::BuiltIn::FragDepth, false, &depth);
+  // With EarlyFragmentTests the shader's gl_FragDepth has no effect (Vulkan, "Early
+  // Fragment Tests"): the tests and the depth write take the interpolated depth.
+  const InterfaceVariable* depth_var =
+      iface.early_fragment_tests ? nullptr : iface.find_builtin(spv::BuiltIn::FragDepth, false, &depth);
   const InterfaceVariable* mask_var = iface.find_builtin(spv::BuiltIn::SampleMask, false, &mask);
   for (const ShaderInterface::LeafRef& ref : iface.leaves(false)) {
     const char* prefix = ref.leaf->kind == ScalarKind::i32 ? "i" : ref.leaf->kind == ScalarKind::u32 ? "u" : "";

@@ -136,6 +136,7 @@ struct FragmentHelperUse {
   // An explicit-LOD 2D sample through a possibly anisotropic sampler (the EWA path's level
   // sizes come from lanes 0 and 1 of the 8-lane vector).
   bool simd_quad_pairs = false;
+  bool discards = false;  // OpKill, OpTerminateInvocation or OpDemoteToHelperInvocation
 };
 
 struct FragmentWrapper {

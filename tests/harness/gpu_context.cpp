@@ -202,6 +202,8 @@ void GpuContext::create_device() {
   enabled.features.shaderInt64 = supported.features.shaderInt64;
   // The anisotropic-filtering scene.
   enabled.features.samplerAnisotropy = supported.features.samplerAnisotropy;
+  // interpolateAtCentroid (SPIR-V InterpolationFunction needs it).
+  enabled.features.sampleRateShading = supported.features.sampleRateShading;
 
   const float priority = 1.0f;
   VkDeviceQueueCreateInfo queue_info{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

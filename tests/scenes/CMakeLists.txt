@@ -2,11 +2,14 @@
 # the same process (Scenes/Capture.Identical/<scene>) and under the validation layer
 # (Scenes/Validation.NoErrors/<scene>). Shaders are compiled to headers at build time.
 pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
+  shaders/centroid_color.frag
   shaders/cube_map.frag
   shaders/facing_color.frag
   shaders/discard.frag
   shaders/draw_id_color.vert
   shaders/dual_source.frag
+  shaders/early_discard.frag
+  shaders/early_tests.frag
   shaders/explicit_lod_texture.frag
   shaders/front_facing.frag
   shaders/homogeneous_color.vert

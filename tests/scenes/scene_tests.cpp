@@ -25,6 +25,7 @@ namespace {
 // must log. Every other scene must be rendered by the Pomegranate machine.
 const std::map<std::string, std::string> kExpectedFallbacks = {
     {"color_without_output", "has no fragment shader output and a non-zero write mask"},
+    {"early_fragment_tests_discard", "discard or demote with EarlyFragmentTests"},
     {"viewport_index_depth_ranges", "a ViewportIndex output with viewports of different depth ranges"},
     {"occlusion_query_across_pass", "a query begun before the render pass is active in it"},
     {"biased_sample_mixed_samplers", "a biased 2D sample while the device has samplers with and without anisotropy"},

@@ -4,9 +4,13 @@
 // 1, only an integer output), blending and a logic op beside them,
 // and a fragment shader writing gl_SampleMask (one sample: without bit 0 the fragment is
 // dropped). An attachment without an output must have write mask 0 to be rendered by the
-// layer (lavapipe writes undefined values into it otherwise).
+// layer (lavapipe writes undefined values into it otherwise). Also two fragment-shader
+// modes of their own: early fragment tests, and interpolateAtCentroid.
 #include "scene_common.h"
 
+#include "centroid_color.frag.h"
+#include "early_discard.frag.h"
+#include "early_tests.frag.h"
 #include "location1_only.frag.h"
 #include "pos_color.vert.h"
 #include "sample_mask.frag.h"
@@ -211,6 +215,90 @@ SceneOutput render_sample_mask_output(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// A fragment shader with EarlyFragmentTests (issue 16 item 3) over depth compare ops
+// GREATER, LESS and NOT_EQUAL with depth writes, and a stencil count beside them: the
+// tests and writes happen before the shader, whose colour every surviving fragment writes.
+SceneOutput render_early_fragment_tests(GpuContext& ctx) {
+  const uint32_t width = 61, height = 45;
+  const VkFormat ds_format = VK_FORMAT_D24_UNORM_S8_UINT;
+  RenderTarget target = create_render_target(ctx, width, height, ds_format);
+  std::vector<ColorVertex> vertices = random_triangles(7301, 10, 0.0f, 1.0f, 1.0f);  // 0-29
+  for (uint32_t seed : {7302u, 7303u}) {                                             // 30-59, 60-89
+    const std::vector<ColorVertex> more = random_triangles(seed, 10, 0.0f, 1.0f, 1.0f);
+    vertices.insert(vertices.end(), more.begin(), more.end());
+  }
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkShaderModule early = create_shader(ctx, early_tests_frag_spv);
+  const VkStencilOpState count{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_INCREMENT_AND_CLAMP, VK_STENCIL_OP_KEEP,
+                               VK_COMPARE_OP_ALWAYS, 0xFF, 0xFF, 0};
+  auto pipeline = [&](VkCompareOp op) {
+    return color_vertex_pipeline(ctx, layout, width, height, early)
+        .depth(true, true, op)
+        .stencil(count, count)
+        .render_pass(target.render_pass)
+        .build(ctx);
+  };
+  const VkPipeline order[3] = {pipeline(VK_COMPARE_OP_GREATER), pipeline(VK_COMPARE_OP_LESS),
+                               pipeline(VK_COMPARE_OP_NOT_EQUAL)};
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    for (uint32_t k = 0; k < 3; ++k) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, order[k]);
+      vkCmdDraw(cmd, 30, 1, 30 * k, 0);
+    }
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// EarlyFragmentTests with a discard: lavapipe has written depth and stencil of the
+// discarded fragments before the shader ran; the machine tests after shading, so the pass
+// goes to the driver (kExpectedFallbacks).
+SceneOutput render_early_fragment_tests_discard(GpuContext& ctx) {
+  const uint32_t width = 48, height = 40;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D24_UNORM_S8_UINT);
+  std::vector<ColorVertex> vertices = random_triangles(7311, 12, 0.0f, 1.0f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, early_discard_frag_spv))
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// interpolateAtCentroid in the fragment shader (issue 16 item 4; one sample: the
+// centroid is the pixel centre), on triangles partly covering pixels, with a depth test.
+SceneOutput render_interpolate_at_centroid(GpuContext& ctx) {
+  require_feature(device_features(ctx).sampleRateShading, "sampleRateShading");  // InterpolationFunction
+  const uint32_t width = 53, height = 39;
+  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices = random_triangles(7401, 16, 0.0f, 1.0f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, centroid_color_frag_spv))
+                            .depth(true, true, VK_COMPARE_OP_LESS)
+                            .render_pass(target.render_pass)
+                            .build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    bind_vertex_buffer(cmd, vertex_buffer);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 }  // namespace
 
 std::vector<Scene> shader_output_scenes() {
@@ -228,6 +316,14 @@ std::vector<Scene> shader_output_scenes() {
       {"sample_mask_output", "a fragment shader writing gl_SampleMask without bit 0 on a pixel pattern (one sample): "
                              "those fragments leave colour and depth",
        render_sample_mask_output},
+      {"early_fragment_tests", "a fragment shader with EarlyFragmentTests over depth GREATER, LESS and NOT_EQUAL "
+                               "with writes and a stencil count (D24S8)",
+       render_early_fragment_tests},
+      {"early_fragment_tests_discard", "EarlyFragmentTests with a discard on a pixel pattern (depth and stencil "
+                                       "written before the shader: goes to the driver)",
+       render_early_fragment_tests_discard},
+      {"interpolate_at_centroid", "a fragment shader calling interpolateAtCentroid (one sample) over a depth test",
+       render_interpolate_at_centroid},
   };
 }
 
