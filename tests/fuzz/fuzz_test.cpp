@@ -1,0 +1,41 @@
+// The fuzzer's fixed CI budget (tests/fuzz/CMakeLists.txt registers it per pipeline count):
+// every seed of POM_FUZZ_SEEDS (default 1..60) must render exactly as native lavapipe, and
+// in pomegranate mode no pass may fall back for a reason the machine should handle (the
+// reasons are printed; the known ones are listed in kExplainedFallbacks).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "fuzz_run.h"
+
+namespace {
+
+// Fallbacks a random scene may take, each for a reason the layer documents (README,
+// docs/end-to-end.md): sRGB blending with destination-dependent factors is not measured.
+const char* const kExplainedFallbacks[] = {"destination-dependent"};
+
+TEST(Fuzz, RandomScenesMatchNative) {
+  pom::fuzz::FuzzRunOptions options;
+  const char* range = std::getenv("POM_FUZZ_SEEDS");
+  ASSERT_TRUE(pom::fuzz::parse_seed_range(range ? range : "1..60", &options.first_seed, &options.last_seed))
+      << "POM_FUZZ_SEEDS='" << range << "' (expected A..B)";
+  options.progress = false;
+  const pom::fuzz::FuzzRunResult result = pom::fuzz::run_fuzz(options, std::cerr);
+  std::ostringstream summary;
+  pom::fuzz::print_summary(result, summary);
+  std::cout << summary.str();
+  EXPECT_EQ(result.exact, result.seeds) << summary.str();
+  // Pomegranate mode (as registered): most passes must have reached the machine.
+  EXPECT_GT(result.layer_passes, result.driver_passes) << summary.str();
+  for (const pom::fuzz::FuzzFailure& f : result.failures)
+    ADD_FAILURE() << "seed " << f.seed << ": " << f.difference << "reduced:\n" << f.reduced;
+  for (const auto& [reason, count] : result.fallback_reasons) {
+    bool explained = false;
+    for (const char* known : kExplainedFallbacks) explained = explained || reason.find(known) != std::string::npos;
+    EXPECT_TRUE(explained) << count << " passes fell back: " << reason;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,5 @@
+// Fuzzer: the colour interpolated linearly in screen space (noperspective).
+#version 450
+layout(location = 0) noperspective in vec4 v_color;
+layout(location = 0) out vec4 out_color;
+void main() { out_color = v_color; }
