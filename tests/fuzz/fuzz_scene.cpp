@@ -79,6 +79,9 @@ FuzzDraw random_draw(Random& rng, const FuzzScene& scene, const FuzzOptions& opt
   }
   const bool floating = is_float_target(scene.color_format);
   const bool wide = rng.chance(0.25);  // colours outside [0, 1]
+  // Float targets: sometimes values beyond the half-float range (65504), whose blends and
+  // conversions overflow.
+  const float huge = floating && rng.chance(0.15) ? rng.uniform(1e3f, 1e6f) : 1.0f;
   for (uint32_t i = 0; i < count; ++i) {
     ColorVertex v;
     v.x = rng.uniform(-1.3f, 1.3f);
@@ -89,6 +92,9 @@ FuzzDraw random_draw(Random& rng, const FuzzScene& scene, const FuzzOptions& opt
     v.g = rng.uniform(lo, hi);
     v.b = rng.uniform(lo, hi);
     v.a = rng.uniform(lo, hi);
+    v.r *= huge;
+    v.g *= huge;
+    v.b *= huge;
     d.vertices.push_back(v);
   }
   d.cull = rng.chance(0.6) ? VkCullModeFlags(VK_CULL_MODE_NONE) : VkCullModeFlags(rng.below(4));

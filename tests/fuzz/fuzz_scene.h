@@ -9,7 +9,8 @@
 // compare op, writes, bias; stencil tests and ops on D24S8; blending with random factors and
 // ops per channel and blend constants, write masks, logic ops; viewports (fractional, partly
 // or wholly off-screen, negative height, reversed and narrow depth ranges) and scissors;
-// smooth, flat and noperspective colours, with values outside [0, 1] for float targets.
+// smooth, flat and noperspective colours, with values outside [0, 1] (for float targets up
+// to 1e6, beyond the half-float range).
 // Classes with a known open divergence (FuzzOptions::include_open) are left out by default
 // and named in the description when included.
 #pragma once
