@@ -73,8 +73,9 @@
 namespace pom::machine {
 
 // The largest batch: texture_route shades a whole batch in one dispatch, within half the
-// loop budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl).
-constexpr uint32_t kMaxBatchQuads = 128;
+// loop budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl: at most
+// 16 passes of 185 iterations for 256 quads and 8 attachments plus a second source).
+constexpr uint32_t kMaxBatchQuads = 256;
 
 struct FragmentMachineConfig {
   uint32_t pipelines = 4;  // n, 1..64
@@ -88,7 +89,8 @@ struct FragmentMachineConfig {
   uint32_t max_primitive_words =
       records::pom_prim_packet_words(records::kPrimKindPoint, records::kMaxVaryingSlots);
   // B: records a texture processor gathers per batch (<= kMaxBatchQuads). Rounds are
-  // bounded by it where the rings are not (giant_triangles: 156 rounds at 32, 44 at 128).
+  // bounded by it where the rings are not (giant_triangles: 156 rounds at 32, 44 at 128;
+  // steady-state geometric mean at n = 4: 32.3-33.4x at 128, 29.1-30.9x at 256).
   uint32_t batch_quads = kMaxBatchQuads;
   uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
   uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
