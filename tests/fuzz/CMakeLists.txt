@@ -3,6 +3,7 @@
 pomegranate_compile_shaders(pom_fuzz_shaders "${CMAKE_CURRENT_BINARY_DIR}/shaders"
   shaders/fuzz_flat.frag
   shaders/fuzz_noperspective.frag
+  shaders/fuzz_overflow.frag
   shaders/fuzz_point.vert)
 
 find_package(nlohmann_json 3 REQUIRED)

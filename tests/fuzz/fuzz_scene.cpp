@@ -8,6 +8,7 @@
 
 #include "fuzz_flat.frag.h"
 #include "fuzz_noperspective.frag.h"
+#include "fuzz_overflow.frag.h"
 #include "fuzz_point.vert.h"
 
 namespace pom::fuzz {
@@ -109,6 +110,10 @@ FuzzDraw random_draw(Random& rng, const FuzzScene& scene, const FuzzOptions& opt
   d.interpolation = interpolation < 0.6 ? Interpolation::smooth
                     : interpolation < 0.8 ? Interpolation::flat
                                           : Interpolation::noperspective;
+  // Overflowing outputs into RGBA16F blending are issue 16 item 2 (open).
+  const bool overflow_open = scene.color_format == VK_FORMAT_R16G16B16A16_SFLOAT;
+  if (floating && (!overflow_open || options.include_open) && rng.chance(0.15))
+    d.interpolation = Interpolation::overflow;
   if (scene.depth_format != VK_FORMAT_UNDEFINED) {
     d.depth_test = rng.chance(0.7);
     d.depth_write = rng.chance(0.6);
@@ -248,8 +253,10 @@ std::string describe(const FuzzScene& scene) {
     const VkPipelineColorBlendAttachmentState& b = d.blend;
     o << " draw " << i << ": topology " << int(d.topology) << ", " << d.vertices.size() << " vertices, cull "
       << d.cull << " front " << int(d.front_face) << " polygon " << int(d.polygon_mode) << ", interpolation "
-      << (d.interpolation == Interpolation::smooth ? "smooth" : d.interpolation == Interpolation::flat ? "flat"
-                                                                                                      : "noperspective")
+      << (d.interpolation == Interpolation::smooth          ? "smooth"
+          : d.interpolation == Interpolation::flat          ? "flat"
+          : d.interpolation == Interpolation::noperspective ? "noperspective"
+                                                            : "smooth, scaled to overflow")
       << ", depth test " << d.depth_test << " write " << d.depth_write << " op " << int(d.depth_compare);
     if (d.depth_bias) o << " bias " << d.bias_constant << "/" << d.bias_slope;
     if (d.stencil_test)
@@ -281,12 +288,14 @@ harness::SceneOutput render_fuzz_scene(harness::GpuContext& ctx, const FuzzScene
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
   VkShaderModule flat = create_shader(ctx, fuzz_flat_frag_spv);
   VkShaderModule noperspective = create_shader(ctx, fuzz_noperspective_frag_spv);
+  VkShaderModule overflow = create_shader(ctx, fuzz_overflow_frag_spv);
   VkShaderModule point_vertex = create_shader(ctx, fuzz_point_vert_spv);
   std::vector<VkPipeline> pipelines;
   std::vector<Buffer> buffers;
   for (const FuzzDraw& d : scene.draws) {
     VkShaderModule fragment = d.interpolation == Interpolation::flat            ? flat
                               : d.interpolation == Interpolation::noperspective ? noperspective
+                              : d.interpolation == Interpolation::overflow      ? overflow
                                                                                 : VK_NULL_HANDLE;
     const bool points = d.topology == VK_PRIMITIVE_TOPOLOGY_POINT_LIST || d.polygon_mode == VK_POLYGON_MODE_POINT;
     PipelineBuilder builder = scenes::color_vertex_pipeline(ctx, layout, scene.width, scene.height, fragment,

@@ -10,7 +10,7 @@
 // ops per channel and blend constants, write masks, logic ops; viewports (fractional, partly
 // or wholly off-screen, negative height, reversed and narrow depth ranges) and scissors;
 // smooth, flat and noperspective colours, with values outside [0, 1] (for float targets up
-// to 1e6, beyond the half-float range).
+// to 1e6, beyond the half-float range, and a shader scaling them to overflow).
 // Classes with a known open divergence (FuzzOptions::include_open) are left out by default
 // and named in the description when included.
 #pragma once
@@ -31,7 +31,9 @@ struct FuzzOptions {
   bool include_open = false;
 };
 
-enum class Interpolation { smooth, flat, noperspective };
+// How the fragment shader turns the vertex colour into its output: interpolated smooth,
+// flat or noperspective, or (float targets) smooth and scaled to overflow.
+enum class Interpolation { smooth, flat, noperspective, overflow };
 
 struct FuzzDraw {
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
