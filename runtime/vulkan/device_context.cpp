@@ -138,21 +138,27 @@ void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel,
   write_storage_descriptors(ctx, kernel.set, buffers);
 }
 
-void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,
-                     uint32_t groups_x) {
-  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.pipeline);
+namespace {
+
+void bind_kernel(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, VkPipeline pipeline,
+                 const uint32_t* push) {
+  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline);
   ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &kernel.set, 0, nullptr);
   if (kernel.push_words)
     ctx.vk.CmdPushConstants(cmd, kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4 * kernel.push_words, push);
+}
+
+}  // namespace
+
+void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,
+                     uint32_t groups_x) {
+  bind_kernel(ctx, cmd, kernel, kernel.pipeline, push);
   ctx.vk.CmdDispatch(cmd, groups_x, 1, 1);
 }
 
 void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
                               VkPipeline pipeline, const uint32_t* push, VkBuffer args, VkDeviceSize offset) {
-  ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline ? pipeline : kernel.pipeline);
-  ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &kernel.set, 0, nullptr);
-  if (kernel.push_words)
-    ctx.vk.CmdPushConstants(cmd, kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, 4 * kernel.push_words, push);
+  bind_kernel(ctx, cmd, kernel, pipeline ? pipeline : kernel.pipeline, push);
   ctx.vk.CmdDispatchIndirect(cmd, args, offset);
 }
 

@@ -189,16 +189,6 @@ const char* format_name(VkFormat f) {
   }
 }
 
-bool same_output(const harness::SceneOutput& a, const harness::SceneOutput& b) {
-  if (a.colors.size() != b.colors.size() || a.depth_stencil.has_value() != b.depth_stencil.has_value()) return false;
-  for (size_t i = 0; i < a.colors.size(); ++i)
-    if (a.colors[i].texels != b.colors[i].texels) return false;
-  if (a.depth_stencil)
-    return a.depth_stencil->depth_bits == b.depth_stencil->depth_bits &&
-           a.depth_stencil->stencil == b.depth_stencil->stencil;
-  return true;
-}
-
 harness::Scene as_scene(const FuzzScene& scene) {
   return {"fuzz_seed_" + std::to_string(scene.seed), "a random scene",
           [scene](harness::GpuContext& ctx) { return render_fuzz_scene(ctx, scene); }};
@@ -210,7 +200,9 @@ bool differs(const FuzzScene& scene) {
     harness::ContextOptions native, layered;
     layered.through_layer = true;
     const harness::Scene s = as_scene(scene);
-    return !same_output(harness::render_scene(s, native).output, harness::render_scene(s, layered).output);
+    return !harness::compare_outputs_only(harness::render_scene(s, native).output,
+                                          harness::render_scene(s, layered).output)
+                .identical();
   } catch (const std::exception&) {
     return true;
   }

@@ -69,7 +69,7 @@ FuzzScene generate_scene(uint32_t seed, const FuzzOptions& options);
 std::string describe(const FuzzScene& scene);  // several lines, every draw's state and vertices
 
 // The scene as the harness renders it (one render pass, the colour and depth/stencil read
-// back); `features` are the device's (logic ops and non-solid fill need them).
+// back); logic ops and non-solid fill only where the device has the features.
 harness::SceneOutput render_fuzz_scene(harness::GpuContext& ctx, const FuzzScene& scene);
 
 // Renders natively and through the layer and compares; `why` gets the difference.

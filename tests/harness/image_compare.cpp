@@ -244,7 +244,7 @@ std::string OutputComparison::report() const {
   return text;
 }
 
-OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& layer, const std::string& test_name) {
+OutputComparison compare_outputs_only(const SceneOutput& native, const SceneOutput& layer) {
   OutputComparison result;
   if (native.colors.size() != layer.colors.size() ||
       native.depth_stencil.has_value() != layer.depth_stencil.has_value()) {
@@ -261,6 +261,12 @@ OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& l
   }
   for (size_t i = 0; i < native.colors.size(); ++i) result.colors.push_back(compare_images(native.colors[i], layer.colors[i]));
   if (native.depth_stencil) result.depth_stencil = compare_depth_stencil(*native.depth_stencil, *layer.depth_stencil);
+  return result;
+}
+
+OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& layer, const std::string& test_name) {
+  OutputComparison result = compare_outputs_only(native, layer);
+  if (!result.structure_error.empty()) return result;
   // POM_HARNESS_ALWAYS_WRITE_IMAGES=1 (debugging aid) writes the pictures even when identical,
   // to look at what a scene draws.
   const char* always = std::getenv("POM_HARNESS_ALWAYS_WRITE_IMAGES");

@@ -55,6 +55,9 @@ struct OutputComparison {
 // artifact_directory_for(test_name).
 OutputComparison compare_outputs(const SceneOutput& native, const SceneOutput& layer,
                                  const std::string& test_name);
+// The same comparison without artifacts (for callers that compare many candidates, such
+// as the fuzzer's reduction).
+OutputComparison compare_outputs_only(const SceneOutput& native, const SceneOutput& layer);
 
 // $POMEGRANATE_TEST_ARTIFACTS (default build/test-artifacts) / test name with '/' -> '_'.
 std::string artifact_directory_for(const std::string& test_name);

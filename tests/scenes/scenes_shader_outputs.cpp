@@ -193,15 +193,16 @@ SceneOutput render_color_without_output(GpuContext& ctx) {
   return output;
 }
 
-// gl_SampleMask written without bit 0 on a pattern of pixels, over a D32 depth test:
-// those fragments leave colour and depth as they were.
-SceneOutput render_sample_mask_output(GpuContext& ctx) {
-  const uint32_t width = 64, height = 48;
-  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
-  std::vector<ColorVertex> vertices = random_triangles(6061, 14, 0.0f, 1.0f, 1.0f);
+// `count` random triangles (random_triangles(seed, ...), depth in [0, 1], opaque) drawn
+// once through `fragment` with depth LESS tested and written: the scenes below differ only
+// in their fragment shader and target.
+SceneOutput render_depth_tested_triangles(GpuContext& ctx, uint32_t width, uint32_t height, VkFormat depth_format,
+                                          uint32_t seed, int count, VkShaderModule fragment) {
+  RenderTarget target = create_render_target(ctx, width, height, depth_format);
+  std::vector<ColorVertex> vertices = random_triangles(seed, count, 0.0f, 1.0f, 1.0f);
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, sample_mask_frag_spv))
+  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, fragment)
                             .depth(true, true, VK_COMPARE_OP_LESS)
                             .render_pass(target.render_pass)
                             .build(ctx);
@@ -213,6 +214,13 @@ SceneOutput render_sample_mask_output(GpuContext& ctx) {
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
+}
+
+// gl_SampleMask written without bit 0 on a pattern of pixels, over a D32 depth test:
+// those fragments leave colour and depth as they were.
+SceneOutput render_sample_mask_output(GpuContext& ctx) {
+  return render_depth_tested_triangles(ctx, 64, 48, VK_FORMAT_D32_SFLOAT, 6061, 14,
+                                       create_shader(ctx, sample_mask_frag_spv));
 }
 
 // A fragment shader with EarlyFragmentTests (issue 16 item 3) over depth compare ops
@@ -257,46 +265,16 @@ SceneOutput render_early_fragment_tests(GpuContext& ctx) {
 // discarded fragments before the shader ran; the machine tests after shading, so the pass
 // goes to the driver (kExpectedFallbacks).
 SceneOutput render_early_fragment_tests_discard(GpuContext& ctx) {
-  const uint32_t width = 48, height = 40;
-  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D24_UNORM_S8_UINT);
-  std::vector<ColorVertex> vertices = random_triangles(7311, 12, 0.0f, 1.0f, 1.0f);
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, early_discard_frag_spv))
-                            .depth(true, true, VK_COMPARE_OP_LESS)
-                            .render_pass(target.render_pass)
-                            .build(ctx);
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    bind_vertex_buffer(cmd, vertex_buffer);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
-    vkCmdEndRenderPass(cmd);
-  });
-  return read_target(ctx, target);
+  return render_depth_tested_triangles(ctx, 48, 40, VK_FORMAT_D24_UNORM_S8_UINT, 7311, 12,
+                                       create_shader(ctx, early_discard_frag_spv));
 }
 
 // interpolateAtCentroid in the fragment shader (issue 16 item 4; one sample: the
 // centroid is the pixel centre), on triangles partly covering pixels, with a depth test.
 SceneOutput render_interpolate_at_centroid(GpuContext& ctx) {
   require_feature(device_features(ctx).sampleRateShading, "sampleRateShading");  // InterpolationFunction
-  const uint32_t width = 53, height = 39;
-  RenderTarget target = create_render_target(ctx, width, height, VK_FORMAT_D32_SFLOAT);
-  std::vector<ColorVertex> vertices = random_triangles(7401, 16, 0.0f, 1.0f, 1.0f);
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, create_shader(ctx, centroid_color_frag_spv))
-                            .depth(true, true, VK_COMPARE_OP_LESS)
-                            .render_pass(target.render_pass)
-                            .build(ctx);
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    bind_vertex_buffer(cmd, vertex_buffer);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
-    vkCmdEndRenderPass(cmd);
-  });
-  return read_target(ctx, target);
+  return render_depth_tested_triangles(ctx, 53, 39, VK_FORMAT_D32_SFLOAT, 7401, 16,
+                                       create_shader(ctx, centroid_color_frag_spv));
 }
 
 }  // namespace
