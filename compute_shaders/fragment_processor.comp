@@ -1,5 +1,5 @@
 // The fragment processor kernel (issue 5 items 5-6, first slice; DESIGN.md sections 3 and
-// 6; paper 4.1). Invocation f is fragment processor f. It listens to one rasterizer's
+// 6; paper 4.1). Workgroup f is fragment processor f. It listens to one rasterizer's
 // ring at a time, (r, f) of the network written by the routers (texture stage), starting
 // with the pass's first rasterizer, and switches to rasterizer `next` when it consumes a
 // NextR, which makes it follow the distribution processor's linked list of blocks: the
@@ -24,7 +24,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
-layout(local_size_x = 16) in;
+// Workgroup f is fragment processor f: lane 0 follows the rings (NextR, barriers, state)
+// and its lanes merge up to 8 shaded quads at a time, one each (merge_batch): one SIMD
+// vector of llvmpipe, where a kernel's memory access costs the same for 1 lane as for 8.
+layout(local_size_x = 8) in;
 
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;  // (r, f) rings
 layout(std430, binding = 1) buffer Memory { uint words[]; } memory;     // all units' framebuffer memory
@@ -171,14 +174,16 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
 }
 
 // The uniform charge of one pass of main's loop (loop_budget.glsl): the pass itself, a
-// merge_quad (per pixel per attachment merge_color, whose component loops and the
-// widening loops of integer blending take at most 48 iterations) and a collect_barrier
-// call (one entry per ring at most), since the lanes of a group may take both paths.
+// batch (its search, 8 x 8 comparisons at most, the lanes' merge_quad in step: per pixel
+// per attachment merge_color, whose component loops and the widening loops of integer
+// blending take at most 48 iterations, and lane 0's sums) and a collect_barrier call (one
+// entry per ring at most), since a pass may take either path.
 const uint kMergeColorIterations = 48u;
 uint pass_iterations() {
+  uint batch = 8u * (1u + 8u) + 8u;
   uint merge = 4u * (1u + kSpecColorCount * (1u + kMergeColorIterations));
   uint barrier = 2u * params.units;
-  return 1u + merge + barrier;
+  return 1u + batch + merge + barrier;
 }
 
 // pom_fragment_owner with the interleave stride computed once (its loop would otherwise
@@ -186,7 +191,8 @@ uint pass_iterations() {
 uint g_stride;
 uint owner_of(uint qx, uint qy) { return pom_fragment_owner_strided(qx, qy, g_stride, params.units); }
 
-void merge_quad(uint f, uint cursor, uint e) {
+// Merges one shaded quad (entry e) into unit f's memory; returns its pixels that passed.
+uint merge_quad(uint f, uint cursor, uint e) {
   uint header = in_rings.words[e];
   uint coverage = pom_quad_coverage(header);
   uint position = in_rings.words[e + kShadedWordPosition];
@@ -194,8 +200,8 @@ void merge_quad(uint f, uint cursor, uint e) {
   bool dual = spec_flag(kFsSpecFlagDualSource);
   if (owner_of(qx, qy) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
       pom_header_size(header) < pom_shaded_quad_words(kSpecColorCount + (dual ? 1u : 0u))) {
-    cursors.words[cursor + kFragWordOrderErrors] += 1u;  // routed to the wrong unit, or too few colours
-    return;
+    atomicAdd(cursors.words[cursor + kFragWordOrderErrors], 1u);  // routed to the wrong unit, or too few colours
+    return 0u;
   }
   uint slot_words = fs_word(kFsWordSlotWords);
   uint base = (f * pom_fragment_slots(params.width, params.height, params.units) +
@@ -235,9 +241,7 @@ void merge_quad(uint f, uint cursor, uint e) {
       merge_color(a, pixel, color, color1);
     }
   }
-  cursors.words[cursor + kFragWordQuads] += 1u;
-  cursors.words[cursor + kFragWordFragments] += bitCount(coverage);
-  cursors.words[cursor + kFragWordPassed] += passed;
+  return passed;
 }
 
 // Collects the copies of the pending barrier from the rings that have not delivered
@@ -293,47 +297,112 @@ uint collect_barrier(uint f, uint cursor) {
   return kBarrierComplete;
 }
 
-void run_unit(uint f) {
-  uint cursor = f * kFragmentCursorWords;
-  g_stride = pom_fragment_interleave_stride(params.units);
-  uint iterations = pass_iterations();
-  for (;;) {
-    if (!pom_loop_charge(iterations)) return;  // resumes in the next round
-    if (cursors.words[cursor + kFragWordBarrier] != 0u) {
-      if (collect_barrier(f, cursor) == kBarrierWaiting) return;
-      continue;
-    }
-    uint ring = in_ring(cursors.words[cursor + kFragWordListen], f);
-    if (pom_ring_used(ring) == 0u) {
-      cursors.words[cursor + kFragWordStalls] += 1u;
-      return;
-    }
-    uint e = pom_ring_read_entry(ring);
-    uint header = in_rings.words[e];
-    uint type = pom_header_type(header);
-    if (type == kRecordShadedQuad) {
-      merge_quad(f, cursor, e);
-    } else if (type == kRecordNextR) {
-      uint next = in_rings.words[e + 1u];
-      if (next < params.units) {
-        cursors.words[cursor + kFragWordListen] = next;
-        cursors.words[cursor + kFragWordNextR] += 1u;
-      } else {
-        cursors.words[cursor + kFragWordOrderErrors] += 1u;
-      }
-    } else if (type == kRecordBarrierR || type == kRecordBarrierF) {
-      uint r = cursors.words[cursor + kFragWordListen];
-      cursors.words[cursor + kFragWordBarrier] = 1u + in_rings.words[e + 3u];  // 1 + action
-      cursors.words[cursor + kFragWordBarrierLo] = r < 32u ? 1u << r : 0u;
-      cursors.words[cursor + kFragWordBarrierHi] = r < 32u ? 0u : 1u << (r - 32u);
-      cursors.words[cursor + kFragWordBarrierSeq] = in_rings.words[e + 1u];
-      cursors.words[cursor + kFragWordBarrierResume] = in_rings.words[e + 2u];
-    } else if (type == kRecordState) {
-      cursors.words[cursor + kFragWordStates] += 1u;
+const uint kLanes = 8u;
+const uint kActionStop = 0u;   // nothing more this round
+const uint kActionAgain = 1u;  // lane 0 handled a record; look again
+const uint kActionMerge = 2u;  // merge_batch from s_read of s_ring
+const uint kNoPosition = 0xffffffffu;
+shared uint s_action;
+shared uint s_ring;
+shared uint s_read;
+shared uint s_available;          // records from s_read the batch may look at
+shared uint s_position[kLanes];   // lane L's quad position, kNoPosition when not a quad
+shared uint s_counts[kLanes];     // lane L's merged fragments | passed << 8
+
+// Lane 0: one step of following the rings; kActionMerge leaves shaded quads to the lanes.
+uint follow(uint f, uint cursor) {
+  if (!pom_loop_charge(pass_iterations())) return kActionStop;  // resumes in the next round
+  if (cursors.words[cursor + kFragWordBarrier] != 0u)
+    return collect_barrier(f, cursor) == kBarrierWaiting ? kActionStop : kActionAgain;
+  uint ring = in_ring(cursors.words[cursor + kFragWordListen], f);
+  uint used = pom_ring_used(ring);
+  if (used == 0u) {
+    cursors.words[cursor + kFragWordStalls] += 1u;
+    return kActionStop;
+  }
+  uint e = pom_ring_read_entry(ring);
+  uint header = in_rings.words[e];
+  uint type = pom_header_type(header);
+  if (type == kRecordShadedQuad) {
+    s_ring = ring;
+    s_read = in_rings.words[ring + kRingWordRead];
+    s_available = min(used, kLanes);
+    return kActionMerge;
+  }
+  if (type == kRecordNextR) {
+    uint next = in_rings.words[e + 1u];
+    if (next < params.units) {
+      cursors.words[cursor + kFragWordListen] = next;
+      cursors.words[cursor + kFragWordNextR] += 1u;
     } else {
-      cursors.words[cursor + kFragWordDropped] += 1u;
+      cursors.words[cursor + kFragWordOrderErrors] += 1u;
     }
-    pom_ring_commit_read(ring);
+  } else if (type == kRecordBarrierR || type == kRecordBarrierF) {
+    uint r = cursors.words[cursor + kFragWordListen];
+    cursors.words[cursor + kFragWordBarrier] = 1u + in_rings.words[e + 3u];  // 1 + action
+    cursors.words[cursor + kFragWordBarrierLo] = r < 32u ? 1u << r : 0u;
+    cursors.words[cursor + kFragWordBarrierHi] = r < 32u ? 0u : 1u << (r - 32u);
+    cursors.words[cursor + kFragWordBarrierSeq] = in_rings.words[e + 1u];
+    cursors.words[cursor + kFragWordBarrierResume] = in_rings.words[e + 2u];
+  } else if (type == kRecordState) {
+    cursors.words[cursor + kFragWordStates] += 1u;
+  } else {
+    cursors.words[cursor + kFragWordDropped] += 1u;
+  }
+  pom_ring_commit_read(ring);
+  g_moved = true;
+  return kActionAgain;
+}
+
+// Ring position `position` moved on by `k` (k <= capacity).
+uint position_after(uint position, uint k, uint capacity) {
+  uint p = position + k;
+  return p >= 2u * capacity ? p - 2u * capacity : p;
+}
+
+// Every lane: lane L takes the record L places after the read position; the longest run
+// of shaded quads at distinct positions from the first is merged at once, one quad per
+// lane (quads at different positions touch different memory, so their order is free; a
+// position met again waits for the next batch, keeping API order per pixel). Lane 0 then
+// moves the ring on and counts.
+void merge_batch(uint f, uint cursor, uint lane) {
+  uint ring = s_ring;
+  uint capacity = pom_ring_capacity(ring);
+  uint e = 0u;
+  uint position = kNoPosition;
+  if (lane < s_available) {
+    uint slot = pom_ring_slot(position_after(s_read, lane, capacity), capacity);
+    e = ring + kRingWordEntries + slot * in_rings.words[ring + kRingWordEntryWords];
+    if (pom_header_type(in_rings.words[e]) == kRecordShadedQuad) position = in_rings.words[e + kShadedWordPosition];
+  }
+  s_position[lane] = position;
+  barrier();
+  // Every lane alike: the batch ends before the first non-quad or repeated position.
+  uint batch = 0u;
+  for (uint k = 0u; k < kLanes; ++k) {
+    uint p = s_position[k];
+    bool ends = p == kNoPosition;
+    for (uint j = 0u; j < k; ++j) ends = ends || s_position[j] == p;
+    if (ends) break;
+    batch = k + 1u;
+  }
+  uint counts = 0u;
+  if (lane < batch) {
+    uint coverage = pom_quad_coverage(in_rings.words[e]);
+    counts = uint(bitCount(coverage)) | (merge_quad(f, cursor, e) << 8);
+  }
+  s_counts[lane] = counts;
+  barrier();
+  if (lane == 0u) {
+    uint fragments = 0u, passed = 0u;
+    for (uint k = 0u; k < batch; ++k) {
+      fragments += s_counts[k] & 0xffu;
+      passed += s_counts[k] >> 8;
+    }
+    in_rings.words[ring + kRingWordRead] = position_after(s_read, batch, capacity);
+    cursors.words[cursor + kFragWordQuads] += batch;
+    cursors.words[cursor + kFragWordFragments] += fragments;
+    cursors.words[cursor + kFragWordPassed] += passed;
     g_moved = true;
   }
 }
@@ -352,8 +421,18 @@ void end_round() {
 }
 
 void main() {
-  uint f = gl_GlobalInvocationID.x;
-  if (f >= params.units) return;
-  run_unit(f);
-  end_round();
+  uint f = gl_WorkGroupID.x;
+  if (f >= params.units) return;  // uniform across the workgroup
+  uint lane = gl_LocalInvocationID.x;
+  uint cursor = f * kFragmentCursorWords;
+  g_stride = pom_fragment_interleave_stride(params.units);
+  for (;;) {
+    if (lane == 0u) s_action = follow(f, cursor);
+    barrier();
+    uint action = s_action;
+    if (action == kActionStop) break;
+    if (action == kActionMerge) merge_batch(f, cursor, lane);
+    barrier();  // lane 0's next step writes what the lanes still read
+  }
+  if (lane == 0u) end_round();
 }

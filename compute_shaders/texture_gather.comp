@@ -1,4 +1,4 @@
-// Texture stage, part 1 of 3 (records/texture_records.h): invocation i is texture
+// Texture stage, part 1 of 3 (records/texture_records.h): workgroup i is texture
 // processor i. When its batch is empty it pops up to B records (B = batch_quads) from
 // rasterizer i's output ring in order into the batch: quad records become wrapper quads
 // at slot i * B + k for the app's fragment shader, NextR / barrier / state records keep
@@ -17,13 +17,17 @@
 // table; it is dropped and counted (kTexWordBadPacket). The shader's indirect dispatch is
 // raised (atomicMax) to cover the highest slot filled.
 //
+// The 8 lanes (one SIMD vector of llvmpipe) copy 8 consecutive records at a time, each to
+// its slot after the kept records before it (a prefix count); quad pairs are placed by
+// lane 0 alone (gather_pairs), as they need the padding decisions in order.
+//
 // Bindings: 0 raster output rings (ring i at i * in_ring_words), 1 batches, 2 cursors
 // (kTextureCursorWords per unit), 3 wrapper quad list, 4 indirect dispatch arguments,
 // 5 the schedule (records/schedule_records.h: progress of the round).
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
-layout(local_size_x = 16) in;
+layout(local_size_x = 8) in;
 
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
 layout(std430, binding = 1) buffer Batches { uint words[]; } batches;
@@ -48,11 +52,9 @@ layout(push_constant) uniform Params {
 #include "records/schedule_records.h"
 #include "loop_budget.glsl"
 
-void main() {
-  uint i = gl_GlobalInvocationID.x;
-  if (i >= params.units) return;
+// Lane 0, pair_quads: one record at a time, padding a left quad onto an even slot.
+void gather_pairs(uint i) {
   uint cursor = i * kTextureCursorWords;
-  if (cursors.words[cursor + kTexWordBatchState] != kBatchEmpty) return;
 
   uint ring = i * params.in_ring_words;
   uint entry_words = min(in_rings.words[ring + kRingWordEntryWords], kBatchEntryWords);
@@ -110,4 +112,89 @@ void main() {
   cursors.words[cursor + kTexWordFragments] += fragments;
   cursors.words[cursor + kTexWordBatches] += 1u;
   if (quads > 0u) atomicMax(dispatch.words[0], pom_texture_groups(first_slot + count));
+}
+
+const uint kLanes = 8u;
+shared uint s_kept[kLanes];  // lane L keeps its record in the batch
+shared uint s_quads;         // covered quads gathered, all lanes
+
+// Ring position `position` moved on by `k` (k <= capacity).
+uint position_after(uint position, uint k, uint capacity) {
+  uint p = position + k;
+  return p >= 2u * capacity ? p - 2u * capacity : p;
+}
+
+void main() {
+  uint i = gl_WorkGroupID.x;
+  if (i >= params.units) return;  // uniform across the workgroup
+  uint lane = gl_LocalInvocationID.x;
+  uint cursor = i * kTextureCursorWords;
+  if (cursors.words[cursor + kTexWordBatchState] != kBatchEmpty) return;
+  if (params.pair_quads != 0u) {
+    if (lane == 0u) gather_pairs(i);
+    return;
+  }
+  uint ring = i * params.in_ring_words;
+  uint entry_words = min(in_rings.words[ring + kRingWordEntryWords], kBatchEntryWords);
+  uint capacity = pom_ring_capacity(ring);
+  uint read = in_rings.words[ring + kRingWordRead];
+  uint used = pom_ring_used(ring);
+  uint first_slot = i * params.batch_quads;
+  uint count = 0u;  // records in the batch
+  uint taken = 0u;  // records popped
+  uint quads = 0u;  // this lane's
+  uint fragments = 0u;
+  if (lane == 0u) s_quads = 0u;
+  barrier();
+  // Per window, uniformly: the window, a record's copy and the prefix count.
+  while (count < params.batch_quads && taken < used && pom_loop_charge(1u + kBatchEntryWords + kLanes)) {
+    uint window = min(kLanes, min(used - taken, params.batch_quads - count));  // each keeps at most one slot
+    uint e = ring + kRingWordEntries + pom_ring_slot(position_after(read, taken + min(lane, window - 1u), capacity), capacity) *
+                                           in_rings.words[ring + kRingWordEntryWords];
+    uint header = in_rings.words[e];
+    uint type = pom_header_type(header);
+    uint size = pom_header_size(header);
+    bool quad = type == kRecordQuad;
+    bool known = type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState;
+    uint sequence = in_rings.words[e + kQuadWordSequence];
+    bool keep = lane < window && (quad ? sequence < params.packet_count : known && size >= 1u && size <= entry_words);
+    s_kept[lane] = keep ? 1u : 0u;
+    barrier();
+    uint before = 0u, kept = 0u;
+    for (uint k = 0u; k < kLanes; ++k) {
+      if (k < lane) before += s_kept[k];
+      kept += s_kept[k];
+    }
+    if (keep) {
+      uint slot = first_slot + count + before;
+      uint dst = slot * kBatchEntryWords;
+      uint words = quad ? kQuadWords : size;
+      for (uint k = 0u; k < words; ++k) batches.words[dst + k] = in_rings.words[e + k];
+      if (quad) {
+        uint position = in_rings.words[e + kQuadWordPosition];
+        uint coverage = pom_quad_coverage(header);
+        wrapper.quads[slot] = uvec4(pom_unpack_x(position), pom_unpack_y(position), sequence, coverage);
+        if (coverage != 0u) quads += 1u;
+        fragments += uint(bitCount(coverage));
+      }
+    } else if (lane < window) {
+      atomicAdd(cursors.words[cursor + (quad ? kTexWordBadPacket : kTexWordDropped)], 1u);
+    }
+    count += kept;
+    taken += window;
+    barrier();  // s_kept is written again by the next window
+  }
+  if (quads != 0u) atomicAdd(cursors.words[cursor + kTexWordQuads], quads);
+  if (fragments != 0u) atomicAdd(cursors.words[cursor + kTexWordFragments], fragments);
+  atomicAdd(s_quads, quads);
+  barrier();
+  if (lane != 0u || taken == 0u) return;
+  in_rings.words[ring + kRingWordRead] = position_after(read, taken, capacity);
+  schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
+  if (count == 0u) return;
+  cursors.words[cursor + kTexWordBatchState] = kBatchGathered;
+  cursors.words[cursor + kTexWordBatchCount] = count;
+  cursors.words[cursor + kTexWordBatchNext] = 0u;
+  cursors.words[cursor + kTexWordBatches] += 1u;
+  if (s_quads != 0u) atomicMax(dispatch.words[0], pom_texture_groups(first_slot + count));
 }

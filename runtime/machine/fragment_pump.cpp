@@ -22,10 +22,7 @@ namespace rec = pom::records;
 
 namespace {
 
-constexpr uint32_t kUnitsPerGroup = 16;     // local size of gather, route and fragment kernels
 constexpr uint32_t kMaxSubmits = 1u << 22;  // a safety net only: no-progress detection comes first
-
-uint32_t unit_groups(uint32_t n) { return (n + kUnitsPerGroup - 1) / kUnitsPerGroup; }
 
 // Rounds recorded into submit `submit` of a run: one at first, doubling up to `most`.
 // Most runs (a draw or a few) drain within a round or two, and a submit costs less than a
@@ -114,7 +111,8 @@ void FragmentMachine::reset_schedule() {
   const uint32_t n = config_.pipelines;
   uint32_t* s = schedule_.words();
   std::memset(s, 0, 4 * rec::kScheduleWords);
-  const uint32_t groups[rec::kScheduleDispatches] = {n, unit_groups(n), n, unit_groups(n)};
+  // A workgroup per unit in every kernel: rasterizer, texture gather, route, fragment processor.
+  const uint32_t groups[rec::kScheduleDispatches] = {n, n, n, n};
   for (uint32_t k = 0; k < rec::kScheduleDispatches; ++k) {
     s[3 * k] = groups[k];
     s[3 * k + 1] = 1;

@@ -316,7 +316,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
       shader_barrier(cmd);
       router.record(cmd, unit_groups);
       shader_barrier(cmd);
-      fragment.record(cmd, unit_groups);
+      fragment.record(cmd, n);  // one workgroup per fragment processor
       shader_barrier(cmd);
     }
     vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,

@@ -4,7 +4,7 @@
 // and the distribution processor, are pushed into the primitive rings from the CPU, and
 // the kernel is pumped in rounds with a test consumer draining its output rings. Checked:
 //   - every rasterizer's output, in order, equals a brute-force CPU evaluation of its
-//     packets' edge functions (quads in row-major order within each packet's box, NextR /
+//     packets' edge functions (quads in the kernel's tile order within each packet's box, NextR /
 //     barriers / state passed on in place), whatever the ring capacities (back-pressure,
 //     resuming mid-primitive);
 //   - the covered pixels equal native lavapipe's: the same clip-space triangles drawn in
@@ -20,6 +20,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "check.h"
@@ -244,6 +245,18 @@ struct Expected {
   std::vector<uint32_t> quads, fragments, forwarded, dropped, primitives;
 };
 
+// The quads of a box in the kernel's order: tiles of 8x8 quads (16x16 pixels) in
+// row-major order, each tile row by row.
+std::vector<std::pair<int32_t, int32_t>> quads_in_kernel_order(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {
+  constexpr int32_t kTilePixels = 16;
+  std::vector<std::pair<int32_t, int32_t>> quads;
+  for (int32_t ty = y0 & ~1; ty <= y1; ty += kTilePixels)
+    for (int32_t tx = x0 & ~1; tx <= x1; tx += kTilePixels)
+      for (int32_t qy = ty; qy < ty + kTilePixels && qy <= y1; qy += 2)
+        for (int32_t qx = tx; qx < tx + kTilePixels && qx <= x1; qx += 2) quads.emplace_back(qx, qy);
+  return quads;
+}
+
 Expected brute_force(const CpuPass& pass, uint32_t width, uint32_t height) {
   const size_t n = pass.records.size();
   Expected e;
@@ -271,22 +284,20 @@ Expected brute_force(const CpuPass& pass, uint32_t width, uint32_t height) {
       const int32_t x1 = std::min(int32_t(rec::pom_unpack_x(rec_words[rec::kPrimWordBoxMax])), int32_t(width) - 1);
       const int32_t y1 = std::min(int32_t(rec::pom_unpack_y(rec_words[rec::kPrimWordBoxMax])), int32_t(height) - 1);
       const bool front = (rec::pom_header_flags(rec_words[0]) & rec::kPrimFlagFrontFacing) != 0;
-      for (int32_t qy = y0 & ~1; qy <= y1; qy += 2) {
-        for (int32_t qx = x0 & ~1; qx <= x1; qx += 2) {
-          uint32_t mask = 0;
-          for (uint32_t p = 0; p < 4; ++p) {
-            const int32_t x = qx + int32_t(p & 1), y = qy + int32_t(p >> 1);
-            if (x < x0 || x > x1 || y < y0 || y > y1) continue;
-            if (inside_packet(rec_words, x, y)) mask |= 1u << p;
-          }
-          if (!mask) continue;
-          const uint32_t quad[rec::kQuadWords] = {rec::pom_quad_header(mask, front), rec_words[rec::kPrimWordSequence],
-                                                  rec::pom_pack_xy(uint32_t(qx), uint32_t(qy)),
-                                                  rec_words[rec::kPrimWordPrimitiveId]};
-          e.words[r].insert(e.words[r].end(), quad, quad + rec::kQuadWords);
-          ++e.quads[r];
-          e.fragments[r] += static_cast<uint32_t>(__builtin_popcount(mask));
+      for (const auto& [qx, qy] : quads_in_kernel_order(x0, y0, x1, y1)) {
+        uint32_t mask = 0;
+        for (uint32_t p = 0; p < 4; ++p) {
+          const int32_t x = qx + int32_t(p & 1), y = qy + int32_t(p >> 1);
+          if (x < x0 || x > x1 || y < y0 || y > y1) continue;
+          if (inside_packet(rec_words, x, y)) mask |= 1u << p;
         }
+        if (!mask) continue;
+        const uint32_t quad[rec::kQuadWords] = {rec::pom_quad_header(mask, front), rec_words[rec::kPrimWordSequence],
+                                                rec::pom_pack_xy(uint32_t(qx), uint32_t(qy)),
+                                                rec_words[rec::kPrimWordPrimitiveId]};
+        e.words[r].insert(e.words[r].end(), quad, quad + rec::kQuadWords);
+        ++e.quads[r];
+        e.fragments[r] += static_cast<uint32_t>(__builtin_popcount(mask));
       }
     }
   }

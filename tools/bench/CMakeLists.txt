@@ -35,3 +35,12 @@ find_package(Threads REQUIRED)
 add_executable(pom_contexts_geometry_bench contexts_geometry_bench.cpp)
 target_link_libraries(pom_contexts_geometry_bench PRIVATE pom_geometry pom_sequencer Threads::Threads)
 target_compile_options(pom_contexts_geometry_bench PRIVATE -O2)
+
+# Kernel cost benchmark (not a test): nanoseconds per storage-buffer access, shared-memory
+# access, arithmetic step and barrier of one 8-lane workgroup on lavapipe.
+pomegranate_compile_shaders(pom_kernel_cost_shaders ${CMAKE_CURRENT_BINARY_DIR}/shaders kernel_cost.comp)
+add_executable(pom_kernel_cost_bench kernel_cost_bench.cpp)
+add_dependencies(pom_kernel_cost_bench pom_kernel_cost_shaders)
+target_include_directories(pom_kernel_cost_bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/shaders)
+target_link_libraries(pom_kernel_cost_bench PRIVATE pom_harness)
+target_compile_options(pom_kernel_cost_bench PRIVATE -O2)
