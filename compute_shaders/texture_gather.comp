@@ -52,13 +52,18 @@ layout(push_constant) uniform Params {
 #include "records/schedule_records.h"
 #include "loop_budget.glsl"
 
-// Lane 0, pair_quads: one record at a time, padding a left quad onto an even slot.
-void gather_pairs(uint i) {
-  uint cursor = i * kTextureCursorWords;
+const uint kLanes = 8u;
+shared uint s_kept[kLanes];  // lane L keeps its record in the batch
+shared uint s_count;         // records in the batch
+shared uint s_quads;         // covered quads in the batch
+shared uint s_base;          // the batch's first wrapper slot
 
+// Lane 0, pair_quads: one record at a time, padding a left quad onto an even entry (the
+// batch's wrapper slots start at an even slot). Returns the records in the batch.
+uint gather_pairs(uint i, uint cursor) {
   uint ring = i * params.in_ring_words;
   uint entry_words = min(in_rings.words[ring + kRingWordEntryWords], kBatchEntryWords);
-  uint first_slot = i * params.batch_quads;
+  uint first = i * params.batch_quads;
   uint count = 0u;
   uint quads = 0u;
   uint fragments = 0u;
@@ -67,31 +72,27 @@ void gather_pairs(uint i) {
     uint header = in_rings.words[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
-    if (params.pair_quads != 0u && type == kRecordQuad &&
-        (pom_unpack_x(in_rings.words[e + kQuadWordPosition]) & 2u) == 0u) {
+    if (type == kRecordQuad && (pom_unpack_x(in_rings.words[e + kQuadWordPosition]) & 2u) == 0u) {
       // A pair's left quad: its partner is the next entry (emitted together).
       uint pad = count & 1u;
       if (count + pad + 2u > params.batch_quads || pom_ring_used(ring) < 2u) break;
-      if (!pom_loop_charge_lane(2u * (1u + max(size, kQuadWords)) + pad)) break;
+      if (!pom_loop_charge(2u * (1u + max(size, kQuadWords)) + pad)) break;
       if (pad != 0u) {
-        batches.words[(first_slot + count) * kBatchEntryWords] = pom_make_header(kRecordPadding, 1u, 0u);
+        batches.words[(first + count) * kBatchEntryWords] = pom_make_header(kRecordPadding, 1u, 0u);
         count += 1u;
       }
-    } else if (!pom_loop_charge_lane(1u + max(size, kQuadWords))) {
+    } else if (!pom_loop_charge(1u + max(size, kQuadWords))) {
       break;  // the rest waits for the next batch
     }
-    uint dst = (first_slot + count) * kBatchEntryWords;
+    uint dst = (first + count) * kBatchEntryWords;
     if (type == kRecordQuad) {
-      uint sequence = in_rings.words[e + kQuadWordSequence];
-      if (sequence >= params.packet_count) {
+      if (in_rings.words[e + kQuadWordSequence] >= params.packet_count) {
         cursors.words[cursor + kTexWordBadPacket] += 1u;
       } else {
         for (uint k = 0u; k < kQuadWords; ++k) batches.words[dst + k] = in_rings.words[e + k];
-        uint position = in_rings.words[e + kQuadWordPosition];
         uint coverage = pom_quad_coverage(header);
-        wrapper.quads[first_slot + count] = uvec4(pom_unpack_x(position), pom_unpack_y(position), sequence, coverage);
         if (coverage != 0u) quads += 1u;  // an uncovered pair partner is shaded, not counted
-        fragments += bitCount(coverage);
+        fragments += uint(bitCount(coverage));
         count += 1u;
       }
     } else if ((type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState) &&
@@ -104,19 +105,11 @@ void gather_pairs(uint i) {
     pom_ring_commit_read(ring);
     schedule.words[kScheduleProgress] = 1u;  // a record moved (dropped ones too)
   }
-  if (count == 0u) return;
-  cursors.words[cursor + kTexWordBatchState] = kBatchGathered;
-  cursors.words[cursor + kTexWordBatchCount] = count;
-  cursors.words[cursor + kTexWordBatchNext] = 0u;
   cursors.words[cursor + kTexWordQuads] += quads;
   cursors.words[cursor + kTexWordFragments] += fragments;
-  cursors.words[cursor + kTexWordBatches] += 1u;
-  if (quads > 0u) atomicMax(dispatch.words[0], pom_texture_groups(first_slot + count));
+  s_quads = quads;
+  return count;
 }
-
-const uint kLanes = 8u;
-shared uint s_kept[kLanes];  // lane L keeps its record in the batch
-shared uint s_quads;         // covered quads gathered, all lanes
 
 // Ring position `position` moved on by `k` (k <= capacity).
 uint position_after(uint position, uint k, uint capacity) {
@@ -124,40 +117,32 @@ uint position_after(uint position, uint k, uint capacity) {
   return p >= 2u * capacity ? p - 2u * capacity : p;
 }
 
-void main() {
-  uint i = gl_WorkGroupID.x;
-  if (i >= params.units) return;  // uniform across the workgroup
-  uint lane = gl_LocalInvocationID.x;
-  uint cursor = i * kTextureCursorWords;
-  if (cursors.words[cursor + kTexWordBatchState] != kBatchEmpty) return;
-  if (params.pair_quads != 0u) {
-    if (lane == 0u) gather_pairs(i);
-    return;
-  }
+// Every lane: records 8 at a time, each lane copying one to its entry after the kept
+// records before it (a prefix count). Returns the records in the batch.
+uint gather_records(uint i, uint cursor, uint lane) {
   uint ring = i * params.in_ring_words;
   uint entry_words = min(in_rings.words[ring + kRingWordEntryWords], kBatchEntryWords);
   uint capacity = pom_ring_capacity(ring);
   uint read = in_rings.words[ring + kRingWordRead];
   uint used = pom_ring_used(ring);
-  uint first_slot = i * params.batch_quads;
+  uint first = i * params.batch_quads;
   uint count = 0u;  // records in the batch
   uint taken = 0u;  // records popped
   uint quads = 0u;  // this lane's
   uint fragments = 0u;
-  if (lane == 0u) s_quads = 0u;
-  barrier();
   // Per window, uniformly: the window, a record's copy and the prefix count.
   while (count < params.batch_quads && taken < used && pom_loop_charge(1u + kBatchEntryWords + kLanes)) {
-    uint window = min(kLanes, min(used - taken, params.batch_quads - count));  // each keeps at most one slot
-    uint e = ring + kRingWordEntries + pom_ring_slot(position_after(read, taken + min(lane, window - 1u), capacity), capacity) *
-                                           in_rings.words[ring + kRingWordEntryWords];
+    uint window = min(kLanes, min(used - taken, params.batch_quads - count));  // each keeps at most one entry
+    uint e = ring + kRingWordEntries +
+             pom_ring_slot(position_after(read, taken + min(lane, window - 1u), capacity), capacity) *
+                 in_rings.words[ring + kRingWordEntryWords];
     uint header = in_rings.words[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);
     bool quad = type == kRecordQuad;
     bool known = type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState;
-    uint sequence = in_rings.words[e + kQuadWordSequence];
-    bool keep = lane < window && (quad ? sequence < params.packet_count : known && size >= 1u && size <= entry_words);
+    bool keep = lane < window &&
+                (quad ? in_rings.words[e + kQuadWordSequence] < params.packet_count : known && size >= 1u && size <= entry_words);
     s_kept[lane] = keep ? 1u : 0u;
     barrier();
     uint before = 0u, kept = 0u;
@@ -166,16 +151,12 @@ void main() {
       kept += s_kept[k];
     }
     if (keep) {
-      uint slot = first_slot + count + before;
-      uint dst = slot * kBatchEntryWords;
+      uint dst = (first + count + before) * kBatchEntryWords;
       uint words = quad ? kQuadWords : size;
       for (uint k = 0u; k < words; ++k) batches.words[dst + k] = in_rings.words[e + k];
       if (quad) {
-        uint position = in_rings.words[e + kQuadWordPosition];
-        uint coverage = pom_quad_coverage(header);
-        wrapper.quads[slot] = uvec4(pom_unpack_x(position), pom_unpack_y(position), sequence, coverage);
-        if (coverage != 0u) quads += 1u;
-        fragments += uint(bitCount(coverage));
+        quads += 1u;  // the rasterizer sends covered quads only without pair_quads
+        fragments += uint(bitCount(pom_quad_coverage(header)));
       }
     } else if (lane < window) {
       atomicAdd(cursors.words[cursor + (quad ? kTexWordBadPacket : kTexWordDropped)], 1u);
@@ -184,17 +165,57 @@ void main() {
     taken += window;
     barrier();  // s_kept is written again by the next window
   }
-  if (quads != 0u) atomicAdd(cursors.words[cursor + kTexWordQuads], quads);
-  if (fragments != 0u) atomicAdd(cursors.words[cursor + kTexWordFragments], fragments);
-  atomicAdd(s_quads, quads);
+  if (quads != 0u) {
+    atomicAdd(cursors.words[cursor + kTexWordQuads], quads);
+    atomicAdd(cursors.words[cursor + kTexWordFragments], fragments);
+    atomicAdd(s_quads, quads);
+  }
+  if (lane == 0u && taken != 0u) {
+    in_rings.words[ring + kRingWordRead] = position_after(read, taken, capacity);
+    schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
+  }
+  return count;
+}
+
+void main() {
+  uint i = gl_WorkGroupID.x;
+  if (i >= params.units) return;  // uniform across the workgroup
+  uint lane = gl_LocalInvocationID.x;
+  uint cursor = i * kTextureCursorWords;
+  if (cursors.words[cursor + kTexWordBatchState] != kBatchEmpty) return;
+  if (lane == 0u) s_quads = 0u;
   barrier();
-  if (lane != 0u || taken == 0u) return;
-  in_rings.words[ring + kRingWordRead] = position_after(read, taken, capacity);
-  schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
+  if (params.pair_quads != 0u) {
+    if (lane == 0u) s_count = gather_pairs(i, cursor);
+  } else {
+    uint count = gather_records(i, cursor, lane);
+    if (lane == 0u) s_count = count;
+  }
+  barrier();
+  uint count = s_count;
   if (count == 0u) return;
+  // The batch's wrapper slots, after those of the batches gathered before it this round
+  // (an even number each, keeping quad pairs on one SIMD vector): the shader's dispatch
+  // covers the quads gathered, not n whole batches.
+  if (lane == 0u)
+    s_base = s_quads == 0u ? 0u : atomicAdd(dispatch.words[kDispatchWordSlots], (count + 1u) & ~1u);
+  barrier();
+  uint base = s_base;
+  uint first = i * params.batch_quads;
+  if (s_quads != 0u)
+    for (uint k = lane; k < count; k += kLanes) {
+      uint e = (first + k) * kBatchEntryWords;
+      uint header = batches.words[e];
+      if (pom_header_type(header) != kRecordQuad) continue;
+      uint position = batches.words[e + kQuadWordPosition];
+      wrapper.quads[base + k] =
+          uvec4(pom_unpack_x(position), pom_unpack_y(position), batches.words[e + kQuadWordSequence], pom_quad_coverage(header));
+    }
+  if (lane != 0u) return;
   cursors.words[cursor + kTexWordBatchState] = kBatchGathered;
   cursors.words[cursor + kTexWordBatchCount] = count;
   cursors.words[cursor + kTexWordBatchNext] = 0u;
+  cursors.words[cursor + kTexWordShadeBase] = base;
   cursors.words[cursor + kTexWordBatches] += 1u;
-  if (s_quads != 0u) atomicMax(dispatch.words[0], pom_texture_groups(first_slot + count));
+  if (s_quads != 0u) atomicMax(dispatch.words[0], pom_texture_groups(base + count));
 }

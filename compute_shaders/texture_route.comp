@@ -162,13 +162,17 @@ uint owner_of_position(uint position) {
 void main() {
   uint i = gl_WorkGroupID.x;
   uint lane = gl_LocalInvocationID.x;
-  if (i == 0u && lane == 0u) dispatch.words[0] = 0u;
+  if (i == 0u && lane == 0u) {
+    dispatch.words[0] = 0u;
+    dispatch.words[kDispatchWordSlots] = 0u;
+  }
   if (i >= params.units) return;  // uniform across the workgroup
   uint cursor = i * kTextureCursorWords;
   uint state = cursors.words[cursor + kTexWordBatchState];
   if (state == kBatchEmpty) return;
   g_stride = pom_fragment_interleave_stride(params.units);
-  uint first_slot = i * params.batch_quads;
+  uint first_slot = i * params.batch_quads;  // the batch's entries
+  uint shade_base = cursors.words[cursor + kTexWordShadeBase];  // its wrapper slots (texture_gather)
   uint count = cursors.words[cursor + kTexWordBatchCount];
   uint entry_words = out_rings.words[out_ring(i, 0u) + kRingWordEntryWords];
   // Loop budget (loop_budget.glsl), charged uniformly: the shading of a whole batch (each
@@ -184,8 +188,8 @@ void main() {
       // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
       // neighbour's sake: it is sent nowhere and is no discarded quad either.
       if (pom_quad_coverage(batches.words[e]) == 0u) batches.words[e] = pom_make_header(kRecordPadding, 1u, 0u);
-      else shade_in_place(e, first_slot + k);
-      wrapper.quads[first_slot + k][kWrapperQuadCoverage] = 0u;
+      else shade_in_place(e, shade_base + k);
+      wrapper.quads[shade_base + k][kWrapperQuadCoverage] = 0u;
     }
     memoryBarrierBuffer();
     barrier();

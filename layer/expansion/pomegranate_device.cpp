@@ -160,6 +160,7 @@ VkResult PomegranateDevice::machine_for(uint32_t width, uint32_t height, uint32_
   config.raster_fifo = s.fifo_texture;
   config.fragment_fifo = s.fifo_fragment;
   config.max_primitive_words = max_primitive_words;
+  config.batch_quads = machine::default_batch_quads(s.pipelines);
   // The texture processor i shades rasterizer i's quads, so both pictures are the same.
   config.visualisation = s.vis == Visualisation::fragment ? 2u : s.vis == Visualisation::off ? 0u : 1u;
   config.time_kernels = s.profile == Profile::kernels;

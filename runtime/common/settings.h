@@ -28,9 +28,15 @@ enum class Visualisation { off, rasterizer, fragment, texture };
 // timestamp (about 50 us each, five a round), which slows the machine it measures.
 enum class Profile { off, kernels };
 
-// Paper Table 2: total FIFO entries of each kind, divided among the n sources.
+// Paper Table 2: total FIFO entries of each kind, divided among the n sources; but the
+// texture FIFO (rasterizer -> texture processor, one source) defaults to 4 times the
+// paper's 256: the machine moves a texture processor's batch once a round, so with the
+// paper's size every 256 quads of a rasterizer cost a round of five dispatches (stencil_s8
+// at n = 4: 29 rounds, 11.7 ms; at 1024: 7.5 ms). POMEGRANATE_FIFO_TEXTURE=256 is the
+// paper's (README, docs/statistics.md).
+constexpr uint32_t kPaperTextureFifoEntries = 256;
 constexpr uint32_t kPrimitiveFifoEntries = 4096;
-constexpr uint32_t kTextureFifoEntries = 256;
+constexpr uint32_t kTextureFifoEntries = 4 * kPaperTextureFifoEntries;
 constexpr uint32_t kFragmentFifoEntries = 16384;
 constexpr uint32_t kMaxPipelines = 64;
 

@@ -84,7 +84,8 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
 
 VkResult FragmentMachine::create_buffers() {
   const uint32_t n = config_.pipelines;
-  const uint64_t slots = uint64_t(n) * config_.batch_quads;
+  const uint64_t entries = uint64_t(n) * config_.batch_quads;
+  const uint64_t slots = shader_slots();
   const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   struct Want {
     gpu::HostBuffer* buffer;
@@ -99,7 +100,7 @@ VkResult FragmentMachine::create_buffers() {
       {&raster_cursors_, uint64_t(n) * rec::kRasterCursorWords, storage, "rasterizer cursors"},
       {&texture_cursors_, uint64_t(n) * rec::kTextureCursorWords, storage, "texture cursors"},
       {&fragment_cursors_, uint64_t(n) * rec::kFragmentCursorWords, storage, "fragment cursors"},
-      {&batches_, slots * rec::kBatchEntryWords, storage, "texture batches"},
+      {&batches_, entries * rec::kBatchEntryWords, storage, "texture batches"},
       {&wrapper_params_, kParamsTexelRequests + n, storage, "shader parameters"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
@@ -217,7 +218,7 @@ void FragmentMachine::destroy() {
 
 VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words) {
   const uint64_t primitive_bytes = 4ull * std::max<uint64_t>(primitive_words, 1);
-  const uint64_t output_bytes = 4ull * config_.pipelines * config_.batch_quads * 4 * pixel_words;
+  const uint64_t output_bytes = 4ull * shader_slots() * 4 * pixel_words;
   for (uint64_t bytes : {primitive_bytes, output_bytes}) {
     if (bytes > config_.max_buffer_bytes) {
       POM_LOG_ERROR("fragment machine: a shader buffer of %llu bytes exceeds the %llu a storage buffer may hold",

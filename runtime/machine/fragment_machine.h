@@ -72,10 +72,20 @@
 
 namespace pom::machine {
 
-// The largest batch: texture_route shades a whole batch in one dispatch, within half the
-// loop budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl: at most
-// 16 passes of 185 iterations for 256 quads and 8 attachments plus a second source).
-constexpr uint32_t kMaxBatchQuads = 256;
+// The largest batch: texture_route shades a whole batch in one dispatch, within the loop
+// budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl: 64 passes of
+// at most 185 iterations for 1024 quads and 8 attachments plus a second source, and 64
+// windows of its sending loop).
+constexpr uint32_t kMaxBatchQuads = 1024;
+
+// The layer's batch for n pipelines: rounds are bounded by the batch where the rings are
+// not (steady state at n = 4, texture FIFO 1024: stencil_s8 11.7 -> 7.5 ms from 256 to
+// 1024 quads), and the batches and the shader's buffers grow with n * B, so many
+// pipelines take smaller ones (n = 64: 256, about 80 MB of buffers at 1024).
+constexpr uint32_t default_batch_quads(uint32_t pipelines) {
+  const uint32_t b = 16384 / (pipelines ? pipelines : 1);
+  return b < 256 ? 256 : b > kMaxBatchQuads ? kMaxBatchQuads : b;
+}
 
 struct FragmentMachineConfig {
   uint32_t pipelines = 4;  // n, 1..64
@@ -88,9 +98,8 @@ struct FragmentMachineConfig {
   // Largest primitive record a pass may carry (words of a primitive-ring entry).
   uint32_t max_primitive_words =
       records::pom_prim_packet_words(records::kPrimKindPoint, records::kMaxVaryingSlots);
-  // B: records a texture processor gathers per batch (<= kMaxBatchQuads). Rounds are
-  // bounded by it where the rings are not (giant_triangles: 156 rounds at 32, 44 at 128;
-  // steady-state geometric mean at n = 4: 32.3-33.4x at 128, 29.1-30.9x at 256).
+  // B: records a texture processor gathers per batch (<= kMaxBatchQuads; the layer takes
+  // default_batch_quads(n)).
   uint32_t batch_quads = kMaxBatchQuads;
   uint32_t rounds_per_submit = 16;   // rounds recorded into one submit
   uint64_t max_buffer_bytes = 128ull << 20;  // maxStorageBufferRange (lavapipe: 128 MiB)
@@ -223,6 +232,9 @@ class FragmentMachine {
     VkDeviceSize bytes = 0;
   };
   VkResult create_buffers();
+  // Wrapper slots: the batches of a round take theirs one after another, an even number
+  // each (texture_gather), so n batches need n * B rounded up to even.
+  uint64_t shader_slots() const { return uint64_t(config_.pipelines) * ((config_.batch_quads + 1u) & ~1u); }
   void bind_kernels();
   VkResult create_kernels();
   VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);

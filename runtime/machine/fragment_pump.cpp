@@ -133,6 +133,7 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   d[0] = 0;  // groups_x: raised by texture_gather
   d[1] = 1;
   d[2] = 1;
+  d[rec::kDispatchWordSlots] = 0;  // handed out by texture_gather
 }
 
 // `dual`: the run blends with the shader's second source, which then goes with the quads.

@@ -41,7 +41,8 @@ POM_CONST uint kBatchEntryWords = kShadedQuadMaxWords;
 POM_CONST uint kWrapperQuadWords = 4u;
 POM_CONST uint kWrapperQuadCoverage = 3u;  // word of the coverage mask in a wrapper quad
 POM_CONST uint kTextureShaderLocalSize = 64u;
-POM_CONST uint kDispatchWords = 4u;
+POM_CONST uint kDispatchWords = 4u;      // the shader's indirect dispatch: groups x, y, z and
+POM_CONST uint kDispatchWordSlots = 3u;  // the wrapper slots handed out to this round's batches
 
 // Workgroups of the shader dispatch that cover wrapper slots [0, slot_end).
 POM_FN uint pom_texture_groups(uint slot_end) {
@@ -74,6 +75,7 @@ POM_CONST uint kTexWordDropped = 11u;         // records of unknown type or too 
 POM_CONST uint kTexWordBadPacket = 12u;       // quads naming no packet of the pass
 POM_CONST uint kTexWordBatches = 13u;         // batches gathered
 POM_CONST uint kTexWordStalls = 14u;          // rounds that ended on a full fragment ring
+POM_CONST uint kTexWordShadeBase = 15u;      // the batch's first wrapper slot (texture_gather)
 
 // texture_route's `colors` push constant: attachments in the shaded quad (bits 0-7) and
 // colour locations the shader writes (bits 8-15; attachments beyond them get zeros).
