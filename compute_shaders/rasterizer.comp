@@ -22,6 +22,11 @@
 //     or rejected per edge from their corners before any pixel is evaluated (row_masks),
 //     lane 0 writing the covered quads (emit).
 //
+// Then, with batch_quads > 0, the same workgroup gathers texture processor i's batch from
+// its output ring (texture_gather.glsl): that ring joins rasterizer i to texture processor
+// i alone, so the gather needs no dispatch of its own. batch_quads = 0 leaves the output
+// ring to another consumer (tests/raster).
+//
 // Input rings: the network of (geometry source, rasterizer) pairs, ring (s, r) at word
 // offset (s * rasterizers + r) * in_ring_words (runtime/rings/ring_network.h). Output
 // rings: ring r at r * out_ring_words; entries of at least kRasterOutputMinEntryWords.
@@ -34,9 +39,13 @@
 layout(local_size_x = 8) in;
 
 layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
-layout(std430, binding = 1) buffer OutRings { uint words[]; } out_rings;
+layout(std430, binding = 1) coherent buffer OutRings { uint words[]; } out_rings;  // read back by the gather
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;  // kRasterCursorWords each
 layout(std430, binding = 3) buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
+layout(std430, binding = 4) buffer Batches { uint words[]; } batches;     // texture_gather.glsl
+layout(std430, binding = 5) buffer TextureCursors { uint words[]; } texture_cursors;
+layout(std430, binding = 6) buffer WrapperQuads { uvec4 quads[]; } wrapper;
+layout(std430, binding = 7) buffer Dispatch { uint words[]; } dispatch;  // the shader's indirect dispatch
 
 layout(push_constant) uniform Params {
   uint rasterizers;
@@ -46,6 +55,8 @@ layout(push_constant) uniform Params {
   uint width;   // framebuffer, pixels
   uint height;
   uint pair_quads;  // 1: emit the quads of llvmpipe's SIMD pairs together (see emit)
+  uint batch_quads;   // B of texture_gather.glsl; 0: no gather
+  uint packet_count;  // packets of the pass (primitive-table entries)
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -55,6 +66,11 @@ layout(push_constant) uniform Params {
 #include "records/schedule_records.h"
 #include "rasterizer_edge.glsl"
 #include "loop_budget.glsl"
+
+// What the gather may spend of the invocation group's loop budget after the rasterizer:
+// a whole batch of quad pairs, one record at a time (texture_gather.glsl).
+const uint kGatherLoopReserve = 12288u;
+bool raster_loop_charge(uint iterations) { return pom_loop_charge_within(iterations, kLoopBudget - kGatherLoopReserve); }
 
 const uint kLanes = 8u;
 // A primitive's box is walked in tiles of 8x8 quads (16x16 pixels), lane L taking row L of
@@ -143,7 +159,7 @@ bool empty_box(ivec4 box) { return box.z < box.x || box.w < box.y; }
 
 // Lane 0: look at the next input record and decide what the workgroup does.
 uint decide(uint r, uint cursor, uint out_ring) {
-  if (!pom_loop_charge(decide_iterations(out_ring) + kTileIterations)) return kActionStop;  // resumes next round
+  if (!raster_loop_charge(decide_iterations(out_ring) + kTileIterations)) return kActionStop;  // resumes next round
   uint source = cursors.words[cursor + kCursorWordSource];
   uint ring = in_ring_of(source, r);
   if (pom_ring_used(ring) == 0u) {
@@ -345,7 +361,7 @@ bool emit(uint r, uint cursor, uint out_ring) {
   cursors.words[cursor + kCursorWordQuad] = next;
   bool ring_full = next != (tile + 1u) * kTileSlots;
   s_next = next;
-  return !ring_full && pom_loop_charge(kTileIterations);
+  return !ring_full && raster_loop_charge(kTileIterations);
 }
 
 // Every lane: the coverage of a small primitive (entry `entry`, box within 2x2 quads from
@@ -477,6 +493,14 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
   }
 }
 
+#define POM_GATHER_RINGS out_rings.words
+#define POM_GATHER_RING_STRIDE params.out_ring_words
+#define POM_GATHER_CURSORS texture_cursors.words
+#define POM_GATHER_BATCH_QUADS params.batch_quads
+#define POM_GATHER_PACKET_COUNT params.packet_count
+#define POM_GATHER_PAIR_QUADS params.pair_quads
+#include "texture_gather.glsl"
+
 void main() {
   uint r = gl_WorkGroupID.x;
   if (r >= params.rasterizers) return;  // uniform across the workgroup
@@ -500,4 +524,7 @@ void main() {
     // Lane 0's next decision must not overwrite what the others still read.
     barrier();
   }
+  if (params.batch_quads == 0u) return;  // uniform
+  memoryBarrierBuffer();
+  gather_unit(r, lane);
 }

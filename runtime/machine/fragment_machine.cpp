@@ -13,7 +13,6 @@
 #include "rasterizer.comp.h"
 #include "records/quad_records.h"
 #include "records/texture_records.h"
-#include "texture_gather.comp.h"
 #include "texture_route.comp.h"
 
 namespace pom::machine {
@@ -61,7 +60,7 @@ VkResult FragmentMachine::create(const gpu::DeviceContext& ctx, const FragmentMa
   const uint32_t n = c.pipelines;
   std::string error;
   if (!rings::RingNetwork::create({1, n, c.primitive_fifo, c.max_primitive_words}, &prim_net_, &error) ||
-      // A rasterizer's output ring holds at least one SIMD quad pair (texture_gather.comp).
+      // A rasterizer's output ring holds at least one SIMD quad pair (texture_gather.glsl).
       !rings::RingNetwork::create({1, n, std::max(c.raster_fifo, 2u), rec::kRasterOutputMinEntryWords}, &raster_net_,
                                   &error) ||
       !rings::RingNetwork::create({n, n, c.fragment_fifo, rec::kFragmentInputEntryWords}, &frag_net_, &error)) {
@@ -137,17 +136,16 @@ VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescr
 
 VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
-  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 4, 7, &raster_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_gather_comp_spv, 6, 5, &gather_);
+  // The rasterizer also gathers its texture processor's batch (texture_gather.glsl).
+  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 8, 9, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 7, 9, &route_);
   // Its pipelines are made per state structure (select_fragment_pipeline).
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_,
-                            {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer});
-  gpu::bind_storage_buffers(ctx, gather_, {raster_rings_.buffer, batches_.buffer, texture_cursors_.buffer,
-                                           wrapper_quads_.buffer, dispatch_.buffer, schedule_.buffer});
+                            {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer,
+                             batches_.buffer, texture_cursors_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
   // The fragment processor and display are bound by set_framebuffer (bind_kernels),
   // texture_route once the shader's output buffer exists too.
 
@@ -200,7 +198,7 @@ void FragmentMachine::destroy() {
   runner_.destroy();
   timer_.destroy();
   destroy_fragment_pipelines();
-  for (gpu::StorageKernel* k : {&raster_, &gather_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
+  for (gpu::StorageKernel* k : {&raster_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
   if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
   if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);
   layer_pool_ = VK_NULL_HANDLE;

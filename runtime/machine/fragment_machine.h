@@ -35,15 +35,16 @@
 // fragment state; the streams' varying slots laid out as the shader's FragmentOutputLayout
 // reads them). It builds the shader's primitive table from the primitive packets, pushes
 // the streams into the primitive rings as room allows, and per round dispatches
-// rasterizer -> texture_gather -> the shader (indirect, nothing when no quad was gathered)
-// -> texture_route -> fragment processor, several rounds per submit, until every ring and
+// rasterizer + texture gather (one kernel) -> the shader (indirect, nothing when no quad
+// was gathered) -> texture_route -> fragment processor, several rounds per submit, until every ring and
 // batch is drained and every fragment processor has completed the pass's end barrier. It
 // returns an error (with a log line) on malformed input, an unsupported shader output, a
 // submit that moved nothing (deadlock: never a hang), damaged ring canaries, or a kernel
 // counter that reports a protocol error; the framebuffer memory is then undefined.
 // Texture stage (records/texture_records.h): per round, texture processor i gathers up to
 // batch_quads records of rasterizer i's output into a batch (only when its previous batch
-// is fully sent), the shader shades the batch's quads at wrapper slots i * B + k, and
+// is fully sent), the shader shades the batch's quads at the wrapper slots handed out to
+// the batch (records/texture_records.h), and
 // texture_route makes shaded-quad records (coverage AND not discarded AND sample mask bit
 // 0) and sends them in batch order; quads left without a pixel are not sent.
 // Thread safety: none; one machine per queue user. All memory is host-visible and mapped
@@ -151,14 +152,13 @@ struct RingFill {
 
 // The machine's kernels, in the order a round runs them (FragmentRunStats::kernel_ns).
 enum Kernel : uint32_t {
-  kKernelRasterizer,
-  kKernelTextureGather,
-  kKernelShader,  // the app's translated fragment shader
+  kKernelRasterizer,  // with the texture gather (rasterizer.comp, texture_gather.glsl)
+  kKernelShader,      // the app's translated fragment shader
   kKernelTextureRoute,
   kKernelFragmentProcessor,
   kKernelCount
 };
-const char* kernel_name(uint32_t kernel);  // "rasterizer", "texture_gather", ...
+const char* kernel_name(uint32_t kernel);  // "rasterizer", "shader", ...
 
 struct FragmentRunStats {
   uint32_t rounds = 0, submits = 0;
@@ -266,7 +266,7 @@ class FragmentMachine {
   std::vector<ImageRegion> regions_;  // colour attachments, then depth, then stencil
   int32_t depth_region_ = -1, stencil_region_ = -1;
 
-  gpu::StorageKernel raster_, gather_, route_, fragment_, display_;
+  gpu::StorageKernel raster_, route_, fragment_, display_;  // raster_ gathers too
   // fragment_processor.comp per state structure (fragment_ holds only its layout and set).
   std::map<FragmentSpecialization, VkPipeline> fragment_pipelines_;
   VkPipeline fragment_pipeline_ = VK_NULL_HANDLE;  // this run's

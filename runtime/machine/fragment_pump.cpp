@@ -1,6 +1,6 @@
 // The fragment machine's pump (FragmentMachine::run, fragment_machine.h): pushes a
 // distributor pass into the primitive rings between submits and records rounds of
-// rasterizer -> texture_gather -> the app's shader -> texture_route -> fragment processor
+// rasterizer (+ texture gather) -> the app's shader -> texture_route -> fragment processor
 // until everything is drained (DESIGN.md section 2, "Pumps the rings"). Progress is
 // judged between submits from the rings' positions and the kernels' work counters
 // (never the stall counters, which rise in rounds that move nothing): a submit that
@@ -101,8 +101,7 @@ std::string unsupported_output(const shader::FragmentOutputLayout& out, const Fr
 }  // namespace
 
 const char* kernel_name(uint32_t kernel) {
-  static const char* const kNames[kKernelCount] = {"rasterizer", "texture_gather", "shader", "texture_route",
-                                                   "fragment_processor"};
+  static const char* const kNames[kKernelCount] = {"rasterizer", "shader", "texture_route", "fragment_processor"};
   return kernel < kKernelCount ? kNames[kernel] : "unknown";
 }
 
@@ -111,8 +110,8 @@ void FragmentMachine::reset_schedule() {
   const uint32_t n = config_.pipelines;
   uint32_t* s = schedule_.words();
   std::memset(s, 0, 4 * rec::kScheduleWords);
-  // A workgroup per unit in every kernel: rasterizer, texture gather, route, fragment processor.
-  const uint32_t groups[rec::kScheduleDispatches] = {n, n, n, n};
+  // A workgroup per unit in every kernel: rasterizer (and gather), route, fragment processor.
+  const uint32_t groups[rec::kScheduleDispatches] = {n, n, n};
   for (uint32_t k = 0; k < rec::kScheduleDispatches; ++k) {
     s[3 * k] = groups[k];
     s[3 * k + 1] = 1;
@@ -142,20 +141,16 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   const uint32_t n = config_.pipelines;
   // A shader sampling cube maps needs llvmpipe's SIMD quad pairs (FragmentOutputLayout).
   const uint32_t pairs = shader.output.simd_quad_pairs ? 1u : 0u;
-  const uint32_t raster_push[7] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height,
-                                   pairs};
+  const uint32_t raster_push[9] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height,
+                                   pairs, config_.batch_quads, packet_count_};
   // Indirect: the schedule ends the submit's rounds once one moves nothing (reset_schedule).
   const auto args = [](uint32_t word) { return VkDeviceSize(4) * word; };
+  // One workgroup per rasterizer, which then gathers its texture processor's batch; the
+  // barrier also makes the shader's dispatch count readable as an indirect argument.
   gpu::record_dispatch_indirect(ctx, cmd, raster_, VK_NULL_HANDLE, raster_push, schedule_.buffer,
-                                args(rec::kScheduleRasterizer));  // one workgroup per rasterizer
+                                args(rec::kScheduleRasterizer));
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelRasterizer);
-
-  const uint32_t gather_push[5] = {n, raster_net_.ring_words(), config_.batch_quads, packet_count_, pairs};
-  gpu::record_dispatch_indirect(ctx, cmd, gather_, VK_NULL_HANDLE, gather_push, schedule_.buffer,
-                                args(rec::kScheduleGather));
-  gpu::record_compute_barrier(ctx, cmd);  // also makes the dispatch count readable as an indirect argument
-  timer_.mark(cmd, kKernelTextureGather);
 
   ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.pipeline);
   if (shader.bind_app_resources) shader.bind_app_resources(cmd);

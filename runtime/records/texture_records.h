@@ -1,8 +1,8 @@
 // Layouts of the texture stage (paper section 3.4; DESIGN.md sections 1 and 3) as the
 // fragment machine runs it: texture processor i gathers a batch of records from
-// rasterizer i's output ring (compute_shaders/texture_gather.comp), the app's translated
-// fragment shader shades the batch's quads (runtime/shader/fragment_wrapper.h), and
-// texture_route.comp turns them into shaded-quad records (records/fragment_records.h) and
+// rasterizer i's output ring (compute_shaders/texture_gather.glsl, run by the rasterizer
+// kernel's workgroup i), the app's translated fragment shader shades the batch's quads
+// (runtime/shader/fragment_wrapper.h), and texture_route.comp turns them into shaded-quad records (records/fragment_records.h) and
 // sends them, in batch order, to the fragment processors. Valid both as C++17 and as GLSL
 // 4.50, like ring_records.h.
 //
@@ -10,17 +10,20 @@
 // each; unit i's batch starts at word i * B * kBatchEntryWords. Entry k holds the k-th
 // record gathered (a quad record, or a NextR / barrier / state record kept in its place),
 // and after shading the shaded-quad record that replaces a quad in place. The batch's
-// quads are shaded at the wrapper's quad slots i * B + k (one slot per entry; the slots of
-// non-quad entries keep coverage 0, so their lanes run as helpers without side effects).
+// quads are shaded at the wrapper's quad slots base + k (one slot per entry; the slots of
+// non-quad entries keep coverage 0, so their lanes run as helpers without side effects),
+// base handed out to the round's batches one after another (kDispatchWordSlots, an even
+// number of slots each) and kept in kTexWordShadeBase.
 //
 // Wrapper quad list (fragment_wrapper.h binding 1): uvec4 {x, y, packet sequence,
 // coverage} per slot. Invariant between rounds: every slot of a batch that is not being
 // shaded has coverage 0 (texture_route clears a batch's slots once it has read their
 // results), so a dispatch over slots of other units shades nothing twice.
 //
-// Indirect dispatch of the shader: kDispatchWords words {groups_x, 1, 1, unused}. The
-// gather raises groups_x (atomicMax) to cover the highest slot it filled; texture_route
-// sets it back to 0 after the dispatch has read it, so idle rounds dispatch nothing.
+// Indirect dispatch of the shader: kDispatchWords words {groups_x, 1, 1, slots handed
+// out}. The gather raises groups_x (atomicMax) to cover the highest slot it filled;
+// texture_route sets it and the slots back to 0 after the dispatch has read it, so idle
+// rounds dispatch nothing.
 #ifndef POM_TEXTURE_RECORDS_H
 #define POM_TEXTURE_RECORDS_H
 

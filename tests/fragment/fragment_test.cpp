@@ -223,10 +223,14 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(color_words, color_words + pixels, kClearColorPacked);
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 24}}, 4);
-  const StorageKernel raster = create_storage_kernel(ctx, pool, rasterizer_comp_spv,
-                                    {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer, schedule.buffer},
-                                    {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u});  // no quad pairs
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}}, 8);
+  // No quad pairs, no gather (bindings 4-7 unused): quad_router drains the raster rings.
+  const Buffer no_gather = create_buffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
+  const StorageKernel raster = create_storage_kernel(
+      ctx, pool, rasterizer_comp_spv,
+      {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer, schedule.buffer, no_gather.buffer,
+       no_gather.buffer, no_gather.buffer, no_gather.buffer},
+      {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u, 0u, 0u});
   const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},

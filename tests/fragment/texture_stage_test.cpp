@@ -1,7 +1,7 @@
 // The fragment machine (runtime/machine/fragment_machine.h) with the real texture stage:
 // random triangles (random_triangles.h) with per-vertex colour varyings go through the
 // CPU geometry stage and distribution processor, then FragmentMachine::run pumps
-// rasterizer.comp -> texture_gather.comp -> the app's fragment shader translated by
+// rasterizer.comp (with texture_gather.glsl) -> the app's fragment shader translated by
 // pom::shader::ShaderTranslator -> texture_route.comp -> fragment_processor.comp, and
 // display.comp stores the fragment memory into the image buffers. Checked:
 //   - colour and depth identical (bit for bit) to native lavapipe drawing the same

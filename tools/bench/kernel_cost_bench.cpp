@@ -39,14 +39,23 @@ constexpr Probe kProbes[] = {
     {6, "barrier (one 8-lane workgroup)"},
 };
 
-double median_ms(GpuContext& ctx, const StorageKernel& kernel, uint32_t iterations) {
+// Median time of a submit holding `dispatches` dispatches of `groups` workgroups each
+// (a compute barrier between them, as the machine records its rounds).
+double median_ms(GpuContext& ctx, const StorageKernel& kernel, uint32_t iterations, uint32_t dispatches = 1,
+                 uint32_t groups = 1) {
   std::vector<double> times;
+  const VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
+                                VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
   for (int r = 0; r < kRepeats; ++r) {
     StorageKernel k = kernel;
     k.push = {iterations, kDataWords - 1};
     VkCommandBuffer cmd = allocate_command_buffer(ctx);
     begin_command_buffer(cmd);
-    k.record(cmd, 1);
+    for (uint32_t d = 0; d < dispatches; ++d) {
+      k.record(cmd, groups);
+      vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1,
+                           &barrier, 0, nullptr, 0, nullptr);
+    }
     end_command_buffer(cmd);
     const auto start = std::chrono::steady_clock::now();
     submit_and_wait(ctx, cmd);
@@ -75,6 +84,12 @@ int main() {
     const double ms = median_ms(ctx, k, kIterations);
     std::printf("| %s | %.2f |\n", p.what, 1e6 * (ms - bare_ms) / kIterations);
   }
-  std::printf("\nsubmit + fence wait of one empty dispatch: %.1f us\n", 1e3 * empty_ms);
+  std::printf("\n| submit + fence wait holding | us |\n|---|---|\n");
+  for (uint32_t dispatches : {0u, 1u, 4u, 16u})
+    for (uint32_t groups : {1u, 4u}) {
+      if (dispatches == 0 && groups > 1) continue;
+      const double ms = median_ms(ctx, bare, 0, dispatches, groups);
+      std::printf("| %u dispatches of %u empty workgroups | %.1f |\n", dispatches, groups, 1e3 * ms);
+    }
   return 0;
 }
