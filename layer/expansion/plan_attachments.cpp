@@ -3,7 +3,7 @@
 // attachments of the fragment machine's formats (machine/fragment_state.h), a
 // depth/stencil attachment (D16, D32, D24S8, D32S8, S8; required without colour
 // attachments), one sample, one layer, one subpass, nothing resolved, read as input or
-// preserved.
+// preserved; not llvmpipe's linear-path framebuffer (a lone B8G8R8A8 UNORM target).
 #include "expansion/plan_attachments.h"
 
 #include <algorithm>
@@ -222,9 +222,20 @@ std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& 
   return check_extent(plan.framebuffer_width, plan.framebuffer_height);
 }
 
-}  // namespace
+// llvmpipe draws a framebuffer of one B8G8R8A8 UNORM colour buffer without depth/stencil
+// (one sample) on its linear path where the shader and state allow (Mesa's lp_linear*.c,
+// lp_rast_linear*.c, lp_state_fs_linear*.c): its own fixed-point interpolation and 8-bit
+// blending, whose results differ from the general path's the machine reproduces (the
+// fuzzer, issue 16 item 1). Which draws take it is not modelled yet, so such passes go to
+// the driver.
+std::string linear_path_refusal(const RenderPassPlan& plan) {
+  if (plan.depth_attachment || plan.color_attachments.size() != 1) return "";
+  if (plan.color_attachments[0].format != VK_FORMAT_B8G8R8A8_UNORM) return "";
+  return "a single B8G8R8A8_UNORM colour attachment without depth/stencil, which llvmpipe may draw on its linear "
+         "path (lp_linear*.c; its arithmetic is not reproduced)";
+}
 
-std::string plan_attachments(const ObjectTracker& objects, RenderPassPlan& plan) {
+std::string plan_attachments_of(const ObjectTracker& objects, RenderPassPlan& plan) {
   const CommandHeader& begin = *plan.begin_command;
   switch (begin.type) {
     case CmdType::CmdBeginRenderPass: {
@@ -239,6 +250,13 @@ std::string plan_attachments(const ObjectTracker& objects, RenderPassPlan& plan)
       return plan_rendering(objects, *static_cast<const CmdBeginRendering&>(begin).pRenderingInfo, plan);
     default: return "not a render pass begin command";
   }
+}
+
+}  // namespace
+
+std::string plan_attachments(const ObjectTracker& objects, RenderPassPlan& plan) {
+  const std::string reason = plan_attachments_of(objects, plan);
+  return reason.empty() ? linear_path_refusal(plan) : reason;
 }
 
 }  // namespace pom

@@ -142,7 +142,8 @@ else()
   # The same traces rendered in pomegranate mode: render passes the layer supports go
   # through the Pomegranate machine, the others (multisampling) through the fallback;
   # every frame must still be identical, and the statistics must show that the machine
-  # rendered every pass (the multisampling trace's all fall back).
+  # rendered every pass (the multisampling trace's all fall back, vkd3d_gears' swapchain
+  # pass too).
   # The machine is 10-60x slower than lavapipe, so to keep the suite within its time on 2
   # cores the 20-frame Sascha Willems traces replay their first 10 frames here (all 20 in
   # capture mode above), and sw_computeparticles, which adds up 262144 point sprites (17
@@ -155,6 +156,11 @@ else()
     set(extra_args --layer-passes all --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
     if(trace_name STREQUAL "sw_multisampling")
       set(extra_args --layer-passes none)
+    elseif(trace_name STREQUAL "vkd3d_gears_40f")
+      # Its third pass a frame draws into the lone B8G8R8A8 swapchain image without depth,
+      # which llvmpipe may draw on its linear path: that pass goes to the driver (issue 16
+      # item 1, docs/end-to-end.md); the other 80 must reach the machine.
+      set(extra_args --layer-passes at-least:80 --one-lsb-if "${POM_APPS_HOST_RSQRT_UNTABULATED}")
     elseif(trace_frames STREQUAL "1,10,20")
       set(trace_frames "1,5,10")
       list(APPEND extra_args --last-frame 10)

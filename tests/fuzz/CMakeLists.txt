@@ -22,8 +22,13 @@ add_dependencies(pom_fuzz_tests VkLayer_pomegranate)
 
 # The CI budget: seeds 1..60 at n = 1, 4 and 64 in pomegranate mode (about 80 s in all).
 foreach(n 1 4 64)
-  add_test(NAME fuzz/n${n}/Fuzz.RandomScenesMatchNative COMMAND pom_fuzz_tests)
+  add_test(NAME fuzz/n${n}/Fuzz.RandomScenesMatchNative COMMAND pom_fuzz_tests --gtest_filter=Fuzz.RandomScenesMatchNative)
   set_tests_properties(fuzz/n${n}/Fuzz.RandomScenesMatchNative PROPERTIES
     ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_MODE=pomegranate;POMEGRANATE_PIPELINES=${n};POM_FUZZ_SEEDS=1..60"
     LABELS fuzz)
 endforeach()
+
+# Scenes the fuzzer found, kept as regressions (fuzz_test.cpp, FuzzRegressions).
+add_test(NAME fuzz/FuzzRegressions COMMAND pom_fuzz_tests --gtest_filter=FuzzRegressions.*)
+set_tests_properties(fuzz/FuzzRegressions PROPERTIES
+  ENVIRONMENT "${POMEGRANATE_TEST_ENV};POMEGRANATE_MODE=pomegranate;POMEGRANATE_PIPELINES=4" LABELS fuzz)

@@ -223,9 +223,8 @@ FuzzScene generate_scene(uint32_t seed, const FuzzOptions& options) {
                                         VK_FORMAT_D32_SFLOAT, VK_FORMAT_D24_UNORM_S8_UINT};
   s.color_format = rng.pick(colors);
   s.depth_format = rng.pick(depths);
-  // B8G8R8A8 without depth is llvmpipe's linear path (issue 16 item 1, open).
-  if (s.color_format == VK_FORMAT_B8G8R8A8_UNORM && s.depth_format == VK_FORMAT_UNDEFINED && !options.include_open)
-    s.depth_format = VK_FORMAT_D32_SFLOAT;
+  // B8G8R8A8 without depth is llvmpipe's linear path (issue 16 item 1): the layer hands
+  // such passes to the driver, and the run counts those fallbacks.
   for (float& c : s.clear.color) c = rng.uniform(0.0f, 1.0f);
   s.clear.depth = rng.chance(0.7) ? 1.0f : rng.uniform(0.0f, 1.0f);
   s.clear.stencil = rng.below(256);

@@ -12,7 +12,9 @@
 // smooth, flat and noperspective colours, with values outside [0, 1] (for float targets up
 // to 1e6, beyond the half-float range, and a shader scaling them to overflow).
 // Classes with a known open divergence (FuzzOptions::include_open) are left out by default
-// and named in the description when included.
+// and named in the description when included. B8G8R8A8_UNORM without depth (llvmpipe's
+// linear path) is in: the layer hands such passes to the driver, and they count as
+// fallbacks.
 #pragma once
 
 #include <cstdint>
@@ -24,8 +26,8 @@
 namespace pom::fuzz {
 
 struct FuzzOptions {
-  // Include the classes issue 16 still has open: B8G8R8A8_UNORM without depth (llvmpipe's
-  // linear path, item 1), blending on R16G16B16A16_SFLOAT (item 2), and depth bias
+  // Include the classes issue 16 still has open: blending on R16G16B16A16_SFLOAT (item 2),
+  // and depth bias
   // (found by this fuzzer: 1-2 LSB of D24 or ULP of D32 over part of a triangle, seen on
   // clipped ones: seeds 4, 113 and 201 with include_open).
   bool include_open = false;

@@ -9,12 +9,14 @@
 #include <sstream>
 
 #include "fuzz_run.h"
+#include "fuzz_scene.h"
 
 namespace {
 
 // Fallbacks a random scene may take, each for a reason the layer documents (README,
-// docs/end-to-end.md): sRGB blending with destination-dependent factors is not measured.
-const char* const kExplainedFallbacks[] = {"destination-dependent"};
+// docs/end-to-end.md): sRGB blending with destination-dependent factors is not measured;
+// a lone B8G8R8A8_UNORM target without depth is llvmpipe's linear path (issue 16 item 1).
+const char* const kExplainedFallbacks[] = {"destination-dependent", "linear path"};
 
 TEST(Fuzz, RandomScenesMatchNative) {
   pom::fuzz::FuzzRunOptions options;
@@ -36,6 +38,25 @@ TEST(Fuzz, RandomScenesMatchNative) {
     for (const char* known : kExplainedFallbacks) explained = explained || reason.find(known) != std::string::npos;
     EXPECT_TRUE(explained) << count << " passes fell back: " << reason;
   }
+}
+
+// Issue 16 item 1: seed 89 (reduced: one blended triangle at the right edge of a 69x63
+// B8G8R8A8_UNORM target without depth) differed in a pixel by up to 151 when the machine
+// drew it, since llvmpipe takes its linear path there. The pass must go to the driver,
+// with the reason logged, and match. (The generator is seeded: should it change, the
+// first assertion notices that seed 89 is no longer such a scene.)
+TEST(FuzzRegressions, LinearPathFramebufferGoesToTheDriver) {
+  const pom::fuzz::FuzzScene scene = pom::fuzz::generate_scene(89, {});
+  ASSERT_EQ(scene.color_format, VK_FORMAT_B8G8R8A8_UNORM) << pom::fuzz::describe(scene);
+  ASSERT_EQ(scene.depth_format, VK_FORMAT_UNDEFINED) << pom::fuzz::describe(scene);
+  pom::fuzz::FuzzRunOptions options;
+  options.first_seed = options.last_seed = 89;
+  options.progress = false;
+  const pom::fuzz::FuzzRunResult result = pom::fuzz::run_fuzz(options, std::cerr);
+  EXPECT_EQ(result.exact, 1u);
+  bool linear = false;
+  for (const auto& [reason, count] : result.fallback_reasons) linear = linear || reason.find("linear path") != std::string::npos;
+  EXPECT_TRUE(linear) << "the pass was not handed to the driver for llvmpipe's linear path";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <iterator>
 
 #include "uint_output.frag.h"
+#include "vertex_color.frag.h"
 #include "wide_range_outputs.frag.h"
 
 namespace pom::scenes {
@@ -184,6 +185,19 @@ SceneOutput render_format_a2b10g10r10(GpuContext& ctx) {
   return render_format_pass(ctx, pass);
 }
 
+// A lone B8G8R8A8_UNORM target without depth/stencil, opaque then alpha-over triangles:
+// the framebuffer llvmpipe may draw on its linear path (issue 16 item 1: the fuzzer found
+// whole regions differing), which the layer hands to the driver (kExpectedFallbacks).
+SceneOutput render_format_b8g8r8a8_alone(GpuContext& ctx) {
+  FormatPass pass;
+  pass.formats = {VK_FORMAT_B8G8R8A8_UNORM};
+  pass.clears = {clear_color(0.1f, 0.6f, 0.3f, 0.8f)};
+  pass.fragment = create_shader(ctx, vertex_color_frag_spv);
+  pass.second_blends = {alpha_over_blend()};
+  pass.seed = 7089;
+  return render_format_pass(ctx, pass);
+}
+
 }  // namespace
 
 std::vector<Scene> format_scenes() {
@@ -201,6 +215,9 @@ std::vector<Scene> format_scenes() {
        render_format_r32_uint},
       {"format_a2b10g10r10", "A2B10G10R10_UNORM_PACK32 render target, 2-bit destination alpha, write mask",
        render_format_a2b10g10r10},
+      {"format_b8g8r8a8_alone", "a lone B8G8R8A8_UNORM target without depth/stencil, opaque and alpha-over "
+                                "triangles (llvmpipe's linear path: goes to the driver)",
+       render_format_b8g8r8a8_alone},
   };
 }
 
