@@ -174,7 +174,7 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
 }
 
 // The uniform charge of one pass of main's loop (loop_budget.glsl): the pass itself, a
-// batch (its search, 8 x 8 comparisons at most, the lanes' merge_quad in step: per pixel
+// batch (its search, 8 comparisons a lane, the lanes' merge_quad in step: per pixel
 // per attachment merge_color, whose component loops and the widening loops of integer
 // blending take at most 48 iterations, and lane 0's sums) and a collect_barrier call (one
 // entry per ring at most), since a pass may take either path.
@@ -307,6 +307,7 @@ shared uint s_ring;
 shared uint s_read;
 shared uint s_available;          // records from s_read the batch may look at
 shared uint s_position[kLanes];   // lane L's quad position, kNoPosition when not a quad
+shared uint s_ends;               // bit L: lane L's record ends the batch (merge_batch)
 shared uint s_counts[kLanes];     // lane L's merged fragments | passed << 8
 
 // Lane 0: one step of following the rings; kActionMerge leaves shaded quads to the lanes.
@@ -327,6 +328,7 @@ uint follow(uint f, uint cursor) {
     s_ring = ring;
     s_read = in_rings.words[ring + kRingWordRead];
     s_available = min(used, kLanes);
+    s_ends = 0u;
     return kActionMerge;
   }
   if (type == kRecordNextR) {
@@ -354,12 +356,6 @@ uint follow(uint f, uint cursor) {
   return kActionAgain;
 }
 
-// Ring position `position` moved on by `k` (k <= capacity).
-uint position_after(uint position, uint k, uint capacity) {
-  uint p = position + k;
-  return p >= 2u * capacity ? p - 2u * capacity : p;
-}
-
 // Every lane: lane L takes the record L places after the read position; the longest run
 // of shaded quads at distinct positions from the first is merged at once, one quad per
 // lane (quads at different positions touch different memory, so their order is free; a
@@ -371,21 +367,19 @@ void merge_batch(uint f, uint cursor, uint lane) {
   uint e = 0u;
   uint position = kNoPosition;
   if (lane < s_available) {
-    uint slot = pom_ring_slot(position_after(s_read, lane, capacity), capacity);
+    uint slot = pom_ring_slot(pom_ring_advance_by(s_read, lane, capacity), capacity);
     e = ring + kRingWordEntries + slot * in_rings.words[ring + kRingWordEntryWords];
     if (pom_header_type(in_rings.words[e]) == kRecordShadedQuad) position = in_rings.words[e + kShadedWordPosition];
   }
   s_position[lane] = position;
   barrier();
-  // Every lane alike: the batch ends before the first non-quad or repeated position.
-  uint batch = 0u;
-  for (uint k = 0u; k < kLanes; ++k) {
-    uint p = s_position[k];
-    bool ends = p == kNoPosition;
-    for (uint j = 0u; j < k; ++j) ends = ends || s_position[j] == p;
-    if (ends) break;
-    batch = k + 1u;
-  }
+  // The batch ends before the first lane whose record is no quad or whose position an
+  // earlier lane has.
+  bool ends = position == kNoPosition;
+  for (uint j = 0u; j < kLanes; ++j) ends = ends || (j < lane && s_position[j] == position);
+  if (ends) atomicOr(s_ends, 1u << lane);
+  barrier();
+  uint batch = s_ends == 0u ? kLanes : uint(findLSB(s_ends));
   uint counts = 0u;
   if (lane < batch) {
     uint coverage = pom_quad_coverage(in_rings.words[e]);
@@ -399,7 +393,7 @@ void merge_batch(uint f, uint cursor, uint lane) {
       fragments += s_counts[k] & 0xffu;
       passed += s_counts[k] >> 8;
     }
-    in_rings.words[ring + kRingWordRead] = position_after(s_read, batch, capacity);
+    in_rings.words[ring + kRingWordRead] = pom_ring_advance_by(s_read, batch, capacity);
     cursors.words[cursor + kFragWordQuads] += batch;
     cursors.words[cursor + kFragWordFragments] += fragments;
     cursors.words[cursor + kFragWordPassed] += passed;

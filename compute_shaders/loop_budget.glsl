@@ -10,15 +10,12 @@
 //
 // So a kernel that loops over records charges, before it starts on one, an upper bound
 // of the loop iterations that pass of its loop can take, and returns, to resume in the
-// next round exactly as at a full ring, when the charge would pass the budget. Two ways
-// of charging are sound for a group of lanes executing together:
-//  - uniform: every lane charges the same constant per pass of the record loop, the
-//    bound of one pass over all paths a pass can take in any lane (a group runs the
-//    paths its lanes take one after the other); the group's count is then at most one
-//    lane's (pom_loop_charge with kLoopBudget);
-//  - per lane: each lane charges what its own record costs and has the budget divided by
-//    the lanes that may share a group (a group's count is at most the sum of its lanes'):
-//    pom_loop_charge_lane with kLoopLaneBudget, for local size kLoopLanes.
+// next round exactly as at a full ring, when the charge would pass the budget. The
+// charge is uniform: every lane charges the same constant per pass of the record loop,
+// the bound of one pass over all paths a pass can take in any lane (a group runs the
+// paths its lanes take one after the other); the group's count is then at most one
+// lane's (pom_loop_charge with kLoopBudget). A kernel running two stages in a row keeps
+// part of the budget for the second (pom_loop_charge_within, rasterizer.comp).
 // The bounds assume that no loop was unrolled.
 #ifndef POM_LOOP_BUDGET_GLSL
 #define POM_LOOP_BUDGET_GLSL
@@ -26,10 +23,6 @@
 const uint kLavapipeLoopLimit = 65535u;
 // What the record loop may spend; the margin covers the kernel's own set-up loops.
 const uint kLoopBudget = kLavapipeLoopLimit - 1024u;
-// Lanes that may share a group: the kernels' local size of 16 (a group of 8 lanes with
-// 256-bit vectors, or the whole workgroup if a driver ran it as one).
-const uint kLoopLanes = 16u;
-const uint kLoopLaneBudget = kLoopBudget / kLoopLanes;
 
 uint pom_loop_spent = 0u;
 
@@ -41,6 +34,5 @@ bool pom_loop_charge_within(uint iterations, uint budget) {
   return true;
 }
 bool pom_loop_charge(uint iterations) { return pom_loop_charge_within(iterations, kLoopBudget); }
-bool pom_loop_charge_lane(uint iterations) { return pom_loop_charge_within(iterations, kLoopLaneBudget); }
 
 #endif  // POM_LOOP_BUDGET_GLSL

@@ -401,12 +401,6 @@ uint small_masks(uint entry, ivec4 box, ivec2 quad0) {
   return masks;
 }
 
-// Ring position `position` moved on by `k` (k <= capacity).
-uint position_after(uint position, uint k, uint capacity) {
-  uint p = position + k;
-  return p >= 2u * capacity ? p - 2u * capacity : p;
-}
-
 // Every lane (kActionBatch): lane L takes the record L places after the read position, and
 // the longest run of small primitives from the first one is rasterized at once, one per
 // lane; lanes write their quads at their primitive's place in API order (prefix sums of
@@ -420,7 +414,7 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
   ivec2 quad0 = ivec2(0);
   bool small = false;
   if (lane < s_in_available) {
-    uint slot = pom_ring_slot(position_after(s_in_read, lane, in_capacity), in_capacity);
+    uint slot = pom_ring_slot(pom_ring_advance_by(s_in_read, lane, in_capacity), in_capacity);
     entry = in_ring + kRingWordEntries + slot * in_rings.words[in_ring + kRingWordEntryWords];
     if (pom_header_type(in_rings.words[entry]) == kRecordPrimitive) {
       box = clamped_box(entry);
@@ -468,7 +462,7 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
     bool front = (pom_header_flags(header) & kPrimFlagFrontFacing) != 0u;
     uint sequence = in_rings.words[entry + kPrimWordSequence];
     uint primitive_id = in_rings.words[entry + kPrimWordPrimitiveId];
-    uint position = position_after(out_write, offset, out_capacity_entries);
+    uint position = pom_ring_advance_by(out_write, offset, out_capacity_entries);
     for (uint q = 0u; q < kSmallEntries; ++q) {
       uint m = (masks >> (4u * q)) & 15u;
       uint partner = (masks >> (4u * (q ^ 1u))) & 15u;
@@ -484,8 +478,8 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
   }
   if (lane == 0u) {
     // The writes above are read by the next kernel, after the dispatch's barrier.
-    if (written != 0u) out_publish(out_ring, position_after(out_write, written, out_capacity_entries));
-    in_rings.words[in_ring + kRingWordRead] = position_after(s_in_read, fit, in_capacity);
+    if (written != 0u) out_publish(out_ring, pom_ring_advance_by(out_write, written, out_capacity_entries));
+    in_rings.words[in_ring + kRingWordRead] = pom_ring_advance_by(s_in_read, fit, in_capacity);
     cursors.words[cursor + kCursorWordQuads] += quads_written;
     cursors.words[cursor + kCursorWordFragments] += fragments_written;
     cursors.words[cursor + kCursorWordPrimitives] += fit;

@@ -56,6 +56,7 @@ shared uint s_kept[kGatherLanes];  // lane L keeps its record in the batch
 shared uint s_count;         // records in the batch
 shared uint s_quads;         // covered quads in the batch
 shared uint s_base;          // the batch's first wrapper slot
+shared uint s_spent;         // lane 0's loop-budget count, for every lane
 
 // Lane 0, pair_quads: one record at a time, padding a left quad onto an even entry (the
 // batch's wrapper slots start at an even slot). Returns the records in the batch.
@@ -127,7 +128,7 @@ uint gather_records(uint i, uint cursor, uint lane) {
   while (count < POM_GATHER_BATCH_QUADS && taken < used && pom_loop_charge(1u + entry_words + kGatherLanes)) {
     uint window = min(kGatherLanes, min(used - taken, POM_GATHER_BATCH_QUADS - count));  // each keeps at most one entry
     uint e = ring + kRingWordEntries +
-             pom_ring_slot(position_after(read, taken + min(lane, window - 1u), capacity), capacity) *
+             pom_ring_slot(pom_ring_advance_by(read, taken + min(lane, window - 1u), capacity), capacity) *
                  POM_GATHER_RINGS[ring + kRingWordEntryWords];
     uint header = POM_GATHER_RINGS[e];
     uint type = pom_header_type(header);
@@ -164,7 +165,7 @@ uint gather_records(uint i, uint cursor, uint lane) {
     atomicAdd(s_quads, quads);
   }
   if (lane == 0u && taken != 0u) {
-    POM_GATHER_RINGS[ring + kRingWordRead] = position_after(read, taken, capacity);
+    POM_GATHER_RINGS[ring + kRingWordRead] = pom_ring_advance_by(read, taken, capacity);
     schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
   }
   return count;
@@ -174,8 +175,14 @@ uint gather_records(uint i, uint cursor, uint lane) {
 void gather_unit(uint i, uint lane) {
   uint cursor = i * kTextureCursorWords;
   if (POM_GATHER_CURSORS[cursor + kTexWordBatchState] != kBatchEmpty) return;
-  if (lane == 0u) s_quads = 0u;
+  // The group's loop count so far is lane 0's (it charged for the rasterizer's lanes):
+  // every lane charges the gather's loop from it, so they stop together.
+  if (lane == 0u) {
+    s_quads = 0u;
+    s_spent = pom_loop_spent;
+  }
   barrier();
+  pom_loop_spent = s_spent;
   if (POM_GATHER_PAIR_QUADS != 0u) {
     if (lane == 0u) s_count = gather_pairs(i, cursor);
   } else {

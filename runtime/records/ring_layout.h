@@ -53,6 +53,10 @@ POM_FN uint pom_ring_slot(uint position, uint capacity) {
 POM_FN uint pom_ring_advance(uint position, uint capacity) {
   return position + 1u == 2u * capacity ? 0u : position + 1u;
 }
+// `position` moved on by k <= capacity entries (a kernel's lanes taking entries at once).
+POM_FN uint pom_ring_advance_by(uint position, uint k, uint capacity) {
+  return position + k >= 2u * capacity ? position + k - 2u * capacity : position + k;
+}
 // The high-water mark after a producer's write: what the statistics report per network.
 POM_FN uint pom_ring_high_water(uint high_water, uint write, uint read, uint capacity) {
   uint used = pom_ring_occupancy(write, read, capacity);
@@ -63,6 +67,7 @@ POM_FN uint pom_ring_high_water(uint high_water, uint write, uint read, uint cap
 static_assert(pom_ring_words(1, 1) == 20, "");
 static_assert(pom_ring_occupancy(0, 0, 3) == 0 && pom_ring_occupancy(3, 0, 3) == 3, "");
 static_assert(pom_ring_occupancy(1, 4, 3) == 3 && pom_ring_advance(5, 3) == 0, "");
+static_assert(pom_ring_advance_by(4, 3, 3) == 1 && pom_ring_advance_by(1, 3, 3) == 4, "");
 static_assert(pom_ring_words(4, 3) == 28, "");
 }  // namespace pom::records
 #endif
