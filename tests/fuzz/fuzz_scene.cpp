@@ -110,10 +110,10 @@ FuzzDraw random_draw(Random& rng, const FuzzScene& scene, const FuzzOptions& opt
   d.interpolation = interpolation < 0.6 ? Interpolation::smooth
                     : interpolation < 0.8 ? Interpolation::flat
                                           : Interpolation::noperspective;
-  // Overflowing outputs into RGBA16F blending are issue 16 item 2 (open).
-  const bool overflow_open = scene.color_format == VK_FORMAT_R16G16B16A16_SFLOAT;
-  if (floating && (!overflow_open || options.include_open) && rng.chance(0.15))
-    d.interpolation = Interpolation::overflow;
+  // Outputs that overflow (RGBA16F: beyond the half range, into blending too; issue 16
+  // item 2 reported inf against finite there, which 400 seeds of this generator did not
+  // reproduce).
+  if (floating && rng.chance(0.15)) d.interpolation = Interpolation::overflow;
   if (scene.depth_format != VK_FORMAT_UNDEFINED) {
     d.depth_test = rng.chance(0.7);
     d.depth_write = rng.chance(0.6);
@@ -133,8 +133,7 @@ FuzzDraw random_draw(Random& rng, const FuzzScene& scene, const FuzzOptions& opt
     d.stencil_back = rng.chance(0.5) ? d.stencil_front : random_stencil(rng);
   }
   d.blend = harness::opaque_blend();
-  const bool may_blend = scene.color_format != VK_FORMAT_R16G16B16A16_SFLOAT || options.include_open;
-  if (may_blend && rng.chance(0.5)) {
+  if (rng.chance(0.5)) {
     VkPipelineColorBlendAttachmentState& b = d.blend;
     b.blendEnable = VK_TRUE;
     b.srcColorBlendFactor = VkBlendFactor(rng.below(15));  // no dual-source factors

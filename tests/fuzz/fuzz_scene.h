@@ -26,10 +26,9 @@
 namespace pom::fuzz {
 
 struct FuzzOptions {
-  // Include the classes issue 16 still has open: blending on R16G16B16A16_SFLOAT (item 2),
-  // and depth bias
-  // (found by this fuzzer: 1-2 LSB of D24 or ULP of D32 over part of a triangle, seen on
-  // clipped ones: seeds 4, 113 and 201 with include_open).
+  // Include the class issue 16 still has open: depth bias (found by this fuzzer: 1-2 LSB
+  // of D24 or ULP of D32 over part of a triangle whose vertices lie outside the viewport,
+  // so that it is clipped: seeds 106, 113, 240, 333 with include_open).
   bool include_open = false;
 };
 
