@@ -367,8 +367,8 @@ void merge_batch(uint f, uint cursor, uint lane) {
   uint e = 0u;
   uint position = kNoPosition;
   if (lane < s_available) {
-    uint slot = pom_ring_slot(pom_ring_advance_by(s_read, lane, capacity), capacity);
-    e = ring + kRingWordEntries + slot * in_rings.words[ring + kRingWordEntryWords];
+    e = ring + pom_ring_entry_offset(pom_ring_advance_by(s_read, lane, capacity), capacity,
+                                     in_rings.words[ring + kRingWordEntryWords]);
     if (pom_header_type(in_rings.words[e]) == kRecordShadedQuad) position = in_rings.words[e + kShadedWordPosition];
   }
   s_position[lane] = position;

@@ -52,8 +52,8 @@ bool out_has_room(uint ring) {
   return pom_ring_occupancy(out_rings.words[ring + kRingWordWrite], out_rings.words[ring + kRingWordRead], cap) < cap;
 }
 uint out_entry(uint ring) {
-  return ring + kRingWordEntries +
-         pom_ring_slot(out_rings.words[ring + kRingWordWrite], out_capacity(ring)) * out_rings.words[ring + kRingWordEntryWords];
+  return ring + pom_ring_entry_offset(out_rings.words[ring + kRingWordWrite], out_capacity(ring),
+                                     out_rings.words[ring + kRingWordEntryWords]);
 }
 void out_commit(uint ring) {
   out_rings.words[ring + kRingWordWrite] = pom_ring_advance(out_rings.words[ring + kRingWordWrite], out_capacity(ring));

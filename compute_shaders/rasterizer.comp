@@ -122,6 +122,16 @@ void out_publish(uint ring, uint position) {
       out_rings.words[ring + kRingWordHighWater], position, out_rings.words[ring + kRingWordRead], out_capacity(ring));
 }
 
+// Writes quad record (mask, position xy) of the current primitive at ring position `position`.
+void write_quad(uint ring, uint position, uint capacity, uint entry_words, uint mask, bool front, uint sequence,
+                ivec2 xy, uint primitive_id) {
+  uint dst = ring + pom_ring_entry_offset(position, capacity, entry_words);
+  out_rings.words[dst + kQuadWordHeader] = pom_quad_header(mask, front);
+  out_rings.words[dst + kQuadWordSequence] = sequence;
+  out_rings.words[dst + kQuadWordPosition] = pom_pack_xy(uint(xy.x), uint(xy.y));
+  out_rings.words[dst + kQuadWordPrimitiveId] = primitive_id;
+}
+
 uint in_ring_of(uint source, uint r) { return (source * params.rasterizers + r) * params.in_ring_words; }
 
 // This round moved a record (schedule_records.h).
@@ -231,7 +241,7 @@ uint decide(uint r, uint cursor, uint out_ring) {
   bool known = type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState;
   if (known && size >= 1u && size <= entry_words) {
     uint position = out_rings.words[out_ring + kRingWordWrite];
-    uint dst = out_ring + kRingWordEntries + pom_ring_slot(position, out_capacity(out_ring)) * entry_words;
+    uint dst = out_ring + pom_ring_entry_offset(position, out_capacity(out_ring), entry_words);
     for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = in_rings.words[entry + k];
     out_publish(out_ring, pom_ring_advance(position, out_capacity(out_ring)));
     cursors.words[cursor + kCursorWordForwarded] += 1u;
@@ -242,9 +252,6 @@ uint decide(uint r, uint cursor, uint out_ring) {
   report_progress();
   return kActionRecord;
 }
-
-// A plane's 64-bit edge value one pixel to the right (- dcdx) or one down (+ dcdy).
-uvec2 pom_sign_extend(int v) { return uvec2(uint(v), v < 0 ? ~0u : 0u); }
 
 // Every lane: the coverage of row `lane` of tile `tile` of the current primitive, 8 quads
 // of 4 bits (bit 0 top-left, 1 top-right, 2 bottom-left, 3 bottom-right). A pixel is
@@ -334,11 +341,7 @@ bool emit(uint r, uint cursor, uint out_ring) {
       for (uint k = 0u; k < group; ++k) {
         uint mask = (bits >> (4u * (j + k))) & 15u;
         ivec2 q = s_quad0 + 2 * ivec2(int(col0 + j + k), int(row0 + row));
-        uint dst = out_ring + kRingWordEntries + pom_ring_slot(position, capacity) * entry_words;
-        out_rings.words[dst + kQuadWordHeader] = pom_quad_header(mask, front);
-        out_rings.words[dst + kQuadWordSequence] = sequence;
-        out_rings.words[dst + kQuadWordPosition] = pom_pack_xy(uint(q.x), uint(q.y));
-        out_rings.words[dst + kQuadWordPrimitiveId] = primitive_id;
+        write_quad(out_ring, position, capacity, entry_words, mask, front, sequence, q, primitive_id);
         position = pom_ring_advance(position, capacity);
         --free_entries;
         if (mask != 0u) ++quads;  // a pair's uncovered partner is no work of the paper's
@@ -414,8 +417,8 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
   ivec2 quad0 = ivec2(0);
   bool small = false;
   if (lane < s_in_available) {
-    uint slot = pom_ring_slot(pom_ring_advance_by(s_in_read, lane, in_capacity), in_capacity);
-    entry = in_ring + kRingWordEntries + slot * in_rings.words[in_ring + kRingWordEntryWords];
+    entry = in_ring + pom_ring_entry_offset(pom_ring_advance_by(s_in_read, lane, in_capacity), in_capacity,
+                                            in_rings.words[in_ring + kRingWordEntryWords]);
     if (pom_header_type(in_rings.words[entry]) == kRecordPrimitive) {
       box = clamped_box(entry);
       uint cols = 0u, rows = 0u;
@@ -428,15 +431,17 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
   uint batch = 0u;
   while (batch < kLanes && s_lane_small[batch] != 0u) ++batch;
   uint masks = lane < batch && !empty_box(box) ? small_masks(entry, box, quad0) : 0u;
+  // The quads that go out (bit q): the covered ones and, with pair_quads, their partners.
   bool pairs = params.pair_quads != 0u;
-  uint entries = 0u;
+  uint sent = 0u;
   uint quads = 0u;
   for (uint q = 0u; q < kSmallEntries; ++q) {
-    uint m = (masks >> (4u * q)) & 15u;
-    uint partner = (masks >> (4u * (q ^ 1u))) & 15u;
-    if (m != 0u) ++quads;
-    if (m != 0u || (pairs && partner != 0u)) ++entries;
+    bool covered = ((masks >> (4u * q)) & 15u) != 0u;
+    bool partner = ((masks >> (4u * (q ^ 1u))) & 15u) != 0u;
+    if (covered) ++quads;
+    if (covered || (pairs && partner)) sent |= 1u << q;
   }
+  uint entries = uint(bitCount(sent));
   s_lane_counts[lane] = entries | (quads << 8) | (uint(bitCount(masks)) << 16);
   barrier();
   // Every lane alike: the primitives that fit (a prefix), and this lane's first entry.
@@ -464,20 +469,16 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
     uint primitive_id = in_rings.words[entry + kPrimWordPrimitiveId];
     uint position = pom_ring_advance_by(out_write, offset, out_capacity_entries);
     for (uint q = 0u; q < kSmallEntries; ++q) {
-      uint m = (masks >> (4u * q)) & 15u;
-      uint partner = (masks >> (4u * (q ^ 1u))) & 15u;
-      if (m == 0u && !(pairs && partner != 0u)) continue;
+      if ((sent & (1u << q)) == 0u) continue;
       ivec2 xy = quad0 + 2 * ivec2(int(q & 1u), int(q >> 1));
-      uint dst = out_ring + kRingWordEntries + pom_ring_slot(position, out_capacity_entries) * entry_words;
-      out_rings.words[dst + kQuadWordHeader] = pom_quad_header(m, front);
-      out_rings.words[dst + kQuadWordSequence] = sequence;
-      out_rings.words[dst + kQuadWordPosition] = pom_pack_xy(uint(xy.x), uint(xy.y));
-      out_rings.words[dst + kQuadWordPrimitiveId] = primitive_id;
+      write_quad(out_ring, position, out_capacity_entries, entry_words, (masks >> (4u * q)) & 15u, front, sequence, xy,
+                 primitive_id);
       position = pom_ring_advance(position, out_capacity_entries);
     }
   }
   if (lane == 0u) {
-    // The writes above are read by the next kernel, after the dispatch's barrier.
+    // The quads written above are read after the workgroup's barrier (the gather) or by
+    // a later dispatch.
     if (written != 0u) out_publish(out_ring, pom_ring_advance_by(out_write, written, out_capacity_entries));
     in_rings.words[in_ring + kRingWordRead] = pom_ring_advance_by(s_in_read, fit, in_capacity);
     cursors.words[cursor + kCursorWordQuads] += quads_written;

@@ -28,6 +28,10 @@ uvec2 pom_mul32x32(int a, int b) {
   return uvec2(uint(lsb), uint(msb));
 }
 
+// A 32-bit step as 64 bits: a plane's value one pixel to the right (- dcdx) or one down
+// (+ dcdy) of another.
+uvec2 pom_sign_extend(int v) { return uvec2(uint(v), v < 0 ? ~0u : 0u); }
+
 bool pom_positive64(uvec2 v) {
   int hi = int(v.y);
   return hi > 0 || (hi == 0 && v.x != 0u);

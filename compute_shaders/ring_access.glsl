@@ -22,8 +22,8 @@ uint pom_ring_free(uint ring) { return pom_ring_capacity(ring) - pom_ring_used(r
 
 // Word offset of the entry at the write position (the caller checked pom_ring_free > 0).
 uint pom_ring_write_entry(uint ring) {
-  uint slot = pom_ring_slot(POM_RING_WORDS[ring + kRingWordWrite], pom_ring_capacity(ring));
-  return ring + kRingWordEntries + slot * POM_RING_WORDS[ring + kRingWordEntryWords];
+  return ring + pom_ring_entry_offset(POM_RING_WORDS[ring + kRingWordWrite], pom_ring_capacity(ring),
+                                     POM_RING_WORDS[ring + kRingWordEntryWords]);
 }
 
 void pom_ring_commit_write(uint ring) {
@@ -36,8 +36,8 @@ void pom_ring_commit_write(uint ring) {
 
 // Word offset of the entry at the read position (the caller checked pom_ring_used > 0).
 uint pom_ring_read_entry(uint ring) {
-  uint slot = pom_ring_slot(POM_RING_WORDS[ring + kRingWordRead], pom_ring_capacity(ring));
-  return ring + kRingWordEntries + slot * POM_RING_WORDS[ring + kRingWordEntryWords];
+  return ring + pom_ring_entry_offset(POM_RING_WORDS[ring + kRingWordRead], pom_ring_capacity(ring),
+                                     POM_RING_WORDS[ring + kRingWordEntryWords]);
 }
 
 void pom_ring_commit_read(uint ring) {

@@ -44,8 +44,8 @@ uint gather_ring_used(uint ring) {
                             POM_GATHER_RINGS[ring + kRingWordCapacity]);
 }
 uint gather_ring_read_entry(uint ring) {
-  uint slot = pom_ring_slot(POM_GATHER_RINGS[ring + kRingWordRead], POM_GATHER_RINGS[ring + kRingWordCapacity]);
-  return ring + kRingWordEntries + slot * POM_GATHER_RINGS[ring + kRingWordEntryWords];
+  return ring + pom_ring_entry_offset(POM_GATHER_RINGS[ring + kRingWordRead], POM_GATHER_RINGS[ring + kRingWordCapacity],
+                                     POM_GATHER_RINGS[ring + kRingWordEntryWords]);
 }
 void gather_ring_commit_read(uint ring) {
   POM_GATHER_RINGS[ring + kRingWordRead] =
@@ -127,9 +127,8 @@ uint gather_records(uint i, uint cursor, uint lane) {
   // Per window, uniformly: the window, a record's copy and the prefix count.
   while (count < POM_GATHER_BATCH_QUADS && taken < used && pom_loop_charge(1u + entry_words + kGatherLanes)) {
     uint window = min(kGatherLanes, min(used - taken, POM_GATHER_BATCH_QUADS - count));  // each keeps at most one entry
-    uint e = ring + kRingWordEntries +
-             pom_ring_slot(pom_ring_advance_by(read, taken + min(lane, window - 1u), capacity), capacity) *
-                 POM_GATHER_RINGS[ring + kRingWordEntryWords];
+    uint e = ring + pom_ring_entry_offset(pom_ring_advance_by(read, taken + min(lane, window - 1u), capacity), capacity,
+                                          POM_GATHER_RINGS[ring + kRingWordEntryWords]);
     uint header = POM_GATHER_RINGS[e];
     uint type = pom_header_type(header);
     uint size = pom_header_size(header);

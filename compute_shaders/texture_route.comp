@@ -68,8 +68,8 @@ bool out_has_room(uint ring) {
   return pom_ring_occupancy(out_rings.words[ring + kRingWordWrite], out_rings.words[ring + kRingWordRead], cap) < cap;
 }
 uint out_entry(uint ring) {
-  return ring + kRingWordEntries +
-         pom_ring_slot(out_rings.words[ring + kRingWordWrite], out_capacity(ring)) * out_rings.words[ring + kRingWordEntryWords];
+  return ring + pom_ring_entry_offset(out_rings.words[ring + kRingWordWrite], out_capacity(ring),
+                                     out_rings.words[ring + kRingWordEntryWords]);
 }
 void out_commit(uint ring) {
   uint capacity = out_capacity(ring);
@@ -253,7 +253,7 @@ void main() {
       uint cut = s_cut;
       if (lane < cut && owner != kNoOwner) {
         uint position = (write + rank) % (2u * cap);
-        uint dst = ring + kRingWordEntries + pom_ring_slot(position, cap) * out_rings.words[ring + kRingWordEntryWords];
+        uint dst = ring + pom_ring_entry_offset(position, cap, out_rings.words[ring + kRingWordEntryWords]);
         uint size = pom_header_size(batches.words[e]);  // fits: the machine sizes the entries for it
         for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
         routed += 1u;

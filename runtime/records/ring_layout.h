@@ -53,6 +53,10 @@ POM_FN uint pom_ring_slot(uint position, uint capacity) {
 POM_FN uint pom_ring_advance(uint position, uint capacity) {
   return position + 1u == 2u * capacity ? 0u : position + 1u;
 }
+// Word offset from the ring's base of the entry at `position`.
+POM_FN uint pom_ring_entry_offset(uint position, uint capacity, uint entry_words) {
+  return kRingWordEntries + pom_ring_slot(position, capacity) * entry_words;
+}
 // `position` moved on by k <= capacity entries (a kernel's lanes taking entries at once).
 POM_FN uint pom_ring_advance_by(uint position, uint k, uint capacity) {
   return position + k >= 2u * capacity ? position + k - 2u * capacity : position + k;
@@ -69,6 +73,7 @@ static_assert(pom_ring_occupancy(0, 0, 3) == 0 && pom_ring_occupancy(3, 0, 3) ==
 static_assert(pom_ring_occupancy(1, 4, 3) == 3 && pom_ring_advance(5, 3) == 0, "");
 static_assert(pom_ring_advance_by(4, 3, 3) == 1 && pom_ring_advance_by(1, 3, 3) == 4, "");
 static_assert(pom_ring_words(4, 3) == 28, "");
+static_assert(pom_ring_entry_offset(4, 3, 5) == kRingWordEntries + 5, "");
 }  // namespace pom::records
 #endif
 

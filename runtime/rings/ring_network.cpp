@@ -90,7 +90,7 @@ bool RingNetwork::push_record(uint32_t* words, uint32_t source, uint32_t destina
   uint32_t* ring = words + ring_offset(source, destination);
   const uint32_t write = ring[kRingWordWrite];
   if (pom_ring_occupancy(write, ring[kRingWordRead], capacity_) >= capacity_) return false;
-  uint32_t* entry = ring + kRingWordEntries + pom_ring_slot(write, capacity_) * spec_.entry_words;
+  uint32_t* entry = ring + pom_ring_entry_offset(write, capacity_, spec_.entry_words);
   std::memcpy(entry, record, sizeof(uint32_t) * record_words);
   std::memset(entry + record_words, 0, sizeof(uint32_t) * (spec_.entry_words - record_words));
   ring[kRingWordWrite] = pom_ring_advance(write, capacity_);
@@ -103,7 +103,7 @@ bool RingNetwork::pop(uint32_t* words, uint32_t source, uint32_t destination, ui
   uint32_t* ring = words + ring_offset(source, destination);
   const uint32_t read = ring[kRingWordRead];
   if (ring[kRingWordWrite] == read) return false;  // empty
-  std::memcpy(entry, ring + kRingWordEntries + pom_ring_slot(read, capacity_) * spec_.entry_words,
+  std::memcpy(entry, ring + pom_ring_entry_offset(read, capacity_, spec_.entry_words),
               sizeof(uint32_t) * spec_.entry_words);
   ring[kRingWordRead] = pom_ring_advance(read, capacity_);
   return true;

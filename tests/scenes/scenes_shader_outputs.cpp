@@ -193,24 +193,45 @@ SceneOutput render_color_without_output(GpuContext& ctx) {
   return output;
 }
 
-// `count` random triangles (random_triangles(seed, ...), depth in [0, 1], opaque) drawn
-// once through `fragment` with depth LESS tested and written: the scenes below differ only
-// in their fragment shader and target.
-SceneOutput render_depth_tested_triangles(GpuContext& ctx, uint32_t width, uint32_t height, VkFormat depth_format,
-                                          uint32_t seed, int count, VkShaderModule fragment) {
+// One draw of random opaque triangles (random_triangles(seed, count, ...), depth in
+// [0, 1]) with depth tested by `op` and written.
+struct DepthTestedDraw {
+  uint32_t seed;
+  int count;
+  VkCompareOp op = VK_COMPARE_OP_LESS;
+};
+
+// The draws in order through `fragment`, each with its own pipeline, with `stencil` (both
+// faces) when given: the scenes below differ only in their fragment shader, target and
+// draws.
+SceneOutput render_depth_tested_draws(GpuContext& ctx, uint32_t width, uint32_t height, VkFormat depth_format,
+                                      VkShaderModule fragment, const std::vector<DepthTestedDraw>& draws,
+                                      const VkStencilOpState* stencil = nullptr) {
   RenderTarget target = create_render_target(ctx, width, height, depth_format);
-  std::vector<ColorVertex> vertices = random_triangles(seed, count, 0.0f, 1.0f, 1.0f);
+  std::vector<ColorVertex> vertices;
+  std::vector<uint32_t> first;
+  for (const DepthTestedDraw& d : draws) {
+    first.push_back(static_cast<uint32_t>(vertices.size()));
+    const std::vector<ColorVertex> more = random_triangles(d.seed, d.count, 0.0f, 1.0f, 1.0f);
+    vertices.insert(vertices.end(), more.begin(), more.end());
+  }
+  first.push_back(static_cast<uint32_t>(vertices.size()));
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = color_vertex_pipeline(ctx, layout, width, height, fragment)
-                            .depth(true, true, VK_COMPARE_OP_LESS)
-                            .render_pass(target.render_pass)
-                            .build(ctx);
+  std::vector<VkPipeline> pipelines;
+  for (const DepthTestedDraw& d : draws) {
+    PipelineBuilder builder = color_vertex_pipeline(ctx, layout, width, height, fragment);
+    builder.depth(true, true, d.op);
+    if (stencil) builder.stencil(*stencil, *stencil);
+    pipelines.push_back(builder.render_pass(target.render_pass).build(ctx));
+  }
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, target);
     bind_vertex_buffer(cmd, vertex_buffer);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdDraw(cmd, static_cast<uint32_t>(vertices.size()), 1, 0, 0);
+    for (size_t k = 0; k < draws.size(); ++k) {
+      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines[k]);
+      vkCmdDraw(cmd, first[k + 1] - first[k], 1, first[k], 0);
+    }
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -219,62 +240,35 @@ SceneOutput render_depth_tested_triangles(GpuContext& ctx, uint32_t width, uint3
 // gl_SampleMask written without bit 0 on a pattern of pixels, over a D32 depth test:
 // those fragments leave colour and depth as they were.
 SceneOutput render_sample_mask_output(GpuContext& ctx) {
-  return render_depth_tested_triangles(ctx, 64, 48, VK_FORMAT_D32_SFLOAT, 6061, 14,
-                                       create_shader(ctx, sample_mask_frag_spv));
+  return render_depth_tested_draws(ctx, 64, 48, VK_FORMAT_D32_SFLOAT, create_shader(ctx, sample_mask_frag_spv),
+                                   {{6061, 14}});
 }
 
 // A fragment shader with EarlyFragmentTests (issue 16 item 3) over depth compare ops
 // GREATER, LESS and NOT_EQUAL with depth writes, and a stencil count beside them: the
 // tests and writes happen before the shader, whose colour every surviving fragment writes.
 SceneOutput render_early_fragment_tests(GpuContext& ctx) {
-  const uint32_t width = 61, height = 45;
-  const VkFormat ds_format = VK_FORMAT_D24_UNORM_S8_UINT;
-  RenderTarget target = create_render_target(ctx, width, height, ds_format);
-  std::vector<ColorVertex> vertices = random_triangles(7301, 10, 0.0f, 1.0f, 1.0f);  // 0-29
-  for (uint32_t seed : {7302u, 7303u}) {                                             // 30-59, 60-89
-    const std::vector<ColorVertex> more = random_triangles(seed, 10, 0.0f, 1.0f, 1.0f);
-    vertices.insert(vertices.end(), more.begin(), more.end());
-  }
-  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
-  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkShaderModule early = create_shader(ctx, early_tests_frag_spv);
   const VkStencilOpState count{VK_STENCIL_OP_KEEP, VK_STENCIL_OP_INCREMENT_AND_CLAMP, VK_STENCIL_OP_KEEP,
                                VK_COMPARE_OP_ALWAYS, 0xFF, 0xFF, 0};
-  auto pipeline = [&](VkCompareOp op) {
-    return color_vertex_pipeline(ctx, layout, width, height, early)
-        .depth(true, true, op)
-        .stencil(count, count)
-        .render_pass(target.render_pass)
-        .build(ctx);
-  };
-  const VkPipeline order[3] = {pipeline(VK_COMPARE_OP_GREATER), pipeline(VK_COMPARE_OP_LESS),
-                               pipeline(VK_COMPARE_OP_NOT_EQUAL)};
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
-    begin_render_pass(cmd, target);
-    bind_vertex_buffer(cmd, vertex_buffer);
-    for (uint32_t k = 0; k < 3; ++k) {
-      vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, order[k]);
-      vkCmdDraw(cmd, 30, 1, 30 * k, 0);
-    }
-    vkCmdEndRenderPass(cmd);
-  });
-  return read_target(ctx, target);
+  return render_depth_tested_draws(
+      ctx, 61, 45, VK_FORMAT_D24_UNORM_S8_UINT, create_shader(ctx, early_tests_frag_spv),
+      {{7301, 10, VK_COMPARE_OP_GREATER}, {7302, 10, VK_COMPARE_OP_LESS}, {7303, 10, VK_COMPARE_OP_NOT_EQUAL}}, &count);
 }
 
 // EarlyFragmentTests with a discard: lavapipe has written depth and stencil of the
 // discarded fragments before the shader ran; the machine tests after shading, so the pass
 // goes to the driver (kExpectedFallbacks).
 SceneOutput render_early_fragment_tests_discard(GpuContext& ctx) {
-  return render_depth_tested_triangles(ctx, 48, 40, VK_FORMAT_D24_UNORM_S8_UINT, 7311, 12,
-                                       create_shader(ctx, early_discard_frag_spv));
+  return render_depth_tested_draws(ctx, 48, 40, VK_FORMAT_D24_UNORM_S8_UINT,
+                                   create_shader(ctx, early_discard_frag_spv), {{7311, 12}});
 }
 
 // interpolateAtCentroid in the fragment shader (issue 16 item 4; one sample: the
 // centroid is the pixel centre), on triangles partly covering pixels, with a depth test.
 SceneOutput render_interpolate_at_centroid(GpuContext& ctx) {
   require_feature(device_features(ctx).sampleRateShading, "sampleRateShading");  // InterpolationFunction
-  return render_depth_tested_triangles(ctx, 53, 39, VK_FORMAT_D32_SFLOAT, 7401, 16,
-                                       create_shader(ctx, centroid_color_frag_spv));
+  return render_depth_tested_draws(ctx, 53, 39, VK_FORMAT_D32_SFLOAT, create_shader(ctx, centroid_color_frag_spv),
+                                   {{7401, 16}});
 }
 
 }  // namespace
