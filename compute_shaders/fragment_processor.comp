@@ -23,16 +23,26 @@
 // Framebuffer memory: unit f's slots, component-major per owned quad.
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_shuffle : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 // Workgroup f is fragment processor f: lane 0 follows the rings (NextR, barriers, state)
 // and its lanes merge up to 8 shaded quads at a time, one each (merge_batch): one SIMD
 // vector of llvmpipe, where a kernel's memory access costs the same for 1 lane as for 8.
+// The workgroup is one subgroup (the machine requires subgroupSize 8), so the lanes
+// exchange values with subgroup operations, which llvmpipe runs as vector shuffles,
+// instead of shared memory, every access of which is a loop over the lanes.
 layout(local_size_x = 8) in;
 
-layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;  // (r, f) rings
+// The (r, f) rings as uvec4s (word w: element w / 4, component w % 4): entries and their
+// colour and depth blocks start at multiples of 4 words, so a block is one load.
+layout(std430, binding = 0) buffer InRings { uvec4 v[]; } in_rings;
+#define IN_WORD(w) in_rings.v[(w) >> 2][(w) & 3u]
 layout(std430, binding = 1) buffer Memory { uint words[]; } memory;     // all units' framebuffer memory
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;   // kFragmentCursorWords each
-layout(std430, binding = 3) readonly buffer State { uint words[]; } fs_state;  // kFsStateWords
+// binding 3 (kFsStateBinding): the run's state, a uniform buffer (below).
 layout(std430, binding = 4) coherent buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
 
 layout(push_constant) uniform Params {
@@ -56,16 +66,19 @@ vec3 unit_color(uint unit) {
   return mix(vec3(0.25), k, 0.85);
 }
 
-#define POM_RING_WORDS in_rings.words
-#include "ring_access.glsl"
 #include "loop_budget.glsl"
+#include "records/ring_layout.h"
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
 #include "records/schedule_records.h"
 
-uint fs_word(uint i) { return fs_state.words[i]; }
+// The run's state (fragment_state_records.h) is a uniform buffer: llvmpipe loads a word
+// the lanes read at one address once for the vector, where every storage-buffer access
+// is a loop over the lanes.
+layout(std140, binding = kFsStateBinding) uniform State { uvec4 words[kFsStateBufferVec4s]; } fs_state;
+uint fs_word(uint i) { return fs_state.words[i >> 2][i & 3u]; }
 
 // The run's structure as specialization constants (fragment_state_records.h): paths the
 // run cannot take are compiled out instead of masked off on every pixel.
@@ -189,13 +202,14 @@ uint pass_iterations() {
 // pom_fragment_owner with the interleave stride computed once (its loop would otherwise
 // run for every quad and count against the loop budget).
 uint g_stride;
+// pom_fragment_slots and pom_fragment_slots_per_row of the framebuffer, computed once
+// (divisions are a scalar loop over the lanes).
+uint g_slots, g_slots_per_row;
 uint owner_of(uint qx, uint qy) { return pom_fragment_owner_strided(qx, qy, g_stride, params.units); }
 
 // Merges one shaded quad (entry e) into unit f's memory; returns its pixels that passed.
-uint merge_quad(uint f, uint cursor, uint e) {
-  uint header = in_rings.words[e];
+uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
   uint coverage = pom_quad_coverage(header);
-  uint position = in_rings.words[e + kShadedWordPosition];
   uint qx = pom_unpack_x(position) / 2u, qy = pom_unpack_y(position) / 2u;
   bool dual = spec_flag(kFsSpecFlagDualSource);
   if (owner_of(qx, qy) != f || 2u * qy >= params.height || 2u * qx >= params.width ||
@@ -204,14 +218,14 @@ uint merge_quad(uint f, uint cursor, uint e) {
     return 0u;
   }
   uint slot_words = fs_word(kFsWordSlotWords);
-  uint base = (f * pom_fragment_slots(params.width, params.height, params.units) +
-               pom_fragment_slot(qx, qy, params.width, params.units)) * slot_words;
+  uint base = (f * g_slots + qy * g_slots_per_row + qx / params.units) * slot_words;
   bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
   uint colors = kSpecColorCount;
   uint passed = 0u;
+  uvec4 depths = in_rings.v[(e + kShadedWordDepth) >> 2];
   for (uint p = 0u; p < 4u; ++p) {
     if ((coverage & (1u << p)) == 0u) continue;
-    float z = uintBitsToFloat(in_rings.words[e + kShadedWordDepth + p]);
+    float z = uintBitsToFloat(depths[p]);
     if (!depth_stencil(base + fs_word(kFsWordDepthOffset) + p, base + fs_word(kFsWordStencilOffset) + p, z, front))
       continue;
     passed += 1u;
@@ -219,8 +233,7 @@ uint merge_quad(uint f, uint cursor, uint e) {
       uint at = kFsWordAttachments + kFsAttachmentWords * a;
       uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(spec_color_format(a));
       uint src = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
-      uvec4 color = uvec4(in_rings.words[src], in_rings.words[src + 1u], in_rings.words[src + 2u],
-                          in_rings.words[src + 3u]);
+      uvec4 color = in_rings.v[src >> 2];
       if (spec_visualisation() != kVisualiseOff) {
         // The picture of the work distribution (not the app's image): the shaded colour,
         // as floats, mixed with the unit's colour; integer formats keep their values.
@@ -235,8 +248,7 @@ uint merge_quad(uint f, uint cursor, uint e) {
       uvec4 color1 = uvec4(0u);
       if (dual && a == 0u) {  // the second source: the colour block after the attachments'
         uint src1 = e + kShadedWordColor + kShadedColorWords * colors + 4u * p;
-        color1 = uvec4(in_rings.words[src1], in_rings.words[src1 + 1u], in_rings.words[src1 + 2u],
-                       in_rings.words[src1 + 3u]);
+        color1 = in_rings.v[src1 >> 2];
       }
       merge_color(a, pixel, color, color1);
     }
@@ -260,20 +272,22 @@ uint collect_barrier(uint f, uint cursor) {
     if (((r < 32u ? mask.x : mask.y) & bit) != 0u) continue;
     uint ring = in_ring(r, f);
     bool found = false;
-    if (pom_ring_used(ring) > 0u) {
+    uvec4 control = in_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
+    uint read = control[kRingWordRead & 3u], capacity = control[kRingWordCapacity & 3u];
+    if (pom_ring_occupancy(control[kRingWordWrite & 3u], read, capacity) > 0u) {
       took = true;
-      uint e = pom_ring_read_entry(ring);
-      uint header = in_rings.words[e];
+      uint e = ring + pom_ring_entry_offset(read, capacity, control[kRingWordEntryWords & 3u]);
+      uint header = IN_WORD(e);
       uint type = pom_header_type(header);
       if (type == kRecordState) {
         cursors.words[cursor + kFragWordStates] += 1u;
-      } else if ((type == kRecordBarrierR || type == kRecordBarrierF) && in_rings.words[e + 1u] == sequence) {
+      } else if ((type == kRecordBarrierR || type == kRecordBarrierF) && IN_WORD(e + 1u) == sequence) {
         found = true;
       } else {
         // Only state may precede a barrier's copy in the streams not being followed.
         cursors.words[cursor + kFragWordOrderErrors] += 1u;
       }
-      pom_ring_commit_read(ring);
+      IN_WORD(ring + kRingWordRead) = pom_ring_advance(read, capacity);
       g_moved = true;
     }
     if (found) {
@@ -300,58 +314,94 @@ uint collect_barrier(uint f, uint cursor) {
 const uint kLanes = 8u;
 const uint kActionStop = 0u;   // nothing more this round
 const uint kActionAgain = 1u;  // lane 0 handled a record; look again
-const uint kActionMerge = 2u;  // merge_batch from s_read of s_ring
+const uint kActionMerge = 2u;  // merge_batch from g_read of g_ring
 const uint kNoPosition = 0xffffffffu;
-shared uint s_action;
-shared uint s_ring;
-shared uint s_read;
-shared uint s_available;          // records from s_read the batch may look at
-shared uint s_position[kLanes];   // lane L's quad position, kNoPosition when not a quad
-shared uint s_ends;               // bit L: lane L's record ends the batch (merge_batch)
-shared uint s_counts[kLanes];     // lane L's merged fragments | passed << 8
+
+// Lane 0's view of the ring it follows, in registers: no other kernel runs during this
+// dispatch, so the ring's write position and size stay as read; the read position goes
+// back to the ring (flush_followed) before the kernel returns or another ring is read.
+// Storage accesses are what a kernel pays for on llvmpipe (a loop over the lanes each).
+const uint kNoRing = 0xffffffffu;
+uint g_ring = kNoRing;
+uint g_read = 0u, g_write = 0u, g_capacity = 1u, g_entry_words = 0u;
+uint g_available = 0u;  // kActionMerge: records from g_read the batch may look at
+// Lane 0's counts this dispatch, added to the cursor at the end (count_into_cursor).
+uint g_quads = 0u, g_fragments = 0u, g_passed = 0u, g_next_r = 0u, g_states = 0u, g_stalls = 0u;
+
+void follow_ring(uint ring) {
+  g_ring = ring;
+  uvec4 control = in_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
+  g_write = control[kRingWordWrite & 3u];
+  g_read = control[kRingWordRead & 3u];
+  g_capacity = control[kRingWordCapacity & 3u];
+  g_entry_words = control[kRingWordEntryWords & 3u];
+}
+void flush_followed() {
+  if (g_ring != kNoRing) IN_WORD(g_ring + kRingWordRead) = g_read;
+  g_ring = kNoRing;
+}
+void count_into_cursor(uint cursor) {
+  cursors.words[cursor + kFragWordQuads] += g_quads;
+  cursors.words[cursor + kFragWordFragments] += g_fragments;
+  cursors.words[cursor + kFragWordPassed] += g_passed;
+  cursors.words[cursor + kFragWordNextR] += g_next_r;
+  cursors.words[cursor + kFragWordStates] += g_states;
+  cursors.words[cursor + kFragWordStalls] += g_stalls;
+}
 
 // Lane 0: one step of following the rings; kActionMerge leaves shaded quads to the lanes.
-uint follow(uint f, uint cursor) {
+// `listen` and `collecting` (a barrier's copies are being collected) are the cursor's
+// kFragWordListen and kFragWordBarrier, kept in registers between calls.
+uint follow(uint f, uint cursor, inout uint listen, inout bool collecting) {
   if (!pom_loop_charge(pass_iterations())) return kActionStop;  // resumes in the next round
-  if (cursors.words[cursor + kFragWordBarrier] != 0u)
-    return collect_barrier(f, cursor) == kBarrierWaiting ? kActionStop : kActionAgain;
-  uint ring = in_ring(cursors.words[cursor + kFragWordListen], f);
-  uint used = pom_ring_used(ring);
+  if (collecting) {
+    flush_followed();  // collect_barrier reads and moves the rings in memory
+    cursors.words[cursor + kFragWordListen] = listen;
+    uint result = collect_barrier(f, cursor);
+    if (result == kBarrierComplete) {
+      collecting = false;
+      listen = cursors.words[cursor + kFragWordListen];
+    }
+    return result == kBarrierWaiting ? kActionStop : kActionAgain;
+  }
+  uint ring = in_ring(listen, f);
+  if (ring != g_ring) {
+    flush_followed();
+    follow_ring(ring);
+  }
+  uint used = pom_ring_occupancy(g_write, g_read, g_capacity);
   if (used == 0u) {
-    cursors.words[cursor + kFragWordStalls] += 1u;
+    g_stalls += 1u;
     return kActionStop;
   }
-  uint e = pom_ring_read_entry(ring);
-  uint header = in_rings.words[e];
+  uint e = ring + pom_ring_entry_offset(g_read, g_capacity, g_entry_words);
+  uint header = IN_WORD(e);
   uint type = pom_header_type(header);
   if (type == kRecordShadedQuad) {
-    s_ring = ring;
-    s_read = in_rings.words[ring + kRingWordRead];
-    s_available = min(used, kLanes);
-    s_ends = 0u;
+    g_available = min(used, kLanes);
     return kActionMerge;
   }
   if (type == kRecordNextR) {
-    uint next = in_rings.words[e + 1u];
+    uint next = IN_WORD(e + 1u);
     if (next < params.units) {
-      cursors.words[cursor + kFragWordListen] = next;
-      cursors.words[cursor + kFragWordNextR] += 1u;
+      listen = next;
+      g_next_r += 1u;
     } else {
       cursors.words[cursor + kFragWordOrderErrors] += 1u;
     }
   } else if (type == kRecordBarrierR || type == kRecordBarrierF) {
-    uint r = cursors.words[cursor + kFragWordListen];
-    cursors.words[cursor + kFragWordBarrier] = 1u + in_rings.words[e + 3u];  // 1 + action
-    cursors.words[cursor + kFragWordBarrierLo] = r < 32u ? 1u << r : 0u;
-    cursors.words[cursor + kFragWordBarrierHi] = r < 32u ? 0u : 1u << (r - 32u);
-    cursors.words[cursor + kFragWordBarrierSeq] = in_rings.words[e + 1u];
-    cursors.words[cursor + kFragWordBarrierResume] = in_rings.words[e + 2u];
+    cursors.words[cursor + kFragWordBarrier] = 1u + IN_WORD(e + 3u);  // 1 + action
+    cursors.words[cursor + kFragWordBarrierLo] = listen < 32u ? 1u << listen : 0u;
+    cursors.words[cursor + kFragWordBarrierHi] = listen < 32u ? 0u : 1u << (listen - 32u);
+    cursors.words[cursor + kFragWordBarrierSeq] = IN_WORD(e + 1u);
+    cursors.words[cursor + kFragWordBarrierResume] = IN_WORD(e + 2u);
+    collecting = true;
   } else if (type == kRecordState) {
-    cursors.words[cursor + kFragWordStates] += 1u;
+    g_states += 1u;
   } else {
     cursors.words[cursor + kFragWordDropped] += 1u;
   }
-  pom_ring_commit_read(ring);
+  g_read = pom_ring_advance(g_read, g_capacity);
   g_moved = true;
   return kActionAgain;
 }
@@ -359,46 +409,41 @@ uint follow(uint f, uint cursor) {
 // Every lane: lane L takes the record L places after the read position; the longest run
 // of shaded quads at distinct positions from the first is merged at once, one quad per
 // lane (quads at different positions touch different memory, so their order is free; a
-// position met again waits for the next batch, keeping API order per pixel). Lane 0 then
-// moves the ring on and counts.
-void merge_batch(uint f, uint cursor, uint lane) {
-  uint ring = s_ring;
-  uint capacity = pom_ring_capacity(ring);
-  uint e = 0u;
+// position met again waits for the next batch, keeping API order per pixel). Returns the
+// records merged; lane 0 counts them.
+uint merge_batch(uint f, uint cursor, uint lane, uint ring, uint read, uint capacity, uint entry_words,
+                 uint available) {
+  uint e = 0u, header = 0u;
   uint position = kNoPosition;
-  if (lane < s_available) {
-    e = ring + pom_ring_entry_offset(pom_ring_advance_by(s_read, lane, capacity), capacity,
-                                     in_rings.words[ring + kRingWordEntryWords]);
-    if (pom_header_type(in_rings.words[e]) == kRecordShadedQuad) position = in_rings.words[e + kShadedWordPosition];
+  if (lane < available) {
+    e = ring + pom_ring_entry_offset(pom_ring_advance_by(read, lane, capacity), capacity, entry_words);
+    uvec4 head = in_rings.v[e >> 2];  // header, sequence, position, primitive id
+    header = head.x;
+    if (pom_header_type(header) == kRecordShadedQuad) position = head[kShadedWordPosition];
   }
-  s_position[lane] = position;
-  barrier();
   // The batch ends before the first lane whose record is no quad or whose position an
   // earlier lane has.
   bool ends = position == kNoPosition;
-  for (uint j = 0u; j < kLanes; ++j) ends = ends || (j < lane && s_position[j] == position);
-  if (ends) atomicOr(s_ends, 1u << lane);
-  barrier();
-  uint batch = s_ends == 0u ? kLanes : uint(findLSB(s_ends));
-  uint counts = 0u;
-  if (lane < batch) {
-    uint coverage = pom_quad_coverage(in_rings.words[e]);
-    counts = uint(bitCount(coverage)) | (merge_quad(f, cursor, e) << 8);
+  for (uint j = 0u; j < kLanes - 1u; ++j) {
+    bool same = subgroupShuffle(position, j) == position;
+    ends = ends || (j < lane && same);
   }
-  s_counts[lane] = counts;
-  barrier();
+  uint ends_mask = subgroupBallot(ends).x;
+  uint batch = ends_mask == 0u ? kLanes : uint(findLSB(ends_mask));
+  uint fragments = 0u, passed = 0u;
+  if (lane < batch) {
+    fragments = uint(bitCount(pom_quad_coverage(header)));
+    passed = merge_quad(f, cursor, e, header, position);
+  }
+  fragments = subgroupAdd(fragments);
+  passed = subgroupAdd(passed);
   if (lane == 0u) {
-    uint fragments = 0u, passed = 0u;
-    for (uint k = 0u; k < batch; ++k) {
-      fragments += s_counts[k] & 0xffu;
-      passed += s_counts[k] >> 8;
-    }
-    in_rings.words[ring + kRingWordRead] = pom_ring_advance_by(s_read, batch, capacity);
-    cursors.words[cursor + kFragWordQuads] += batch;
-    cursors.words[cursor + kFragWordFragments] += fragments;
-    cursors.words[cursor + kFragWordPassed] += passed;
+    g_quads += batch;
+    g_fragments += fragments;
+    g_passed += passed;
     g_moved = true;
   }
+  return batch;
 }
 
 // The last unit through the round ends the submit's rounds when none moved a record
@@ -420,13 +465,34 @@ void main() {
   uint lane = gl_LocalInvocationID.x;
   uint cursor = f * kFragmentCursorWords;
   g_stride = pom_fragment_interleave_stride(params.units);
-  for (;;) {
-    if (lane == 0u) s_action = follow(f, cursor);
-    barrier();
-    uint action = s_action;
-    if (action == kActionStop) break;
-    if (action == kActionMerge) merge_batch(f, cursor, lane);
-    barrier();  // lane 0's next step writes what the lanes still read
+  g_slots = pom_fragment_slots(params.width, params.height, params.units);
+  g_slots_per_row = pom_fragment_slots_per_row(params.width, params.units);
+  uint listen = 0u;
+  bool collecting = false;
+  if (lane == 0u) {
+    listen = cursors.words[cursor + kFragWordListen];
+    collecting = cursors.words[cursor + kFragWordBarrier] != 0u;
   }
-  if (lane == 0u) end_round();
+  for (;;) {
+    uint action = kActionStop;
+    if (lane == 0u) action = follow(f, cursor, listen, collecting);
+    action = subgroupBroadcast(action, 0u);
+    if (action == kActionStop) break;
+    if (action == kActionMerge) {
+      uint merged = merge_batch(f, cursor, lane, subgroupBroadcast(g_ring, 0u), subgroupBroadcast(g_read, 0u),
+                                subgroupBroadcast(g_capacity, 0u), subgroupBroadcast(g_entry_words, 0u),
+                                subgroupBroadcast(g_available, 0u));
+      if (lane == 0u) g_read = pom_ring_advance_by(g_read, merged, g_capacity);
+    }
+    // The lanes' merges are visible to the next batch's (a position merged again there
+    // may fall to another lane).
+    memoryBarrierBuffer();
+    barrier();
+  }
+  if (lane == 0u) {
+    flush_followed();
+    cursors.words[cursor + kFragWordListen] = listen;
+    count_into_cursor(cursor);
+    end_round();
+  }
 }

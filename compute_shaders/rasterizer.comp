@@ -32,6 +32,9 @@
 // rings: ring r at r * out_ring_words; entries of at least kRasterOutputMinEntryWords.
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
 // One SIMD vector of llvmpipe (8 lanes of 32 bits): a workgroup larger than its vector
 // runs as several coroutines that switch at every barrier, which cost about 5 us a
@@ -308,6 +311,8 @@ uint row_masks(uint tile, uint lane) {
 // vector of llvmpipe) go out together when either is covered, the uncovered partner with
 // coverage 0 (texture_gather shades them in one 8-lane group; texture_route sends the
 // partner nowhere).
+bool finish_tile(uint r, uint cursor, uint out_ring, uint start, uint position, uint tile, uint next, uint quads,
+                 uint fragments);
 bool emit(uint r, uint cursor, uint out_ring) {
   uint tile = s_next / kTileSlots;
   uint first = s_next - tile * kTileSlots;
@@ -350,6 +355,15 @@ bool emit(uint r, uint cursor, uint out_ring) {
       bits &= group == 2u ? ~(0xffu << (4u * j)) : ~(0xfu << (4u * j));
     }
   }
+  return finish_tile(r, cursor, out_ring, start, position, tile, next, quads, fragments);
+}
+
+// Lane 0, after a tile's quads from s_next are written at ring positions [start,
+// position): publishes them and counts, then moves on to `next` (a resume point in the
+// tile when the ring was full, else the next tile) or finishes the primitive. Returns
+// whether the workgroup rasterizes another tile of the primitive now.
+bool finish_tile(uint r, uint cursor, uint out_ring, uint start, uint position, uint tile, uint next, uint quads,
+                 uint fragments) {
   if (position != start || next != s_next) report_progress();
   if (position != start) out_publish(out_ring, position);
   cursors.words[cursor + kCursorWordQuads] += quads;
@@ -365,6 +379,48 @@ bool emit(uint r, uint cursor, uint out_ring) {
   bool ring_full = next != (tile + 1u) * kTileSlots;
   s_next = next;
   return !ring_full && raster_loop_charge(kTileIterations);
+}
+
+// Every lane, for a whole tile (s_next at its first quad) whose covered quads all fit the
+// output ring, without pair_quads: lane L writes the covered quads of the tile's row L
+// (`masks`, row_masks) at their places in emit's order (row by row, left to right: a
+// subgroup prefix sum of the rows' counts), all rows at once; lane 0 then finishes the
+// tile as emit does. Returns emit's result in every lane.
+bool emit_rows(uint r, uint cursor, uint out_ring, uint lane, uint masks, uint row_quads, uint start, uint total) {
+  uint tile = s_next / kTileSlots;
+  uint tile_y = tile / s_tiles_x;
+  uint col0 = (tile - tile_y * s_tiles_x) * kTileQuads;
+  uint row0 = tile_y * kTileQuads;
+  bool front = (pom_header_flags(s_header) & kPrimFlagFrontFacing) != 0u;
+  uint sequence = s_sequence;
+  uint primitive_id = s_primitive_id;
+  ivec2 quad0 = s_quad0;
+  uint capacity = out_capacity(out_ring);
+  uint entry_words = out_rings.words[out_ring + kRingWordEntryWords];
+  uint position = pom_ring_advance_by(start, subgroupExclusiveAdd(row_quads), capacity);
+  uint bits = masks;
+  while (bits != 0u) {
+    uint j = uint(findLSB(bits)) >> 2;
+    uint mask = (bits >> (4u * j)) & 15u;
+    ivec2 q = quad0 + 2 * ivec2(int(col0 + j), int(row0 + lane));
+    write_quad(out_ring, position, capacity, entry_words, mask, front, sequence, q, primitive_id);
+    position = pom_ring_advance(position, capacity);
+    bits &= ~(0xfu << (4u * j));
+  }
+  uint fragments = subgroupAdd(uint(bitCount(masks)));
+  memoryBarrierBuffer();
+  barrier();  // every lane's quads are in the ring before lane 0 publishes them
+  bool more = false;
+  if (lane == 0u)
+    more = finish_tile(r, cursor, out_ring, start, pom_ring_advance_by(start, total, capacity), tile,
+                       (tile + 1u) * kTileSlots, total, fragments);
+  return subgroupBroadcast(more, 0u);
+}
+
+// Covered quads of a tile row's masks (4 bits a quad).
+uint covered_quads(uint masks) {
+  uint any = (masks | (masks >> 1) | (masks >> 2) | (masks >> 3)) & 0x11111111u;
+  return uint(bitCount(any));
 }
 
 // Every lane: the coverage of a small primitive (entry `entry`, box within 2x2 quads from
@@ -509,12 +565,26 @@ void main() {
     if (action == kActionStop) break;
     if (action == kActionBatch) rasterize_batch(r, cursor, out_ring, lane);
     while (action == kActionTiles) {
-      s_row_masks[lane] = row_masks(s_next / kTileSlots, lane);
+      uint masks = row_masks(s_next / kTileSlots, lane);
+      // A whole tile that fits the ring goes out from every lane at once (emit_rows);
+      // a tile resumed part-way, one that does not fit, and quad pairs from lane 0.
+      uint row_quads = covered_quads(masks);
+      uint total = subgroupAdd(row_quads);
+      uint start = out_rings.words[out_ring + kRingWordWrite];
+      bool whole = params.pair_quads == 0u && s_next % kTileSlots == 0u && total <= out_free(out_ring);
+      if (whole) {
+        action = emit_rows(r, cursor, out_ring, lane, masks, row_quads, start, total) ? kActionTiles : kActionRecord;
+      } else {
+        s_row_masks[lane] = masks;
+        barrier();
+        if (lane == 0u) s_action = emit(r, cursor, out_ring) ? kActionTiles : kActionRecord;
+        barrier();
+        action = s_action;
+      }
+      // Lane 0 writes s_next and s_action again only after the next barrier, and the
+      // lanes read the write position it published.
+      memoryBarrierBuffer();
       barrier();
-      if (lane == 0u) s_action = emit(r, cursor, out_ring) ? kActionTiles : kActionRecord;
-      barrier();
-      action = s_action;
-      // Lane 0 writes s_next and s_action again only after the next barrier.
     }
     // Lane 0's next decision must not overwrite what the others still read.
     barrier();

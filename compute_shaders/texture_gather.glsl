@@ -19,9 +19,11 @@
 // table; it is dropped and counted (kTexWordBadPacket). The shader's indirect dispatch is
 // raised (atomicMax) to cover the highest slot filled.
 //
-// The 8 lanes (one SIMD vector of llvmpipe) copy 8 consecutive records at a time, each to
-// its slot after the kept records before it (a prefix count); quad pairs are placed by
-// lane 0 alone (gather_pairs), as they need the padding decisions in order.
+// The 8 lanes (one SIMD vector of llvmpipe, and one subgroup: the includer enables the
+// basic, ballot and arithmetic subgroup extensions) copy 8 consecutive records at a time,
+// each to its slot after the kept records before it (a subgroup prefix sum, where shared
+// memory would cost a loop over the lanes per access); quad pairs are placed by lane 0
+// alone (gather_pairs), as they need the padding decisions in order.
 //
 // The includer declares the buffers `batches`, `wrapper` (uvec4 quads[]), `dispatch` and
 // `schedule`, and defines POM_GATHER_RINGS (the raster output rings' words, ring i at
@@ -52,20 +54,15 @@ void gather_ring_commit_read(uint ring) {
       pom_ring_advance(POM_GATHER_RINGS[ring + kRingWordRead], POM_GATHER_RINGS[ring + kRingWordCapacity]);
 }
 
-shared uint s_kept[kGatherLanes];  // lane L keeps its record in the batch
-shared uint s_count;         // records in the batch
-shared uint s_quads;         // covered quads in the batch
-shared uint s_base;          // the batch's first wrapper slot
-shared uint s_spent;         // lane 0's loop-budget count, for every lane
-
 // Lane 0, pair_quads: one record at a time, padding a left quad onto an even entry (the
-// batch's wrapper slots start at an even slot). Returns the records in the batch.
-uint gather_pairs(uint i, uint cursor) {
+// batch's wrapper slots start at an even slot). Returns the records in the batch, and in
+// `quads` its covered quads.
+uint gather_pairs(uint i, uint cursor, out uint quads) {
   uint ring = i * POM_GATHER_RING_STRIDE;
   uint entry_words = min(POM_GATHER_RINGS[ring + kRingWordEntryWords], kBatchEntryWords);
   uint first = i * POM_GATHER_BATCH_QUADS;
   uint count = 0u;
-  uint quads = 0u;
+  quads = 0u;
   uint fragments = 0u;
   while (count < POM_GATHER_BATCH_QUADS && gather_ring_used(ring) > 0u) {
     uint e = gather_ring_read_entry(ring);
@@ -107,13 +104,13 @@ uint gather_pairs(uint i, uint cursor) {
   }
   POM_GATHER_CURSORS[cursor + kTexWordQuads] += quads;
   POM_GATHER_CURSORS[cursor + kTexWordFragments] += fragments;
-  s_quads = quads;
   return count;
 }
 
 // Every lane: records 8 at a time, each lane copying one to its entry after the kept
-// records before it (a prefix count). Returns the records in the batch.
-uint gather_records(uint i, uint cursor, uint lane) {
+// records before it (a prefix count). Returns the records in the batch, and in `quads`
+// the quads among them (the same in every lane).
+uint gather_records(uint i, uint cursor, uint lane, out uint quads) {
   uint ring = i * POM_GATHER_RING_STRIDE;
   uint entry_words = min(POM_GATHER_RINGS[ring + kRingWordEntryWords], kBatchEntryWords);
   uint capacity = POM_GATHER_RINGS[ring + kRingWordCapacity];
@@ -122,7 +119,7 @@ uint gather_records(uint i, uint cursor, uint lane) {
   uint first = i * POM_GATHER_BATCH_QUADS;
   uint count = 0u;  // records in the batch
   uint taken = 0u;  // records popped
-  uint quads = 0u;  // this lane's
+  quads = 0u;  // this lane's, until the end
   uint fragments = 0u;
   // Per window, uniformly: the window, a record's copy and the prefix count.
   while (count < POM_GATHER_BATCH_QUADS && taken < used && pom_loop_charge(1u + entry_words + kGatherLanes)) {
@@ -136,13 +133,8 @@ uint gather_records(uint i, uint cursor, uint lane) {
     bool known = type == kRecordNextR || type == kRecordBarrierR || type == kRecordBarrierF || type == kRecordState;
     bool keep = lane < window &&
                 (quad ? POM_GATHER_RINGS[e + kQuadWordSequence] < POM_GATHER_PACKET_COUNT : known && size >= 1u && size <= entry_words);
-    s_kept[lane] = keep ? 1u : 0u;
-    barrier();
-    uint before = 0u, kept = 0u;
-    for (uint k = 0u; k < kGatherLanes; ++k) {
-      if (k < lane) before += s_kept[k];
-      kept += s_kept[k];
-    }
+    uint before = subgroupExclusiveAdd(keep ? 1u : 0u);
+    uint kept = subgroupAdd(keep ? 1u : 0u);
     if (keep) {
       uint dst = (first + count + before) * kBatchEntryWords;
       uint words = quad ? kQuadWords : size;
@@ -156,16 +148,16 @@ uint gather_records(uint i, uint cursor, uint lane) {
     }
     count += kept;
     taken += window;
-    barrier();  // s_kept is written again by the next window
   }
-  if (quads != 0u) {
-    atomicAdd(POM_GATHER_CURSORS[cursor + kTexWordQuads], quads);
-    atomicAdd(POM_GATHER_CURSORS[cursor + kTexWordFragments], fragments);
-    atomicAdd(s_quads, quads);
-  }
-  if (lane == 0u && taken != 0u) {
-    POM_GATHER_RINGS[ring + kRingWordRead] = pom_ring_advance_by(read, taken, capacity);
-    schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
+  quads = subgroupAdd(quads);
+  fragments = subgroupAdd(fragments);
+  if (lane == 0u) {
+    POM_GATHER_CURSORS[cursor + kTexWordQuads] += quads;
+    POM_GATHER_CURSORS[cursor + kTexWordFragments] += fragments;
+    if (taken != 0u) {
+      POM_GATHER_RINGS[ring + kRingWordRead] = pom_ring_advance_by(read, taken, capacity);
+      schedule.words[kScheduleProgress] = 1u;  // records moved (dropped ones too)
+    }
   }
   return count;
 }
@@ -176,30 +168,30 @@ void gather_unit(uint i, uint lane) {
   if (POM_GATHER_CURSORS[cursor + kTexWordBatchState] != kBatchEmpty) return;
   // The group's loop count so far is lane 0's (it charged for the rasterizer's lanes):
   // every lane charges the gather's loop from it, so they stop together.
-  if (lane == 0u) {
-    s_quads = 0u;
-    s_spent = pom_loop_spent;
-  }
+  pom_loop_spent = subgroupBroadcast(pom_loop_spent, 0u);
+  // The rasterizer's lanes wrote the ring entries the lanes read now.
+  memoryBarrierBuffer();
   barrier();
-  pom_loop_spent = s_spent;
+  uint count = 0u, quads = 0u;
   if (POM_GATHER_PAIR_QUADS != 0u) {
-    if (lane == 0u) s_count = gather_pairs(i, cursor);
+    if (lane == 0u) count = gather_pairs(i, cursor, quads);
+    count = subgroupBroadcast(count, 0u);
+    quads = subgroupBroadcast(quads, 0u);
   } else {
-    uint count = gather_records(i, cursor, lane);
-    if (lane == 0u) s_count = count;
+    count = gather_records(i, cursor, lane, quads);
   }
-  barrier();
-  uint count = s_count;
   if (count == 0u) return;
   // The batch's wrapper slots, after those of the batches gathered before it this round
   // (an even number each, keeping quad pairs on one SIMD vector): the shader's dispatch
   // covers the quads gathered, not n whole batches.
-  if (lane == 0u)
-    s_base = s_quads == 0u ? 0u : atomicAdd(dispatch.words[kDispatchWordSlots], (count + 1u) & ~1u);
+  uint base = 0u;
+  if (lane == 0u && quads != 0u) base = atomicAdd(dispatch.words[kDispatchWordSlots], (count + 1u) & ~1u);
+  base = subgroupBroadcast(base, 0u);
+  // Each lane reads entries other lanes wrote.
+  memoryBarrierBuffer();
   barrier();
-  uint base = s_base;
   uint first = i * POM_GATHER_BATCH_QUADS;
-  if (s_quads != 0u)
+  if (quads != 0u)
     for (uint k = lane; k < count; k += kGatherLanes) {
       uint e = (first + k) * kBatchEntryWords;
       uint header = batches.words[e];
@@ -214,7 +206,7 @@ void gather_unit(uint i, uint lane) {
   POM_GATHER_CURSORS[cursor + kTexWordBatchNext] = 0u;
   POM_GATHER_CURSORS[cursor + kTexWordShadeBase] = base;
   POM_GATHER_CURSORS[cursor + kTexWordBatches] += 1u;
-  if (s_quads != 0u) atomicMax(dispatch.words[0], pom_texture_groups(base + count));
+  if (quads != 0u) atomicMax(dispatch.words[0], pom_texture_groups(base + count));
 }
 
 #endif  // POM_TEXTURE_GATHER_GLSL

@@ -18,6 +18,12 @@
 // at once can deadlock with small rings). When the whole batch is out the batch is empty
 // again and texture_gather refills it.
 //
+// The workgroup is one subgroup of 8 lanes (llvmpipe's vector; the machine requires
+// subgroupSize 8): the lanes rank their quads by owner with subgroup shuffles, and
+// records move as uvec4s (every record and ring entry starts at a multiple of 4 words, and
+// the wrapper's pixels hold their colours, then depth / sample mask / status, in whole
+// uvec4s: FragmentOutputLayout), since every storage access costs a loop over the lanes.
+//
 // Invocation 0 of workgroup 0 also sets the shader's indirect dispatch back to 0: the
 // dispatch of this round has read it (a pipeline barrier separates the two), the gather of the next round
 // raises it again.
@@ -28,28 +34,34 @@
 // progress of the round).
 #version 450
 #extension GL_GOOGLE_include_directive : require
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_ballot : require
+#extension GL_KHR_shader_subgroup_shuffle : require
+#extension GL_KHR_shader_subgroup_arithmetic : require
 
-layout(local_size_x = 16) in;  // kLanes
+layout(local_size_x = 8) in;  // kLanes
 
-// coherent: the lanes of a workgroup read what the others wrote (shaded records, positions).
-layout(std430, binding = 0) coherent buffer Batches { uint words[]; } batches;
-layout(std430, binding = 1) coherent buffer OutRings { uint words[]; } out_rings;
-layout(std430, binding = 2) coherent buffer Cursors { uint words[]; } cursors;
-layout(std430, binding = 3) readonly buffer WrapperOutput { uint words[]; } shaded;
+// Word w of a uvec4 buffer is element w / 4, component w % 4.
+layout(std430, binding = 0) buffer Batches { uvec4 v[]; } batches;
+layout(std430, binding = 1) buffer OutRings { uvec4 v[]; } out_rings;
+layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;
+layout(std430, binding = 3) readonly buffer WrapperOutput { uvec4 v[]; } shaded;
 layout(std430, binding = 4) buffer WrapperQuads { uvec4 quads[]; } wrapper;
 layout(std430, binding = 5) buffer Dispatch { uint words[]; } dispatch;
 layout(std430, binding = 6) buffer Schedule { uint words[]; } schedule;
+#define BATCH_WORD(w) batches.v[(w) >> 2][(w) & 3u]
+#define RING_WORD(w) out_rings.v[(w) >> 2][(w) & 3u]
 
 layout(push_constant) uniform Params {
   uint units;
   uint out_ring_words;
   uint batch_quads;       // B
-  uint pixel_words;       // FragmentOutputLayout::pixel_words
-  uint depth_word;        // ::depth_word
-  uint status_word;       // ::status_word
-  uint sample_mask_word;  // ::sample_mask_word, kRouteNoWord when the shader does not write it
+  uint pixel_words;       // FragmentOutputLayout::pixel_words (a multiple of 4)
+  uint depth_word;        // ::depth_word (a multiple of 4; sample mask and status follow it)
+  uint status_word;       // ::status_word (depth_word + 2)
+  uint sample_mask_word;  // ::sample_mask_word (depth_word + 1), kRouteNoWord when the shader does not write it
   uint colors;            // pom_route_colors(attachments, shader locations)
-  uint src1_word;         // ::src1_word when the run blends with the second source, else kRouteNoWord
+  uint src1_word;         // ::src1_word (a multiple of 4) when the run blends with the second source, else kRouteNoWord
 } params;
 
 #include "records/ring_records.h"
@@ -61,23 +73,9 @@ layout(push_constant) uniform Params {
 #include "records/schedule_records.h"
 #include "loop_budget.glsl"
 
+const uint kLanes = 8u;
+
 uint out_ring(uint i, uint f) { return (i * params.units + f) * params.out_ring_words; }
-uint out_capacity(uint ring) { return out_rings.words[ring + kRingWordCapacity]; }
-bool out_has_room(uint ring) {
-  uint cap = out_capacity(ring);
-  return pom_ring_occupancy(out_rings.words[ring + kRingWordWrite], out_rings.words[ring + kRingWordRead], cap) < cap;
-}
-uint out_entry(uint ring) {
-  return ring + pom_ring_entry_offset(out_rings.words[ring + kRingWordWrite], out_capacity(ring),
-                                     out_rings.words[ring + kRingWordEntryWords]);
-}
-void out_commit(uint ring) {
-  uint capacity = out_capacity(ring);
-  uint write = pom_ring_advance(out_rings.words[ring + kRingWordWrite], capacity);
-  out_rings.words[ring + kRingWordWrite] = write;
-  out_rings.words[ring + kRingWordHighWater] =
-      pom_ring_high_water(out_rings.words[ring + kRingWordHighWater], write, out_rings.words[ring + kRingWordRead], capacity);
-}
 
 uint attachment_count() { return min(params.colors & 0xffu, kMaxColorAttachments); }
 
@@ -85,32 +83,32 @@ uint attachment_count() { return min(params.colors & 0xffu, kMaxColorAttachments
 void shade_in_place(uint e, uint slot) {
   uint attachments = attachment_count();
   uint locations = (params.colors >> 8) & 0xffu;
-  uint header = batches.words[e];
-  uint sequence = batches.words[e + kQuadWordSequence];
-  uint position = batches.words[e + kQuadWordPosition];
-  uint primitive_id = batches.words[e + kQuadWordPrimitiveId];
-  uint coverage = pom_quad_coverage(header);
-  uint facing = pom_header_flags(header) & kQuadFlagFrontFacing;
+  uvec4 quad = batches.v[e >> 2];  // header, sequence, position, primitive id
+  uint coverage = pom_quad_coverage(quad.x);
+  uint facing = pom_header_flags(quad.x) & kQuadFlagFrontFacing;
+  bool dual = params.src1_word != kRouteNoWord;
+  uvec4 depth = uvec4(0u);
   for (uint p = 0u; p < 4u; ++p) {
-    uint pixel = (slot * 4u + p) * params.pixel_words;
-    bool alive = (shaded.words[pixel + params.status_word] & 1u) != 0u;
-    if (params.sample_mask_word != kRouteNoWord) alive = alive && (shaded.words[pixel + params.sample_mask_word] & 1u) != 0u;
+    uint pixel = ((slot * 4u + p) * params.pixel_words) >> 2;  // in uvec4s
+    uvec4 tail = shaded.v[pixel + (params.depth_word >> 2)];   // depth, sample mask, status
+    bool alive = (tail.z & 1u) != 0u;
+    if (params.sample_mask_word != kRouteNoWord) alive = alive && (tail.y & 1u) != 0u;
     if (!alive) coverage &= ~(1u << p);
-    batches.words[e + kShadedWordDepth + p] = shaded.words[pixel + params.depth_word];
-    for (uint a = 0u; a < attachments; ++a) {
-      uint dst = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
-      for (uint k = 0u; k < 4u; ++k) batches.words[dst + k] = a < locations ? shaded.words[pixel + 4u * a + k] : 0u;
-    }
-    if (params.src1_word != kRouteNoWord) {
-      uint dst = e + kShadedWordColor + kShadedColorWords * attachments + 4u * p;
-      for (uint k = 0u; k < 4u; ++k) batches.words[dst + k] = shaded.words[pixel + params.src1_word + k];
-    }
+    depth[p] = tail.x;
+    uint dst = (e + kShadedWordColor) >> 2;
+    for (uint a = 0u; a < attachments; ++a) batches.v[dst + 4u * a + p] = a < locations ? shaded.v[pixel + a] : uvec4(0u);
+    if (dual) batches.v[dst + 4u * attachments + p] = shaded.v[pixel + (params.src1_word >> 2)];
   }
-  uint blocks = attachments + (params.src1_word != kRouteNoWord ? 1u : 0u);
-  batches.words[e + kShadedWordHeader] = pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(blocks));
-  batches.words[e + kShadedWordSequence] = sequence;
-  batches.words[e + kShadedWordPosition] = position;
-  batches.words[e + kShadedWordPrimitiveId] = primitive_id;
+  uint blocks = attachments + (dual ? 1u : 0u);
+  batches.v[(e + kShadedWordDepth) >> 2] = depth;
+  batches.v[e >> 2] =
+      uvec4(pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(blocks)), quad.y, quad.z, quad.w);
+}
+
+// Copies `size` words from batch entry `e` to ring entry `dst` in whole uvec4s (both hold
+// at least that many: entries are multiples of 4 words).
+void copy_record(uint dst, uint e, uint size) {
+  for (uint k = 0u; k < (size + 3u) / 4u; ++k) out_rings.v[(dst >> 2) + k] = batches.v[(e >> 2) + k];
 }
 
 // Broadcasts the record at batch entry `e` to every ring that has room and lacks it;
@@ -123,13 +121,17 @@ bool send_broadcast(uint i, uint cursor, uint e, uint size) {
     uint bit = 1u << (f & 31u);
     if (((f < 32u ? sent.x : sent.y) & bit) != 0u) continue;
     uint ring = out_ring(i, f);
-    if (!out_has_room(ring)) {
+    uvec4 control = out_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
+    uint write = control[kRingWordWrite & 3u], read = control[kRingWordRead & 3u];
+    uint cap = control[kRingWordCapacity & 3u];
+    if (pom_ring_occupancy(write, read, cap) >= cap) {
       all = false;
       continue;
     }
-    uint dst = out_entry(ring);
-    for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
-    out_commit(ring);
+    copy_record(ring + pom_ring_entry_offset(write, cap, control[kRingWordEntryWords & 3u]), e, size);
+    uint end = pom_ring_advance(write, cap);
+    RING_WORD(ring + kRingWordWrite) = end;
+    RING_WORD(ring + kRingWordHighWater) = pom_ring_high_water(RING_WORD(ring + kRingWordHighWater), end, read, cap);
     g_broadcast_moved = true;
     if (f < 32u) sent.x |= bit; else sent.y |= bit;
   }
@@ -139,20 +141,14 @@ bool send_broadcast(uint i, uint cursor, uint e, uint size) {
   return all;
 }
 
-// ---- The sends, spread over the workgroup's lanes -----------------------------------------
+// ---- The sends, spread over the lanes -------------------------------------------------------
 // The batch goes out in windows: a broadcast record alone (lane 0, as it may stall half
 // way), or up to kLanes consecutive shaded quads and paddings. Lane k takes entry
 // next + k; its place in its owner's ring is its rank among the window's earlier quads
 // with the same owner, and the window is cut at the first quad whose ring has no room for
 // it, which is where a one-by-one send in batch order would have stopped. So every ring
 // receives exactly the records, in exactly the order, of a serial send.
-const uint kLanes = 16u;
 const uint kNoOwner = 0xffffffffu;
-shared uint s_owner[kLanes];  // owner of window entry k, kNoOwner for nothing to send
-shared uint s_kind;           // what the window is (below)
-shared uint s_window;         // entries in the window
-shared uint s_cut;            // entries of the window sent
-const uint kWindowQuads = 0u, kWindowBroadcast = 1u;
 
 uint g_stride;  // pom_fragment_interleave_stride, computed once (its loop counts against the budget)
 uint owner_of_position(uint position) {
@@ -174,20 +170,21 @@ void main() {
   uint first_slot = i * params.batch_quads;  // the batch's entries
   uint shade_base = cursors.words[cursor + kTexWordShadeBase];  // its wrapper slots (texture_gather)
   uint count = cursors.words[cursor + kTexWordBatchCount];
-  uint entry_words = out_rings.words[out_ring(i, 0u) + kRingWordEntryWords];
+  uint entry_words = RING_WORD(out_ring(i, 0u) + kRingWordEntryWords);
   // Loop budget (loop_budget.glsl), charged uniformly: the shading of a whole batch (each
   // lane's entries, at most ceil(B / kLanes) passes of one entry's loops), then per window
-  // the rank loop and one record's copy, or one broadcast.
+  // the rank and last-sender loops and one record's copy, or one broadcast.
   uint blocks = attachment_count() + (params.src1_word != kRouteNoWord ? 1u : 0u);  // dual source: 1 + 1
-  uint shade_iterations = ((params.batch_quads + kLanes - 1u) / kLanes) * (1u + 4u * (1u + blocks * 5u));
+  uint shade_iterations = ((params.batch_quads + kLanes - 1u) / kLanes) * (1u + 4u * (1u + blocks));
   pom_loop_spent = shade_iterations;
   if (state == kBatchGathered) {
     for (uint k = lane; k < count; k += kLanes) {
       uint e = (first_slot + k) * kBatchEntryWords;
-      if (pom_header_type(batches.words[e]) != kRecordQuad) continue;
+      uint header = BATCH_WORD(e);
+      if (pom_header_type(header) != kRecordQuad) continue;
       // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
       // neighbour's sake: it is sent nowhere and is no discarded quad either.
-      if (pom_quad_coverage(batches.words[e]) == 0u) batches.words[e] = pom_make_header(kRecordPadding, 1u, 0u);
+      if (pom_quad_coverage(header) == 0u) BATCH_WORD(e) = pom_make_header(kRecordPadding, 1u, 0u);
       else shade_in_place(e, shade_base + k);
       wrapper.quads[shade_base + k][kWrapperQuadCoverage] = 0u;
     }
@@ -198,97 +195,83 @@ void main() {
 
   uint next = cursors.words[cursor + kTexWordBatchNext];
   uint first_next = next;
-  // Per window, uniformly: lane 0's search, the rank and last-sender loops, one record's copy.
-  uint window_iterations = 2u + 3u * kLanes + kBatchEntryWords;
-  uint broadcast_iterations = 2u + kLanes + params.units * (1u + entry_words);
+  // Per window, uniformly: the rank and last-sender loops, one record's copy.
+  uint window_iterations = 2u * kLanes + kBatchEntryWords / 4u;
+  uint broadcast_iterations = params.units * (1u + entry_words / 4u);
   uint routed = 0u, routed_fragments = 0u, killed = 0u;  // this lane's
   bool stalled = false;
   while (next < count) {
-    if (lane == 0u) {
-      uint e = (first_slot + next) * kBatchEntryWords;
-      uint type = pom_header_type(batches.words[e]);
-      bool quadlike = type == kRecordShadedQuad || type == kRecordPadding;
-      uint window = 1u;
-      if (quadlike)
-        while (window < kLanes && next + window < count) {
-          uint t = pom_header_type(batches.words[(first_slot + next + window) * kBatchEntryWords]);
-          if (t != kRecordShadedQuad && t != kRecordPadding) break;
-          window += 1u;
-        }
-      s_kind = quadlike ? kWindowQuads : kWindowBroadcast;
-      s_window = window;
-      s_cut = window;
-    }
-    barrier();
-    uint kind = s_kind;
-    uint window = s_window;
+    uint e = (first_slot + next + lane) * kBatchEntryWords;
+    uint header = next + lane < count ? BATCH_WORD(e) : 0u;
+    uint type = pom_header_type(header);
+    bool quadlike = next + lane < count && (type == kRecordShadedQuad || type == kRecordPadding);
+    uint not_quadlike = subgroupBallot(!quadlike).x;
+    uint window = not_quadlike == 0u ? kLanes : uint(findLSB(not_quadlike));  // 0: a broadcast record first
     // The same charge in every lane (they all spent the same so far): a uniform decision.
-    if (!pom_loop_charge(kind == kWindowQuads ? window_iterations : broadcast_iterations)) break;  // next round
-    if (kind == kWindowBroadcast) {
+    if (!pom_loop_charge(window != 0u ? window_iterations : broadcast_iterations)) break;  // next round
+    uint cut;
+    if (window == 0u) {
+      bool done = true;
       if (lane == 0u) {
-        uint e = (first_slot + next) * kBatchEntryWords;
-        uint size = pom_header_size(batches.words[e]);
-        bool done = true;
+        uint size = pom_header_size(header);
         if (size >= 1u && size <= entry_words) done = send_broadcast(i, cursor, e, size);
         else cursors.words[cursor + kTexWordDropped] += 1u;  // texture_gather only keeps records that fit
-        s_cut = done ? 1u : 0u;
       }
+      cut = subgroupBroadcast(done ? 1u : 0u, 0u);
+      window = 1u;
     } else {
-      uint e = (first_slot + next + lane) * kBatchEntryWords;
       uint owner = kNoOwner;
-      bool quad = lane < window && pom_header_type(batches.words[e]) == kRecordShadedQuad;
-      if (quad && pom_quad_coverage(batches.words[e]) != 0u) owner = owner_of_position(batches.words[e + kShadedWordPosition]);
-      s_owner[lane] = owner;
-      barrier();
+      bool quad = lane < window && type == kRecordShadedQuad;
+      if (quad && pom_quad_coverage(header) != 0u) owner = owner_of_position(BATCH_WORD(e + kShadedWordPosition));
       uint rank = 0u;
-      for (uint k = 0u; k < kLanes; ++k)
-        if (k < lane && s_owner[k] == owner) rank += 1u;
+      for (uint k = 0u; k < kLanes - 1u; ++k) {
+        uint other = subgroupShuffle(owner, k);
+        if (k < lane && other == owner) rank += 1u;
+      }
       uint ring = owner != kNoOwner ? out_ring(i, owner) : 0u;
-      uint cap = owner != kNoOwner ? out_capacity(ring) : 1u;
-      uint write = owner != kNoOwner ? out_rings.words[ring + kRingWordWrite] : 0u;
-      if (owner != kNoOwner &&
-          rank >= cap - pom_ring_occupancy(write, out_rings.words[ring + kRingWordRead], cap))
-        atomicMin(s_cut, lane);
-      barrier();
-      uint cut = s_cut;
+      uvec4 control = owner != kNoOwner ? out_rings.v[(ring + kRingWordWrite) >> 2] : uvec4(0u, 0u, 1u, 0u);
+      uint write = control[kRingWordWrite & 3u], cap = control[kRingWordCapacity & 3u];
+      uint read = control[kRingWordRead & 3u];
+      bool no_room = owner != kNoOwner && rank >= cap - pom_ring_occupancy(write, read, cap);
+      uint full = subgroupBallot(no_room).x;
+      cut = full == 0u ? window : min(window, uint(findLSB(full)));
       if (lane < cut && owner != kNoOwner) {
-        uint position = (write + rank) % (2u * cap);
-        uint dst = ring + pom_ring_entry_offset(position, cap, out_rings.words[ring + kRingWordEntryWords]);
-        uint size = pom_header_size(batches.words[e]);  // fits: the machine sizes the entries for it
-        for (uint k = 0u; k < size; ++k) out_rings.words[dst + k] = batches.words[e + k];
+        uint position = pom_ring_advance_by(write, rank, cap);
+        copy_record(ring + pom_ring_entry_offset(position, cap, control[kRingWordEntryWords & 3u]), e,
+                    pom_header_size(header));  // fits: the machine sizes the entries for it
         routed += 1u;
-        routed_fragments += bitCount(pom_quad_coverage(batches.words[e]));
+        routed_fragments += bitCount(pom_quad_coverage(header));
       } else if (lane < cut && quad) {
         killed += 1u;  // left without a pixel (discard): not sent
       }
-      // Every lane has read the write positions above: the last sender of each ring publishes.
-      barrier();
+      // The last sender of each ring publishes its new write position.
       bool last = lane < cut && owner != kNoOwner;
-      for (uint k = 0u; k < kLanes; ++k)
-        if (k > lane && k < cut && s_owner[k] == owner) last = false;
+      for (uint k = 1u; k < kLanes; ++k) {
+        uint other = subgroupShuffle(owner, k);
+        if (k > lane && k < cut && other == owner) last = false;
+      }
       if (last) {
-        uint end = (write + rank + 1u) % (2u * cap);
-        out_rings.words[ring + kRingWordWrite] = end;
-        out_rings.words[ring + kRingWordHighWater] = pom_ring_high_water(
-            out_rings.words[ring + kRingWordHighWater], end, out_rings.words[ring + kRingWordRead], cap);
+        uint end = pom_ring_advance_by(write, rank + 1u, cap);
+        RING_WORD(ring + kRingWordWrite) = end;
+        RING_WORD(ring + kRingWordHighWater) =
+            pom_ring_high_water(RING_WORD(ring + kRingWordHighWater), end, read, cap);
       }
     }
     memoryBarrierBuffer();
     barrier();
-    uint cut = s_cut;
     next += cut;
     if (cut < window) {
       stalled = true;
       break;
     }
-    barrier();  // s_kind, s_cut and s_owner are written again by the next window
   }
-  if (routed != 0u) {
-    atomicAdd(cursors.words[cursor + kTexWordRouted], routed);
-    atomicAdd(cursors.words[cursor + kTexWordRoutedFragments], routed_fragments);
-  }
-  if (killed != 0u) atomicAdd(cursors.words[cursor + kTexWordKilled], killed);
+  routed = subgroupAdd(routed);
+  routed_fragments = subgroupAdd(routed_fragments);
+  killed = subgroupAdd(killed);
   if (lane != 0u) return;
+  cursors.words[cursor + kTexWordRouted] += routed;
+  cursors.words[cursor + kTexWordRoutedFragments] += routed_fragments;
+  cursors.words[cursor + kTexWordKilled] += killed;
   // Progress of the round (schedule_records.h): shaded, sent, or a broadcast part-sent.
   if (state == kBatchGathered || next != first_next || g_broadcast_moved) schedule.words[kScheduleProgress] = 1u;
   if (next < count) {

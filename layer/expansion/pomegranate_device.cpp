@@ -108,6 +108,19 @@ VkResult PomegranateDevice::init(DeviceState& device) {
   VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
   VkPhysicalDeviceProperties2 properties{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
   device.instance->dispatch.GetPhysicalDeviceProperties2(device.physical_device, &properties);
+  // The texture router and fragment processor kernels are one 8-lane subgroup each
+  // (llvmpipe's vector) and exchange values between their lanes with subgroup operations.
+  constexpr VkSubgroupFeatureFlags kKernelSubgroupOps = VK_SUBGROUP_FEATURE_BASIC_BIT | VK_SUBGROUP_FEATURE_BALLOT_BIT |
+                                                        VK_SUBGROUP_FEATURE_SHUFFLE_BIT |
+                                                        VK_SUBGROUP_FEATURE_ARITHMETIC_BIT;
+  if (!(subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) || subgroup.subgroupSize != 8 ||
+      (subgroup.supportedOperations & kKernelSubgroupOps) != kKernelSubgroupOps) {
+    POM_LOG_ERROR("the device's compute subgroups are not 8 lanes with basic, ballot, shuffle and arithmetic "
+                  "operations (subgroupSize %u, operations 0x%x; the stage kernels are written for lavapipe's); "
+                  "render passes go to the driver",
+                  subgroup.subgroupSize, subgroup.supportedOperations);
+    return VK_ERROR_FEATURE_NOT_PRESENT;
+  }
   // Without quad operations in compute shaders, the wrappers exchange quad values in
   // shared memory instead.
   const bool subgroup_quads = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&

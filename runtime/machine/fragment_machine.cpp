@@ -104,7 +104,7 @@ VkResult FragmentMachine::create_buffers() {
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
       {&schedule_, rec::kScheduleWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "schedule"},
-      {&state_, rec::kFsStateBufferWords, storage, "fragment state"},
+      {&state_, 4 * rec::kFsStateBufferVec4s, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "fragment state"},
   };
   for (const Want& w : wants) {
     if (4 * w.words > config_.max_buffer_bytes) {
@@ -139,8 +139,10 @@ VkResult FragmentMachine::create_kernels() {
   // The rasterizer also gathers its texture processor's batch (texture_gather.glsl).
   VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 8, 9, &raster_);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 7, 9, &route_);
-  // Its pipelines are made per state structure (select_fragment_pipeline).
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_);
+  // Its pipelines are made per state structure (select_fragment_pipeline); the state is a
+  // uniform buffer (read at uniform offsets: one load a vector).
+  if (r == VK_SUCCESS)
+    r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_, 1u << rec::kFsStateBinding);
   if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_,

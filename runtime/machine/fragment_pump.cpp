@@ -7,6 +7,7 @@
 // changes none of them can never be followed by one that does, so the run stops with an
 // error instead of hanging.
 #include <algorithm>
+#include <cassert>
 #include <cstring>
 #include <sstream>
 
@@ -161,6 +162,10 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   timer_.mark(cmd, kKernelShader);
 
   const shader::FragmentOutputLayout& out = shader.output;
+  // texture_route.comp reads a pixel's words as uvec4s: colours from word 0, the second
+  // source at src1_word, then depth, sample mask and status in one (fragment_wrapper.cpp).
+  assert(out.pixel_words % 4 == 0 && out.depth_word % 4 == 0 && out.src1_word % 4 == 0 &&
+         out.sample_mask_word == out.depth_word + 1 && out.status_word == out.depth_word + 2);
   const uint32_t route_push[9] = {n,
                                   frag_net_.ring_words(),
                                   config_.batch_quads,

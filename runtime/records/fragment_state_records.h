@@ -99,6 +99,10 @@ POM_CONST uint kFsWordRsqrtValid = kFsStateWords;
 POM_CONST uint kFsWordRsqrtTable = kFsStateWords + 1u;
 POM_CONST uint kFsRsqrtEntries = 8192u;
 POM_CONST uint kFsStateBufferWords = kFsWordRsqrtTable + kFsRsqrtEntries;
+// The state is fragment_processor.comp's uniform buffer at kFsStateBinding (std140, so
+// uvec4 elements: word i is element i / 4, component i % 4), rounded up to whole vec4s.
+POM_CONST uint kFsStateBinding = 3u;
+POM_CONST uint kFsStateBufferVec4s = (kFsStateBufferWords + 3u) / 4u;
 
 POM_CONST uint kFsFlagDepthTest = 1u;    // depth test enabled (else: no test, no write)
 POM_CONST uint kFsFlagDepthWrite = 2u;   // depth writes enabled

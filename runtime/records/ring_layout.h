@@ -45,7 +45,10 @@ POM_FN uint pom_ring_tail_canary(uint capacity, uint entry_words) {
 }
 
 POM_FN uint pom_ring_occupancy(uint write, uint read, uint capacity) {
-  return (write + 2u * capacity - read) % (2u * capacity);
+  // Positions are below 2 * capacity, so one conditional subtraction is the modulo (a
+  // kernel's division is a scalar loop over the lanes).
+  uint d = write + 2u * capacity - read;
+  return d >= 2u * capacity ? d - 2u * capacity : d;
 }
 POM_FN uint pom_ring_slot(uint position, uint capacity) {
   return position < capacity ? position : position - capacity;
@@ -74,6 +77,12 @@ static_assert(pom_ring_occupancy(1, 4, 3) == 3 && pom_ring_advance(5, 3) == 0, "
 static_assert(pom_ring_advance_by(4, 3, 3) == 1 && pom_ring_advance_by(1, 3, 3) == 4, "");
 static_assert(pom_ring_words(4, 3) == 28, "");
 static_assert(pom_ring_entry_offset(4, 3, 5) == kRingWordEntries + 5, "");
+// The kernels load write, read, capacity and entry words as one uvec4, and address
+// entries (whose sizes are multiples of 4 words where they do) in uvec4s.
+static_assert(kRingWordWrite % 4 == 0 && kRingWordRead == kRingWordWrite + 1 &&
+                  kRingWordCapacity == kRingWordWrite + 2 && kRingWordEntryWords == kRingWordWrite + 3,
+              "ring control words");
+static_assert(kRingWordEntries % 4 == 0, "entries start at a multiple of 4 words");
 }  // namespace pom::records
 #endif
 

@@ -183,8 +183,12 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
     << ", binding = 0, std430) buffer PomFragmentParams { uint quad_count; uint pipelines; uint texel_requests[]; } "
        "pom_params;\n"
     << "layout(set = " << set << ", binding = 1, std430) readonly buffer PomQuads { uvec4 quads[]; } pom_quads;\n"
-    << "layout(set = " << set << ", binding = 2, std430) readonly buffer PomPrimitives { uint words[]; } pom_prims;\n"
-    << "layout(set = " << set << ", binding = 3, std430) writeonly buffer PomFragmentOut { uint words[]; } pom_out;\n";
+    // The primitive table and the output as uvec4s (word w: element w / 4, component
+    // w % 4): a plane's three coefficients and a pixel's colour or depth block are one
+    // load or store, where llvmpipe runs each storage access as a loop over the lanes.
+    << "layout(set = " << set << ", binding = 2, std430) readonly buffer PomPrimitives { uvec4 v[]; } pom_prims;\n"
+    << "uint pom_prim_word(uint i) { return pom_prims.v[i >> 2u][i & 3u]; }\n"
+    << "layout(set = " << set << ", binding = 3, std430) writeonly buffer PomFragmentOut { uvec4 v[]; } pom_out;\n";
   emit_quad_helpers(g, options);
   g << "bool pom_counts_texels;\n";  // the lane is in the quad list (texel_requests.h)
   emit_texel_request_helpers(g, helpers.functions, options.quad_operations == QuadOperations::subgroup);
@@ -216,10 +220,13 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  return float(s);\n"
        "}\n";
   emit_lod_helpers(g, helpers.functions, options);
+  // A plane starts at a multiple of 4 words (FragmentOutputLayout: the header, then 4
+  // words a component).
   g << "float pom_plane(uint at, float x, float y) {\n"
-       "  float a0 = uintBitsToFloat(pom_prims.words[at]);\n"
-       "  float dadx = uintBitsToFloat(pom_prims.words[at + 1u]);\n"
-       "  float dady = uintBitsToFloat(pom_prims.words[at + 2u]);\n"
+       "  uvec4 plane = pom_prims.v[at >> 2u];\n"
+       "  float a0 = uintBitsToFloat(plane.x);\n"
+       "  float dadx = uintBitsToFloat(plane.y);\n"
+       "  float dady = uintBitsToFloat(plane.z);\n"
        "  return pom_fma(dady, y, pom_fma(dadx, x, a0));\n"
        "}\n";
 
@@ -272,19 +279,19 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
             << " = vec4(pom_opaque(x + 0.5), pom_opaque(y + 0.5), pom_opaque(pom_plane(prim + 4u, x, y)), "
                "pom_opaque(oow));\n";
           break;
-        case spv::BuiltIn::FrontFacing: g << "  " << target << " = (pom_prims.words[prim] & 1u) != 0u;\n"; break;
-        case spv::BuiltIn::PrimitiveId: g << "  " << target << " = int(pom_prims.words[prim + 1u]);\n"; break;
+        case spv::BuiltIn::FrontFacing: g << "  " << target << " = (pom_prim_word(prim) & 1u) != 0u;\n"; break;
+        case spv::BuiltIn::PrimitiveId: g << "  " << target << " = int(pom_prim_word(prim + 1u));\n"; break;
         case spv::BuiltIn::HelperInvocation: g << "  " << target << " = pom_helper;\n"; break;
         case spv::BuiltIn::PointCoord: {
           // llvmpipe's texcoord_coef with perspective: each plane term times 1/w (the
           // point's constant 1/w plane), evaluated, then times w.
           const std::string at = "prim + " + std::to_string(layout.point_coord_word()) + "u";
           g << "  {\n"
-               "    float oow0 = uintBitsToFloat(pom_prims.words[prim + 8u]);\n"
+               "    float oow0 = uintBitsToFloat(pom_prim_word(prim + 8u));\n"
                "    precise float pc[6];\n"
-               "    for (uint i = 0u; i < 6u; ++i) pc[i] = uintBitsToFloat(pom_prims.words["
+               "    for (uint i = 0u; i < 6u; ++i) pc[i] = uintBitsToFloat(pom_prim_word("
             << at
-            << " + i]) * oow0;\n"
+            << " + i)) * oow0;\n"
                "    precise float s = pom_fma(pc[2], y, pom_fma(pc[1], x, pc[0])) * w;\n"
                "    precise float t = pom_fma(pc[5], y, pom_fma(pc[4], x, pc[3])) * w;\n"
                "    "
@@ -302,7 +309,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
         std::string plane = "prim + " + std::to_string(at) + "u";
         std::string value;
         if (leaf.interpolation == Interpolation::flat || leaf.kind != ScalarKind::f32) {
-          std::string bits = "pom_prims.words[" + plane + "]";
+          std::string bits = "pom_prim_word(" + plane + ")";
           value = leaf.kind == ScalarKind::f32 ? "uintBitsToFloat(" + bits + ")"
                   : leaf.kind == ScalarKind::i32 ? "int(" + bits + ")"
                                                  : bits;
@@ -340,35 +347,35 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   if (mask_var) g << "  " << mask_var->link_name << mask->access << "[0] = -1;\n";
   g << "  pom_entry();\n";
   g << "  if (!pom_valid) return;\n";
-  g << "  uint base = (quad * 4u + pom_lane) * " << layout.pixel_words << "u;\n";
-  // Colour words no output covers (a location without an output below the highest one,
-  // components past a vector's size) are zero, as llvmpipe's output storage starts: the
-  // output buffer is reused between batches, so they would be stale otherwise.
-  // The second source's words follow the colours' (output_word()).
+  g << "  uint base = (quad * 4u + pom_lane) * " << layout.pixel_words / 4 << "u;\n";  // in uvec4s
+  // The pixel's words, stored a uvec4 at a time. Colour words no output covers (a
+  // location without an output below the highest one, components past a vector's size)
+  // are zero, as llvmpipe's output storage starts: the output buffer is reused between
+  // batches, so they would be stale otherwise. The second source's words follow the
+  // colours' (output_word()); then depth, sample mask and status.
   const auto output_word = [&layout](const InterfaceLeaf& leaf) {
     return (leaf.index == 1 ? layout.src1_word : 4 * leaf.location) + leaf.component;
   };
-  std::vector<bool> covered_word(layout.depth_word, false);
-  for (const ShaderInterface::LeafRef& ref : iface.leaves(false))
-    for (uint32_t c = 0; c < ref.leaf->count; ++c) covered_word[output_word(*ref.leaf) + c] = true;
-  for (uint32_t word = 0; word < covered_word.size(); ++word)
-    if (!covered_word[word]) g << "  pom_out.words[base + " << word << "u] = 0u;\n";
+  std::vector<std::string> words(layout.pixel_words, "0u");
   for (const ShaderInterface::LeafRef& ref : iface.leaves(false)) {
     uint32_t word = output_word(*ref.leaf);
     std::string expr = ref.variable->link_name + ref.leaf->access;
     for (uint32_t c = 0; c < ref.leaf->count; ++c) {
       std::string element = ref.leaf->count == 1 ? expr : expr + "[" + std::to_string(c) + "]";
-      g << "  pom_out.words[base + " << word + c << "u] = " << bits_of(element, ref.leaf->kind) << ";\n";
+      words[word + c] = bits_of(element, ref.leaf->kind);
     }
   }
   layout.writes_depth = depth_var != nullptr;
   layout.writes_sample_mask = mask_var != nullptr;
-  g << "  pom_out.words[base + " << layout.depth_word << "u] = floatBitsToUint("
-    << (depth_var ? depth_var->link_name + depth->access : std::string("pom_plane(prim + 4u, x, y)")) << ");\n";
-  g << "  pom_out.words[base + " << layout.sample_mask_word << "u] = "
-    << (mask_var ? "uint(" + mask_var->link_name + mask->access + "[0])" : std::string("0xffffffffu")) << ";\n";
-  g << "  pom_out.words[base + " << layout.status_word
-    << "u] = (covered && !pom_discarded ? 1u : 0u) | (pom_discarded ? 2u : 0u);\n";
+  words[layout.depth_word] =
+      "floatBitsToUint(" +
+      (depth_var ? depth_var->link_name + depth->access : std::string("pom_plane(prim + 4u, x, y)")) + ")";
+  words[layout.sample_mask_word] =
+      mask_var ? "uint(" + mask_var->link_name + mask->access + "[0])" : std::string("0xffffffffu");
+  words[layout.status_word] = "(covered && !pom_discarded ? 1u : 0u) | (pom_discarded ? 2u : 0u)";
+  for (uint32_t v = 0; v < layout.pixel_words / 4; ++v)
+    g << "  pom_out.v[base + " << v << "u] = uvec4(" << words[4 * v] << ", " << words[4 * v + 1] << ", "
+      << words[4 * v + 2] << ", " << words[4 * v + 3] << ");\n";
   g << "}\n";
   out->glsl = g.str();
   out->layout = layout;

@@ -1,6 +1,7 @@
 // The runtime's GPU objects (device_context.h).
 #include "vulkan/device_context.h"
 
+#include <bitset>
 #include <cstring>
 
 namespace pom::gpu {
@@ -56,10 +57,11 @@ VkResult ensure_host_buffer(const DeviceContext& ctx, VkDeviceSize bytes, VkBuff
   return create_host_buffer(ctx, bytes > 2 * old_size ? bytes : 2 * old_size, usage, buffer);
 }
 
-VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out) {
+VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out,
+                                   UniformMask uniform) {
   std::vector<VkDescriptorSetLayoutBinding> bindings(count);
   for (uint32_t b = 0; b < count; ++b)
-    bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    bindings[b] = {b, buffer_descriptor_type(uniform, b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
   info.bindingCount = count;
   info.pBindings = bindings.data();
@@ -87,11 +89,13 @@ VkResult create_compute_pipeline(const DeviceContext& ctx, VkPipelineLayout layo
 }
 
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, size_t code_bytes,
-                               uint32_t binding_count, uint32_t push_words, StorageKernel* out) {
+                               uint32_t binding_count, uint32_t push_words, StorageKernel* out,
+                               UniformMask uniform) {
   *out = {};
   out->binding_count = binding_count;
   out->push_words = push_words;
-  VkResult r = create_storage_set_layout(ctx, binding_count, &out->set_layout);
+  out->uniform = uniform;
+  VkResult r = create_storage_set_layout(ctx, binding_count, &out->set_layout, uniform);
   if (r != VK_SUCCESS) return r;
   VkPushConstantRange range{VK_SHADER_STAGE_COMPUTE_BIT, 0, 4 * push_words};
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
@@ -105,11 +109,14 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
     r = create_compute_pipeline(ctx, out->layout, code, code_bytes, &out->pipeline);
     if (r != VK_SUCCESS) return r;
   }
-  VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, binding_count ? binding_count : 1};
+  const uint32_t uniform_count = static_cast<uint32_t>(std::bitset<32>(uniform).count());
+  const uint32_t storage_count = binding_count - uniform_count;
+  const VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, storage_count ? storage_count : 1},
+                                         {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, uniform_count ? uniform_count : 1}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 1;
-  pool_info.pPoolSizes = &size;
+  pool_info.poolSizeCount = 2;
+  pool_info.pPoolSizes = sizes;
   r = ctx.vk.CreateDescriptorPool(ctx.device, &pool_info, nullptr, &out->pool);
   if (r != VK_SUCCESS) return r;
   VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -119,7 +126,8 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
   return ctx.vk.AllocateDescriptorSets(ctx.device, &alloc, &out->set);
 }
 
-void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers) {
+void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers,
+                               UniformMask uniform) {
   std::vector<VkDescriptorBufferInfo> infos(buffers.size());
   std::vector<VkWriteDescriptorSet> writes(buffers.size());
   for (uint32_t b = 0; b < buffers.size(); ++b) {
@@ -128,14 +136,14 @@ void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, co
     writes[b].dstSet = set;
     writes[b].dstBinding = b;
     writes[b].descriptorCount = 1;
-    writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+    writes[b].descriptorType = buffer_descriptor_type(uniform, b);
     writes[b].pBufferInfo = &infos[b];
   }
   ctx.vk.UpdateDescriptorSets(ctx.device, static_cast<uint32_t>(writes.size()), writes.data(), 0, nullptr);
 }
 
 void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel, const std::vector<VkBuffer>& buffers) {
-  write_storage_descriptors(ctx, kernel.set, buffers);
+  write_storage_descriptors(ctx, kernel.set, buffers, kernel.uniform);
 }
 
 namespace {

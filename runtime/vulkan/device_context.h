@@ -1,6 +1,7 @@
 // What the runtime's GPU stages need of a device, and the few objects they are built
-// from: host-visible storage buffers, compute kernels whose bindings are all storage
-// buffers, and a command buffer that is recorded, submitted and waited for.
+// from: host-visible storage buffers, compute kernels whose bindings are storage buffers
+// (or uniform buffers, for read-only tables), and a command buffer that is recorded,
+// submitted and waited for.
 //
 // Every function returns the VkResult of the first call that failed (objects made so far
 // are released by their destroy functions, which accept partly made objects).
@@ -42,12 +43,23 @@ void destroy_host_buffer(const DeviceContext& ctx, HostBuffer* buffer);
 // size at least doubles, so a run of similar requests allocates once).
 VkResult ensure_host_buffer(const DeviceContext& ctx, VkDeviceSize bytes, VkBufferUsageFlags usage, HostBuffer* buffer);
 
-// A set layout of `count` storage buffers at bindings 0..count-1, COMPUTE stage.
-VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out);
-// Points binding i of `set` at buffers[i] (whole buffer; all storage buffers).
-void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers);
+// Binding b of a kernel's set is a uniform buffer when bit b of its uniform mask is set,
+// else a storage buffer. A read-only table the lanes read at the same address belongs in
+// a uniform buffer: llvmpipe loads a uniform-buffer word once for the whole vector where
+// it runs every storage-buffer access as a loop over the lanes (lp_bld_nir_soa.c).
+using UniformMask = uint32_t;
+inline VkDescriptorType buffer_descriptor_type(UniformMask uniform, uint32_t binding) {
+  return (uniform >> binding) & 1u ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
 
-// A compute pipeline whose set 0 bindings 0..binding_count-1 are storage buffers, with
+// A set layout of `count` buffers at bindings 0..count-1, COMPUTE stage.
+VkResult create_storage_set_layout(const DeviceContext& ctx, uint32_t count, VkDescriptorSetLayout* out,
+                                   UniformMask uniform = 0);
+// Points binding i of `set` at buffers[i] (whole buffer).
+void write_storage_descriptors(const DeviceContext& ctx, VkDescriptorSet set, const std::vector<VkBuffer>& buffers,
+                               UniformMask uniform = 0);
+
+// A compute pipeline whose set 0 bindings 0..binding_count-1 are buffers (`uniform`), with
 // `push_words` words of push constants; one descriptor set from its own pool.
 struct StorageKernel {
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
@@ -57,11 +69,13 @@ struct StorageKernel {
   VkDescriptorSet set = VK_NULL_HANDLE;
   uint32_t binding_count = 0;
   uint32_t push_words = 0;
+  UniformMask uniform = 0;
 };
 // `code` null: the layout and set only, for a kernel whose pipelines are specialized per
 // use (create_compute_pipeline with the kernel's layout, record_dispatch_indirect).
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, size_t code_bytes,
-                               uint32_t binding_count, uint32_t push_words, StorageKernel* out);
+                               uint32_t binding_count, uint32_t push_words, StorageKernel* out,
+                               UniformMask uniform = 0);
 template <size_t N>
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t (&code)[N], uint32_t binding_count,
                                uint32_t push_words, StorageKernel* out) {

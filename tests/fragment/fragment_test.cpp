@@ -204,7 +204,11 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::string layout_error;
   EXPECT_TRUE(pom::machine::framebuffer_layout(pom::machine::FramebufferFormats{}, &layout, &layout_error));
   const std::vector<uint32_t> state_words = pom::machine::encode_fragment_state(fs, layout);
-  Buffer state = create_buffer_from(ctx, usage, state_words);
+  // The kernel's uniform block is the whole state buffer (no sRGB table here: its valid
+  // word stays 0).
+  std::vector<uint32_t> state_block(4 * rec::kFsStateBufferVec4s, 0u);
+  std::copy(state_words.begin(), state_words.end(), state_block.begin());
+  Buffer state = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, state_block);
   const pom::machine::FragmentSpecialization spec = pom::machine::fragment_specialization(state_words, 0);
   auto* prim_words = static_cast<uint32_t*>(prim_rings.mapped);
   auto* raster_words = static_cast<uint32_t*>(raster_rings.mapped);
@@ -223,7 +227,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(color_words, color_words + pixels, kClearColorPacked);
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}}, 8);
+  VkDescriptorPool pool = create_descriptor_pool(
+      ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}}, 8);
   // No quad pairs, no gather (bindings 4-7 unused): quad_router drains the raster rings.
   const Buffer no_gather = create_buffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   const StorageKernel raster = create_storage_kernel(
@@ -238,7 +243,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer,
                                        schedule.buffer},
-                                      {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()});
+                                      {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()},
+                                      1u << rec::kFsStateBinding);
   // One display dispatch per region: {units, width, height, direction, slot words,
   // component, first image word, bytes per pixel, value mask, image words}.
   StorageKernel display_color = create_storage_kernel(

@@ -33,10 +33,12 @@ void StorageKernel::record(VkCommandBuffer cmd, uint32_t groups) const {
 
 StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, const uint32_t* code, size_t code_bytes,
                                     const std::vector<VkBuffer>& buffers, std::vector<uint32_t> push,
-                                    const std::vector<uint32_t>& specialization) {
+                                    const std::vector<uint32_t>& specialization, uint32_t uniform) {
+  const auto type = [uniform](uint32_t b) {
+    return (uniform >> b) & 1u ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  };
   std::vector<VkDescriptorSetLayoutBinding> bindings;
-  for (uint32_t b = 0; b < buffers.size(); ++b)
-    bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
+  for (uint32_t b = 0; b < buffers.size(); ++b) bindings.push_back({b, type(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
   VkDescriptorSetLayout set_layout = create_set_layout(ctx, bindings);
   std::vector<VkPushConstantRange> ranges;
   if (!push.empty()) ranges.push_back({VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(push.size() * sizeof(uint32_t))});
@@ -45,7 +47,7 @@ StorageKernel create_storage_kernel(GpuContext& ctx, VkDescriptorPool pool, cons
   k.pipeline = create_compute_pipeline(ctx, k.layout, create_shader(ctx, code, code_bytes), specialization);
   k.set = allocate_descriptor_set(ctx, pool, set_layout);
   for (uint32_t b = 0; b < buffers.size(); ++b)
-    write_buffer_descriptor(ctx, k.set, b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffers[b], 0, VK_WHOLE_SIZE);
+    write_buffer_descriptor(ctx, k.set, b, type(b), buffers[b], 0, VK_WHOLE_SIZE);
   k.push = std::move(push);
   return k;
 }
