@@ -31,10 +31,17 @@ layout(push_constant) uniform Params {
 
 #include "records/fragment_records.h"
 
+// pom_fragment_component_word with its per-dispatch parts computed once per invocation
+// (g_stride, g_slots, g_slots_per_row: the interleave stride's loop and two divisions,
+// each a scalar loop over the lanes on llvmpipe), the same words.
+uint g_stride, g_slots, g_slots_per_row;
 uint pixel_word(uint pixel, uint words_per_pixel) {
-  uint x = pixel % params.width, y = pixel / params.width;
-  return pom_fragment_component_word(x, y, params.width, params.height, params.units, params.slot_words,
-                                     params.component, words_per_pixel);
+  uint y = pixel / params.width;
+  uint x = pixel - y * params.width;
+  uint qx = x / 2u, qy = y / 2u;
+  uint owner = pom_fragment_owner_strided(qx, qy, g_stride, params.units);
+  return (owner * g_slots + qy * g_slots_per_row + qx / params.units) * params.slot_words + params.component +
+         ((x & 1u) + 2u * (y & 1u)) * words_per_pixel;
 }
 
 void main() {
@@ -42,6 +49,9 @@ void main() {
   uint pixels = params.width * params.height;
   uint bpp = params.bytes_per_pixel;
   if (w >= params.image_words) return;
+  g_stride = pom_fragment_interleave_stride(params.units);
+  g_slots = pom_fragment_slots(params.width, params.height, params.units);
+  g_slots_per_row = pom_fragment_slots_per_row(params.width, params.units);
   if (bpp >= 4u) {
     uint words_per_pixel = bpp / 4u;
     uint m = pixel_word(w / words_per_pixel, words_per_pixel) + w % words_per_pixel;

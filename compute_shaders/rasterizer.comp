@@ -14,13 +14,17 @@
 // and all 4 edge functions c - dcdx*x + dcdy*y are > 0 in 64-bit arithmetic (the top-left
 // rule is folded into c by setup). Triangles, lines and points are the same code.
 //
-// Two ways through a primitive, both on the 8 lanes of one SIMD vector:
+// Two ways through a primitive, both on the 8 lanes of one SIMD vector, which is one
+// subgroup (the lanes' prefix sums and ballots are subgroup operations: vector shuffles
+// on llvmpipe, where a shared-memory access is a loop over the lanes):
 //   - small primitives (box within 2x2 quads), the common case of dense meshes: up to 8
 //     consecutive ones at once, one per lane, their quads written at prefix-sum offsets so
 //     the output keeps API order (rasterize_batch);
 //   - larger ones tile by tile (8x8 quads), a tile row per lane, with whole rows accepted
-//     or rejected per edge from their corners before any pixel is evaluated (row_masks),
-//     lane 0 writing the covered quads (emit).
+//     or rejected per edge from their corners before any pixel is evaluated (row_masks);
+//     a whole tile that fits the output ring is written by all lanes at once, a row each
+//     at prefix-sum offsets (emit_rows), a tile resumed part-way or one that does not fit
+//     by lane 0 quad by quad (emit).
 //
 // Then, with batch_quads > 0, the same workgroup gathers texture processor i's batch from
 // its output ring (texture_gather.glsl): that ring joins rasterizer i to texture processor
@@ -109,8 +113,6 @@ shared uint s_in_ring;
 shared uint s_in_read;
 shared uint s_in_available;
 shared uint s_out_free;
-shared uint s_lane_small[kLanes];   // lane L's record is a small primitive
-shared uint s_lane_counts[kLanes];  // entries | quads << 8 | fragments << 16 of lane L's primitive
 
 // Output ring operations (ring_access.glsl serves the input buffer).
 uint out_capacity(uint ring) { return out_rings.words[ring + kRingWordCapacity]; }
@@ -482,10 +484,9 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
       small = cols <= kSmallQuads && rows <= kSmallQuads;
     }
   }
-  s_lane_small[lane] = small ? 1u : 0u;
-  barrier();
-  uint batch = 0u;
-  while (batch < kLanes && s_lane_small[batch] != 0u) ++batch;
+  // The batch: the lanes before the first whose record is no small primitive.
+  uint not_small = subgroupBallot(!small).x;
+  uint batch = not_small == 0u ? kLanes : uint(findLSB(not_small));
   uint masks = lane < batch && !empty_box(box) ? small_masks(entry, box, quad0) : 0u;
   // The quads that go out (bit q): the covered ones and, with pair_quads, their partners.
   bool pairs = params.pair_quads != 0u;
@@ -497,24 +498,16 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
     if (covered) ++quads;
     if (covered || (pairs && partner)) sent |= 1u << q;
   }
-  uint entries = uint(bitCount(sent));
-  s_lane_counts[lane] = entries | (quads << 8) | (uint(bitCount(masks)) << 16);
-  barrier();
-  // Every lane alike: the primitives that fit (a prefix), and this lane's first entry.
-  uint fit = 0u;
-  uint offset = 0u;
-  uint written = 0u;
-  uint quads_written = 0u;
-  uint fragments_written = 0u;
-  for (uint k = 0u; k < batch; ++k) {
-    uint counts = s_lane_counts[k];
-    if (written + (counts & 0xffu) > s_out_free) break;
-    if (k == lane) offset = written;
-    written += counts & 0xffu;
-    quads_written += (counts >> 8) & 0xffu;
-    fragments_written += counts >> 16;
-    fit = k + 1u;
-  }
+  uint entries = lane < batch ? uint(bitCount(sent)) : 0u;
+  // The primitives that fit (a prefix of the batch: the entries' running sum only grows),
+  // and this lane's first entry, by subgroup prefix sums.
+  uint through = subgroupInclusiveAdd(entries);
+  uint offset = through - entries;
+  uint fit = uint(bitCount(subgroupBallot(lane < batch && through <= s_out_free).x));
+  bool fits = lane < fit;
+  uint written = subgroupAdd(fits ? entries : 0u);
+  uint quads_written = subgroupAdd(fits ? quads : 0u);
+  uint fragments_written = subgroupAdd(fits ? uint(bitCount(masks)) : 0u);
   uint out_capacity_entries = out_capacity(out_ring);
   uint out_write = out_rings.words[out_ring + kRingWordWrite];
   if (lane < fit && entries != 0u) {
