@@ -291,57 +291,101 @@ VkResult PassDrawLoop::join_run(const PlannedDraw& d, const TranslatedPipeline& 
   return VK_SUCCESS;
 }
 
-// The draws in list order through the pass's one geometry stage.
+// The draws in list order through the pass's one geometry stage, in chunks: the vertex
+// shading of a chunk's draw calls is recorded into one command buffer and submitted once
+// (a submit costs lavapipe a thread hand-off), then each draw goes through the geometry
+// stage and the machine. A chunk ends after kShadeChunkCalls calls or kShadeChunkBytes of
+// shaded vertices, which bounds the memory held for it.
+constexpr size_t kShadeChunkCalls = 256;
+constexpr uint64_t kShadeChunkBytes = 64ull << 20;
+
 VkResult PassDrawLoop::run_serial() {
   gpu::CommandRunner& runner = pd_.runner();
-  for (size_t k = 0; k < plan_.draws.size(); ++k) {
-    const PlannedDraw& d = plan_.draws[k];
-    VkResult r = clears_before(k);
-    if (r != VK_SUCCESS || stopped()) return r;
-    r = queries_before(k);
-    if (r != VK_SUCCESS || stopped()) return r;
-    // A parallel submit's pass: the draw's context gets its draw and its primitives.
-    ContextWorkScope context_work(merged_pass_, d.command_index, stage_, &record_.parallel);
-    std::vector<DrawParameters> calls;
-    r = resolve_draw_calls(pd_, d.params, &calls);
-    if (r != VK_SUCCESS) return r;
-    for (uint32_t call = 0; call < calls.size(); ++call) {
-      const TranslatedPipeline& t = translated(pd_, plan_, d);
-      AppResources app = app_resources_of(d);
-      VertexDraw vdraw = vertex_draw_of(d, calls[call], app);
-      vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
-      {
-        ScopedWallTime timed(&record_.time.vertex_ns);
-        r = t.vertex->shade(runner, vdraw);
+  struct ShadedCall {
+    VertexDraw vdraw;
+    const TranslatedPipeline* t = nullptr;
+    ShadedVertices* out = nullptr;
+  };
+  for (size_t first = 0; first < plan_.draws.size();) {
+    // 1. The chunk's calls (indirect ones read back first: that needs the runner), shaded.
+    std::vector<std::vector<ShadedCall>> chunk;  // per draw of the chunk
+    size_t end = first, calls_in_chunk = 0;
+    uint64_t bytes = 0;
+    {
+      ScopedWallTime timed(&record_.time.vertex_ns);
+      for (; end < plan_.draws.size() && (end == first || (calls_in_chunk < kShadeChunkCalls && bytes < kShadeChunkBytes));
+           ++end) {
+        const PlannedDraw& d = plan_.draws[end];
+        std::vector<DrawParameters> calls;
+        const VkResult r = resolve_draw_calls(pd_, d.params, &calls);
+        if (r != VK_SUCCESS) return r;
+        std::vector<ShadedCall>& shaded = chunk.emplace_back();
+        const TranslatedPipeline& t = translated(pd_, plan_, d);
+        const AppResources app = app_resources_of(d);
+        for (uint32_t call = 0; call < calls.size(); ++call) {
+          ShadedCall& c = shaded.emplace_back();
+          c.vdraw = vertex_draw_of(d, calls[call], app);
+          c.vdraw.draw_index = call;  // gl_DrawID of indirect and multi-draws
+          c.t = &t;
+          bytes += 4ull * c.vdraw.count * c.vdraw.instance_count * t.vertex_layout.stride();
+          ++calls_in_chunk;
+        }
       }
+      VkResult r = runner.begin();
       if (r != VK_SUCCESS) return r;
-      r = join_run(d, t, std::move(app));
-      if (r != VK_SUCCESS || stopped()) return r;
-
-      const geometry::RasterState raster = raster_state_of(plan_, d, t);
-      for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
-        geometry::DrawInput input;
-        input.vertices = t.vertex->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
-        input.vertex_count = vdraw.count;
-        input.layout = t.vertex_layout;
-        input.topology = topology_of(d.state.topology);
-        if (vdraw.indexed) {
-          input.index_type = index_type_of(vdraw.index_type);
-          input.indices = t.vertex->indices();
-          input.index_count = vdraw.count;
-          input.index_positional = true;
-          input.primitive_restart = vdraw.primitive_restart;
+      size_t slot = 0;
+      for (std::vector<ShadedCall>& shaded : chunk)
+        for (ShadedCall& c : shaded) {
+          c.out = pd_.shaded_vertices(slot++);
+          r = c.t->vertex->record(runner.cmd(), c.vdraw, c.out);
+          if (r != VK_SUCCESS) return r;  // the runner's next begin() resets the command buffer
         }
-        const uint64_t geometry_start = wall_ns();
-        const geometry::Status status = stage_.run_draw(input, raster, distributor_);
-        record_.time.geometry_ns += wall_ns() - geometry_start;
-        if (!status.ok()) {
-          *unsupported_ = geometry_refusal(status);
-          return VK_SUCCESS;
-        }
-      }
-      record_.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+      gpu::record_host_barrier(pd_.context(), runner.cmd());
+      r = runner.submit_and_wait();
+      if (r != VK_SUCCESS) return r;
     }
+
+    // 2. Each draw's clears and queries before it, its geometry and its machine run.
+    for (size_t k = first; k < end; ++k) {
+      const PlannedDraw& d = plan_.draws[k];
+      VkResult r = clears_before(k);
+      if (r != VK_SUCCESS || stopped()) return r;
+      r = queries_before(k);
+      if (r != VK_SUCCESS || stopped()) return r;
+      // A parallel submit's pass: the draw's context gets its draw and its primitives.
+      ContextWorkScope context_work(merged_pass_, d.command_index, stage_, &record_.parallel);
+      for (const ShadedCall& c : chunk[k - first]) {
+        const TranslatedPipeline& t = *c.t;
+        const VertexDraw& vdraw = c.vdraw;
+        r = join_run(d, t, app_resources_of(d));
+        if (r != VK_SUCCESS || stopped()) return r;
+
+        const geometry::RasterState raster = raster_state_of(plan_, d, t);
+        for (uint32_t instance = 0; instance < vdraw.instance_count && vdraw.count; ++instance) {
+          geometry::DrawInput input;
+          input.vertices = c.out->vertices() + size_t(instance) * vdraw.count * t.vertex_layout.stride();
+          input.vertex_count = vdraw.count;
+          input.layout = t.vertex_layout;
+          input.topology = topology_of(d.state.topology);
+          if (vdraw.indexed) {
+            input.index_type = index_type_of(vdraw.index_type);
+            input.indices = c.out->indices();
+            input.index_count = vdraw.count;
+            input.index_positional = true;
+            input.primitive_restart = vdraw.primitive_restart;
+          }
+          const uint64_t geometry_start = wall_ns();
+          const geometry::Status status = stage_.run_draw(input, raster, distributor_);
+          record_.time.geometry_ns += wall_ns() - geometry_start;
+          if (!status.ok()) {
+            *unsupported_ = geometry_refusal(status);
+            return VK_SUCCESS;
+          }
+        }
+        record_.geometry.vertices += uint64_t(vdraw.count) * vdraw.instance_count;
+      }
+    }
+    first = end;
   }
   return VK_SUCCESS;
 }

@@ -1,6 +1,7 @@
 // The draws of one render pass the layer renders (render_pass_executor.h, step 2): each
-// draw call's vertex shading (compute), the CPU geometry stage and the distributor, and
-// the fragment machine's runs, with the pass's mid-pass clears and queries in API order.
+// draw call's vertex shading (compute; up to 256 draw calls in one submit), the
+// CPU geometry stage and the distributor, and the fragment machine's runs, with the
+// pass's mid-pass clears and queries in API order.
 // Consecutive draws with the same pipeline, resources and fragment state share one
 // distributor pass and one machine run (the paper's geometry stream does not stop between
 // draws; the NextR chain keeps them in order). A parallel submit's merged pass runs each

@@ -79,6 +79,7 @@ PomegranateDevice::~PomegranateDevice() {
     destroy_compute_stage(ctx_, &entry.second->fragment);
   }
   pipelines_.clear();
+  shaded_vertices_.clear();
   gpu::destroy_host_buffer(ctx_, &readback_);
   if (fragment_layer_set_layout_) ctx_.vk.DestroyDescriptorSetLayout(ctx_.device, fragment_layer_set_layout_, nullptr);
   runner_.destroy();
@@ -136,6 +137,11 @@ VkResult PomegranateDevice::init(DeviceState& device) {
   VkResult r = machine::create_fragment_layer_set_layout(ctx_, &fragment_layer_set_layout_);
   if (r != VK_SUCCESS) return r;
   return runner_.create(ctx_);
+}
+
+ShadedVertices* PomegranateDevice::shaded_vertices(size_t i) {
+  while (shaded_vertices_.size() <= i) shaded_vertices_.push_back(std::make_unique<ShadedVertices>());
+  return shaded_vertices_[i].get();
 }
 
 VkResult PomegranateDevice::read_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size,

@@ -59,6 +59,10 @@ class PomegranateDevice {
   // which the layer adds to index and indirect buffers), after all earlier queue work.
   VkResult read_buffer(VkBuffer buffer, VkDeviceSize offset, VkDeviceSize size, std::vector<uint8_t>* out);
 
+  // Slot `i` for a shaded draw call of a pass (vertex_shading.h; kept between passes, so
+  // their buffers are allocated again only for larger draws).
+  ShadedVertices* shaded_vertices(size_t i);
+
   // The fragment machine for a render-pass size (created on first use).
   VkResult machine_for(uint32_t width, uint32_t height, uint32_t max_primitive_words,
                        machine::FragmentMachine** out);
@@ -100,6 +104,7 @@ class PomegranateDevice {
            std::unique_ptr<TranslatedPipeline>>
       pipelines_;
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::unique_ptr<machine::FragmentMachine>> machines_;
+  std::vector<std::unique_ptr<ShadedVertices>> shaded_vertices_;
 };
 
 }  // namespace pom::expansion

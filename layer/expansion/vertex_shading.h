@@ -4,7 +4,9 @@
 // buffers, descriptor sets and push constants; the post-transform vertices
 // (records/vertex_layout.h) land in a host-visible buffer for the CPU geometry stage.
 // Indexed draws also bring their index range to the host (primitive restart is decided
-// there).
+// there). A draw's results live in a ShadedVertices, so that the draws of a pass are
+// recorded into one command buffer and shaded in one submit (record), where every submit
+// costs lavapipe a thread hand-off; shade() is one draw in one submit.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -41,6 +43,29 @@ struct VertexDraw {
   bool primitive_restart = false;
 };
 
+// One shaded draw call's buffers and descriptor set (host-visible, grown on demand, so a
+// slot reused for later passes allocates again only for a larger draw).
+class ShadedVertices {
+ public:
+  ShadedVertices() = default;
+  ShadedVertices(const ShadedVertices&) = delete;
+  ShadedVertices& operator=(const ShadedVertices&) = delete;
+  ~ShadedVertices() { destroy(); }
+  void destroy();
+
+  // After the submit of VertexStage::record: count * instance_count vertices (vertex i =
+  // local vertex + local instance * count) and the draw's index range (indexed draws).
+  const float* vertices() const { return static_cast<const float*>(output_.mapped); }
+  const void* indices() const { return indices_.mapped; }
+
+ private:
+  friend class VertexStage;
+  const gpu::DeviceContext* ctx_ = nullptr;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  uint32_t pool_bindings_ = 0;  // storage descriptors the pool holds
+  gpu::HostBuffer params_, output_, indices_;
+};
+
 // The translated vertex stage of one app pipeline, with the layer set layout the wrapper
 // declares (draw parameters, indices, output, one storage buffer per vertex binding).
 class VertexStage {
@@ -53,21 +78,24 @@ class VertexStage {
 
   const records::VertexLayout& layout() const { return layout_; }
 
-  // Shades `draw`; on success `vertices()` holds count * instance_count vertices
-  // (vertex i = local vertex + local instance * count) and `indices()` the draw's index
-  // range (indexed draws).
+  // Records the shading of `draw` into `cmd` with `out`'s buffers (out's earlier results
+  // are overwritten when the command buffer runs); the caller ends the command buffer
+  // with a barrier to the host (gpu::record_host_barrier) and submits it. Nothing is
+  // recorded for a draw of no vertices.
+  VkResult record(VkCommandBuffer cmd, const VertexDraw& draw, ShadedVertices* out);
+  // Shades `draw` in a submit of its own; on success `vertices()` and `indices()` hold
+  // its results (as ShadedVertices').
   VkResult shade(gpu::CommandRunner& runner, const VertexDraw& draw);
-  const float* vertices() const { return static_cast<const float*>(output_.mapped); }
-  const void* indices() const { return indices_.mapped; }
+  const float* vertices() const { return own_.vertices(); }
+  const void* indices() const { return own_.indices(); }
 
  private:
   const gpu::DeviceContext* ctx_ = nullptr;
   ComputeStage stage_;
   VkDescriptorSetLayout layer_layout_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
   uint32_t binding_slots_ = 0;  // vertex-input binding numbers 0..binding_slots_-1
   records::VertexLayout layout_;
-  gpu::HostBuffer params_, output_, indices_;
+  ShadedVertices own_;  // shade()'s
 };
 
 }  // namespace pom::expansion
