@@ -26,8 +26,8 @@ namespace {
 
 constexpr uint32_t kMaxPipelines = 64;
 constexpr uint32_t kMaxExtent = 16384;      // lavapipe's maxFramebufferWidth / Height
-constexpr uint32_t kDisplayGroupPixels = 64;  // display.comp's local size (one image word each)
-constexpr uint32_t kDisplayPushWords = 10;
+constexpr uint32_t kDisplayPushWords = 6;
+static_assert(rec::kDisplayMaxRegions >= rec::kMaxColorAttachments + 2, "a region per attachment image");
 
 void record_barrier(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, VkPipelineStageFlags src_stages,
                     VkAccessFlags src_access, VkPipelineStageFlags dst_stages, VkAccessFlags dst_access) {
@@ -105,6 +105,8 @@ VkResult FragmentMachine::create_buffers() {
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
       {&schedule_, rec::kScheduleWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "schedule"},
       {&state_, 4 * rec::kFsStateBufferVec4s, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "fragment state"},
+      {&display_regions_, 4 * rec::kDisplayRegionVec4s * rec::kDisplayMaxRegions, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+       "display regions"},
   };
   for (const Want& w : wants) {
     if (4 * w.words > config_.max_buffer_bytes) {
@@ -143,7 +145,10 @@ VkResult FragmentMachine::create_kernels() {
   // uniform buffer (read at uniform offsets: one load a vector).
   if (r == VK_SUCCESS)
     r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_, 1u << rec::kFsStateBinding);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, display_comp_spv, 2, kDisplayPushWords, &display_);
+  // The display moves every region in one dispatch, from a uniform-buffer table of them.
+  if (r == VK_SUCCESS)
+    r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, kDisplayPushWords, &display_,
+                                   1u << rec::kDisplayRegionBinding);
   if (r != VK_SUCCESS) return r;
   gpu::bind_storage_buffers(ctx, raster_,
                             {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer,
@@ -208,7 +213,7 @@ void FragmentMachine::destroy() {
   layer_set_ = VK_NULL_HANDLE;
   for (gpu::HostBuffer* b : {&prim_rings_, &raster_rings_, &frag_rings_, &raster_cursors_, &texture_cursors_,
                              &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_, &schedule_,
-                             &wrapper_primitives_, &wrapper_output_, &memory_, &images_, &state_})
+                             &wrapper_primitives_, &wrapper_output_, &memory_, &images_, &state_, &display_regions_})
     gpu::destroy_host_buffer(ctx, b);
   regions_.clear();
   depth_region_ = stencil_region_ = -1;
@@ -251,7 +256,7 @@ VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32
 void FragmentMachine::bind_kernels() {
   gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer,
                                                state_.buffer, schedule_.buffer});
-  gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer});
+  gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer, display_regions_.buffer});
   if (wrapper_output_.buffer)
     gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
                                               wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer,
@@ -349,6 +354,17 @@ VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {
   }
   layout_ = layout;
   regions_ = std::move(regions);
+  // display.comp's table (records/fragment_records.h).
+  uint32_t* table = display_regions_.words();
+  for (size_t i = 0; i < regions_.size(); ++i) {
+    const ImageRegion& region = regions_[i];
+    uint32_t* entry = table + 4 * rec::kDisplayRegionVec4s * i;
+    entry[0] = region.component;
+    entry[1] = region.word_offset;
+    entry[2] = region.bytes_per_pixel;
+    entry[3] = region.value_mask;
+    entry[4] = static_cast<uint32_t>((region.bytes + 3) / 4);
+  }
   depth_region_ = depth_region;
   stencil_region_ = stencil_region;
   bind_kernels();
@@ -392,14 +408,14 @@ void FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t direction) co
       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT;
   record_barrier(*ctx_, cmd, stages, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
+  uint32_t groups = 0;
   for (const ImageRegion& region : regions_) {
-    const uint32_t words = static_cast<uint32_t>((region.bytes + 3) / 4);
-    const uint32_t push[kDisplayPushWords] = {config_.pipelines, config_.width,  config_.height,
-                                              direction,         layout_.slot_words, region.component,
-                                              region.word_offset, region.bytes_per_pixel, region.value_mask,
-                                              words};
-    gpu::record_dispatch(*ctx_, cmd, display_, push, (words + kDisplayGroupPixels - 1) / kDisplayGroupPixels);
+    const uint64_t words = (region.bytes + 3) / 4;
+    groups = std::max(groups, static_cast<uint32_t>((words + rec::kDisplayGroupWords - 1) / rec::kDisplayGroupWords));
   }
+  const uint32_t push[kDisplayPushWords] = {config_.pipelines, config_.width,      config_.height,
+                                            direction,         layout_.slot_words, static_cast<uint32_t>(regions_.size())};
+  if (groups != 0) gpu::record_dispatch(*ctx_, cmd, display_, push, groups, static_cast<uint32_t>(regions_.size()));
   record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);
 }
 

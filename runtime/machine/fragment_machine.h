@@ -262,6 +262,7 @@ class FragmentMachine {
   gpu::HostBuffer schedule_;  // records/schedule_records.h
   gpu::HostBuffer wrapper_primitives_, wrapper_output_;  // sized per run
   gpu::HostBuffer memory_, images_, state_;
+  gpu::HostBuffer display_regions_;  // display.comp's region table (records/fragment_records.h)
   FramebufferLayout layout_;
   std::vector<ImageRegion> regions_;  // colour attachments, then depth, then stencil
   int32_t depth_region_ = -1, stencil_region_ = -1;

@@ -141,6 +141,15 @@ POM_CONST uint kFragWordEndOfPass = 13u;      // barriers with kBarrierActionEnd
 POM_CONST uint kFragWordStalls = 14u;         // rounds that ended on an empty ring
 POM_CONST uint kFragWordOrderErrors = 15u;    // records that break the ordering protocol
 
+// ---- The display pass (display.comp) ------------------------------------------------------
+// One dispatch moves every image region of the framebuffer (workgroup row y: region y).
+// The regions are a uniform buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a
+// region: (component, first image word, bytes per pixel, value mask), (image words, 0, 0, 0).
+POM_CONST uint kDisplayRegionBinding = 2u;
+POM_CONST uint kDisplayMaxRegions = 10u;  // 8 colour attachments (kMaxColorAttachments), depth, stencil
+POM_CONST uint kDisplayRegionVec4s = 2u;
+POM_CONST uint kDisplayGroupWords = 64u;  // display.comp's local size: one image word an invocation
+
 #ifdef __cplusplus
 static_assert(pom_shaded_quad_words(1) == kShadedQuadWords && pom_shaded_quad_words(8) == kShadedQuadMaxWords,
               "shaded quad layout");

@@ -78,14 +78,14 @@ VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t* code, s
                                UniformMask uniform = 0);
 template <size_t N>
 VkResult create_storage_kernel(const DeviceContext& ctx, const uint32_t (&code)[N], uint32_t binding_count,
-                               uint32_t push_words, StorageKernel* out) {
-  return create_storage_kernel(ctx, code, sizeof(code), binding_count, push_words, out);
+                               uint32_t push_words, StorageKernel* out, UniformMask uniform = 0) {
+  return create_storage_kernel(ctx, code, sizeof(code), binding_count, push_words, out, uniform);
 }
 // Points binding i at buffers[i] (whole buffer).
 void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel, const std::vector<VkBuffer>& buffers);
 // Binds the kernel and its set, pushes `push` (kernel.push_words words) and dispatches.
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
-                     const uint32_t* push, uint32_t groups_x);
+                     const uint32_t* push, uint32_t groups_x, uint32_t groups_y = 1);
 // Binds the kernel (`pipeline`: its own when null), its set and `push`, and dispatches the
 // VkDispatchIndirectCommand at `offset` of `args`.
 void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,

@@ -228,7 +228,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
   VkDescriptorPool pool = create_descriptor_pool(
-      ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1}}, 8);
+      ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}}, 8);
   // No quad pairs, no gather (bindings 4-7 unused): quad_router drains the raster rings.
   const Buffer no_gather = create_buffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   const StorageKernel raster = create_storage_kernel(
@@ -245,17 +245,26 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
                                        schedule.buffer},
                                       {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()},
                                       1u << rec::kFsStateBinding);
-  // One display dispatch per region: {units, width, height, direction, slot words,
-  // component, first image word, bytes per pixel, value mask, image words}.
-  StorageKernel display_color = create_storage_kernel(
-      ctx, pool, display_comp_spv, {memory.buffer, images.buffer},
-      {n, width, height, 1u, rec::kFragmentQuadWords, rec::kFragmentWordColor, 0u, 4u, 0xffffffffu, pixels});
-  StorageKernel display_depth = create_storage_kernel(
-      ctx, pool, display_comp_spv, {memory.buffer, images.buffer},
-      {n, width, height, 1u, rec::kFragmentQuadWords, rec::kFragmentWordDepth, pixels, 4u, 0xffffffffu, pixels});
-  const auto display = [&display_color, &display_depth](VkCommandBuffer c, uint32_t groups) {
-    display_color.record(c, groups);
-    display_depth.record(c, groups);
+  // The display moves both regions in one dispatch (workgroup row = region): the table
+  // of records/fragment_records.h, colour words at 0 and depth words after them.
+  std::vector<uint32_t> region_table(4 * rec::kDisplayRegionVec4s * rec::kDisplayMaxRegions, 0u);
+  const uint32_t region_words[2][5] = {{rec::kFragmentWordColor, 0u, 4u, 0xffffffffu, pixels},
+                                       {rec::kFragmentWordDepth, pixels, 4u, 0xffffffffu, pixels}};
+  for (uint32_t i = 0; i < 2; ++i)
+    std::copy(region_words[i], region_words[i] + 5, region_table.begin() + 4 * rec::kDisplayRegionVec4s * i);
+  Buffer regions = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, region_table);
+  // Push constants: {units, width, height, direction, slot words, regions}.
+  StorageKernel display_kernel = create_storage_kernel(ctx, pool, display_comp_spv,
+                                                       {memory.buffer, images.buffer, regions.buffer},
+                                                       {n, width, height, 1u, rec::kFragmentQuadWords, 2u}, {},
+                                                       1u << rec::kDisplayRegionBinding);
+  const auto display = [&display_kernel](VkCommandBuffer c, uint32_t groups) {
+    vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.pipeline);
+    vkCmdBindDescriptorSets(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.layout, 0, 1, &display_kernel.set, 0,
+                            nullptr);
+    vkCmdPushConstants(c, display_kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
+                       uint32_t(display_kernel.push.size() * 4), display_kernel.push.data());
+    vkCmdDispatch(c, groups, 2, 1);  // y: the two regions
   };
   const uint32_t unit_groups = (n + 15) / 16, pixel_groups = (pixels + 63) / 64;
 
@@ -337,7 +346,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   }
 
   // Display.
-  display_color.push[3] = display_depth.push[3] = 0u;
+  display_kernel.push[3] = 0u;  // direction: memory -> image
   begin_command_buffer(cmd);
   display(cmd, pixel_groups);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
