@@ -46,8 +46,8 @@ uint pixel_word(uint pixel, uint words_per_pixel) {
   uint x = pixel - y * params.width;
   uint qx = x / 2u, qy = y / 2u;
   uint owner = pom_fragment_owner_strided(qx, qy, g_stride, params.units);
-  return (owner * g_slots + qy * g_slots_per_row + qx / params.units) * params.slot_words + g_component +
-         ((x & 1u) + 2u * (y & 1u)) * words_per_pixel;
+  uint slot = pom_fragment_slot_of(owner, qx, qy, g_slots, g_slots_per_row, params.units);
+  return pom_fragment_slot_component_word(slot, x, y, params.slot_words, g_component, words_per_pixel);
 }
 
 void main() {

@@ -67,7 +67,7 @@ vec3 unit_color(uint unit) {
 }
 
 #include "loop_budget.glsl"
-#include "records/ring_layout.h"
+#include "ring_control.glsl"
 #include "records/ring_records.h"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
@@ -218,7 +218,7 @@ uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
     return 0u;
   }
   uint slot_words = fs_word(kFsWordSlotWords);
-  uint base = (f * g_slots + qy * g_slots_per_row + qx / params.units) * slot_words;
+  uint base = pom_fragment_slot_of(f, qx, qy, g_slots, g_slots_per_row, params.units) * slot_words;
   bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
   uint colors = kSpecColorCount;
   uint passed = 0u;
@@ -272,11 +272,10 @@ uint collect_barrier(uint f, uint cursor) {
     if (((r < 32u ? mask.x : mask.y) & bit) != 0u) continue;
     uint ring = in_ring(r, f);
     bool found = false;
-    uvec4 control = in_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
-    uint read = control[kRingWordRead & 3u], capacity = control[kRingWordCapacity & 3u];
-    if (pom_ring_occupancy(control[kRingWordWrite & 3u], read, capacity) > 0u) {
+    RingControl control = pom_ring_control(in_rings.v[pom_ring_control_element(ring)]);
+    if (pom_ring_control_used(control) > 0u) {
       took = true;
-      uint e = ring + pom_ring_entry_offset(read, capacity, control[kRingWordEntryWords & 3u]);
+      uint e = ring + pom_ring_entry_offset(control.read, control.capacity, control.entry_words);
       uint header = IN_WORD(e);
       uint type = pom_header_type(header);
       if (type == kRecordState) {
@@ -287,7 +286,7 @@ uint collect_barrier(uint f, uint cursor) {
         // Only state may precede a barrier's copy in the streams not being followed.
         cursors.words[cursor + kFragWordOrderErrors] += 1u;
       }
-      IN_WORD(ring + kRingWordRead) = pom_ring_advance(read, capacity);
+      IN_WORD(ring + kRingWordRead) = pom_ring_advance(control.read, control.capacity);
       g_moved = true;
     }
     if (found) {
@@ -330,11 +329,11 @@ uint g_quads = 0u, g_fragments = 0u, g_passed = 0u, g_next_r = 0u, g_states = 0u
 
 void follow_ring(uint ring) {
   g_ring = ring;
-  uvec4 control = in_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
-  g_write = control[kRingWordWrite & 3u];
-  g_read = control[kRingWordRead & 3u];
-  g_capacity = control[kRingWordCapacity & 3u];
-  g_entry_words = control[kRingWordEntryWords & 3u];
+  RingControl control = pom_ring_control(in_rings.v[pom_ring_control_element(ring)]);
+  g_write = control.write;
+  g_read = control.read;
+  g_capacity = control.capacity;
+  g_entry_words = control.entry_words;
 }
 void flush_followed() {
   if (g_ring != kNoRing) IN_WORD(g_ring + kRingWordRead) = g_read;

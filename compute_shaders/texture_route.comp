@@ -65,7 +65,7 @@ layout(push_constant) uniform Params {
 } params;
 
 #include "records/ring_records.h"
-#include "records/ring_layout.h"
+#include "ring_control.glsl"
 #include "records/quad_records.h"
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
@@ -95,9 +95,10 @@ void shade_in_place(uint e, uint slot) {
     if (params.sample_mask_word != kRouteNoWord) alive = alive && (tail.y & 1u) != 0u;
     if (!alive) coverage &= ~(1u << p);
     depth[p] = tail.x;
-    uint dst = (e + kShadedWordColor) >> 2;
-    for (uint a = 0u; a < attachments; ++a) batches.v[dst + 4u * a + p] = a < locations ? shaded.v[pixel + a] : uvec4(0u);
-    if (dual) batches.v[dst + 4u * attachments + p] = shaded.v[pixel + (params.src1_word >> 2)];
+    uint dst = (e + kShadedWordColor) >> 2;  // in uvec4s: a colour block is kShadedColorWords / 4, a pixel's one
+    for (uint a = 0u; a < attachments; ++a)
+      batches.v[dst + (kShadedColorWords / 4u) * a + p] = a < locations ? shaded.v[pixel + a] : uvec4(0u);
+    if (dual) batches.v[dst + (kShadedColorWords / 4u) * attachments + p] = shaded.v[pixel + (params.src1_word >> 2)];
   }
   uint blocks = attachments + (dual ? 1u : 0u);
   batches.v[(e + kShadedWordDepth) >> 2] = depth;
@@ -121,17 +122,16 @@ bool send_broadcast(uint i, uint cursor, uint e, uint size) {
     uint bit = 1u << (f & 31u);
     if (((f < 32u ? sent.x : sent.y) & bit) != 0u) continue;
     uint ring = out_ring(i, f);
-    uvec4 control = out_rings.v[(ring + kRingWordWrite) >> 2];  // write, read, capacity, entry words
-    uint write = control[kRingWordWrite & 3u], read = control[kRingWordRead & 3u];
-    uint cap = control[kRingWordCapacity & 3u];
-    if (pom_ring_occupancy(write, read, cap) >= cap) {
+    RingControl control = pom_ring_control(out_rings.v[pom_ring_control_element(ring)]);
+    if (pom_ring_control_used(control) >= control.capacity) {
       all = false;
       continue;
     }
-    copy_record(ring + pom_ring_entry_offset(write, cap, control[kRingWordEntryWords & 3u]), e, size);
-    uint end = pom_ring_advance(write, cap);
+    copy_record(ring + pom_ring_entry_offset(control.write, control.capacity, control.entry_words), e, size);
+    uint end = pom_ring_advance(control.write, control.capacity);
     RING_WORD(ring + kRingWordWrite) = end;
-    RING_WORD(ring + kRingWordHighWater) = pom_ring_high_water(RING_WORD(ring + kRingWordHighWater), end, read, cap);
+    RING_WORD(ring + kRingWordHighWater) =
+        pom_ring_high_water(RING_WORD(ring + kRingWordHighWater), end, control.read, control.capacity);
     g_broadcast_moved = true;
     if (f < 32u) sent.x |= bit; else sent.y |= bit;
   }
@@ -229,15 +229,15 @@ void main() {
         if (k < lane && other == owner) rank += 1u;
       }
       uint ring = owner != kNoOwner ? out_ring(i, owner) : 0u;
-      uvec4 control = owner != kNoOwner ? out_rings.v[(ring + kRingWordWrite) >> 2] : uvec4(0u, 0u, 1u, 0u);
-      uint write = control[kRingWordWrite & 3u], cap = control[kRingWordCapacity & 3u];
-      uint read = control[kRingWordRead & 3u];
-      bool no_room = owner != kNoOwner && rank >= cap - pom_ring_occupancy(write, read, cap);
+      RingControl control = RingControl(0u, 0u, 1u, 0u);  // nothing to send: no ring
+      if (owner != kNoOwner) control = pom_ring_control(out_rings.v[pom_ring_control_element(ring)]);
+      uint write = control.write, read = control.read, cap = control.capacity;
+      bool no_room = owner != kNoOwner && rank >= cap - pom_ring_control_used(control);
       uint full = subgroupBallot(no_room).x;
       cut = full == 0u ? window : min(window, uint(findLSB(full)));
       if (lane < cut && owner != kNoOwner) {
         uint position = pom_ring_advance_by(write, rank, cap);
-        copy_record(ring + pom_ring_entry_offset(position, cap, control[kRingWordEntryWords & 3u]), e,
+        copy_record(ring + pom_ring_entry_offset(position, cap, control.entry_words), e,
                     pom_header_size(header));  // fits: the machine sizes the entries for it
         routed += 1u;
         routed_fragments += bitCount(pom_quad_coverage(header));

@@ -89,17 +89,29 @@ POM_FN uint pom_fragment_slots_per_row(uint width, uint n) { return (pom_quads_p
 POM_FN uint pom_fragment_slots(uint width, uint height, uint n) {
   return pom_fragment_slots_per_row(width, n) * ((height + 1u) / 2u);
 }
+// Quad (qx, qy)'s slot in its owner's memory, and among all units' slots (owner by owner),
+// from the framebuffer's pom_fragment_slots_per_row and pom_fragment_slots: a kernel
+// computes those once, as an integer division is a scalar loop over the lanes on llvmpipe.
+POM_FN uint pom_fragment_owner_slot(uint qx, uint qy, uint slots_per_row, uint n) { return qy * slots_per_row + qx / n; }
+POM_FN uint pom_fragment_slot_of(uint owner, uint qx, uint qy, uint slots, uint slots_per_row, uint n) {
+  return owner * slots + pom_fragment_owner_slot(qx, qy, slots_per_row, n);
+}
 POM_FN uint pom_fragment_slot(uint qx, uint qy, uint width, uint n) {
-  return qy * pom_fragment_slots_per_row(width, n) + qx / n;
+  return pom_fragment_owner_slot(qx, qy, pom_fragment_slots_per_row(width, n), n);
 }
 // First word of pixel (x, y)'s component that starts at word `component` of a slot of
-// `slot_words` words and has `words_per_pixel` words per pixel, in the buffer of all
-// units' memories.
+// `slot_words` words and has `words_per_pixel` words per pixel, in slot `slot` (the
+// pixel's quad's, pom_fragment_slot_of) of the buffer of all units' memories.
+POM_FN uint pom_fragment_slot_component_word(uint slot, uint x, uint y, uint slot_words, uint component,
+                                             uint words_per_pixel) {
+  return slot * slot_words + component + ((x & 1u) + 2u * (y & 1u)) * words_per_pixel;
+}
+// The same from the framebuffer's size alone.
 POM_FN uint pom_fragment_component_word(uint x, uint y, uint width, uint height, uint n, uint slot_words,
                                         uint component, uint words_per_pixel) {
-  return (pom_fragment_owner(x / 2u, y / 2u, n) * pom_fragment_slots(width, height, n) +
-          pom_fragment_slot(x / 2u, y / 2u, width, n)) * slot_words +
-         component + ((x & 1u) + 2u * (y & 1u)) * words_per_pixel;
+  uint slot = pom_fragment_slot_of(pom_fragment_owner(x / 2u, y / 2u, n), x / 2u, y / 2u,
+                                   pom_fragment_slots(width, height, n), pom_fragment_slots_per_row(width, n), n);
+  return pom_fragment_slot_component_word(slot, x, y, slot_words, component, words_per_pixel);
 }
 // The same for the default framebuffer (kFragmentQuadWords, one word per pixel).
 POM_FN uint pom_fragment_pixel_word(uint x, uint y, uint width, uint height, uint n, uint component) {
