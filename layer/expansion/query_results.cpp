@@ -11,11 +11,19 @@
 namespace pom::expansion {
 namespace {
 
-// The writer's framebuffer: a power of two, so that every row boundary is exact in
-// normalized device coordinates; one draw covers at most kSide * kSide samples.
-constexpr uint32_t kSide = 4096;
+// The writer's framebuffers: powers of two, so that every row boundary is exact in
+// normalized device coordinates; one draw covers at most side * side samples. lavapipe's
+// render pass costs grow with the framebuffer's area (a 4096x4096 one ~2 ms on the 2-core
+// machine, a 256x256 one ~0.1 ms), so a count takes the smaller where it holds it in one draw.
+constexpr uint32_t kSides[QueryResultWriter::kFramebuffers] = {256, 4096};
 
-float ndc(uint32_t pixels) { return 2.0f * float(pixels) / float(kSide) - 1.0f; }
+float ndc(uint32_t pixels, uint32_t side) { return 2.0f * float(pixels) / float(side) - 1.0f; }
+
+uint32_t framebuffer_for(uint64_t samples) {
+  uint32_t i = 0;
+  while (i + 1 < QueryResultWriter::kFramebuffers && uint64_t(kSides[i]) * kSides[i] < samples) ++i;
+  return i;
+}
 
 VkResult create_module(DeviceState& device, const uint32_t* code, size_t bytes, VkShaderModule* out) {
   VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -34,12 +42,14 @@ VkResult QueryResultWriter::create(DeviceState& device) {
   pass_info.pSubpasses = &subpass;
   VkResult r = device.dispatch.CreateRenderPass(device.handle, &pass_info, nullptr, &render_pass_);
   if (r != VK_SUCCESS) return r;
-  VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
-  fb.renderPass = render_pass_;
-  fb.width = fb.height = kSide;
-  fb.layers = 1;
-  r = device.dispatch.CreateFramebuffer(device.handle, &fb, nullptr, &framebuffer_);
-  if (r != VK_SUCCESS) return r;
+  for (uint32_t i = 0; i < kFramebuffers; ++i) {
+    VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
+    fb.renderPass = render_pass_;
+    fb.width = fb.height = kSides[i];
+    fb.layers = 1;
+    r = device.dispatch.CreateFramebuffer(device.handle, &fb, nullptr, &framebuffers_[i]);
+    if (r != VK_SUCCESS) return r;
+  }
   const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, 4 * sizeof(float)};
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.pushConstantRangeCount = 1;
@@ -59,13 +69,14 @@ VkResult QueryResultWriter::create(DeviceState& device) {
     VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     VkPipelineInputAssemblyStateCreateInfo assembly{VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO};
     assembly.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
-    const VkViewport viewport{0, 0, float(kSide), float(kSide), 0, 1};
-    const VkRect2D scissor{{0, 0}, {kSide, kSide}};
+    // Viewport and scissor are the chosen framebuffer's (dynamic).
     VkPipelineViewportStateCreateInfo viewports{VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_STATE_CREATE_INFO};
     viewports.viewportCount = 1;
-    viewports.pViewports = &viewport;
     viewports.scissorCount = 1;
-    viewports.pScissors = &scissor;
+    const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
+    VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
+    dynamic.dynamicStateCount = 2;
+    dynamic.pDynamicStates = dynamic_states;
     VkPipelineRasterizationStateCreateInfo raster{VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_STATE_CREATE_INFO};
     raster.polygonMode = VK_POLYGON_MODE_FILL;
     raster.cullMode = VK_CULL_MODE_NONE;
@@ -82,6 +93,7 @@ VkResult QueryResultWriter::create(DeviceState& device) {
     info.pRasterizationState = &raster;
     info.pMultisampleState = &multisample;
     info.pColorBlendState = &blend;
+    info.pDynamicState = &dynamic;
     info.layout = layout_;
     info.renderPass = render_pass_;
     r = device.dispatch.CreateGraphicsPipelines(device.handle, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline_);
@@ -94,7 +106,8 @@ VkResult QueryResultWriter::create(DeviceState& device) {
 void QueryResultWriter::destroy(DeviceState& device) {
   if (pipeline_) device.dispatch.DestroyPipeline(device.handle, pipeline_, nullptr);
   if (layout_) device.dispatch.DestroyPipelineLayout(device.handle, layout_, nullptr);
-  if (framebuffer_) device.dispatch.DestroyFramebuffer(device.handle, framebuffer_, nullptr);
+  for (VkFramebuffer fb : framebuffers_)
+    if (fb) device.dispatch.DestroyFramebuffer(device.handle, fb, nullptr);
   if (render_pass_) device.dispatch.DestroyRenderPass(device.handle, render_pass_, nullptr);
   *this = QueryResultWriter{};
 }
@@ -102,22 +115,27 @@ void QueryResultWriter::destroy(DeviceState& device) {
 // Exactly `samples` samples: whole screens, then whole rows, then the rest of one row.
 void QueryResultWriter::record_samples(DeviceState& device, VkCommandBuffer cmd, uint64_t samples) const {
   const CommandDispatch& vk = device.dispatch.commands;
+  const uint32_t fb = framebuffer_for(samples);
+  const uint32_t side = kSides[fb];
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   begin.renderPass = render_pass_;
-  begin.framebuffer = framebuffer_;
-  begin.renderArea = {{0, 0}, {kSide, kSide}};
+  begin.framebuffer = framebuffers_[fb];
+  begin.renderArea = {{0, 0}, {side, side}};
   vk.CmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
   vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+  const VkViewport viewport{0, 0, float(side), float(side), 0, 1};
+  vk.CmdSetViewport(cmd, 0, 1, &viewport);
+  vk.CmdSetScissor(cmd, 0, 1, &begin.renderArea);
   auto rectangle = [&](uint32_t x1, uint32_t y0, uint32_t y1) {
-    const float ndc_rect[4] = {ndc(0), ndc(y0), ndc(x1), ndc(y1)};
+    const float ndc_rect[4] = {ndc(0, side), ndc(y0, side), ndc(x1, side), ndc(y1, side)};
     vk.CmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof ndc_rect, ndc_rect);
     vk.CmdDraw(cmd, 6, 1, 0, 0);
   };
-  constexpr uint64_t kScreen = uint64_t(kSide) * kSide;
-  for (; samples >= kScreen; samples -= kScreen) rectangle(kSide, 0, kSide);
-  const uint32_t rows = static_cast<uint32_t>(samples / kSide);
-  const uint32_t rest = static_cast<uint32_t>(samples % kSide);
-  if (rows) rectangle(kSide, 0, rows);
+  const uint64_t screen = uint64_t(side) * side;
+  for (; samples >= screen; samples -= screen) rectangle(side, 0, side);
+  const uint32_t rows = static_cast<uint32_t>(samples / side);
+  const uint32_t rest = static_cast<uint32_t>(samples % side);
+  if (rows) rectangle(side, 0, rows);
   if (rest) rectangle(rest, rows, rows + 1);
   vk.CmdEndRenderPass(cmd);
 }

@@ -33,6 +33,8 @@ struct QueryAction {
 
 class QueryResultWriter {
  public:
+  static constexpr uint32_t kFramebuffers = 2;  // 256 and 4096 pixels square
+
   // Records every action into `cmd` (outside a render pass). Creates the writer's objects
   // on first use.
   VkResult record(DeviceState& device, VkCommandBuffer cmd, const std::vector<QueryAction>& actions);
@@ -43,7 +45,7 @@ class QueryResultWriter {
   void record_samples(DeviceState& device, VkCommandBuffer cmd, uint64_t samples) const;
 
   VkRenderPass render_pass_ = VK_NULL_HANDLE;
-  VkFramebuffer framebuffer_ = VK_NULL_HANDLE;
+  VkFramebuffer framebuffers_[kFramebuffers] = {};
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 };

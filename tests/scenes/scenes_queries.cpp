@@ -159,6 +159,48 @@ SceneOutput render_occlusion_query_across_pass(GpuContext& ctx) {
   return out;
 }
 
+// Counts too large for the query writer's small framebuffer (layer/expansion/
+// query_results.cpp: 256 and 4096 pixels square): query 0 around one draw covering the
+// 300x250 target (75 000 samples: whole rows and the rest of a row of the large one),
+// query 1 around two such rectangles (the test ALWAYS, no depth writes: 150 000).
+SceneOutput render_occlusion_queries_large(GpuContext& ctx) {
+  constexpr uint32_t kLargeWidth = 300, kLargeHeight = 250;
+  const RenderTarget target = create_render_target(ctx, kLargeWidth, kLargeHeight, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices;
+  constexpr uint32_t kRectangles = 3;
+  for (uint32_t i = 0; i < kRectangles; ++i) {
+    const float color[4] = {0.3f * float(i), 1.0f - 0.3f * float(i), 0.5f, 1};
+    add_rectangle(vertices, -1, -1, 1, 1, 0.9f - 0.2f * float(i), color);
+  }
+  const Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  const VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  const VkPipeline always = color_vertex_pipeline(ctx, layout, kLargeWidth, kLargeHeight)
+                                .depth(true, false, VK_COMPARE_OP_ALWAYS)
+                                .render_pass(target.render_pass)
+                                .build(ctx);
+  VkQueryPool occlusion = create_query_pool(ctx, VK_QUERY_TYPE_OCCLUSION, 2);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    vkCmdResetQueryPool(cmd, occlusion, 0, 2);
+    ClearValues clear;
+    clear.depth = 1.0f;
+    begin_render_pass(cmd, target, clear);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, always);
+    vkCmdBeginQuery(cmd, occlusion, 0, VK_QUERY_CONTROL_PRECISE_BIT);
+    vkCmdDraw(cmd, 6, 1, 0, 0);
+    vkCmdEndQuery(cmd, occlusion, 0);
+    vkCmdBeginQuery(cmd, occlusion, 1, VK_QUERY_CONTROL_PRECISE_BIT);
+    vkCmdDraw(cmd, 6 * (kRectangles - 1), 1, 6, 0);
+    vkCmdEndQuery(cmd, occlusion, 1);
+    vkCmdEndRenderPass(cmd);
+  });
+  SceneOutput out = read_target(ctx, target);
+  out.values = read_queries(ctx, occlusion, 2);
+  vkDestroyQueryPool(ctx.device(), occlusion, nullptr);
+  return out;
+}
+
 }  // namespace
 
 std::vector<Scene> query_scenes() {
@@ -167,6 +209,10 @@ std::vector<Scene> query_scenes() {
        "occlusion queries (precise and not, around draws, a hidden draw, no draw) and a timestamp inside a render "
        "pass, answered by the layer",
        render_occlusion_queries},
+      {"occlusion_queries_large",
+       "occlusion queries of 75 000 and 150 000 samples inside a render pass (the query writer's large "
+       "framebuffer)",
+       render_occlusion_queries_large},
       {"occlusion_query_across_pass", "an occlusion query active across a whole render pass (the driver renders it)",
        render_occlusion_query_across_pass},
   };
