@@ -1,7 +1,8 @@
 // Colour formats and blending of the fragment processor (included by
-// fragment_processor.comp, which defines fs_word(i) reading the state buffer of
-// records/fragment_state_records.h, and spec_color_format(a), spec_blends(a) and
-// spec_flag(f) from its specialization constants). Arithmetic as llvmpipe (Mesa 22.3.6)
+// fragment_processor.comp, which defines fs_word(i) reading the state in force and
+// fs_table_word(i) the table part of the state buffer of records/fragment_state_records.h,
+// spec_color_format(a) and spec_flag(f) from its specialization constants, and
+// state_enables(flag) / state_blends(a, word) for the paths they allow). Arithmetic as llvmpipe (Mesa 22.3.6)
 // does it, read from lp_state_fs.c (generate_unswizzled_blend, convert_to/from_blend_type, scale_bits),
 // lp_bld_blend_aos.c and lp_bld_blend.c, and measured against native lavapipe
 // (tests/fragment/fragment_ops_test.cpp):
@@ -95,7 +96,7 @@ float host_rsqrt(float x) {
   int p = e & 1;
   int k = (e - p) / 2;
   uint entry = uint(p) * 4096u + ((uint(bits) >> 11) & 0xfffu);
-  return intBitsToFloat(int(fs_word(kFsWordRsqrtTable + entry)) - k * 8388608);
+  return intBitsToFloat(int(fs_table_word(kFsWordRsqrtTable + entry)) - k * 8388608);
 }
 
 // Linear to sRGB8 as llvmpipe encodes a colour for an sRGB target (lp_build_linear_to_srgb,
@@ -109,7 +110,7 @@ float host_rsqrt(float x) {
 uint linear_to_srgb8(float x) {
   if (!(x > 0.0)) x = 0.0;
   x = min(x, 1.0);
-  if (fs_word(kFsWordRsqrtValid) == 0u) {
+  if (fs_table_word(kFsWordRsqrtValid) == 0u) {
     float y = x <= 0.0031308 ? 12.92 * x : 1.055 * pow(x, 1.0 / 2.4) - 0.055;
     return float_to_unorm(y, 8u);
   }
@@ -368,7 +369,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
   uint paths = fs_word(base + kFsAttWriteMask);
   uint mask = paths & 15u;
   if (mask == 0u) return;
-  bool logic = spec_flag(kFsSpecFlagLogicOp);
+  bool logic = spec_flag(kFsSpecFlagLogicOp) && state_enables(kFsFlagLogicOp);
   uint op = (fs_word(kFsWordFlags) >> kFsLogicOpShift) & 15u;
   if (f == kColorFormatR32UI) {
     memory.words[at] = logic ? logic_op(op, src.x, memory.words[at]) : src.x;
@@ -388,7 +389,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     if (logic) {
       uint one = (1u << bits) - 1u;
       for (uint k = 0u; k < 4u; ++k) r[k] = logic_op(op, s[k], d[k]) & one;
-    } else if (spec_blends(a)) {
+    } else if (state_blends(a, word)) {
       uvec4 c = uvec4(float_to_unorm(constant.r, bits), float_to_unorm(constant.g, bits),
                       float_to_unorm(constant.b, bits), float_to_unorm(constant.a, bits));
       uvec4 s1 = uvec4(float_to_unorm(color1.r, bits), float_to_unorm(color1.g, bits), float_to_unorm(color1.b, bits),
@@ -411,7 +412,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     constant = clamp(constant, 0.0, 1.0);
   }
   vec4 r = s;
-  if (!logic && spec_blends(a))
+  if (!logic && state_blends(a, word))
     r = blend_float(word, paths, s, s1, d, constant, pom_color_format_channels(f) == 4u);
   for (uint k = 0u; k < 4u; ++k)
     if ((mask & (1u << k)) == 0u) r[k] = d[k];

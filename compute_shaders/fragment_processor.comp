@@ -19,7 +19,9 @@
 // (integers for UNORM formats, fp32 otherwise), the stencil fail / depth-fail / pass op
 // with the write mask, the depth write, then every colour attachment's blend / logic op /
 // write mask (fragment_color.glsl). The state buffer (records/fragment_state_records.h)
-// holds one run's state and the framebuffer's memory layout.
+// holds the run's states and the framebuffer's memory layout; a kStateFragmentState
+// command in the followed ring puts another of them in force (the copies met while a
+// barrier's are collected repeat ones the followed ring carried before it).
 // Framebuffer memory: unit f's slots, component-major per owned quad.
 #version 450
 #extension GL_GOOGLE_include_directive : require
@@ -50,6 +52,7 @@ layout(push_constant) uniform Params {
   uint ring_words;
   uint width;
   uint height;
+  uint states;  // the run's states (kStateFragmentState indices below it)
 } params;
 
 // POMEGRANATE_VIS (specialized: spec_visualisation): 0 off; 1 the rasterizer (= texture
@@ -74,11 +77,10 @@ vec3 unit_color(uint unit) {
 #include "records/fragment_state_records.h"
 #include "records/schedule_records.h"
 
-// The run's state (fragment_state_records.h) is a uniform buffer: llvmpipe loads a word
+// The run's states (fragment_state_records.h) are a uniform buffer: llvmpipe loads a word
 // the lanes read at one address once for the vector, where every storage-buffer access
 // is a loop over the lanes.
 layout(std140, binding = kFsStateBinding) uniform State { uvec4 words[kFsStateBufferVec4s]; } fs_state;
-uint fs_word(uint i) { return fs_state.words[i >> 2][i & 3u]; }
 
 // The run's structure as specialization constants (fragment_state_records.h): paths the
 // run cannot take are compiled out instead of masked off on every pixel.
@@ -91,6 +93,25 @@ bool spec_blends(uint a) { return ((kSpecBlend >> a) & 1u) != 0u; }
 bool spec_flag(uint flag) { return (kSpecFlags & flag) != 0u; }
 uint spec_depth_format() { return (kSpecFlags >> kFsSpecDepthFormatShift) & 3u; }
 uint spec_visualisation() { return (kSpecFlags >> kFsSpecVisualisationShift) & 3u; }
+
+// Word i of the state in force. One state: at a constant offset (one scalar load). Several
+// (kFsSpecFlagStates): from the first word of the current one, which every lane holds in
+// g_state_base (set per batch from lane 0's g_state); llvmpipe then gathers the word per
+// lane, the cost of merging several draws' states in one run.
+uint g_state = 0u;  // lane 0: the state in force (kFragWordState between dispatches)
+uint g_state_base = kFsWordStates;
+uint fs_word(uint i) {
+  uint w = (spec_flag(kFsSpecFlagStates) ? g_state_base : kFsWordStates) + i;
+  return fs_state.words[w >> 2][w & 3u];
+}
+// Word i of the buffer's table part (kFsWordRsqrt*).
+uint fs_table_word(uint i) { return fs_state.words[i >> 2][i & 3u]; }
+// Whether the state in force enables what a path of the specialization allows: always
+// with one state (the specialization is its own), else by its flags or blend word.
+bool state_enables(uint flag) { return !spec_flag(kFsSpecFlagStates) || (fs_word(kFsWordFlags) & flag) != 0u; }
+bool state_blends(uint a, uint blend_word) {
+  return spec_blends(a) && (!spec_flag(kFsSpecFlagStates) || (blend_word & kBlendEnable) != 0u);
+}
 
 #include "fragment_color.glsl"
 
@@ -152,8 +173,8 @@ uint depth_value(float z, uint format) {
 bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
   uint flags = fs_word(kFsWordFlags);
   uint format = spec_depth_format();
-  bool depth_test = spec_flag(kFsSpecFlagDepthTest);
-  bool stencil_test = spec_flag(kFsSpecFlagStencil);
+  bool depth_test = spec_flag(kFsSpecFlagDepthTest) && state_enables(kFsFlagDepthTest);
+  bool stencil_test = spec_flag(kFsSpecFlagStencil) && state_enables(kFsFlagStencilTest);
   uint ops = 0u, masks = 0u, stored_stencil = 0u;
   if (stencil_test) {
     ops = fs_word(front ? kFsWordStencilFront : kFsWordStencilBack);
@@ -397,6 +418,11 @@ uint follow(uint f, uint cursor, inout uint listen, inout bool collecting) {
     collecting = true;
   } else if (type == kRecordState) {
     g_states += 1u;
+    if (IN_WORD(e + 1u) == kStateFragmentState) {
+      uint state = pom_header_size(header) > kStateFixedWords ? IN_WORD(e + 2u) : params.states;
+      if (state < params.states) g_state = state;
+      else cursors.words[cursor + kFragWordOrderErrors] += 1u;  // the run has no such state
+    }
   } else {
     cursors.words[cursor + kFragWordDropped] += 1u;
   }
@@ -471,6 +497,7 @@ void main() {
   if (lane == 0u) {
     listen = cursors.words[cursor + kFragWordListen];
     collecting = cursors.words[cursor + kFragWordBarrier] != 0u;
+    g_state = cursors.words[cursor + kFragWordState];
   }
   for (;;) {
     uint action = kActionStop;
@@ -478,6 +505,7 @@ void main() {
     action = subgroupBroadcast(action, 0u);
     if (action == kActionStop) break;
     if (action == kActionMerge) {
+      if (spec_flag(kFsSpecFlagStates)) g_state_base = kFsWordStates + kFsStateStride * subgroupBroadcast(g_state, 0u);
       uint merged = merge_batch(f, cursor, lane, subgroupBroadcast(g_ring, 0u), subgroupBroadcast(g_read, 0u),
                                 subgroupBroadcast(g_capacity, 0u), subgroupBroadcast(g_entry_words, 0u),
                                 subgroupBroadcast(g_available, 0u));
@@ -491,6 +519,7 @@ void main() {
   if (lane == 0u) {
     flush_followed();
     cursors.words[cursor + kFragWordListen] = listen;
+    cursors.words[cursor + kFragWordState] = g_state;
     count_into_cursor(cursor);
     end_round();
   }

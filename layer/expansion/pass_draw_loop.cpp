@@ -2,6 +2,7 @@
 #include "expansion/pass_draw_loop.h"
 
 #include <algorithm>
+#include <cassert>
 #include <memory>
 #include <system_error>
 
@@ -199,12 +200,12 @@ VkResult PassDrawLoop::flush() {
   distributor_.end_pass();
   machine::TextureShader shader;
   const TranslatedPipeline& t = *pending_.pipeline;
-  shader.pipeline = t.fragment.pipeline;
-  shader.layout = t.fragment.layout;
-  shader.layer_set = t.fragment.layer_set;
+  shader.pipeline = t.fragment->pipeline;
+  shader.layout = t.fragment->layout;
+  shader.layer_set = t.fragment->layer_set;
   shader.output = t.fragment_layout;
   const gpu::DeviceContext* ctx = &pd_.context();
-  const ComputeStage* fragment_stage = &t.fragment;
+  const ComputeStage* fragment_stage = t.fragment;
   const AppResources* app = &pending_.app;
   shader.bind_app_resources = [ctx, fragment_stage, app](VkCommandBuffer c) {
     record_bind_app_resources(*ctx, c, *fragment_stage, *app);
@@ -213,7 +214,7 @@ VkResult PassDrawLoop::flush() {
   VkResult r;
   {
     ScopedWallTime timed(&record_.time.machine_ns);
-    r = m_.run(distributor_, shader, pending_.fragment_state, &stats);
+    r = m_.run(distributor_, shader, pending_.states, &stats);
   }
   if (r != VK_SUCCESS) {
     *unsupported_ = "the fragment machine failed (" + std::to_string(r) + ", see the log above)";
@@ -269,23 +270,44 @@ VkResult PassDrawLoop::queries_before(size_t draw) {
   return VK_SUCCESS;
 }
 
-// Makes draw `d` part of the pending machine run: the same run while the pipeline,
-// resources and fragment state stay the same, else the pending run is flushed and a new
-// one begins.
+// Makes draw `d` part of the pending machine run: the same run while the fragment stage,
+// its layout and the resources stay the same and the run has room for the draw's
+// fragment state (a state command then selects it), else the pending run is flushed and
+// a new one begins.
 VkResult PassDrawLoop::join_run(const PlannedDraw& d, const TranslatedPipeline& t, AppResources app) {
-  const machine::FragmentState fragment_state = fragment_state_of(plan_, d);
+  machine::FragmentState fragment_state = fragment_state_of(plan_, d);
   std::vector<uint32_t> fragment_words = machine::encode_fragment_state(fragment_state, m_.framebuffer());
-  if (pending_.draws &&
-      !(pending_.pipeline == &t && pending_.app == app && pending_.fragment_words == fragment_words)) {
-    const VkResult flushed = flush();
-    if (flushed != VK_SUCCESS || stopped()) return flushed;
+  size_t state = pending_.state_words.size();
+  if (pending_.draws) {
+    state = std::find(pending_.state_words.begin(), pending_.state_words.end(), fragment_words) -
+            pending_.state_words.begin();
+    const bool same_shader = pending_.pipeline->fragment == t.fragment &&
+                             pending_.pipeline->fragment_layout == t.fragment_layout && pending_.app == app;
+    if (!same_shader || (state == pending_.states.size() && state >= records::kFsMaxRunStates)) {
+      const VkResult flushed = flush();
+      if (flushed != VK_SUCCESS || stopped()) return flushed;
+    }
   }
   if (pending_.draws == 0) {
     distributor_.begin_pass();
     pending_.pipeline = &t;
     pending_.app = std::move(app);
-    pending_.fragment_state = fragment_state;
-    pending_.fragment_words = std::move(fragment_words);
+    pending_.states.clear();
+    pending_.state_words.clear();
+    pending_.current_state = 0;
+    state = 0;
+  }
+  if (state == pending_.states.size()) {
+    pending_.states.push_back(fragment_state);
+    pending_.state_words.push_back(std::move(fragment_words));
+  }
+  if (state != pending_.current_state) {
+    const uint32_t index = static_cast<uint32_t>(state);
+    // Cannot fail: one payload word, no bracket.
+    const bool broadcast = distributor_.broadcast_state(records::kStateFragmentState, &index, 1);
+    assert(broadcast);
+    (void)broadcast;
+    pending_.current_state = index;
   }
   ++pending_.draws;
   return VK_SUCCESS;

@@ -58,12 +58,16 @@ class PassDrawLoop {
   const std::vector<QueryAction>& query_actions() const { return query_actions_; }
 
  private:
-  // The pending machine run: consecutive draws that share it.
+  // The pending machine run: consecutive draws that share it (the same translated
+  // fragment stage, fragment layout and app resources), with up to
+  // records::kFsMaxRunStates fragment states between which state commands in the streams
+  // switch.
   struct PendingRun {
-    const TranslatedPipeline* pipeline = nullptr;
+    const TranslatedPipeline* pipeline = nullptr;  // the first draw's (its stage and layout)
     AppResources app;
-    machine::FragmentState fragment_state;
-    std::vector<uint32_t> fragment_words;  // the encoded state, to compare
+    std::vector<machine::FragmentState> states;
+    std::vector<std::vector<uint32_t>> state_words;  // the encoded states, to compare
+    uint32_t current_state = 0;                      // in force in the streams' tails
     uint32_t draws = 0;
   };
 

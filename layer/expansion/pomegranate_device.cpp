@@ -74,11 +74,12 @@ PomegranateDevice::~PomegranateDevice() {
   }
   machines_.clear();
   if (device_) query_writer_.destroy(*device_);
-  for (auto& entry : pipelines_) {
-    entry.second->vertex.reset();
-    destroy_compute_stage(ctx_, &entry.second->fragment);
-  }
+  for (auto& entry : pipelines_) entry.second->vertex.reset();
   pipelines_.clear();
+  for (auto& entry : fragment_stages_) destroy_compute_stage(ctx_, &entry.second->stage);
+  for (auto& stage : unshared_fragment_stages_) destroy_compute_stage(ctx_, &stage->stage);
+  fragment_stages_.clear();
+  unshared_fragment_stages_.clear();
   shaded_vertices_.clear();
   gpu::destroy_host_buffer(ctx_, &readback_);
   if (fragment_layer_set_layout_) ctx_.vk.DestroyDescriptorSetLayout(ctx_.device, fragment_layer_set_layout_, nullptr);
@@ -202,7 +203,7 @@ const TranslatedPipeline& PomegranateDevice::translate(const std::shared_ptr<con
   t->unsupported_reason = build(*pipeline, input, anisotropic_samplers, fragment_layer_set_layout_, t.get());
   if (!t->unsupported_reason.empty()) {
     t->vertex.reset();
-    destroy_compute_stage(ctx_, &t->fragment);
+    t->fragment = nullptr;  // a shared stage stays with the device
   }
   return *(pipelines_[std::move(key)] = std::move(t));
 }
@@ -288,9 +289,41 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   out->vertex = std::make_unique<VertexStage>();
   VkResult r = out->vertex->create(ctx_, vertex.spirv, set_layouts, push_bytes, vreq.input, out->vertex_layout);
   if (r != VK_SUCCESS) return "creating the vertex compute stage failed (" + std::to_string(r) + ")";
-  r = create_compute_stage(ctx_, set_layouts, push_bytes, layer_set_layout, fragment.spirv, &out->fragment);
+  r = fragment_stage(pipeline, push_bytes, layer_set_layout, fragment.spirv, &out->fragment);
   if (r != VK_SUCCESS) return "creating the fragment compute stage failed (" + std::to_string(r) + ")";
   return {};
+}
+
+VkResult PomegranateDevice::fragment_stage(const GraphicsPipelineState& pipeline, uint32_t push_bytes,
+                                           VkDescriptorSetLayout layer_set_layout, const std::vector<uint32_t>& spirv,
+                                           const ComputeStage** out) {
+  const PipelineLayoutState& layout = *pipeline.layout_state;
+  FragmentStageKey key{spirv, {}, push_bytes};
+  bool shareable = layout.set_layout_states.size() == layout.set_layouts.size();
+  for (const auto& state : layout.set_layout_states) {
+    shareable = shareable && state != nullptr;
+    key.set_layouts.push_back(state.get());
+  }
+  if (shareable) {
+    const auto it = fragment_stages_.find(key);
+    if (it != fragment_stages_.end()) {
+      *out = &it->second->stage;
+      return VK_SUCCESS;
+    }
+  }
+  auto shared = std::make_unique<SharedFragmentStage>();
+  const VkResult r = create_compute_stage(ctx_, layout.set_layouts, push_bytes, layer_set_layout, spirv, &shared->stage);
+  if (r != VK_SUCCESS) {
+    destroy_compute_stage(ctx_, &shared->stage);
+    return r;
+  }
+  shared->set_layouts = layout.set_layout_states;
+  *out = &shared->stage;
+  if (shareable)
+    fragment_stages_[std::move(key)] = std::move(shared);
+  else
+    unshared_fragment_stages_.push_back(std::move(shared));  // an untracked set layout: its own
+  return VK_SUCCESS;
 }
 
 }  // namespace pom::expansion

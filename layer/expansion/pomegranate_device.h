@@ -1,6 +1,7 @@
 // The Pomegranate machine of one device, as the layer's executor uses it: the runtime's
 // device context (the next layer's functions), the shader translator, the application's
-// graphics pipelines translated into compute stages (cached per pipeline), and fragment
+// graphics pipelines translated into compute stages (cached per pipeline; a fragment stage
+// shared by the pipelines that translate to it), and fragment
 // machines cached per render-pass size. Created on the first render pass the layer
 // renders itself; all use is serialised by mutex() (one expansion at a time per device).
 #pragma once
@@ -36,7 +37,10 @@ struct TranslatedPipeline {
   std::string unsupported_reason;  // empty: usable
   std::shared_ptr<const GraphicsPipelineState> pipeline;  // keeps the cache key's address alive
   std::unique_ptr<VertexStage> vertex;
-  ComputeStage fragment;
+  // The translated fragment shader's compute stage, shared by every pipeline whose
+  // translation and app layout are the same (PomegranateDevice::fragment_stage): draws of
+  // different pipelines with the same stage can share a machine run.
+  const ComputeStage* fragment = nullptr;
   shader::FragmentOutputLayout fragment_layout;
   records::VertexLayout vertex_layout;  // with the fragment shader's interpolation per slot
   uint32_t max_primitive_words = 0;     // largest packet this pipeline's draws produce
@@ -103,6 +107,26 @@ class PomegranateDevice {
   std::map<std::tuple<const GraphicsPipelineState*, std::vector<uint32_t>, shader::AnisotropicSamplers>,
            std::unique_ptr<TranslatedPipeline>>
       pipelines_;
+  // Translated fragment stages by what defines them: the translated SPIR-V, the app's set
+  // layouts (by their tracked definitions, kept alive here, so a handle the app re-uses
+  // for another layout never matches) and push-constant bytes. Never evicted: one per
+  // distinct fragment shader and layout of the application.
+  struct FragmentStageKey {
+    std::vector<uint32_t> spirv;
+    std::vector<const DescriptorSetLayoutState*> set_layouts;
+    uint32_t push_bytes = 0;
+    bool operator<(const FragmentStageKey& o) const {
+      return std::tie(push_bytes, set_layouts, spirv) < std::tie(o.push_bytes, o.set_layouts, o.spirv);
+    }
+  };
+  struct SharedFragmentStage {
+    ComputeStage stage;
+    std::vector<std::shared_ptr<const DescriptorSetLayoutState>> set_layouts;  // the key's, alive
+  };
+  VkResult fragment_stage(const GraphicsPipelineState& pipeline, uint32_t push_bytes, VkDescriptorSetLayout layer_set_layout,
+                          const std::vector<uint32_t>& spirv, const ComputeStage** out);
+  std::map<FragmentStageKey, std::unique_ptr<SharedFragmentStage>> fragment_stages_;
+  std::vector<std::unique_ptr<SharedFragmentStage>> unshared_fragment_stages_;  // untracked set layouts
   std::map<std::tuple<uint32_t, uint32_t, uint32_t>, std::unique_ptr<machine::FragmentMachine>> machines_;
   std::vector<std::unique_ptr<ShadedVertices>> shaded_vertices_;
 };

@@ -144,7 +144,7 @@ VkResult FragmentMachine::create_kernels() {
   // Its pipelines are made per state structure (select_fragment_pipeline); the state is a
   // uniform buffer (read at uniform offsets: one load a vector).
   if (r == VK_SUCCESS)
-    r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 4, &fragment_, 1u << rec::kFsStateBinding);
+    r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 5, &fragment_, 1u << rec::kFsStateBinding);
   // The display moves every region in one dispatch, from a uniform-buffer table of them.
   if (r == VK_SUCCESS)
     r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, kDisplayPushWords, &display_,

@@ -31,9 +31,9 @@
 // blending, write masks, logic op and blend constants, in lavapipe's arithmetic.
 //
 // run() takes the per-rasterizer command streams of ONE pass of the distributor
-// (begin_pass() .. end_pass(): one or several draws with the same fragment shader and
-// fragment state; the streams' varying slots laid out as the shader's FragmentOutputLayout
-// reads them). It builds the shader's primitive table from the primitive packets, pushes
+// (begin_pass() .. end_pass(): one or several draws with the same fragment shader, and
+// one fragment state or several selected by state commands in the streams; the streams'
+// varying slots laid out as the shader's FragmentOutputLayout reads them). It builds the shader's primitive table from the primitive packets, pushes
 // the streams into the primitive rings as room allows, and per round dispatches
 // rasterizer + texture gather (one kernel) -> the shader (indirect, nothing when no quad
 // was gathered) -> texture_route -> fragment processor, several rounds per submit, until every ring and
@@ -220,7 +220,15 @@ class FragmentMachine {
   // shader buffers beyond max_buffer_bytes; otherwise the failing Vulkan call's result.
   // `stats` may be null.
   VkResult run(const distribution::Distributor& work, const TextureShader& shader, const FragmentState& state,
-               FragmentRunStats* stats);
+               FragmentRunStats* stats) {
+    return run(work, shader, std::vector<FragmentState>{state}, stats);
+  }
+  // A run of several states (1..records::kFsMaxRunStates, of this framebuffer): state 0
+  // is in force from the start, and a state command records::kStateFragmentState with
+  // payload {s} in the streams (Distributor::broadcast_state) puts state s in force for the
+  // quads after it.
+  VkResult run(const distribution::Distributor& work, const TextureShader& shader,
+               const std::vector<FragmentState>& states, FragmentRunStats* stats);
 
   // One line per damaged ring (canaries, fixed fields); empty when all are intact.
   std::vector<std::string> check_rings() const;
@@ -279,6 +287,7 @@ class FragmentMachine {
 
   // Per run: push constants of the kernels whose values depend on the pass or shader.
   uint32_t packet_count_ = 0;
+  uint32_t state_count_ = 1;
 };
 
 }  // namespace pom::machine

@@ -180,7 +180,7 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelTextureRoute);
 
-  const uint32_t fragment_push[4] = {n, frag_net_.ring_words(), config_.width, config_.height};
+  const uint32_t fragment_push[5] = {n, frag_net_.ring_words(), config_.width, config_.height, state_count_};
   gpu::record_dispatch_indirect(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, schedule_.buffer,
                                 args(rec::kScheduleFragment));
   gpu::record_compute_barrier(ctx, cmd);
@@ -286,7 +286,7 @@ void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
 }
 
 VkResult FragmentMachine::run(const distribution::Distributor& work, const TextureShader& shader,
-                              const FragmentState& state, FragmentRunStats* stats) {
+                              const std::vector<FragmentState>& states, FragmentRunStats* stats) {
   if (!ctx_) {
     POM_LOG_ERROR("fragment machine: run() before create()");
     return VK_ERROR_INITIALIZATION_FAILED;
@@ -301,9 +301,11 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
               std::to_string(n);
   } else if (!shader.pipeline || !shader.layout) {
     problem = "no shader pipeline or layout";
+  } else if (states.empty() || states.size() > rec::kFsMaxRunStates) {
+    problem = std::to_string(states.size()) + " fragment states in a run (1.." + std::to_string(rec::kFsMaxRunStates) + ")";
   } else {
     problem = unsupported_output(shader.output, layout_);
-    if (problem.empty()) problem = fragment_state_unsupported(state, layout_);
+    for (size_t s = 0; s < states.size() && problem.empty(); ++s) problem = fragment_state_unsupported(states[s], layout_);
   }
   if (problem.empty() && scan_pass(work, config_.max_primitive_words, &out.pass, &problem) &&
       out.pass.end_of_pass != 1) {
@@ -328,14 +330,21 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     return VK_ERROR_UNKNOWN;
   }
   packet_count_ = pass.packets;
-  const std::vector<uint32_t> state_words = encode_fragment_state(state, layout_);
-  std::memcpy(state_.mapped, state_words.data(), 4 * state_words.size());  // read by this run's submits only
-  const bool dual = (state_words[rec::kFsWordFlags] & rec::kFsFlagDualSource) != 0;
+  std::vector<std::vector<uint32_t>> states_words;
+  bool dual = false;  // some state blends with the second source: it then goes with every quad
+  for (size_t s = 0; s < states.size(); ++s) {
+    std::vector<uint32_t> words = encode_fragment_state(states[s], layout_);
+    // Read by this run's submits only.
+    std::memcpy(state_.words() + rec::kFsWordStates + s * rec::kFsStateStride, words.data(), 4 * words.size());
+    dual = dual || (words[rec::kFsWordFlags] & rec::kFsFlagDualSource) != 0;
+    states_words.push_back(std::move(words));
+  }
   if (dual && !shader.output.dual_source) {
     POM_LOG_ERROR("fragment machine: the state blends with a second source the shader does not write");
     return VK_ERROR_UNKNOWN;
   }
-  r = select_fragment_pipeline(fragment_specialization(state_words, config_.visualisation));
+  state_count_ = static_cast<uint32_t>(states.size());
+  r = select_fragment_pipeline(fragment_specialization(states_words, config_.visualisation));
   if (r != VK_SUCCESS) return r;
   reset_pass(work.first_rasterizer());
 

@@ -248,4 +248,17 @@ FragmentSpecialization fragment_specialization(const std::vector<uint32_t>& w, u
   return spec;
 }
 
+FragmentSpecialization fragment_specialization(const std::vector<std::vector<uint32_t>>& states_words,
+                                               uint32_t visualisation) {
+  FragmentSpecialization spec{};
+  for (const std::vector<uint32_t>& words : states_words) {
+    const FragmentSpecialization one = fragment_specialization(words, visualisation);
+    // Counts, formats, the depth format and the visualisation are the framebuffer's and
+    // the same in every state; the enables are a union.
+    for (uint32_t k = 0; k < rec::kFsSpecWords; ++k) spec[k] |= one[k];
+  }
+  if (states_words.size() > 1) spec[rec::kFsSpecFlags] |= rec::kFsSpecFlagStates;
+  return spec;
+}
+
 }  // namespace pom::machine

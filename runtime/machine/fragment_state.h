@@ -95,5 +95,9 @@ std::vector<uint32_t> encode_fragment_state(const FragmentState& state, const Fr
 // of encode_fragment_state and a POMEGRANATE_VIS code (0..2).
 using FragmentSpecialization = std::array<uint32_t, records::kFsSpecWords>;
 FragmentSpecialization fragment_specialization(const std::vector<uint32_t>& state_words, uint32_t visualisation);
+// The same for a run of several states (of one framebuffer layout): every path one of
+// them takes, and kFsSpecFlagStates when there is more than one.
+FragmentSpecialization fragment_specialization(const std::vector<std::vector<uint32_t>>& states_words,
+                                               uint32_t visualisation);
 
 }  // namespace pom::machine

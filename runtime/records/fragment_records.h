@@ -135,7 +135,7 @@ POM_CONST uint kRouterWordColorBase = 8u;  // current kStateColorBase value (sta
 POM_CONST uint kStateColorBase = 65u;
 
 // ---- Fragment processor cursor: kFragmentCursorWords per unit -----------------------------
-POM_CONST uint kFragmentCursorWords = 16u;
+POM_CONST uint kFragmentCursorWords = 20u;
 POM_CONST uint kFragWordListen = 0u;          // rasterizer whose ring is being followed
 POM_CONST uint kFragWordBarrier = 1u;         // 1 + action while collecting a barrier's copies, else 0
 POM_CONST uint kFragWordBarrierLo = 2u;       // rings whose copy was consumed (bit r)
@@ -152,6 +152,7 @@ POM_CONST uint kFragWordDropped = 12u;        // unknown records
 POM_CONST uint kFragWordEndOfPass = 13u;      // barriers with kBarrierActionEndOfPass completed
 POM_CONST uint kFragWordStalls = 14u;         // rounds that ended on an empty ring
 POM_CONST uint kFragWordOrderErrors = 15u;    // records that break the ordering protocol
+POM_CONST uint kFragWordState = 16u;          // the run's state in force (kStateFragmentState)
 
 // ---- The display pass (display.comp) ------------------------------------------------------
 // One dispatch moves every image region of the framebuffer (workgroup row y: region y).

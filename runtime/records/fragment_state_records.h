@@ -1,8 +1,8 @@
 // The fragment processors' state buffer and framebuffer formats (issue 5 items 5-6;
 // DESIGN.md section 6), valid both as C++17 and as GLSL 4.50 like ring_records.h. The
-// machine (runtime/machine/fragment_state.h) encodes one run's FragmentState and the
-// framebuffer's formats into kFsStateWords words; fragment_processor.comp reads them, and
-// display.comp takes the per-image part of the layout as push constants.
+// machine (runtime/machine/fragment_state.h) encodes each of a run's FragmentStates with
+// the framebuffer's formats into kFsStateWords words; fragment_processor.comp reads them,
+// and display.comp takes the per-image part of the layout from its region table.
 //
 // Framebuffer memory per owned quad slot (records/fragment_records.h has the slots):
 // colour attachment c at word kFsWordAttachments + kFsAttachmentWords * c + kFsAttOffset,
@@ -87,7 +87,7 @@ POM_CONST uint kFsAttWriteMask = 2u;  // VkColorComponentFlags (R 1, G 2, B 4, A
 POM_CONST uint kFsAttOffset = 3u;     // word of the attachment in a slot
 POM_CONST uint kFsStateWords = kFsWordAttachments + kFsAttachmentWords * kMaxColorAttachments;
 
-// After the run's state words, written once when the machine is created: the host CPU's
+// The state buffer: first, written once when the machine is created, the host CPU's
 // approximate reciprocal square root (rsqrtps) as a table, for llvmpipe's linear-to-sRGB8
 // encode (lp_build_linear_to_srgb: three lp_build_fast_rsqrt, i.e. rsqrtps without a
 // Newton step; lavapipe runs on the host CPU, so the host's instruction is its result).
@@ -95,14 +95,27 @@ POM_CONST uint kFsStateWords = kFsWordAttachments + kFsAttachmentWords * kMaxCol
 // p = 0, 1; kFsWordRsqrtValid is 1 when the host's rsqrtps was verified to depend on the
 // exponent's parity and the upper 12 mantissa bits only and to scale exactly with the
 // exponent, else 0 (the kernel then rounds the exact sRGB curve, 1 LSB off llvmpipe).
-POM_CONST uint kFsWordRsqrtValid = kFsStateWords;
-POM_CONST uint kFsWordRsqrtTable = kFsStateWords + 1u;
+// Then the run's states: state s (0 .. kFsMaxRunStates - 1) at kFsWordStates +
+// s * kFsStateStride, kFsStateWords words each (the kFsWord* indices above are relative to
+// it). A run of several states switches between them with the state command
+// kStateFragmentState, whose payload word 0 is the index: the fragment processors apply
+// each from the ring they follow, so a quad merges with the last state its own stream
+// carried before it (the distributor broadcasts state to every stream in API order).
+POM_CONST uint kFsWordRsqrtValid = 0u;
+POM_CONST uint kFsWordRsqrtTable = 1u;
 POM_CONST uint kFsRsqrtEntries = 8192u;
-POM_CONST uint kFsStateBufferWords = kFsWordRsqrtTable + kFsRsqrtEntries;
+POM_CONST uint kFsStateStride = (kFsStateWords + 3u) & ~3u;  // whole vec4s
+POM_CONST uint kFsWordStates = (kFsWordRsqrtTable + kFsRsqrtEntries + 3u) & ~3u;
+// 64 states keep the buffer within a 64 KiB maxUniformBufferRange (lavapipe's).
+POM_CONST uint kFsMaxRunStates = 64u;
+POM_CONST uint kFsStateBufferWords = kFsWordStates + kFsMaxRunStates * kFsStateStride;
 // The state is fragment_processor.comp's uniform buffer at kFsStateBinding (std140, so
 // uvec4 elements: word i is element i / 4, component i % 4), rounded up to whole vec4s.
 POM_CONST uint kFsStateBinding = 3u;
 POM_CONST uint kFsStateBufferVec4s = (kFsStateBufferWords + 3u) / 4u;
+// The state command that selects the run's state for the quads after it in a stream
+// (ring_records.h kStateUser range; payload word 0: the state index).
+POM_CONST uint kStateFragmentState = 66u;
 
 POM_CONST uint kFsFlagDepthTest = 1u;    // depth test enabled (else: no test, no write)
 POM_CONST uint kFsFlagDepthWrite = 2u;   // depth writes enabled
@@ -154,10 +167,15 @@ POM_CONST uint kFsSpecFlagStencil = 4u;     // kFsFlagStencilTest and a stencil 
 POM_CONST uint kFsSpecFlagDualSource = 8u;  // kFsFlagDualSource
 POM_CONST uint kFsSpecDepthFormatShift = 4u;     // kDepthFormat* in bits 4-5
 POM_CONST uint kFsSpecVisualisationShift = 8u;   // POMEGRANATE_VIS code in bits 8-9
+// Several states in the run (kStateFragmentState): the others are then the union of the
+// states' (a path any of them takes), and the kernel checks the current state's words
+// for the enables (blend word, kFsFlag*) on the paths they allow.
+POM_CONST uint kFsSpecFlagStates = 4096u;
 POM_FN uint pom_fs_spec_format(uint formats, uint a) { return (formats >> (4u * a)) & 15u; }
 
 #ifdef __cplusplus
 static_assert(kFsWordStencilBackMasks < kFsWordAttachments, "state words overlap");
+static_assert(kFsStateBufferWords * 4 <= 65536, "the state buffer exceeds lavapipe's maxUniformBufferRange");
 static_assert(pom_color_format_words(kColorFormatRGBA32F) == 4 && pom_color_format_words(kColorFormatR8) == 1, "");
 static_assert(kColorFormatCount <= 16 && kMaxColorAttachments * 4 <= 32, "formats fit kFsSpecFormats");
 }  // namespace pom::records

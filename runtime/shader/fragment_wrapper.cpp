@@ -2,6 +2,7 @@
 #include "shader/fragment_wrapper.h"
 
 #include <algorithm>
+#include <iterator>
 #include <sstream>
 
 #include "shader/fragment_lod.h"
@@ -113,6 +114,19 @@ std::string bits_of(const std::string& expr, ScalarKind kind) {
 }
 
 }  // namespace
+
+bool operator==(const FragmentOutputLayout& a, const FragmentOutputLayout& b) {
+  return a.color_locations == b.color_locations && a.color_declared == b.color_declared &&
+         a.dual_source == b.dual_source && a.src1_word == b.src1_word &&
+         std::equal(std::begin(a.color_kind), std::end(a.color_kind), std::begin(b.color_kind)) &&
+         a.input_slots == b.input_slots &&
+         std::equal(std::begin(a.interpolation), std::end(a.interpolation), std::begin(b.interpolation)) &&
+         a.pixel_words == b.pixel_words && a.depth_word == b.depth_word && a.sample_mask_word == b.sample_mask_word &&
+         a.status_word == b.status_word && a.writes_depth == b.writes_depth &&
+         a.writes_sample_mask == b.writes_sample_mask && a.point_coord == b.point_coord &&
+         a.reads_front_facing == b.reads_front_facing && a.input_attachments == b.input_attachments &&
+         a.simd_quad_pairs == b.simd_quad_pairs;
+}
 
 bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelperUse& helpers,
                                const FragmentWrapperOptions& options, FragmentWrapper* out, std::string* why) {

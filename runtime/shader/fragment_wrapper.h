@@ -127,6 +127,9 @@ struct FragmentOutputLayout {
   uint32_t point_coord_word() const { return kFragmentPrimitiveHeaderWords + 16 * input_slots; }
   uint32_t primitive_words() const { return point_coord_word() + (point_coord ? 8u : 0u); }
 };
+// Every field equal: draws of shaders with equal layouts can share a machine run.
+bool operator==(const FragmentOutputLayout& a, const FragmentOutputLayout& b);
+inline bool operator!=(const FragmentOutputLayout& a, const FragmentOutputLayout& b) { return !(a == b); }
 
 // Helper functions the rewritten fragment module imports from the wrapper.
 struct FragmentHelperUse {

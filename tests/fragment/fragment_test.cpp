@@ -204,10 +204,10 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::string layout_error;
   EXPECT_TRUE(pom::machine::framebuffer_layout(pom::machine::FramebufferFormats{}, &layout, &layout_error));
   const std::vector<uint32_t> state_words = pom::machine::encode_fragment_state(fs, layout);
-  // The kernel's uniform block is the whole state buffer (no sRGB table here: its valid
-  // word stays 0).
+  // The kernel's uniform block is the whole state buffer, one state at kFsWordStates (no
+  // sRGB table here: its valid word stays 0).
   std::vector<uint32_t> state_block(4 * rec::kFsStateBufferVec4s, 0u);
-  std::copy(state_words.begin(), state_words.end(), state_block.begin());
+  std::copy(state_words.begin(), state_words.end(), state_block.begin() + rec::kFsWordStates);
   Buffer state = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, state_block);
   const pom::machine::FragmentSpecialization spec = pom::machine::fragment_specialization(state_words, 0);
   auto* prim_words = static_cast<uint32_t*>(prim_rings.mapped);
@@ -243,7 +243,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer,
                                        schedule.buffer},
-                                      {n, frag_net.ring_words(), width, height}, {spec.begin(), spec.end()},
+                                      {n, frag_net.ring_words(), width, height, 1u}, {spec.begin(), spec.end()},
                                       1u << rec::kFsStateBinding);
   // The display moves both regions in one dispatch (workgroup row = region): the table
   // of records/fragment_records.h, colour words at 0 and depth words after them.

@@ -89,9 +89,9 @@ uint32_t interp_of(pom::shader::Interpolation i) {
 }  // namespace
 
 // Two draws (the vertex data split in half, one native draw), a BarrierR and a state
-// broadcast between them; end_pass() adds BarrierF(EndOfPass).
-void run_geometry(const std::vector<float>& data, const pom::shader::FragmentOutputLayout& out, uint32_t width,
-                  uint32_t height, pom::distribution::Distributor& d) {
+// broadcast between them.
+void append_geometry(const std::vector<float>& data, const pom::shader::FragmentOutputLayout& out, uint32_t width,
+                     uint32_t height, pom::distribution::Distributor& d) {
   rec::VertexLayout layout;
   layout.varying_count = out.input_slots;
   for (uint32_t s = 0; s < out.input_slots; ++s) layout.interpolation[s] = interp_of(out.interpolation[s]);
@@ -114,7 +114,6 @@ void run_geometry(const std::vector<float>& data, const pom::shader::FragmentOut
   state.framebuffer_width = width;
   state.framebuffer_height = height;
   pom::geometry::GeometryStage stage;
-  d.begin_pass();
   const uint32_t triangles = vertex_count / 3, split = triangles / 2;
   for (uint32_t half = 0; half < 2; ++half) {
     const uint32_t first = half ? split : 0, last = half ? triangles : split;
@@ -131,6 +130,13 @@ void run_geometry(const std::vector<float>& data, const pom::shader::FragmentOut
     const pom::geometry::Status status = stage.run_draw(input, state, d);
     EXPECT_TRUE(status.ok()) << status.message;
   }
+}
+
+// append_geometry in a pass of its own; end_pass() adds BarrierF(EndOfPass).
+void run_geometry(const std::vector<float>& data, const pom::shader::FragmentOutputLayout& out, uint32_t width,
+                  uint32_t height, pom::distribution::Distributor& d) {
+  d.begin_pass();
+  append_geometry(data, out, width, height, d);
   d.end_pass();
 }
 
@@ -292,6 +298,10 @@ std::vector<float> scene_vertices(const TexCase& tc) {
 
 namespace {
 
+bool same_state(const NativeState& a, const NativeState& b) {
+  return a.depth_test == b.depth_test && a.depth_write == b.depth_write && a.compare == b.compare && a.blend == b.blend;
+}
+
 pom::machine::FragmentState fragment_state(const NativeState& native) {
   pom::machine::FragmentState state;
   state.depth_test = native.depth_test;
@@ -340,15 +350,36 @@ void load_clear(GpuContext& ctx, FragmentMachine& machine, bool bgra) {
 struct Totals {
   uint64_t packets = 0, raster_quads = 0, raster_fragments = 0, routed_fragments = 0, killed = 0, rounds = 0;
 };
-void run_pass(FragmentMachine& machine, const pom::machine::TextureShader& shader, const std::vector<float>& vertices,
-              const Pass& pass, const TexCase& tc, Totals* totals) {
+// The passes [first, last) as one machine run (their states switched by state commands),
+// or the one pass `first` as its own run.
+void run_passes(FragmentMachine& machine, const pom::machine::TextureShader& shader, const std::vector<float>& vertices,
+                const std::vector<Pass>& passes, size_t first, size_t last, const TexCase& tc, Totals* totals) {
   pom::geometry::GeometryConfig geometry;
   pom::distribution::Distributor d(tc.n, std::make_unique<pom::distribution::PomegranatePolicy>(geometry));
-  const std::vector<float> data(vertices.begin() + size_t(pass.first_vertex) * kFloatsPerVertex,
-                                vertices.begin() + size_t(pass.first_vertex + pass.vertex_count) * kFloatsPerVertex);
-  run_geometry(data, shader.output, tc.width, tc.height, d);
+  std::vector<pom::machine::FragmentState> states;
+  std::vector<const NativeState*> natives;
+  uint32_t current = 0;
+  d.begin_pass();
+  for (size_t k = first; k < last; ++k) {
+    const Pass& pass = passes[k];
+    uint32_t index = 0;
+    while (index < natives.size() && !same_state(*natives[index], pass.state)) ++index;
+    if (index == natives.size()) {
+      natives.push_back(&pass.state);
+      states.push_back(fragment_state(pass.state));
+    }
+    if (index != current) {
+      EXPECT_TRUE(d.broadcast_state(rec::kStateFragmentState, &index, 1));
+      current = index;
+    }
+    const std::vector<float> data(vertices.begin() + size_t(pass.first_vertex) * kFloatsPerVertex,
+                                  vertices.begin() + size_t(pass.first_vertex + pass.vertex_count) * kFloatsPerVertex);
+    append_geometry(data, shader.output, tc.width, tc.height, d);
+  }
+  d.end_pass();
+  const Pass& pass = passes[first];
   FragmentRunStats stats;
-  ASSERT_EQ(machine.run(d, shader, fragment_state(pass.state), &stats), VK_SUCCESS);
+  ASSERT_EQ(machine.run(d, shader, states, &stats), VK_SUCCESS);
   EXPECT_EQ(machine.check_rings(), std::vector<std::string>{});
   uint64_t shaded = 0, shaded_fragments = 0, routed = 0, routed_fragments = 0, killed = 0, merged = 0,
            merged_fragments = 0, raster_quads = 0, raster_fragments = 0;
@@ -390,7 +421,7 @@ void run_pass(FragmentMachine& machine, const pom::machine::TextureShader& shade
 
 // Renders `passes` of the case's scene on the machine (cleared, loaded, one run() per
 // pass, stored) and natively, and compares colour and depth bit for bit.
-void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes) {
+void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes, bool one_run) {
   ContextOptions options;
   options.validation = tc.validation;
   GpuContext ctx{options};
@@ -401,12 +432,16 @@ void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes) {
   load_clear(ctx, machine, tc.bgra);
   Totals totals;
   const AppResources app = make_app_resources(ctx);
-  for (const Pass& pass : passes) {
+  for (size_t k = 0; k < passes.size();) {
+    const Pass& pass = passes[k];
+    size_t last = k + 1;
+    while (one_run && last < passes.size() && passes[last].shader == pass.shader) ++last;
     const pom::machine::TextureShader shader =
         make_shader(ctx, dc, machine, pass.shader, pass.shader == Shader::tinted ? &app : nullptr);
     ASSERT_NE(shader.pipeline, VK_NULL_HANDLE);
-    run_pass(machine, shader, vertices, pass, tc, &totals);
+    run_passes(machine, shader, vertices, passes, k, last, tc, &totals);
     if (::testing::Test::HasFatalFailure()) return;
+    k = last;
   }
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) { machine.record_store(cmd); });
   const uint32_t pixels = tc.width * tc.height;

@@ -54,8 +54,11 @@ struct Pass {
 };
 
 // Renders `passes` of the case's scene on the machine (cleared, loaded, one run() per
-// pass, stored) and natively in one render pass, and compares.
-void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes);
+// pass, stored) and natively in one render pass, and compares. `one_run`: the passes
+// (of one shader) go through the machine as one run of their states instead, a
+// records::kStateFragmentState command in the streams before each pass whose state
+// differs from the one in force (equal states share an index).
+void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes, bool one_run = false);
 
 // The app's own resources the tinted shader reads: a uniform buffer in set 0 and 16 bytes
 // of push constants, for FRAGMENT and COMPUTE (the layer adds COMPUTE to the app's layouts).
@@ -67,7 +70,10 @@ struct AppResources {
 };
 AppResources make_app_resources(harness::GpuContext& ctx);
 
-// Pieces the input tests use too.
+// Pieces the input tests use too. append_geometry: the data's triangles (scene_vertices
+// layout) through the CPU geometry stage into `d`, between its begin_pass() and end_pass().
+void append_geometry(const std::vector<float>& data, const shader::FragmentOutputLayout& out, uint32_t width,
+                     uint32_t height, distribution::Distributor& d);
 gpu::DeviceContext device_context(harness::GpuContext& ctx);
 machine::FragmentMachineConfig machine_config(const TexCase& tc);
 // The translated shader's pipeline: the machine's set at 0, or at 1 after the app's set

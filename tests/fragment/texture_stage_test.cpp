@@ -117,6 +117,31 @@ TEST(TextureStageMultiPass, PassesWithOtherShadersAndStateShareTheFramebuffer) {
                           Pass{Shader::tinted, kLess, 180, 90}, Pass{Shader::discard, kLessEqual, 270, 90}});
 }
 
+// Several fragment states in one run (the layer's many draws of one shader): state
+// commands in the streams switch the fragment processors between them, which must merge
+// each quad with its own draw's state, exactly as separate runs and native lavapipe do.
+// An equal state met again reuses its index.
+class TextureStageStates : public ::testing::TestWithParam<TexCase> {};
+
+TEST_P(TextureStageStates, SeveralStatesInOneRunMatchNativeLavapipe) {
+  const TexCase tc = GetParam();
+  render_and_compare(tc,
+                     {Pass{Shader::smooth, kLess, 0, 60}, Pass{Shader::smooth, kBlend, 60, 60},
+                      Pass{Shader::smooth, kLess, 120, 30}, Pass{Shader::smooth, kBlendOnly, 150, 60},
+                      Pass{Shader::smooth, kLessEqual, 210, 60}, Pass{Shader::frag_coord, kBlend, 270, 30},
+                      Pass{Shader::frag_coord, kLess, 300, 60}},
+                     true);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, TextureStageStates,
+                         ::testing::Values(TexCase{1, 67, 45, 120, 73, Shader::smooth, kLess},
+                                           TexCase{2, 67, 45, 120, 73, Shader::smooth, kLess},
+                                           TexCase{4, 67, 45, 120, 73, Shader::smooth, kLess},
+                                           TexCase{16, 67, 45, 120, 73, Shader::smooth, kLess},
+                                           TexCase{64, 67, 45, 120, 73, Shader::smooth, kLess},
+                                           tiny(TexCase{4, 67, 45, 120, 79, Shader::smooth, kLess}, 1, 1, 1, 1)),
+                         case_name);
+
 std::vector<std::string> g_log_lines;
 void capture_log(const std::string& line) { g_log_lines.push_back(line); }
 
@@ -155,27 +180,59 @@ TEST(FragmentMachineInput, RejectsBadConfigurationsAndPassesWithALogLine) {
   };
   pom::distribution::Distributor d = distributor(2);
   run_geometry(vertices, shader.output, tc.width, tc.height, d);
-  EXPECT_EQ(machine.run(d, shader, {}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_EQ(machine.run(d, shader, pom::machine::FragmentState{}, nullptr), VK_ERROR_UNKNOWN);
   EXPECT_TRUE(logged("exceeds the primitive ring's"));
 
   pom::distribution::Distributor four = distributor(4);
   run_geometry(vertices, shader.output, tc.width, tc.height, four);
-  EXPECT_EQ(machine.run(four, shader, {}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_EQ(machine.run(four, shader, pom::machine::FragmentState{}, nullptr), VK_ERROR_UNKNOWN);
   EXPECT_TRUE(logged("4 rasterizers, the machine 2"));
 
   pom::distribution::Distributor open = distributor(2);
   open.begin_pass();  // no end_pass(): the fragment processors would never know the pass ended
   const uint32_t draw[3] = {0, 0, 1};
   open.broadcast_state(rec::kStateDraw, draw, 3);
-  EXPECT_EQ(machine.run(open, shader, {}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_EQ(machine.run(open, shader, pom::machine::FragmentState{}, nullptr), VK_ERROR_UNKNOWN);
   EXPECT_TRUE(logged("end-of-pass"));
 
   // A shader without colour outputs is fine (the attachments keep their contents); an
   // output of the wrong kind for its attachment is not.
   pom::machine::TextureShader integer_colour = shader;
   integer_colour.output.color_kind[0] = pom::shader::ScalarKind::u32;
-  EXPECT_EQ(machine.run(d, integer_colour, {}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_EQ(machine.run(d, integer_colour, pom::machine::FragmentState{}, nullptr), VK_ERROR_UNKNOWN);
   EXPECT_TRUE(logged("does not match its attachment's format"));
+
+  // A run takes 1..kFsMaxRunStates states, and a state command names one of them.
+  EXPECT_EQ(machine.run(d, shader, std::vector<pom::machine::FragmentState>{}, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_TRUE(logged("0 fragment states in a run"));
+  EXPECT_EQ(machine.run(d, shader, std::vector<pom::machine::FragmentState>(rec::kFsMaxRunStates + 1), nullptr),
+            VK_ERROR_UNKNOWN);
+  EXPECT_TRUE(logged("fragment states in a run (1..64)"));
+  pom::set_log_sink(nullptr);
+}
+
+// A state command naming a state the run does not have is a protocol error the fragment
+// processors report (the run fails with a log line, it does not hang).
+TEST(FragmentMachineInput, StateCommandNamingNoStateOfTheRunFails) {
+  GpuContext ctx{ContextOptions{}};
+  const pom::gpu::DeviceContext dc = device_context(ctx);
+  g_log_lines.clear();
+  pom::set_log_sink(capture_log);
+  const TexCase tc{2, 16, 16, 10, 71, Shader::smooth, kLess};
+  FragmentMachine machine;
+  ASSERT_EQ(machine.create(dc, machine_config(tc)), VK_SUCCESS);
+  const pom::machine::TextureShader shader = make_shader(ctx, dc, machine, Shader::smooth);
+  const std::vector<float> vertices = scene_vertices(tc);
+  pom::geometry::GeometryConfig geometry;
+  pom::distribution::Distributor d(2, std::make_unique<pom::distribution::PomegranatePolicy>(geometry));
+  d.begin_pass();
+  const uint32_t missing = 2;
+  EXPECT_TRUE(d.broadcast_state(rec::kStateFragmentState, &missing, 1));
+  append_geometry(vertices, shader.output, tc.width, tc.height, d);
+  d.end_pass();
+  const std::vector<pom::machine::FragmentState> two(2);
+  EXPECT_EQ(machine.run(d, shader, two, nullptr), VK_ERROR_UNKNOWN);
+  EXPECT_TRUE(logged("ordering errors"));
   pom::set_log_sink(nullptr);
 }
 
