@@ -1,13 +1,16 @@
 // Texture stage, part 3 of 3 (records/texture_records.h): workgroup i is texture
 // processor i (its lanes share the batch's work, below), after the app's fragment shader
-// has shaded its batch. On the first visit after shading (batch state kBatchGathered) it turns every quad of the batch into a
-// shaded-quad record in place (records/fragment_records.h): the colour of every
-// attachment c from the shader's location c (zeros where the shader writes no such
-// location) and depth from the wrapper's output words of the quad's slot, coverage = the quad's coverage
-// AND, per lane, status bit 0 (covered and not discarded) AND bit 0 of gl_SampleMask when
-// the shader writes it (one sample); with dual-source blending the second source follows
-// the attachments' colours as one more colour block. Then it clears the batch's wrapper slots (coverage 0)
-// so later dispatches shade nothing of it again.
+// has shaded its batch. A quad's shaded-quad record (records/fragment_records.h) holds the
+// colour of every attachment c from the shader's location c (zeros where the shader
+// writes no such location) and depth from the wrapper's output words of the quad's slot,
+// coverage = the quad's coverage AND, per lane, status bit 0 (covered and not discarded)
+// AND bit 0 of gl_SampleMask when the shader writes it (one sample); with dual-source
+// blending the second source follows the attachments' colours as one more colour block.
+// In the round that shaded the batch (batch state kBatchGathered) the lanes build those
+// records straight into the ring entries they send them to; what does not go out that
+// round is turned into records in place in the batch (the next round's shader reuses the
+// output slots), and the batch's wrapper slots are cleared (coverage 0) so later
+// dispatches shade nothing of it again.
 //
 // Then, like quad_router.comp (the paper's second sort), it sends the batch in order: a
 // shaded quad to the ring (i, f) of the fragment processor f that owns it, NextR /
@@ -177,34 +180,29 @@ void main() {
   uint blocks = attachment_count() + (params.src1_word != kRouteNoWord ? 1u : 0u);  // dual source: 1 + 1
   uint shade_iterations = ((params.batch_quads + kLanes - 1u) / kLanes) * (1u + 4u * (1u + blocks));
   pom_loop_spent = shade_iterations;
-  if (state == kBatchGathered) {
-    for (uint k = lane; k < count; k += kLanes) {
-      uint e = (first_slot + k) * kBatchEntryWords;
-      uint header = BATCH_WORD(e);
-      if (pom_header_type(header) != kRecordQuad) continue;
-      // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
-      // neighbour's sake: it is sent nowhere and is no discarded quad either.
-      if (pom_quad_coverage(header) == 0u) BATCH_WORD(e) = pom_make_header(kRecordPadding, 1u, 0u);
-      else shade_in_place(e, shade_base + k);
-      wrapper.quads[shade_base + k][kWrapperQuadCoverage] = 0u;
-    }
-    memoryBarrierBuffer();
-    barrier();
-    if (lane == 0u) cursors.words[cursor + kTexWordBatchState] = kBatchShaded;
-  }
-
+  // The round that shaded the batch sends it straight from the wrapper's output (direct):
+  // a lane builds its quad's shaded record into the ring entry, one read of the outputs
+  // and one write of the record. Whatever waits for a later round is turned into shaded
+  // records in place first (the next round's shader reuses the output slots).
+  bool direct = state == kBatchGathered;
   uint next = cursors.words[cursor + kTexWordBatchNext];
   uint first_next = next;
-  // Per window, uniformly: the rank and last-sender loops, one record's copy.
-  uint window_iterations = 2u * kLanes + kBatchEntryWords / 4u;
+  // Per window, uniformly: the rank and last-sender loops, one record's copy (direct: its
+  // pixels' reads and writes as in shade_in_place).
+  uint window_iterations = 2u * kLanes + kBatchEntryWords / 4u + (direct ? 4u * (1u + blocks) : 0u);
   uint broadcast_iterations = params.units * (1u + entry_words / 4u);
   uint routed = 0u, routed_fragments = 0u, killed = 0u;  // this lane's
   bool stalled = false;
+  uint attachments = attachment_count();
+  uint locations = (params.colors >> 8) & 0xffu;
+  bool dual = params.src1_word != kRouteNoWord;
   while (next < count) {
     uint e = (first_slot + next + lane) * kBatchEntryWords;
-    uint header = next + lane < count ? BATCH_WORD(e) : 0u;
+    uvec4 head = next + lane < count ? batches.v[e >> 2] : uvec4(0u);  // header, sequence, position, primitive id
+    uint header = head.x;
     uint type = pom_header_type(header);
-    bool quadlike = next + lane < count && (type == kRecordShadedQuad || type == kRecordPadding);
+    bool raw = type == kRecordQuad;  // direct: shaded this round, its record not made yet
+    bool quadlike = next + lane < count && (type == kRecordShadedQuad || type == kRecordPadding || raw);
     uint not_quadlike = subgroupBallot(!quadlike).x;
     uint window = not_quadlike == 0u ? kLanes : uint(findLSB(not_quadlike));  // 0: a broadcast record first
     // The same charge in every lane (they all spent the same so far): a uniform decision.
@@ -220,9 +218,29 @@ void main() {
       cut = subgroupBroadcast(done ? 1u : 0u, 0u);
       window = 1u;
     } else {
+      // The lane's record as it would be sent: a raw quad's coverage and depth from its
+      // pixels' status and depth words (shade_in_place's rules).
+      uint coverage = 0u;
+      uvec4 depth = uvec4(0u);
+      uint slot = shade_base + next + lane;
+      bool quad = lane < window && (type == kRecordShadedQuad || raw);
+      // An uncovered partner of a SIMD quad pair (texture_gather) was shaded only for its
+      // neighbour's sake: it is sent nowhere and is no discarded quad either.
+      if (raw && pom_quad_coverage(header) == 0u) quad = false;
+      if (quad && raw) {
+        coverage = pom_quad_coverage(header);
+        for (uint p = 0u; p < 4u; ++p) {
+          uvec4 tail = shaded.v[(((slot * 4u + p) * params.pixel_words) >> 2) + (params.depth_word >> 2)];
+          bool alive = (tail.z & 1u) != 0u;
+          if (params.sample_mask_word != kRouteNoWord) alive = alive && (tail.y & 1u) != 0u;
+          if (!alive) coverage &= ~(1u << p);
+          depth[p] = tail.x;
+        }
+      } else if (quad) {
+        coverage = pom_quad_coverage(header);
+      }
       uint owner = kNoOwner;
-      bool quad = lane < window && type == kRecordShadedQuad;
-      if (quad && pom_quad_coverage(header) != 0u) owner = owner_of_position(BATCH_WORD(e + kShadedWordPosition));
+      if (quad && coverage != 0u) owner = owner_of_position(head.z);
       uint rank = 0u;
       for (uint k = 0u; k < kLanes - 1u; ++k) {
         uint other = subgroupShuffle(owner, k);
@@ -237,10 +255,24 @@ void main() {
       cut = full == 0u ? window : min(window, uint(findLSB(full)));
       if (lane < cut && owner != kNoOwner) {
         uint position = pom_ring_advance_by(write, rank, cap);
-        copy_record(ring + pom_ring_entry_offset(position, cap, control.entry_words), e,
-                    pom_header_size(header));  // fits: the machine sizes the entries for it
+        uint dst = ring + pom_ring_entry_offset(position, cap, control.entry_words);  // fits: entries are sized for it
+        if (raw) {
+          uint colors = (dst + kShadedWordColor) >> 2;  // in uvec4s: a colour block is kShadedColorWords / 4
+          for (uint p = 0u; p < 4u; ++p) {
+            uint pixel = ((slot * 4u + p) * params.pixel_words) >> 2;
+            for (uint a = 0u; a < attachments; ++a)
+              out_rings.v[colors + (kShadedColorWords / 4u) * a + p] = a < locations ? shaded.v[pixel + a] : uvec4(0u);
+            if (dual) out_rings.v[colors + (kShadedColorWords / 4u) * attachments + p] = shaded.v[pixel + (params.src1_word >> 2)];
+          }
+          uint facing = pom_header_flags(header) & kQuadFlagFrontFacing;
+          out_rings.v[(dst + kShadedWordDepth) >> 2] = depth;
+          out_rings.v[dst >> 2] = uvec4(pom_shaded_quad_header_sized(coverage | facing, pom_shaded_quad_words(attachments + (dual ? 1u : 0u))),
+                                        head.y, head.z, head.w);
+        } else {
+          copy_record(dst, e, pom_header_size(header));
+        }
         routed += 1u;
-        routed_fragments += bitCount(pom_quad_coverage(header));
+        routed_fragments += bitCount(coverage);
       } else if (lane < cut && quad) {
         killed += 1u;  // left without a pixel (discard): not sent
       }
@@ -265,6 +297,24 @@ void main() {
       break;
     }
   }
+  if (direct) {
+    // The rest of the batch waits for a later round: its shaded records in place, from
+    // the outputs this round's shader wrote. Every slot of the batch is cleared (the
+    // invariant of records/texture_records.h).
+    for (uint k = lane; k < count; k += kLanes) {
+      uint e = (first_slot + k) * kBatchEntryWords;
+      if (k >= next) {
+        uint header = BATCH_WORD(e);
+        if (pom_header_type(header) == kRecordQuad) {
+          if (pom_quad_coverage(header) == 0u) BATCH_WORD(e) = pom_make_header(kRecordPadding, 1u, 0u);
+          else shade_in_place(e, shade_base + k);
+        }
+      }
+      wrapper.quads[shade_base + k][kWrapperQuadCoverage] = 0u;
+    }
+    memoryBarrierBuffer();
+    barrier();
+  }
   routed = subgroupAdd(routed);
   routed_fragments = subgroupAdd(routed_fragments);
   killed = subgroupAdd(killed);
@@ -273,8 +323,9 @@ void main() {
   cursors.words[cursor + kTexWordRoutedFragments] += routed_fragments;
   cursors.words[cursor + kTexWordKilled] += killed;
   // Progress of the round (schedule_records.h): shaded, sent, or a broadcast part-sent.
-  if (state == kBatchGathered || next != first_next || g_broadcast_moved) schedule.words[kScheduleProgress] = 1u;
+  if (direct || next != first_next || g_broadcast_moved) schedule.words[kScheduleProgress] = 1u;
   if (next < count) {
+    cursors.words[cursor + kTexWordBatchState] = kBatchShaded;
     cursors.words[cursor + kTexWordBatchNext] = next;
     if (stalled) cursors.words[cursor + kTexWordStalls] += 1u;
     return;
