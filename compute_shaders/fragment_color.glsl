@@ -359,22 +359,20 @@ vec4 blend_float(uint word, uint paths, vec4 s, vec4 s1, vec4 d, vec4 c, bool ha
   return r;
 }
 
-// The colour of one covered pixel that passed the tests into attachment `a`, whose pixel
-// words start at memory word `at`; `src` is the shader's output (32-bit words), `src1`
-// its second source (zeros without dual-source blending).
-void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
+// The colour of one covered pixel that passed the tests into attachment `a`: `stored` is
+// the pixel's words in the framebuffer memory (pom_color_format_words of them, the rest
+// 0), `src` the shader's output (32-bit words), `src1` its second source (zeros without
+// dual-source blending); returns the pixel's new words.
+uvec4 merge_color(uint a, uvec4 stored, uvec4 src, uvec4 src1) {
   uint base = kFsWordAttachments + kFsAttachmentWords * a;
   uint f = spec_color_format(a);
   uint word = fs_word(base + kFsAttBlend);
   uint paths = fs_word(base + kFsAttWriteMask);
   uint mask = paths & 15u;
-  if (mask == 0u) return;
+  if (mask == 0u) return stored;
   bool logic = spec_flag(kFsSpecFlagLogicOp) && state_enables(kFsFlagLogicOp);
   uint op = (fs_word(kFsWordFlags) >> kFsLogicOpShift) & 15u;
-  if (f == kColorFormatR32UI) {
-    memory.words[at] = logic ? logic_op(op, src.x, memory.words[at]) : src.x;
-    return;
-  }
+  if (f == kColorFormatR32UI) return uvec4(logic ? logic_op(op, src.x, stored.x) : src.x, 0u, 0u, 0u);
   vec4 constant = vec4(uintBitsToFloat(fs_word(kFsWordBlendConstant)), uintBitsToFloat(fs_word(kFsWordBlendConstant + 1u)),
                        uintBitsToFloat(fs_word(kFsWordBlendConstant + 2u)),
                        uintBitsToFloat(fs_word(kFsWordBlendConstant + 3u)));
@@ -384,7 +382,7 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     uint bits = f == kColorFormatA2B10G10R10 ? 16u : 8u;
     uvec4 s = uvec4(float_to_unorm(color.r, bits), float_to_unorm(color.g, bits), float_to_unorm(color.b, bits),
                     float_to_unorm(color.a, bits));
-    uvec4 d = decode_integer(f, memory.words[at]);
+    uvec4 d = decode_integer(f, stored.x);
     uvec4 r = s;
     if (logic) {
       uint one = (1u << bits) - 1u;
@@ -398,12 +396,8 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
     }
     for (uint k = 0u; k < 4u; ++k)
       if ((mask & (1u << k)) == 0u) r[k] = d[k];
-    memory.words[at] = encode_integer(f, r);
-    return;
+    return uvec4(encode_integer(f, r), 0u, 0u, 0u);
   }
-  uint words = pom_color_format_words(f);
-  uvec4 stored = uvec4(0u);
-  for (uint k = 0u; k < words; ++k) stored[k] = memory.words[at + k];
   vec4 d = decode_float(f, stored);
   vec4 s = color, s1 = color1;
   if (format_is_srgb(f)) {
@@ -417,5 +411,6 @@ void merge_color(uint a, uint at, uvec4 src, uvec4 src1) {
   for (uint k = 0u; k < 4u; ++k)
     if ((mask & (1u << k)) == 0u) r[k] = d[k];
   uvec4 packed = encode_float(f, r);
-  for (uint k = 0u; k < words; ++k) memory.words[at + k] = packed[k];
+  for (uint k = pom_color_format_words(f); k < 4u; ++k) packed[k] = 0u;
+  return packed;
 }

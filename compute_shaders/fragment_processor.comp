@@ -42,7 +42,10 @@ layout(local_size_x = 8) in;
 // colour and depth blocks start at multiples of 4 words, so a block is one load.
 layout(std430, binding = 0) buffer InRings { uvec4 v[]; } in_rings;
 #define IN_WORD(w) in_rings.v[(w) >> 2][(w) & 3u]
-layout(std430, binding = 1) buffer Memory { uint words[]; } memory;     // all units' framebuffer memory
+// All units' framebuffer memory as uvec4s: a quad slot's blocks (4 pixels of an
+// attachment's words, the depth's, the stencil's) start at multiples of 4 words
+// (fragment_state_records.h), so the kernel moves a quad's block in one access.
+layout(std430, binding = 1) buffer Memory { uvec4 v[]; } memory;
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;   // kFragmentCursorWords each
 // binding 3 (kFsStateBinding): the run's state, a uniform buffer (below).
 layout(std430, binding = 4) coherent buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
@@ -168,18 +171,16 @@ uint depth_value(float z, uint format) {
   return floatBitsToUint(z);
 }
 
-// Depth and stencil of one covered pixel (words of its depth and stencil); returns
-// whether the fragment survives them.
-bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
+// Depth and stencil of one covered pixel, its words in the memory `depth` and `stencil`
+// (updated as the tests and ops write them); returns whether the fragment survives them.
+bool depth_stencil(inout uint depth, inout uint stencil, float z, bool front, bool depth_test, bool stencil_test) {
   uint flags = fs_word(kFsWordFlags);
   uint format = spec_depth_format();
-  bool depth_test = spec_flag(kFsSpecFlagDepthTest) && state_enables(kFsFlagDepthTest);
-  bool stencil_test = spec_flag(kFsSpecFlagStencil) && state_enables(kFsFlagStencilTest);
   uint ops = 0u, masks = 0u, stored_stencil = 0u;
   if (stencil_test) {
-    ops = fs_word(front ? kFsWordStencilFront : kFsWordStencilBack);
-    masks = fs_word(front ? kFsWordStencilFrontMasks : kFsWordStencilBackMasks);
-    stored_stencil = memory.words[stencil_word] & 0xffu;
+    ops = front ? fs_word(kFsWordStencilFront) : fs_word(kFsWordStencilBack);
+    masks = front ? fs_word(kFsWordStencilFrontMasks) : fs_word(kFsWordStencilBackMasks);
+    stored_stencil = stencil & 0xffu;
   }
   uint compare_mask = masks & 0xffu, write_mask = (masks >> 8) & 0xffu, reference = (masks >> 16) & 0xffu;
   uint stencil_result = stored_stencil;
@@ -190,7 +191,7 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
   }
   if (alive && depth_test) {
     uint value = depth_value(z, format);
-    uint stored = memory.words[depth_word];
+    uint stored = depth;
     uint op = (flags >> kFsDepthCompareShift) & 7u;
     bool passes = format == kDepthFormatD32F ? compare_passes(op, uintBitsToFloat(value), uintBitsToFloat(stored))
                                              : compare_passes_uint(op, value, stored);
@@ -198,13 +199,47 @@ bool depth_stencil(uint depth_word, uint stencil_word, float z, bool front) {
       if (stencil_test) stencil_result = stencil_op((ops >> 6) & 7u, stored_stencil, reference);  // depth fail
       alive = false;
     } else if ((flags & kFsFlagDepthWrite) != 0u) {
-      memory.words[depth_word] = value;
+      depth = value;
     }
   }
   if (alive && stencil_test) stencil_result = stencil_op((ops >> 3) & 7u, stored_stencil, reference);  // pass
   if (stencil_test && stencil_result != stored_stencil)
-    memory.words[stencil_word] = (stored_stencil & ~write_mask) | (stencil_result & write_mask);
+    stencil = (stored_stencil & ~write_mask) | (stencil_result & write_mask);
   return alive;
+}
+
+// Pixel p's words in a quad's block of an attachment with `wpp` words a pixel (1, 2 or 4;
+// the block is wpp uvec4s b0..b3), the words past wpp 0; and the same written back.
+uvec4 block_pixel(uint wpp, uint p, uvec4 b0, uvec4 b1, uvec4 b2, uvec4 b3) {
+  if (wpp == 1u) return uvec4(b0[p], 0u, 0u, 0u);
+  if (wpp == 2u) {
+    uvec4 b = p < 2u ? b0 : b1;
+    uint k = (p & 1u) * 2u;
+    return uvec4(b[k], b[k + 1u], 0u, 0u);
+  }
+  return p == 0u ? b0 : p == 1u ? b1 : p == 2u ? b2 : b3;
+}
+void set_block_pixel(uint wpp, uint p, uvec4 w, inout uvec4 b0, inout uvec4 b1, inout uvec4 b2, inout uvec4 b3) {
+  if (wpp == 1u) {
+    b0[p] = w.x;
+  } else if (wpp == 2u) {
+    uint k = (p & 1u) * 2u;
+    if (p < 2u) {
+      b0[k] = w.x;
+      b0[k + 1u] = w.y;
+    } else {
+      b1[k] = w.x;
+      b1[k + 1u] = w.y;
+    }
+  } else if (p == 0u) {
+    b0 = w;
+  } else if (p == 1u) {
+    b1 = w;
+  } else if (p == 2u) {
+    b2 = w;
+  } else {
+    b3 = w;
+  }
 }
 
 // The uniform charge of one pass of main's loop (loop_budget.glsl): the pass itself, a
@@ -242,24 +277,45 @@ uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
   uint base = pom_fragment_slot_of(f, qx, qy, g_slots, g_slots_per_row, params.units) * slot_words;
   bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
   uint colors = kSpecColorCount;
-  uint passed = 0u;
   uvec4 depths = in_rings.v[(e + kShadedWordDepth) >> 2];
+  // The quad's depth and stencil blocks, one load each (and one store when changed).
+  bool depth_test = spec_flag(kFsSpecFlagDepthTest) && state_enables(kFsFlagDepthTest);
+  bool stencil_test = spec_flag(kFsSpecFlagStencil) && state_enables(kFsFlagStencilTest);
+  uint depth_at = (base + fs_word(kFsWordDepthOffset)) >> 2;
+  uint stencil_at = (base + fs_word(kFsWordStencilOffset)) >> 2;
+  uvec4 stored_depth = depth_test ? memory.v[depth_at] : uvec4(0u);
+  uvec4 stored_stencil = stencil_test ? memory.v[stencil_at] : uvec4(0u);
+  uvec4 depth = stored_depth, stencil = stored_stencil;
+  uint passed = 0u;  // bit p: pixel p passed the tests
   for (uint p = 0u; p < 4u; ++p) {
-    if ((coverage & (1u << p)) == 0u) continue;
-    float z = uintBitsToFloat(depths[p]);
-    if (!depth_stencil(base + fs_word(kFsWordDepthOffset) + p, base + fs_word(kFsWordStencilOffset) + p, z, front))
-      continue;
-    passed += 1u;
-    for (uint a = 0u; a < colors; ++a) {
-      uint at = kFsWordAttachments + kFsAttachmentWords * a;
-      uint pixel = base + fs_word(at + kFsAttOffset) + p * pom_color_format_words(spec_color_format(a));
+    if ((coverage & (1u << p)) != 0u) {
+      uint d = depth[p], s = stencil[p];
+      if (depth_stencil(d, s, uintBitsToFloat(depths[p]), front, depth_test, stencil_test)) passed |= 1u << p;
+      depth[p] = d;
+      stencil[p] = s;
+    }
+  }
+  if (depth_test && any(notEqual(depth, stored_depth))) memory.v[depth_at] = depth;
+  if (stencil_test && any(notEqual(stencil, stored_stencil))) memory.v[stencil_at] = stencil;
+  if (passed == 0u) return 0u;
+  // Every attachment's block: loaded, merged pixel by pixel, stored.
+  for (uint a = 0u; a < colors; ++a) {
+    uint at = kFsWordAttachments + kFsAttachmentWords * a;
+    uint format = spec_color_format(a);
+    uint wpp = pom_color_format_words(format);
+    uint block = (base + fs_word(at + kFsAttOffset)) >> 2;
+    uvec4 b0 = memory.v[block];
+    uvec4 b1 = wpp > 1u ? memory.v[block + 1u] : uvec4(0u);
+    uvec4 b2 = wpp > 2u ? memory.v[block + 2u] : uvec4(0u);
+    uvec4 b3 = wpp > 2u ? memory.v[block + 3u] : uvec4(0u);
+    for (uint p = 0u; p < 4u; ++p) {
+      if ((passed & (1u << p)) == 0u) continue;
       uint src = e + kShadedWordColor + kShadedColorWords * a + 4u * p;
       uvec4 color = in_rings.v[src >> 2];
       if (spec_visualisation() != kVisualiseOff) {
         // The picture of the work distribution (not the app's image): the shaded colour,
         // as floats, mixed with the unit's colour; integer formats keep their values.
         uint unit = spec_visualisation() == kVisualiseFragment ? f : cursors.words[cursor + kFragWordListen];
-        uint format = spec_color_format(a);
         if (format != kColorFormatR32UI) {
           vec4 c = uintBitsToFloat(color);
           c.rgb = mix(clamp(c.rgb, 0.0, 1.0), unit_color(unit), 0.65);
@@ -271,10 +327,19 @@ uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
         uint src1 = e + kShadedWordColor + kShadedColorWords * colors + 4u * p;
         color1 = in_rings.v[src1 >> 2];
       }
-      merge_color(a, pixel, color, color1);
+      uvec4 words = merge_color(a, block_pixel(wpp, p, b0, b1, b2, b3), color, color1);
+      set_block_pixel(wpp, p, words, b0, b1, b2, b3);
+    }
+    // Unchanged pixels go back as they were read: only this lane touches this quad's
+    // slot in this batch (merge_batch).
+    memory.v[block] = b0;
+    if (wpp > 1u) memory.v[block + 1u] = b1;
+    if (wpp > 2u) {
+      memory.v[block + 2u] = b2;
+      memory.v[block + 3u] = b3;
     }
   }
-  return passed;
+  return uint(bitCount(passed));
 }
 
 // Collects the copies of the pending barrier from the rings that have not delivered
