@@ -5,7 +5,6 @@ pomegranate_compile_shaders(pom_stage_kernels "${CMAKE_CURRENT_BINARY_DIR}/kerne
   quad_router.comp
   fragment_processor.comp
   display.comp
-  texture_route.comp
   # Not stage kernels: the driver-side rectangle of the occlusion-query writer.
   query_samples.vert
   query_samples.frag)

@@ -49,6 +49,10 @@ layout(std430, binding = 1) buffer Memory { uvec4 v[]; } memory;
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;   // kFragmentCursorWords each
 // binding 3 (kFsStateBinding): the run's state, a uniform buffer (below).
 layout(std430, binding = 4) coherent buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
+// The shader's indirect dispatch (records/texture_records.h): set back to 0 here, after the
+// round's shader dispatch has read it.
+layout(std430, binding = 5) buffer Dispatch { uint words[]; } dispatch;
+layout(std430, binding = 6) buffer Sources { uint words[]; } sources;  // kFragmentSourceWords per (f, r)
 
 layout(push_constant) uniform Params {
   uint units;
@@ -79,6 +83,7 @@ vec3 unit_color(uint unit) {
 #include "records/fragment_records.h"
 #include "records/fragment_state_records.h"
 #include "records/schedule_records.h"
+#include "records/texture_records.h"
 
 // The run's states (fragment_state_records.h) are a uniform buffer: llvmpipe loads a word
 // the lanes read at one address once for the vector, where every storage-buffer access
@@ -412,9 +417,14 @@ uint g_read = 0u, g_write = 0u, g_capacity = 1u, g_entry_words = 0u;
 uint g_available = 0u;  // kActionMerge: records from g_read the batch may look at
 // Lane 0's counts this dispatch, added to the cursor at the end (count_into_cursor).
 uint g_quads = 0u, g_fragments = 0u, g_passed = 0u, g_next_r = 0u, g_states = 0u, g_stalls = 0u;
+// Lane 0's counts of what the followed ring brought (kFragmentSourceWords), added to
+// sources when another ring is followed or the kernel returns.
+uint g_unit = 0u, g_source = 0u;
+uint g_source_quads = 0u, g_source_fragments = 0u, g_source_killed = 0u;
 
-void follow_ring(uint ring) {
+void follow_ring(uint ring, uint source) {
   g_ring = ring;
+  g_source = source;
   RingControl control = pom_ring_control(in_rings.v[pom_ring_control_element(ring)]);
   g_write = control.write;
   g_read = control.read;
@@ -422,7 +432,16 @@ void follow_ring(uint ring) {
   g_entry_words = control.entry_words;
 }
 void flush_followed() {
-  if (g_ring != kNoRing) IN_WORD(g_ring + kRingWordRead) = g_read;
+  if (g_ring != kNoRing) {
+    IN_WORD(g_ring + kRingWordRead) = g_read;
+    if (g_source_quads + g_source_killed != 0u) {
+      uint at = (g_unit * params.units + g_source) * kFragmentSourceWords;
+      sources.words[at + kFragSourceQuads] += g_source_quads;
+      sources.words[at + kFragSourceFragments] += g_source_fragments;
+      sources.words[at + kFragSourceKilled] += g_source_killed;
+    }
+  }
+  g_source_quads = g_source_fragments = g_source_killed = 0u;
   g_ring = kNoRing;
 }
 void count_into_cursor(uint cursor) {
@@ -452,7 +471,7 @@ uint follow(uint f, uint cursor, inout uint listen, inout bool collecting) {
   uint ring = in_ring(listen, f);
   if (ring != g_ring) {
     flush_followed();
-    follow_ring(ring);
+    follow_ring(ring, listen);
   }
   uint used = pom_ring_occupancy(g_write, g_read, g_capacity);
   if (used == 0u) {
@@ -520,17 +539,28 @@ uint merge_batch(uint f, uint cursor, uint lane, uint ring, uint read, uint capa
   }
   uint ends_mask = subgroupBallot(ends).x;
   uint batch = ends_mask == 0u ? kLanes : uint(findLSB(ends_mask));
-  uint fragments = 0u, passed = 0u;
+  uint merged = 0u, killed = 0u, fragments = 0u, passed = 0u;
   if (lane < batch) {
-    fragments = uint(bitCount(pom_quad_coverage(header)));
-    passed = merge_quad(f, cursor, e, header, position);
+    uint coverage = pom_quad_coverage(header);
+    if (coverage == 0u) {
+      killed = 1u;  // every pixel discarded after shading: only counted (texture_records.h)
+    } else {
+      merged = 1u;
+      fragments = uint(bitCount(coverage));
+      passed = merge_quad(f, cursor, e, header, position);
+    }
   }
+  merged = subgroupAdd(merged);
+  killed = subgroupAdd(killed);
   fragments = subgroupAdd(fragments);
   passed = subgroupAdd(passed);
   if (lane == 0u) {
-    g_quads += batch;
+    g_quads += merged;
     g_fragments += fragments;
     g_passed += passed;
+    g_source_quads += merged;
+    g_source_fragments += fragments;
+    g_source_killed += killed;
     g_moved = true;
   }
   return batch;
@@ -554,6 +584,11 @@ void main() {
   if (f >= params.units) return;  // uniform across the workgroup
   uint lane = gl_LocalInvocationID.x;
   uint cursor = f * kFragmentCursorWords;
+  g_unit = f;
+  if (f == 0u && lane == 0u) {
+    dispatch.words[0] = 0u;
+    dispatch.words[kDispatchWordSlots] = 0u;
+  }
   g_stride = pom_fragment_interleave_stride(params.units);
   g_slots = pom_fragment_slots(params.width, params.height, params.units);
   g_slots_per_row = pom_fragment_slots_per_row(params.width, params.units);

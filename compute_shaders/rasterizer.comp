@@ -26,10 +26,11 @@
 //     at prefix-sum offsets (emit_rows), a tile resumed part-way or one that does not fit
 //     by lane 0 quad by quad (emit).
 //
-// Then, with batch_quads > 0, the same workgroup gathers texture processor i's batch from
-// its output ring (texture_gather.glsl): that ring joins rasterizer i to texture processor
-// i alone, so the gather needs no dispatch of its own. batch_quads = 0 leaves the output
-// ring to another consumer (tests/raster).
+// Then, with batch_quads > 0, the same workgroup runs texture processor i's gather from
+// its output ring (texture_gather.glsl: the round's quads get wrapper slots and entries of
+// the fragment rings, NextR / barrier / state records go into those rings): that ring
+// joins rasterizer i to texture processor i alone, so the gather needs no dispatch of its
+// own. batch_quads = 0 leaves the output ring to another consumer (tests/raster).
 //
 // Input rings: the network of (geometry source, rasterizer) pairs, ring (s, r) at word
 // offset (s * rasterizers + r) * in_ring_words (runtime/rings/ring_network.h). Output
@@ -39,6 +40,7 @@
 #extension GL_KHR_shader_subgroup_basic : require
 #extension GL_KHR_shader_subgroup_ballot : require
 #extension GL_KHR_shader_subgroup_arithmetic : require
+#extension GL_KHR_shader_subgroup_shuffle : require
 
 // One SIMD vector of llvmpipe (8 lanes of 32 bits): a workgroup larger than its vector
 // runs as several coroutines that switch at every barrier, which cost about 5 us a
@@ -49,10 +51,11 @@ layout(std430, binding = 0) buffer InRings { uint words[]; } in_rings;
 layout(std430, binding = 1) coherent buffer OutRings { uint words[]; } out_rings;  // read back by the gather
 layout(std430, binding = 2) buffer Cursors { uint words[]; } cursors;  // kRasterCursorWords each
 layout(std430, binding = 3) buffer Schedule { uint words[]; } schedule;  // records/schedule_records.h
-layout(std430, binding = 4) buffer Batches { uint words[]; } batches;     // texture_gather.glsl
+layout(std430, binding = 4) buffer Batches { uvec4 v[]; } batches;       // texture_gather.glsl: staged wrapper quads
 layout(std430, binding = 5) buffer TextureCursors { uint words[]; } texture_cursors;
 layout(std430, binding = 6) buffer WrapperQuads { uvec4 quads[]; } wrapper;
 layout(std430, binding = 7) buffer Dispatch { uint words[]; } dispatch;  // the shader's indirect dispatch
+layout(std430, binding = 8) buffer FragmentRings { uvec4 v[]; } frag_rings;  // texture_gather.glsl
 
 layout(push_constant) uniform Params {
   uint rasterizers;
@@ -64,6 +67,7 @@ layout(push_constant) uniform Params {
   uint pair_quads;  // 1: emit the quads of llvmpipe's SIMD pairs together (see emit)
   uint batch_quads;   // B of texture_gather.glsl; 0: no gather
   uint packet_count;  // packets of the pass (primitive-table entries)
+  uint frag_ring_words;  // words of a fragment ring (texture_gather.glsl)
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -311,8 +315,8 @@ uint row_masks(uint tile, uint lane) {
 // whether the workgroup rasterizes another tile of the primitive now. With pair_quads,
 // the two side-by-side quads of a 4x2 half of a 4-aligned 4x4 block (one 8-wide SIMD
 // vector of llvmpipe) go out together when either is covered, the uncovered partner with
-// coverage 0 (texture_gather shades them in one 8-lane group; texture_route sends the
-// partner nowhere).
+// coverage 0 (texture_gather shades them in one 8-lane group and sends the partner
+// nowhere).
 bool finish_tile(uint r, uint cursor, uint out_ring, uint start, uint position, uint tile, uint next, uint quads,
                  uint fragments);
 bool emit(uint r, uint cursor, uint out_ring) {
@@ -543,6 +547,8 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
 #define POM_GATHER_BATCH_QUADS params.batch_quads
 #define POM_GATHER_PACKET_COUNT params.packet_count
 #define POM_GATHER_PAIR_QUADS params.pair_quads
+#define POM_GATHER_UNITS params.rasterizers
+#define POM_GATHER_FRAG_RING_WORDS params.frag_ring_words
 #include "texture_gather.glsl"
 
 void main() {

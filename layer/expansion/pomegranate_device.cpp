@@ -253,7 +253,7 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   // (integers for R32_UINT, floats for the others). One without an output gets undefined
   // values unless its write mask is 0 (then it keeps its contents), and lavapipe's are not
   // the machine's (fragment_wrapper.h, color_declared). A gl_SampleMask written without
-  // bit 0 drops the fragment (one sample), in texture_route.comp.
+  // bit 0 drops the fragment (one sample), in the wrapper (fragment_wrapper.cpp).
   const ColorBlendState& blend = pipeline.color_blend;
   for (size_t c = 0; c < pipeline.target.color_formats.size(); ++c) {
     if ((fl.color_declared & (1u << c)) == 0) {

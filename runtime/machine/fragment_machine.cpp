@@ -13,7 +13,6 @@
 #include "rasterizer.comp.h"
 #include "records/quad_records.h"
 #include "records/texture_records.h"
-#include "texture_route.comp.h"
 
 namespace pom::machine {
 
@@ -99,8 +98,9 @@ VkResult FragmentMachine::create_buffers() {
       {&raster_cursors_, uint64_t(n) * rec::kRasterCursorWords, storage, "rasterizer cursors"},
       {&texture_cursors_, uint64_t(n) * rec::kTextureCursorWords, storage, "texture cursors"},
       {&fragment_cursors_, uint64_t(n) * rec::kFragmentCursorWords, storage, "fragment cursors"},
-      {&batches_, entries * rec::kBatchEntryWords, storage, "texture batches"},
-      {&wrapper_params_, kParamsTexelRequests + n, storage, "shader parameters"},
+      {&batches_, entries * rec::kWrapperQuadWords, storage, "staged wrapper quads"},
+      {&wrapper_params_, rec::kParamsTexelRequests + n, storage, "shader parameters"},
+      {&fragment_sources_, uint64_t(n) * n * rec::kFragmentSourceWords, storage, "fragment counts per source"},
       {&wrapper_quads_, slots * rec::kWrapperQuadWords, storage, "shader quad list"},
       {&dispatch_, rec::kDispatchWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "shader dispatch"},
       {&schedule_, rec::kScheduleWords, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, "schedule"},
@@ -126,8 +126,8 @@ VkResult FragmentMachine::create_buffers() {
              kHostRsqrtUntabulated);
   state_.words()[rec::kFsWordRsqrtValid] = rsqrt.valid ? 1u : 0u;
   std::memcpy(state_.words() + rec::kFsWordRsqrtTable, rsqrt.entries.data(), 4 * rsqrt.entries.size());
-  wrapper_params_.words()[kParamsQuadCount] = static_cast<uint32_t>(slots);
-  wrapper_params_.words()[kParamsPipelines] = n;
+  wrapper_params_.words()[rec::kParamsQuadCount] = static_cast<uint32_t>(slots);
+  wrapper_params_.words()[rec::kParamsPipelines] = n;
   return VK_SUCCESS;
 }
 
@@ -138,23 +138,19 @@ VkResult create_fragment_layer_set_layout(const gpu::DeviceContext& ctx, VkDescr
 
 VkResult FragmentMachine::create_kernels() {
   const gpu::DeviceContext& ctx = *ctx_;
-  // The rasterizer also gathers its texture processor's batch (texture_gather.glsl).
-  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 8, 9, &raster_);
-  if (r == VK_SUCCESS) r = gpu::create_storage_kernel(ctx, texture_route_comp_spv, 7, 9, &route_);
+  // The rasterizer also runs its texture processor's gather (texture_gather.glsl).
+  VkResult r = gpu::create_storage_kernel(ctx, rasterizer_comp_spv, 9, kRasterPushWords, &raster_);
   // Its pipelines are made per state structure (select_fragment_pipeline); the state is a
   // uniform buffer (read at uniform offsets: one load a vector).
   if (r == VK_SUCCESS)
-    r = gpu::create_storage_kernel(ctx, nullptr, 0, 5, 5, &fragment_, 1u << rec::kFsStateBinding);
+    r = gpu::create_storage_kernel(ctx, nullptr, 0, 7, kFragmentPushWords, &fragment_, 1u << rec::kFsStateBinding);
   // The display moves every region in one dispatch, from a uniform-buffer table of them.
   if (r == VK_SUCCESS)
     r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, kDisplayPushWords, &display_,
                                    1u << rec::kDisplayRegionBinding);
   if (r != VK_SUCCESS) return r;
-  gpu::bind_storage_buffers(ctx, raster_,
-                            {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer,
-                             batches_.buffer, texture_cursors_.buffer, wrapper_quads_.buffer, dispatch_.buffer});
-  // The fragment processor and display are bound by set_framebuffer (bind_kernels),
-  // texture_route once the shader's output buffer exists too.
+  // Every kernel is bound by set_framebuffer (bind_kernels): the fragment rings are sized
+  // for the framebuffer's attachments.
 
   r = create_fragment_layer_set_layout(ctx, &layer_set_layout_);
   if (r != VK_SUCCESS) return r;
@@ -205,7 +201,7 @@ void FragmentMachine::destroy() {
   runner_.destroy();
   timer_.destroy();
   destroy_fragment_pipelines();
-  for (gpu::StorageKernel* k : {&raster_, &route_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
+  for (gpu::StorageKernel* k : {&raster_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
   if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
   if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);
   layer_pool_ = VK_NULL_HANDLE;
@@ -213,7 +209,7 @@ void FragmentMachine::destroy() {
   layer_set_ = VK_NULL_HANDLE;
   for (gpu::HostBuffer* b : {&prim_rings_, &raster_rings_, &frag_rings_, &raster_cursors_, &texture_cursors_,
                              &fragment_cursors_, &batches_, &wrapper_params_, &wrapper_quads_, &dispatch_, &schedule_,
-                             &wrapper_primitives_, &wrapper_output_, &memory_, &images_, &state_, &display_regions_})
+                             &fragment_sources_, &wrapper_primitives_, &memory_, &images_, &state_, &display_regions_})
     gpu::destroy_host_buffer(ctx, b);
   regions_.clear();
   depth_region_ = stencil_region_ = -1;
@@ -221,46 +217,33 @@ void FragmentMachine::destroy() {
   ctx_ = nullptr;
 }
 
-VkResult FragmentMachine::ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words) {
-  const uint64_t primitive_bytes = 4ull * std::max<uint64_t>(primitive_words, 1);
-  const uint64_t output_bytes = 4ull * shader_slots() * 4 * pixel_words;
-  for (uint64_t bytes : {primitive_bytes, output_bytes}) {
-    if (bytes > config_.max_buffer_bytes) {
-      POM_LOG_ERROR("fragment machine: a shader buffer of %llu bytes exceeds the %llu a storage buffer may hold",
-                    static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(config_.max_buffer_bytes));
-      return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-    }
+VkResult FragmentMachine::ensure_primitive_table(uint32_t primitive_words) {
+  const uint64_t bytes = 4ull * std::max<uint64_t>(primitive_words, 1);
+  if (bytes > config_.max_buffer_bytes) {
+    POM_LOG_ERROR("fragment machine: a primitive table of %llu bytes exceeds the %llu a storage buffer may hold",
+                  static_cast<unsigned long long>(bytes), static_cast<unsigned long long>(config_.max_buffer_bytes));
+    return VK_ERROR_OUT_OF_DEVICE_MEMORY;
   }
-  bool rebind = false;
-  const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
   // Nothing of ours is in flight between runs (run() waits for every submit).
-  if (wrapper_primitives_.size < primitive_bytes) {
-    gpu::destroy_host_buffer(*ctx_, &wrapper_primitives_);
-    const VkResult r = gpu::create_host_buffer(*ctx_, primitive_bytes, storage, &wrapper_primitives_);
-    if (r != VK_SUCCESS) return r;
-    rebind = true;
-  }
-  if (wrapper_output_.size != output_bytes) {
-    gpu::destroy_host_buffer(*ctx_, &wrapper_output_);
-    const VkResult r = gpu::create_host_buffer(*ctx_, output_bytes, storage, &wrapper_output_);
-    if (r != VK_SUCCESS) return r;
-    rebind = true;
-  }
-  if (rebind) {
-    bind_layer_set();
-    bind_kernels();
-  }
+  if (wrapper_primitives_.size >= bytes) return VK_SUCCESS;
+  gpu::destroy_host_buffer(*ctx_, &wrapper_primitives_);
+  const VkResult r =
+      gpu::create_host_buffer(*ctx_, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, &wrapper_primitives_);
+  if (r != VK_SUCCESS) return r;
+  bind_layer_set();
   return VK_SUCCESS;
 }
 
 void FragmentMachine::bind_kernels() {
+  gpu::bind_storage_buffers(*ctx_, raster_,
+                            {prim_rings_.buffer, raster_rings_.buffer, raster_cursors_.buffer, schedule_.buffer,
+                             batches_.buffer, texture_cursors_.buffer, wrapper_quads_.buffer, dispatch_.buffer,
+                             frag_rings_.buffer});
   gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer,
-                                               state_.buffer, schedule_.buffer});
+                                               state_.buffer, schedule_.buffer, dispatch_.buffer,
+                                               fragment_sources_.buffer});
   gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer, display_regions_.buffer});
-  if (wrapper_output_.buffer)
-    gpu::bind_storage_buffers(*ctx_, route_, {batches_.buffer, frag_rings_.buffer, texture_cursors_.buffer,
-                                              wrapper_output_.buffer, wrapper_quads_.buffer, dispatch_.buffer,
-                                              schedule_.buffer});
+  if (wrapper_primitives_.buffer) bind_layer_set();
 }
 
 VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {
@@ -385,8 +368,9 @@ ImageSpan FragmentMachine::stencil_image() const {
 }
 
 void FragmentMachine::bind_layer_set() {
+  // The shader writes its quads' shaded records into the fragment rings.
   const VkBuffer buffers[4] = {wrapper_params_.buffer, wrapper_quads_.buffer, wrapper_primitives_.buffer,
-                               wrapper_output_.buffer};
+                               frag_rings_.buffer};
   VkDescriptorBufferInfo infos[4];
   VkWriteDescriptorSet writes[4];
   for (uint32_t b = 0; b < 4; ++b) {

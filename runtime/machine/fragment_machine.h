@@ -33,20 +33,22 @@
 // run() takes the per-rasterizer command streams of ONE pass of the distributor
 // (begin_pass() .. end_pass(): one or several draws with the same fragment shader, and
 // one fragment state or several selected by state commands in the streams; the streams'
-// varying slots laid out as the shader's FragmentOutputLayout reads them). It builds the shader's primitive table from the primitive packets, pushes
-// the streams into the primitive rings as room allows, and per round dispatches
-// rasterizer + texture gather (one kernel) -> the shader (indirect, nothing when no quad
-// was gathered) -> texture_route -> fragment processor, several rounds per submit, until every ring and
-// batch is drained and every fragment processor has completed the pass's end barrier. It
-// returns an error (with a log line) on malformed input, an unsupported shader output, a
-// submit that moved nothing (deadlock: never a hang), damaged ring canaries, or a kernel
-// counter that reports a protocol error; the framebuffer memory is then undefined.
-// Texture stage (records/texture_records.h): per round, texture processor i gathers up to
-// batch_quads records of rasterizer i's output into a batch (only when its previous batch
-// is fully sent), the shader shades the batch's quads at the wrapper slots handed out to
-// the batch (records/texture_records.h), and
-// texture_route makes shaded-quad records (coverage AND not discarded AND sample mask bit
-// 0) and sends them in batch order; quads left without a pixel are not sent.
+// varying slots laid out as the shader's FragmentOutputLayout reads them). It builds the
+// shader's primitive table from the primitive packets, pushes the streams into the
+// primitive rings as room allows, and per round dispatches rasterizer + texture gather
+// (one kernel) -> the shader (indirect, nothing when no quad was gathered) -> fragment
+// processor, several rounds per submit, until every ring is drained and every fragment
+// processor has completed the pass's end barrier. It returns an error (with a log line)
+// on malformed input, an unsupported shader output, a submit that moved nothing
+// (deadlock: never a hang), damaged ring canaries, or a kernel counter that reports a
+// protocol error; the framebuffer memory is then undefined.
+// Texture stage (records/texture_records.h): per round, texture processor i takes up to
+// batch_quads quads of rasterizer i's output in order while the fragment rings have room,
+// each with an entry in the ring of the fragment processor that owns it (NextR, barrier
+// and state records go into every ring), and the shader shades them at the wrapper slots
+// handed out to the round and writes their shaded-quad records (coverage AND not
+// discarded AND sample mask bit 0) into those entries; a quad left without a pixel
+// arrives with coverage 0 and is counted as killed.
 // Thread safety: none; one machine per queue user. All memory is host-visible and mapped
 // (lavapipe); nothing of the machine's is in flight when run() returns.
 #pragma once
@@ -73,10 +75,9 @@
 
 namespace pom::machine {
 
-// The largest batch: texture_route shades a whole batch in one dispatch, within the loop
-// budget of a lavapipe invocation group (compute_shaders/loop_budget.glsl: 64 passes of
-// at most 185 iterations for 1024 quads and 8 attachments plus a second source, and 64
-// windows of its sending loop).
+// The most quads a texture processor takes a round (its wrapper slots; the gather's windows
+// of 8 quads stay well within the loop budget of a lavapipe invocation group,
+// compute_shaders/loop_budget.glsl).
 constexpr uint32_t kMaxBatchQuads = 1024;
 
 // The layer's batch for n pipelines: rounds are bounded by the batch where the rings are
@@ -139,8 +140,6 @@ struct UnitStats {
   uint32_t texel_requests = 0;  // texel-block requests to this pipeline's texture memory
 };
 
-// Words of the fragment wrapper's PomFragmentParams (shader/fragment_wrapper.h).
-constexpr uint32_t kParamsQuadCount = 0, kParamsPipelines = 1, kParamsTexelRequests = 2;
 
 // How full one network's rings got in a run: the high-water marks the producers keep
 // (records/ring_layout.h), over all (source, destination) rings.
@@ -153,8 +152,7 @@ struct RingFill {
 // The machine's kernels, in the order a round runs them (FragmentRunStats::kernel_ns).
 enum Kernel : uint32_t {
   kKernelRasterizer,  // with the texture gather (rasterizer.comp, texture_gather.glsl)
-  kKernelShader,      // the app's translated fragment shader
-  kKernelTextureRoute,
+  kKernelShader,      // the app's translated fragment shader, which sends the shaded quads
   kKernelFragmentProcessor,
   kKernelCount
 };
@@ -245,12 +243,12 @@ class FragmentMachine {
   uint64_t shader_slots() const { return uint64_t(config_.pipelines) * ((config_.batch_quads + 1u) & ~1u); }
   void bind_kernels();
   VkResult create_kernels();
-  VkResult ensure_shader_buffers(uint32_t primitive_words, uint32_t pixel_words);
+  VkResult ensure_primitive_table(uint32_t primitive_words);
   VkResult select_fragment_pipeline(const FragmentSpecialization& spec);
   void destroy_fragment_pipelines();
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
-  void record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const;
+  void record_round(VkCommandBuffer cmd, const TextureShader& shader) const;
   void reset_schedule();
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
@@ -268,14 +266,16 @@ class FragmentMachine {
   gpu::HostBuffer raster_cursors_, texture_cursors_, fragment_cursors_;
   gpu::HostBuffer batches_, wrapper_params_, wrapper_quads_, dispatch_;
   gpu::HostBuffer schedule_;  // records/schedule_records.h
-  gpu::HostBuffer wrapper_primitives_, wrapper_output_;  // sized per run
+  gpu::HostBuffer fragment_sources_;     // records/fragment_records.h kFragmentSourceWords per (f, r)
+  gpu::HostBuffer wrapper_primitives_;  // the primitive table, sized per run
   gpu::HostBuffer memory_, images_, state_;
   gpu::HostBuffer display_regions_;  // display.comp's region table (records/fragment_records.h)
   FramebufferLayout layout_;
   std::vector<ImageRegion> regions_;  // colour attachments, then depth, then stencil
   int32_t depth_region_ = -1, stencil_region_ = -1;
 
-  gpu::StorageKernel raster_, route_, fragment_, display_;  // raster_ gathers too
+  gpu::StorageKernel raster_, fragment_, display_;  // raster_ gathers too
+  static constexpr uint32_t kRasterPushWords = 10, kFragmentPushWords = 5;
   // fragment_processor.comp per state structure (fragment_ holds only its layout and set).
   std::map<FragmentSpecialization, VkPipeline> fragment_pipelines_;
   VkPipeline fragment_pipeline_ = VK_NULL_HANDLE;  // this run's

@@ -1,6 +1,6 @@
 // The fragment machine's pump (FragmentMachine::run, fragment_machine.h): pushes a
 // distributor pass into the primitive rings between submits and records rounds of
-// rasterizer (+ texture gather) -> the app's shader -> texture_route -> fragment processor
+// rasterizer (+ texture gather) -> the app's shader -> fragment processor
 // until everything is drained (DESIGN.md section 2, "Pumps the rings"). Progress is
 // judged between submits from the rings' positions and the kernels' work counters
 // (never the stall counters, which rise in rounds that move nothing): a submit that
@@ -80,7 +80,7 @@ void append_cursors(const uint32_t* words, uint32_t units, uint32_t block, uint3
       if (w != stall_word) out->push_back(words[u * block + w]);
 }
 
-// What texture_route and the fragment processor need of a shader's outputs: every
+// What the shaded records and the fragment processor need of a shader's outputs: every
 // attachment the shader writes takes that kind of value (floats for UNORM, sRGB and float
 // formats, integers for R32_UINT); a location the shader does not write leaves zeros
 // (the state's write mask keeps such an attachment unchanged where llvmpipe does).
@@ -102,7 +102,7 @@ std::string unsupported_output(const shader::FragmentOutputLayout& out, const Fr
 }  // namespace
 
 const char* kernel_name(uint32_t kernel) {
-  static const char* const kNames[kKernelCount] = {"rasterizer", "shader", "texture_route", "fragment_processor"};
+  static const char* const kNames[kKernelCount] = {"rasterizer", "shader", "fragment_processor"};
   return kernel < kKernelCount ? kNames[kernel] : "unknown";
 }
 
@@ -111,8 +111,8 @@ void FragmentMachine::reset_schedule() {
   const uint32_t n = config_.pipelines;
   uint32_t* s = schedule_.words();
   std::memset(s, 0, 4 * rec::kScheduleWords);
-  // A workgroup per unit in every kernel: rasterizer (and gather), route, fragment processor.
-  const uint32_t groups[rec::kScheduleDispatches] = {n, n, n};
+  // A workgroup per unit in every kernel: rasterizer (and gather), fragment processor.
+  const uint32_t groups[rec::kScheduleDispatches] = {n, n};
   for (uint32_t k = 0; k < rec::kScheduleDispatches; ++k) {
     s[3 * k] = groups[k];
     s[3 * k + 1] = 1;
@@ -124,9 +124,11 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   prim_net_.initialize(prim_rings_.words());
   raster_net_.initialize(raster_rings_.words());
   frag_net_.initialize(frag_rings_.words());
-  for (const gpu::HostBuffer* b : {&raster_cursors_, &texture_cursors_, &fragment_cursors_, &wrapper_quads_})
+  // Wrapper quads at 0 have no fragment-ring entry (records/texture_records.h).
+  for (const gpu::HostBuffer* b :
+       {&raster_cursors_, &texture_cursors_, &fragment_cursors_, &wrapper_quads_, &fragment_sources_})
     std::memset(b->mapped, 0, size_t(b->size));
-  std::memset(wrapper_params_.words() + kParamsTexelRequests, 0, sizeof(uint32_t) * config_.pipelines);
+  std::memset(wrapper_params_.words() + rec::kParamsTexelRequests, 0, sizeof(uint32_t) * config_.pipelines);
   uint32_t* fc = fragment_cursors_.words();
   for (uint32_t f = 0; f < config_.pipelines; ++f) fc[f * rec::kFragmentCursorWords + rec::kFragWordListen] = first_rasterizer;
   uint32_t* d = dispatch_.words();
@@ -136,23 +138,27 @@ void FragmentMachine::reset_pass(uint32_t first_rasterizer) {
   d[rec::kDispatchWordSlots] = 0;  // handed out by texture_gather
 }
 
-// `dual`: the run blends with the shader's second source, which then goes with the quads.
-void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader, bool dual) const {
+void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& shader) const {
   const gpu::DeviceContext& ctx = *ctx_;
   const uint32_t n = config_.pipelines;
   // A shader sampling cube maps needs llvmpipe's SIMD quad pairs (FragmentOutputLayout).
   const uint32_t pairs = shader.output.simd_quad_pairs ? 1u : 0u;
-  const uint32_t raster_push[9] = {n, 1u, prim_net_.ring_words(), raster_net_.ring_words(), config_.width, config_.height,
-                                   pairs, config_.batch_quads, packet_count_};
+  const uint32_t raster_push[kRasterPushWords] = {n,           1u,
+                                                 prim_net_.ring_words(), raster_net_.ring_words(),
+                                                 config_.width,          config_.height,
+                                                 pairs,                  config_.batch_quads,
+                                                 packet_count_,          frag_net_.ring_words()};
   // Indirect: the schedule ends the submit's rounds once one moves nothing (reset_schedule).
   const auto args = [](uint32_t word) { return VkDeviceSize(4) * word; };
-  // One workgroup per rasterizer, which then gathers its texture processor's batch; the
-  // barrier also makes the shader's dispatch count readable as an indirect argument.
+  // One workgroup per rasterizer, which then gathers its texture processor's quads and
+  // takes their fragment-ring entries; the barrier also makes the shader's dispatch count
+  // readable as an indirect argument.
   gpu::record_dispatch_indirect(ctx, cmd, raster_, VK_NULL_HANDLE, raster_push, schedule_.buffer,
                                 args(rec::kScheduleRasterizer));
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelRasterizer);
 
+  // The shader writes each quad's shaded record into its entry.
   ctx.vk.CmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.pipeline);
   if (shader.bind_app_resources) shader.bind_app_resources(cmd);
   ctx.vk.CmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, shader.layout, shader.layer_set, 1, &layer_set_, 0,
@@ -161,26 +167,8 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   gpu::record_compute_barrier(ctx, cmd);
   timer_.mark(cmd, kKernelShader);
 
-  const shader::FragmentOutputLayout& out = shader.output;
-  // texture_route.comp reads a pixel's words as uvec4s: colours from word 0, the second
-  // source at src1_word, then depth, sample mask and status in one (fragment_wrapper.cpp).
-  assert(out.pixel_words % 4 == 0 && out.depth_word % 4 == 0 && out.src1_word % 4 == 0 &&
-         out.sample_mask_word == out.depth_word + 1 && out.status_word == out.depth_word + 2);
-  const uint32_t route_push[9] = {n,
-                                  frag_net_.ring_words(),
-                                  config_.batch_quads,
-                                  out.pixel_words,
-                                  out.depth_word,
-                                  out.status_word,
-                                  out.writes_sample_mask ? out.sample_mask_word : rec::kRouteNoWord,
-                                  rec::pom_route_colors(layout_.color_count, std::min(out.color_locations, 8u)),
-                                  dual ? out.src1_word : rec::kRouteNoWord};
-  gpu::record_dispatch_indirect(ctx, cmd, route_, VK_NULL_HANDLE, route_push, schedule_.buffer,
-                                args(rec::kScheduleRoute));  // one workgroup per texture processor
-  gpu::record_compute_barrier(ctx, cmd);
-  timer_.mark(cmd, kKernelTextureRoute);
-
-  const uint32_t fragment_push[5] = {n, frag_net_.ring_words(), config_.width, config_.height, state_count_};
+  const uint32_t fragment_push[kFragmentPushWords] = {n, frag_net_.ring_words(), config_.width, config_.height,
+                                                      state_count_};
   gpu::record_dispatch_indirect(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, schedule_.buffer,
                                 args(rec::kScheduleFragment));
   gpu::record_compute_barrier(ctx, cmd);
@@ -210,10 +198,8 @@ bool FragmentMachine::drained() const {
   if (!network_empty(prim_net_, prim_rings_.words()) || !network_empty(raster_net_, raster_rings_.words()) ||
       !network_empty(frag_net_, frag_rings_.words()))
     return false;
-  const uint32_t* tc = texture_cursors_.words();
   const uint32_t* fc = fragment_cursors_.words();
   for (uint32_t u = 0; u < config_.pipelines; ++u) {
-    if (tc[u * rec::kTextureCursorWords + rec::kTexWordBatchState] != rec::kBatchEmpty) return false;
     if (fc[u * rec::kFragmentCursorWords + rec::kFragWordBarrier] != 0 ||
         fc[u * rec::kFragmentCursorWords + rec::kFragWordEndOfPass] != 1)
       return false;
@@ -269,9 +255,13 @@ void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
     s.batches = tc[rec::kTexWordBatches];
     s.shaded_quads = tc[rec::kTexWordQuads];
     s.shaded_fragments = tc[rec::kTexWordFragments];
-    s.routed_quads = tc[rec::kTexWordRouted];
-    s.routed_fragments = tc[rec::kTexWordRoutedFragments];
-    s.killed_quads = tc[rec::kTexWordKilled];
+    // What the fragment processors received from texture processor u.
+    for (uint32_t f = 0; f < config_.pipelines; ++f) {
+      const uint32_t* from = fragment_sources_.words() + (uint64_t(f) * config_.pipelines + u) * rec::kFragmentSourceWords;
+      s.routed_quads += from[rec::kFragSourceQuads];
+      s.routed_fragments += from[rec::kFragSourceFragments];
+      s.killed_quads += from[rec::kFragSourceKilled];
+    }
     s.texture_broadcasts = tc[rec::kTexWordBroadcasts];
     s.texture_stalls = tc[rec::kTexWordStalls];
     s.merged_quads = fc[rec::kFragWordQuads];
@@ -281,7 +271,7 @@ void FragmentMachine::collect_stats(FragmentRunStats* stats) const {
     s.barriers = fc[rec::kFragWordBarriers];
     s.states = fc[rec::kFragWordStates];
     s.fragment_stalls = fc[rec::kFragWordStalls];
-    s.texel_requests = wrapper_params_.words()[kParamsTexelRequests + u];
+    s.texel_requests = wrapper_params_.words()[rec::kParamsTexelRequests + u];
   }
 }
 
@@ -323,7 +313,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     POM_LOG_ERROR("fragment machine: primitive table of %llu words", static_cast<unsigned long long>(table_words));
     return VK_ERROR_OUT_OF_DEVICE_MEMORY;
   }
-  VkResult r = ensure_shader_buffers(static_cast<uint32_t>(table_words), shader.output.pixel_words);
+  VkResult r = ensure_primitive_table(static_cast<uint32_t>(table_words));
   if (r != VK_SUCCESS) return r;
   if (!write_primitive_table(work, pass, shader.output, wrapper_primitives_.words(), &problem)) {
     POM_LOG_ERROR("fragment machine: %s", problem.c_str());
@@ -344,6 +334,10 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     return VK_ERROR_UNKNOWN;
   }
   state_count_ = static_cast<uint32_t>(states.size());
+  // The shaded records' colour blocks (fragment_wrapper.h): the attachments, and the
+  // second source when the run blends with it.
+  wrapper_params_.words()[rec::kParamsAttachments] = layout_.color_count;
+  wrapper_params_.words()[rec::kParamsSecondSource] = dual ? 1u : 0u;
   r = select_fragment_pipeline(fragment_specialization(states_words, config_.visualisation));
   if (r != VK_SUCCESS) return r;
   reset_pass(work.first_rasterizer());
@@ -372,7 +366,7 @@ VkResult FragmentMachine::run(const distribution::Distributor& work, const Textu
     if (r != VK_SUCCESS) return r;
     timer_.begin(runner_.cmd());
     const uint32_t rounds = rounds_in_submit(submit, config_.rounds_per_submit);
-    for (uint32_t round = 0; round < rounds; ++round) record_round(runner_.cmd(), shader, dual);
+    for (uint32_t round = 0; round < rounds; ++round) record_round(runner_.cmd(), shader);
     gpu::record_host_barrier(*ctx_, runner_.cmd());
     r = runner_.submit_and_wait();
     if (r == VK_SUCCESS) r = timer_.collect(&out.kernel_ns);

@@ -154,6 +154,16 @@ POM_CONST uint kFragWordStalls = 14u;         // rounds that ended on an empty r
 POM_CONST uint kFragWordOrderErrors = 15u;    // records that break the ordering protocol
 POM_CONST uint kFragWordState = 16u;          // the run's state in force (kStateFragmentState)
 
+// ---- What a fragment processor received from each texture processor --------------------
+// kFragmentSourceWords per (f, r), at (f * n + r) * kFragmentSourceWords: shaded quads of
+// texture processor r merged by fragment processor f, their covered pixels, and the quads
+// r shaded that lost every pixel (discard, sample mask), which arrive with coverage 0 and
+// are only counted (texture_records.h). Summed over f they are r's routed and killed quads.
+POM_CONST uint kFragmentSourceWords = 4u;
+POM_CONST uint kFragSourceQuads = 0u;
+POM_CONST uint kFragSourceFragments = 1u;
+POM_CONST uint kFragSourceKilled = 2u;
+
 // ---- The display pass (display.comp) ------------------------------------------------------
 // One dispatch moves every image region of the framebuffer (workgroup row y: region y).
 // The regions are a uniform buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a

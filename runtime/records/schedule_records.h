@@ -23,9 +23,8 @@ namespace pom::records {
 
 // VkDispatchIndirectCommand {x, y, z} of each kernel at these word offsets (byte offset 4x).
 POM_CONST uint kScheduleRasterizer = 0u;  // with the texture gather (texture_gather.glsl)
-POM_CONST uint kScheduleRoute = 3u;
-POM_CONST uint kScheduleFragment = 6u;
-POM_CONST uint kScheduleDispatches = 3u;  // the three above, 3 words each
+POM_CONST uint kScheduleFragment = 3u;
+POM_CONST uint kScheduleDispatches = 2u;  // the two above, 3 words each
 POM_CONST uint kScheduleProgress = 12u;   // nonzero: a record moved in this round
 POM_CONST uint kScheduleFinished = 13u;   // fragment-processor units through this round
 POM_CONST uint kScheduleRoundsRun = 14u;  // rounds of this submit that ran (the statistics' rounds)
@@ -33,7 +32,7 @@ POM_CONST uint kScheduleWords = 16u;
 
 #ifdef __cplusplus
 // Dispatch k's arguments at word 3k (the fragment processor and the host rely on it).
-static_assert(kScheduleRoute == 3 && kScheduleFragment == 6, "dispatch k at word 3k");
+static_assert(kScheduleRasterizer == 0 && kScheduleFragment == 3, "dispatch k at word 3k");
 static_assert(kScheduleFragment + 3 <= kScheduleProgress, "dispatch arguments overlap the counters");
 }  // namespace pom::records
 #endif

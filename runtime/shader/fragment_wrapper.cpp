@@ -5,6 +5,8 @@
 #include <iterator>
 #include <sstream>
 
+#include "records/fragment_records.h"
+#include "records/quad_records.h"
 #include "shader/fragment_lod.h"
 #include "shader/texel_requests.h"
 
@@ -194,15 +196,16 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   layout.input_attachments = helpers.input_attachments;
   g << "void pom_entry() {}\n";
   g << "layout(set = " << set
-    << ", binding = 0, std430) buffer PomFragmentParams { uint quad_count; uint pipelines; uint texel_requests[]; } "
-       "pom_params;\n"
-    << "layout(set = " << set << ", binding = 1, std430) readonly buffer PomQuads { uvec4 quads[]; } pom_quads;\n"
+    << ", binding = 0, std430) buffer PomFragmentParams { uint quad_count; uint pipelines; uint attachments; "
+       "uint second_source; uint texel_requests[]; } pom_params;\n"
+    << "layout(set = " << set << ", binding = 1, std430) buffer PomQuads { uvec4 quads[]; } pom_quads;\n"
     // The primitive table and the output as uvec4s (word w: element w / 4, component
     // w % 4): a plane's three coefficients and a pixel's colour or depth block are one
     // load or store, where llvmpipe runs each storage access as a loop over the lanes.
     << "layout(set = " << set << ", binding = 2, std430) readonly buffer PomPrimitives { uvec4 v[]; } pom_prims;\n"
     << "uint pom_prim_word(uint i) { return pom_prims.v[i >> 2u][i & 3u]; }\n"
-    << "layout(set = " << set << ", binding = 3, std430) writeonly buffer PomFragmentOut { uvec4 v[]; } pom_out;\n";
+    // The fragment rings: each quad's shaded record goes into the entry the gather took.
+    << "layout(set = " << set << ", binding = 3, std430) writeonly buffer PomFragmentRings { uvec4 v[]; } pom_rings;\n";
   emit_quad_helpers(g, options);
   g << "bool pom_counts_texels;\n";  // the lane is in the quad list (texel_requests.h)
   emit_texel_request_helpers(g, helpers.functions, options.quad_operations == QuadOperations::subgroup);
@@ -271,12 +274,12 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  pom_counts_texels = pom_valid;\n"
        "  pom_lane = gl_SubgroupInvocationID & 3u;\n"
        "  uvec4 q = pom_quads.quads[quad];\n"
-       "  uint px = q.x + (pom_lane & 1u), py = q.y + (pom_lane >> 1u);\n"
+       "  uint px = (q.x & 0xffffu) + (pom_lane & 1u), py = (q.x >> 16u) + (pom_lane >> 1u);\n"
        "  pom_pixel = ivec2(px, py);\n"
-       "  uint prim = q.z * "
+       "  uint prim = q.y * "
     << primitive_words
     << "u;\n"
-       "  bool covered = pom_valid && ((q.w >> pom_lane) & 1u) != 0u;\n"
+       "  bool covered = pom_valid && ((q.z >> pom_lane) & 1u) != 0u;\n"
        "  pom_helper = !covered;\n"
        "  pom_discarded = false;\n"
        "  pom_opaque_zero = pom_params.quad_count >> 31u;\n"
@@ -360,13 +363,18 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   if (depth_var) g << "  " << depth_var->link_name << depth->access << " = pom_plane(prim + 4u, x, y);\n";
   if (mask_var) g << "  " << mask_var->link_name << mask->access << "[0] = -1;\n";
   g << "  pom_entry();\n";
-  g << "  if (!pom_valid) return;\n";
-  g << "  uint base = (quad * 4u + pom_lane) * " << layout.pixel_words / 4 << "u;\n";  // in uvec4s
-  // The pixel's words, stored a uvec4 at a time. Colour words no output covers (a
-  // location without an output below the highest one, components past a vector's size)
-  // are zero, as llvmpipe's output storage starts: the output buffer is reused between
-  // batches, so they would be stale otherwise. The second source's words follow the
-  // colours' (output_word()); then depth, sample mask and status.
+  layout.writes_depth = depth_var != nullptr;
+  layout.writes_sample_mask = mask_var != nullptr;
+  // The quad's pixels that survive: covered, not discarded, bit 0 of gl_SampleMask when the
+  // shader writes it (one sample). Every lane takes part in the ballot (helpers included).
+  g << "  bool pom_alive = covered && !pom_discarded"
+    << (mask_var ? " && (uint(" + mask_var->link_name + mask->access + "[0]) & 1u) != 0u" : std::string()) << ";\n"
+    << "  uint pom_coverage = (subgroupBallot(pom_alive).x >> (gl_SubgroupInvocationID & ~3u)) & 15u;\n"
+    << "  if (!pom_valid || q.w == 0u) return;\n";  // no entry: a quad pair's uncovered partner
+  // The shaded record (records/fragment_records.h) into the entry: colour block c from the
+  // shader's location c (zeros where it writes none), the second source after them, the
+  // depth, and the header (lane 0 of the quad). Colour words no output covers (components
+  // past a vector's size) are zero, as llvmpipe's output storage starts.
   const auto output_word = [&layout](const InterfaceLeaf& leaf) {
     return (leaf.index == 1 ? layout.src1_word : 4 * leaf.location) + leaf.component;
   };
@@ -379,17 +387,35 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
       words[word + c] = bits_of(element, ref.leaf->kind);
     }
   }
-  layout.writes_depth = depth_var != nullptr;
-  layout.writes_sample_mask = mask_var != nullptr;
-  words[layout.depth_word] =
-      "floatBitsToUint(" +
-      (depth_var ? depth_var->link_name + depth->access : std::string("pom_plane(prim + 4u, x, y)")) + ")";
-  words[layout.sample_mask_word] =
-      mask_var ? "uint(" + mask_var->link_name + mask->access + "[0])" : std::string("0xffffffffu");
-  words[layout.status_word] = "(covered && !pom_discarded ? 1u : 0u) | (pom_discarded ? 2u : 0u)";
-  for (uint32_t v = 0; v < layout.pixel_words / 4; ++v)
-    g << "  pom_out.v[base + " << v << "u] = uvec4(" << words[4 * v] << ", " << words[4 * v + 1] << ", "
-      << words[4 * v + 2] << ", " << words[4 * v + 3] << ");\n";
+  const auto vector = [&words](uint32_t first) {
+    return "uvec4(" + words[first] + ", " + words[first + 1] + ", " + words[first + 2] + ", " + words[first + 3] + ")";
+  };
+  g << "  uint pom_entry_word = q.w - 1u;\n"
+       "  uint pom_colors = (pom_entry_word + "
+    << records::kShadedWordColor << "u) >> 2u;\n"
+    << "  uint pom_attachments = pom_params.attachments;\n";
+  constexpr uint32_t kBlockVectors = records::kShadedColorWords / 4;
+  for (uint32_t c = 0; c < layout.color_locations; ++c)
+    g << "  if (pom_attachments > " << c << "u) pom_rings.v[pom_colors + " << kBlockVectors * c << "u + pom_lane] = "
+      << vector(4 * c) << ";\n";
+  g << "  for (uint a = " << layout.color_locations << "u; a < pom_attachments; ++a) pom_rings.v[pom_colors + "
+    << kBlockVectors << "u * a + pom_lane] = uvec4(0u);\n";
+  if (layout.dual_source)
+    g << "  if (pom_params.second_source != 0u) pom_rings.v[pom_colors + " << kBlockVectors
+      << "u * pom_attachments + pom_lane] = " << vector(layout.src1_word) << ";\n";
+  const std::string depth_bits =
+      "floatBitsToUint(" + (depth_var ? depth_var->link_name + depth->access : std::string("pom_plane(prim + 4u, x, y)")) +
+      ")";
+  g << "  pom_rings.v[(pom_entry_word + " << records::kShadedWordDepth << "u) >> 2u][pom_lane] = " << depth_bits << ";\n";
+  g << "  if (pom_lane == 0u) {\n"
+       "    uint blocks = pom_attachments + (pom_params.second_source != 0u ? 1u : 0u);\n"
+       "    uint flags = pom_coverage | (q.z & "
+    << records::kQuadFlagFrontFacing << "u);\n"
+    << "    uint header = " << records::kRecordShadedQuad << "u | ((" << records::kShadedWordColor << "u + "
+    << records::kShadedColorWords << "u * blocks) << 8u) | (flags << 24u);\n"
+    << "    pom_rings.v[pom_entry_word >> 2u] = uvec4(header, q.y, q.x, pom_prims.v[(prim >> 2u)].y);\n"
+       "    pom_quads.quads[quad].w = 0u;  // the slot shades nothing until the gather fills it again\n"
+       "  }\n";
   g << "}\n";
   out->glsl = g.str();
   out->layout = layout;

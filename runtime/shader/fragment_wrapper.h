@@ -1,14 +1,22 @@
 // The fragment compute wrapper: GLSL generated per interface signature that runs the
 // app's translated fragment shader on 2x2 quads (one invocation per pixel, 4 consecutive
 // invocations per quad: TL, TR, BL, BR), interpolating its inputs from per-primitive
-// plane equations as llvmpipe does, and writing every output per pixel.
+// plane equations as llvmpipe does, and writing each quad's shaded-quad record
+// (records/fragment_records.h) into the fragment-ring entry the texture gather took for it.
 //
 // Resources (descriptor set `layer_set`, after the app's sets):
-//   binding 0  PomFragmentParams { uint quad_count; uint pipelines; uint texel_requests[]; }
-//              (std430): the quads to shade, n, and n counters the shader raises with the
-//              texel-block requests its samples make, by owning pipeline (texel_requests.h)
-//   binding 1  quads: uvec4 per quad {x, y of the top-left pixel (even), primitive index,
-//              coverage mask (bit i = lane i covered)}, in llvmpipe's SIMD pairs: quads
+//   binding 0  PomFragmentParams { uint quad_count; uint pipelines; uint attachments;
+//              uint second_source; uint texel_requests[]; } (std430,
+//              records/texture_records.h kParams*): the quads the buffers hold, n, the
+//              colour blocks of a shaded record (the framebuffer's attachments, and the
+//              second source when the run blends with it), and n counters the shader raises
+//              with the texel-block requests its samples make, by owning pipeline
+//              (texel_requests.h)
+//   binding 1  quads: uvec4 per quad {x | y << 16 of the top-left pixel (even), primitive
+//              index, coverage mask (bit i = lane i covered) | kQuadFlagFrontFacing,
+//              1 + the word offset of the quad's fragment-ring entry (0: none: the quad is
+//              shaded for its pair partner's sake only)}; the shader sets the last word to 0
+//              once it has written the record (records/texture_records.h). In llvmpipe's SIMD pairs: quads
 //              2k and 2k + 1 (one 8-lane subgroup) are the left and right quad of one 4x2
 //              half of a 4-aligned 4x4 block of one primitive, both present (mask 0 for
 //              one without coverage) whenever the half has any coverage. llvmpipe shades
@@ -34,9 +42,13 @@
 //              kPointCoordWords (runtime/records/ring_records.h); zeros for non-points.
 //              The wrapper pre-multiplies them by the 1/w plane's a0 (point planes are
 //              constant) and interpolates them perspective-correct, as llvmpipe does.
-//   binding 3  output: FragmentOutputLayout::pixel_words per pixel, pixel = 4 * quad + lane:
-//              4 words per colour location (bits of the shader's type), then depth,
-//              sample mask, status (bit 0: covered and not discarded, bit 1: discarded).
+//   binding 3  the fragment rings (uvec4s): a quad's shaded record at its entry, colour
+//              block c from location c (bits of the shader's type; zeros for attachments
+//              past the shader's locations), the second source after them, the depth, and
+//              coverage = covered AND not discarded AND bit 0 of gl_SampleMask when written
+//              (one sample), 0 when every pixel was lost. The pixel's words are assembled
+//              as FragmentOutputLayout says (colours, second source, depth, sample mask,
+//              status).
 //   binding 4 + k  (only for shaders reading input attachment index k, bit k of
 //              FragmentOutputLayout::input_attachments) a VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE
 //              view (2D, one level, one layer) of the image the subpass reads as input

@@ -47,6 +47,7 @@
 #include "quad_router.comp.h"
 #include "rasterizer.comp.h"
 #include "records/fragment_records.h"
+#include "records/texture_records.h"
 #include "records/quad_records.h"
 #include "records/ring_records.h"
 #include "records/schedule_records.h"
@@ -229,20 +230,24 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
 
   VkDescriptorPool pool = create_descriptor_pool(
       ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}}, 8);
-  // No quad pairs, no gather (bindings 4-7 unused): quad_router drains the raster rings.
+  // No quad pairs, no gather (bindings 4-8 unused): quad_router drains the raster rings.
   const Buffer no_gather = create_buffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   const StorageKernel raster = create_storage_kernel(
       ctx, pool, rasterizer_comp_spv,
       {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer, schedule.buffer, no_gather.buffer,
-       no_gather.buffer, no_gather.buffer, no_gather.buffer},
-      {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u, 0u, 0u});
+       no_gather.buffer, no_gather.buffer, no_gather.buffer, no_gather.buffer},
+      {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u, 0u, 0u, 0u});
   const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},
       {n, raster_net.ring_words(), frag_net.ring_words(), pass.packets, uint32_t(scene.colors.size() / 4)});
+  // The fragment processors' other outputs: the shader dispatch they reset (no shader
+  // here) and their counts per source.
+  const Buffer fragment_dispatch = create_buffer(ctx, 4ull * rec::kDispatchWords, usage);
+  const Buffer fragment_sources = create_buffer(ctx, 4ull * n * n * rec::kFragmentSourceWords, usage);
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer,
-                                       schedule.buffer},
+                                       schedule.buffer, fragment_dispatch.buffer, fragment_sources.buffer},
                                       {n, frag_net.ring_words(), width, height, 1u}, {spec.begin(), spec.end()},
                                       1u << rec::kFsStateBinding);
   // The display moves both regions in one dispatch (workgroup row = region): the table

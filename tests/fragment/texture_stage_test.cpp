@@ -2,7 +2,7 @@
 // random triangles (random_triangles.h) with per-vertex colour varyings go through the
 // CPU geometry stage and distribution processor, then FragmentMachine::run pumps
 // rasterizer.comp (with texture_gather.glsl) -> the app's fragment shader translated by
-// pom::shader::ShaderTranslator -> texture_route.comp -> fragment_processor.comp, and
+// pom::shader::ShaderTranslator, which sends the shaded quads -> fragment_processor.comp, and
 // display.comp stores the fragment memory into the image buffers. Checked:
 //   - colour and depth identical (bit for bit) to native lavapipe drawing the same
 //     triangles with the same vertex data and fragment shader (one draw; D32_SFLOAT depth

@@ -375,19 +375,19 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   auto binding = [](uint32_t b) {
     return VkDescriptorSetLayoutBinding{b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
   };
-  // Bindings 4-7 are the texture gather's, which batch_quads = 0 leaves alone: this test
+  // Bindings 4-8 are the texture gather's, which batch_quads = 0 leaves alone: this test
   // drains the output rings itself.
   Buffer no_gather = create_buffer(ctx, 64, usage);
   VkDescriptorSetLayout raster_set_layout = create_set_layout(
-      ctx, {binding(0), binding(1), binding(2), binding(3), binding(4), binding(5), binding(6), binding(7)});
+      ctx, {binding(0), binding(1), binding(2), binding(3), binding(4), binding(5), binding(6), binding(7), binding(8)});
   VkDescriptorSetLayout sink_set_layout = create_set_layout(ctx, {binding(0), binding(1)});
   VkPipelineLayout raster_layout =
-      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 9 * sizeof(uint32_t)}});
+      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 10 * sizeof(uint32_t)}});
   VkPipelineLayout sink_layout =
       create_pipeline_layout(ctx, {sink_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 3 * sizeof(uint32_t)}});
   VkPipeline raster = create_compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
   VkPipeline sink = create_compute_pipeline(ctx, sink_layout, create_shader(ctx, quad_sink_comp_spv));
-  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 10}}, 2);
+  VkDescriptorPool pool = create_descriptor_pool(ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 11}}, 2);
   VkDescriptorSet raster_set = allocate_descriptor_set(ctx, pool, raster_set_layout);
   VkDescriptorSet sink_set = allocate_descriptor_set(ctx, pool, sink_set_layout);
   const VkDescriptorType storage = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
@@ -395,12 +395,12 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   write_buffer_descriptor(ctx, raster_set, 1, storage, out_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, raster_set, 2, storage, cursors.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, raster_set, 3, storage, schedule.buffer, 0, VK_WHOLE_SIZE);
-  for (uint32_t b = 4; b < 8; ++b) write_buffer_descriptor(ctx, raster_set, b, storage, no_gather.buffer, 0, VK_WHOLE_SIZE);
+  for (uint32_t b = 4; b < 9; ++b) write_buffer_descriptor(ctx, raster_set, b, storage, no_gather.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, sink_set, 0, storage, out_rings.buffer, 0, VK_WHOLE_SIZE);
   write_buffer_descriptor(ctx, sink_set, 1, storage, log.buffer, 0, VK_WHOLE_SIZE);
 
   // No quad pairs, no gather.
-  const uint32_t raster_params[9] = {n, 1, in_net.ring_words(), out_net.ring_words(), width, height, 0u, 0u, 0u};
+  const uint32_t raster_params[10] = {n, 1, in_net.ring_words(), out_net.ring_words(), width, height, 0u, 0u, 0u, 0u};
   const uint32_t sink_params[3] = {n, out_net.ring_words(), log_stride};
   constexpr uint32_t kRoundsPerSubmit = 16;
   VkCommandBuffer cmd = allocate_command_buffer(ctx);

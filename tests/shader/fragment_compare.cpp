@@ -5,6 +5,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "records/fragment_records.h"
+#include "records/quad_records.h"
+
 namespace pom::shader_test {
 namespace {
 
@@ -367,12 +370,24 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   RasterWork work = rasterize_reference(scene, layout);
   const uint32_t quad_count = work.quad_count();
   const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-  GpuBuffer params = gpu.buffer(16, usage, std::vector<uint32_t>{quad_count, 0, 0, 0}.data());
-  work.quads.resize(work.quads.size() + 4, 0u);  // never empty
+  // The wrapper writes each quad's shaded record (records/fragment_records.h) with a
+  // colour block per location into the entry its quad names; here quad q's is record q
+  // of the output buffer.
+  const uint32_t record_words = pom::records::pom_shaded_quad_words(layout.color_locations);
+  GpuBuffer params = gpu.buffer(16, usage, std::vector<uint32_t>{quad_count, 0, layout.color_locations, 0}.data());
+  std::vector<uint32_t> wrapper_quads(size_t(quad_count) * 4 + 4, 0u);  // never empty
+  for (uint32_t q = 0; q < quad_count; ++q) {
+    const uint32_t* in = &work.quads[4 * size_t(q)];  // x, y, primitive, coverage
+    uint32_t* out = &wrapper_quads[4 * size_t(q)];
+    out[0] = in[0] | (in[1] << 16);
+    out[1] = in[2];
+    out[2] = in[3];
+    out[3] = 1u + q * record_words;
+  }
   work.primitives.resize(work.primitives.size() + 4, 0u);
-  GpuBuffer quads = gpu.buffer(work.quads.size() * 4, usage, work.quads.data());
+  GpuBuffer quads = gpu.buffer(wrapper_quads.size() * 4, usage, wrapper_quads.data());
   GpuBuffer primitives = gpu.buffer(work.primitives.size() * 4, usage, work.primitives.data());
-  const size_t out_words = size_t(quad_count) * 4 * layout.pixel_words + 4;
+  const size_t out_words = size_t(quad_count) * record_words + 4;
   GpuBuffer output = gpu.buffer(out_words * 4, usage);
 
   const VkShaderStageFlags compute = VK_SHADER_STAGE_COMPUTE_BIT;
@@ -415,14 +430,16 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   if (with_depth) depth->assign(size_t(scene.width) * scene.height, 0x3f800000u);
   const uint32_t* words = static_cast<const uint32_t*>(output.mapped);
   for (uint32_t q = 0; q < quad_count; ++q) {
+    const uint32_t* record = words + size_t(q) * record_words;
+    // Coverage: covered, not discarded, sample mask bit 0 (one sample).
+    const uint32_t coverage = pom::records::pom_quad_coverage(record[pom::records::kShadedWordHeader]);
     for (uint32_t lane = 0; lane < 4; ++lane) {
-      const uint32_t* pixel = words + (size_t(q) * 4 + lane) * layout.pixel_words;
-      if (!(pixel[layout.status_word] & 1u)) continue;
-      if (layout.writes_sample_mask && !(pixel[layout.sample_mask_word] & 1u)) continue;
+      if (!(coverage & (1u << lane))) continue;
       const uint32_t x = work.quads[4 * q] + (lane & 1), y = work.quads[4 * q + 1] + (lane >> 1);
-      if (with_depth) (*depth)[size_t(y) * scene.width + x] = pixel[layout.depth_word];
+      if (with_depth) (*depth)[size_t(y) * scene.width + x] = record[pom::records::kShadedWordDepth + lane];
       for (uint32_t l = 0; l < layout.color_locations; ++l)
-        std::memcpy(&images[l][(size_t(y) * scene.width + x) * 4], pixel + 4 * l, 16);
+        std::memcpy(&images[l][(size_t(y) * scene.width + x) * 4],
+                    record + pom::records::kShadedWordColor + pom::records::kShadedColorWords * l + 4 * lane, 16);
     }
   }
   return images;
