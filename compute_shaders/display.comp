@@ -3,19 +3,30 @@
 // per owned quad, component-major; the per-format words of records/
 // fragment_state_records.h) and an image-shaped region of the machine's image buffer laid
 // out as vkCmdCopyImageToBuffer writes the attachment (tightly packed rows,
-// bytes_per_pixel per texel, one aspect). One invocation per 32-bit word of the image
-// region, so that texels smaller than a word (R8, R8G8, D16, S8) are packed by one
-// invocation without races. direction 0 displays (memory -> image), direction 1 loads
-// (image -> memory; a clear is a load of a cleared image). One dispatch moves every image
-// of the framebuffer: workgroup row y is region y of the region table
-// (records/fragment_records.h), since every dispatch costs lavapipe a thread hand-off.
+// bytes_per_pixel per texel, one aspect). direction 0 displays (memory -> image),
+// direction 1 loads (image -> memory; a clear is a load of a cleared image). One dispatch
+// moves every image of the framebuffer (workgroup z is region z of the region table,
+// records/fragment_records.h), since every dispatch costs lavapipe a thread hand-off.
+//
+// Texels of 4 bytes and more: one invocation per quad column of kDisplayGroupRows quad
+// rows (x: the quad column, workgroup y: the rows, so no division finds the quad; fewer
+// workgroups, each a kernel call for lavapipe), whose block of the memory moves as whole
+// uvec4s and its pixels as words, uvec2s or uvec4s of the image: on llvmpipe every storage
+// access is a loop over the lanes, and an integer division a scalar one. Pixels outside
+// an odd-sized image are not touched in the image; on a load their memory words get 0
+// (nothing reads them: the fragment processors merge and the display moves covered
+// pixels inside the image only). Smaller texels (R8, R8G8, D16, S8): one invocation per
+// 32-bit word of the image region (a grid-stride loop over the dispatch), so that texels
+// sharing a word are packed by one invocation without races.
 #version 450
 #extension GL_GOOGLE_include_directive : require
 
-layout(local_size_x = 64) in;  // kDisplayGroupWords
+layout(local_size_x = 64) in;  // kDisplayGroupQuads
 
-layout(std430, binding = 0) buffer Memory { uint words[]; } memory;
+layout(std430, binding = 0) buffer Memory { uvec4 v[]; } memory;
+#define MEM_WORD(w) memory.v[(w) >> 2][(w) & 3u]
 layout(std430, binding = 1) buffer Images { uint words[]; } images;
+layout(std430, binding = 3) buffer ImageVectors { uvec4 v[]; } image_vectors;  // binding 1's buffer
 
 layout(push_constant) uniform Params {
   uint units;
@@ -24,62 +35,133 @@ layout(push_constant) uniform Params {
   uint direction;
   uint slot_words;  // memory words per quad slot
   uint regions;     // entries of the region table
+  uint units_reciprocal;  // float bits of 1 / units (small_division.glsl)
+  uint slots;             // pom_fragment_slots and pom_fragment_slots_per_row of the framebuffer
+  uint slots_per_row;
 } params;
 
 #include "records/fragment_records.h"
+#include "small_division.glsl"
 
 // Per region: (component: first word of the image's component in a slot; first word of
-// the region in the image buffer; bytes per pixel: 1, 2, 4, 8 or 16; value mask: the bits
-// of a texel that are loaded, 0x00ffffff for X8_D24), (image words: ceil(width * height *
-// bytes per pixel / 4), 0, 0, 0).
+// the region in the image buffer, a multiple of 4; bytes per pixel: 1, 2, 4, 8 or 16;
+// value mask: the bits of a texel that are loaded, 0x00ffffff for X8_D24), (image words:
+// ceil(width * height * bytes per pixel / 4), 0, 0, 0).
 layout(std140, binding = kDisplayRegionBinding) uniform Regions {
   uvec4 v[kDisplayMaxRegions * kDisplayRegionVec4s];
 } regions;
 
-// pom_fragment_component_word with its per-dispatch parts computed once per invocation
-// (g_stride, g_slots, g_slots_per_row: the interleave stride's loop and two divisions,
-// each a scalar loop over the lanes on llvmpipe), the same words.
-uint g_stride, g_slots, g_slots_per_row;
-uint g_component;
-uint pixel_word(uint pixel, uint words_per_pixel) {
-  uint y = pixel / params.width;
-  uint x = pixel - y * params.width;
-  uint qx = x / 2u, qy = y / 2u;
-  uint owner = pom_fragment_owner_strided(qx, qy, g_stride, params.units);
-  uint slot = pom_fragment_slot_of(owner, qx, qy, g_slots, g_slots_per_row, params.units);
-  return pom_fragment_slot_component_word(slot, x, y, params.slot_words, g_component, words_per_pixel);
+// pom_fragment_slot_of of a quad, the divisions by n as multiplies (small_division.glsl).
+uint g_stride;  // the interleave stride, once per invocation
+uint quad_slot(uint qx, uint qy) {
+  float reciprocal = uintBitsToFloat(params.units_reciprocal);
+  uint owner = pom_owner_by(qx, qy, g_stride, params.units, reciprocal);
+  return pom_slot_by(owner, qx, qy, params.slots, params.slots_per_row, reciprocal);
 }
 
-void main() {
-  uint region = gl_WorkGroupID.y;
-  if (region >= params.regions) return;
-  uvec4 r = regions.v[kDisplayRegionVec4s * region];
-  uint image_words = regions.v[kDisplayRegionVec4s * region + 1u].x;
-  g_component = r.x;
-  uint image_word = r.y, bpp = r.z, value_mask = r.w;
-  uint w = gl_GlobalInvocationID.x;
-  uint pixels = params.width * params.height;
-  if (w >= image_words) return;
-  g_stride = pom_fragment_interleave_stride(params.units);
-  g_slots = pom_fragment_slots(params.width, params.height, params.units);
-  g_slots_per_row = pom_fragment_slots_per_row(params.width, params.units);
-  if (bpp >= 4u) {
-    uint words_per_pixel = bpp / 4u;
-    uint m = pixel_word(w / words_per_pixel, words_per_pixel) + w % words_per_pixel;
-    if (params.direction == 0u) images.words[image_word + w] = memory.words[m] & value_mask;
-    else memory.words[m] = images.words[image_word + w] & value_mask;
+// One quad of a region of 4, 8 or 16-byte texels.
+void move_quad(uint qx, uint qy, uint component, uint image_word, uint words_per_pixel, uint value_mask) {
+  uint x0 = 2u * qx, y0 = 2u * qy;
+  uint block = (quad_slot(qx, qy) * params.slot_words + component) >> 2;  // uvec4s: 4 * words_per_pixel words
+  bool load = params.direction != 0u;
+  if (words_per_pixel == 1u) {
+    uvec4 v = load ? uvec4(0u) : memory.v[block];
+    for (uint p = 0u; p < 4u; ++p) {
+      uint x = x0 + (p & 1u), y = y0 + (p >> 1);
+      if (x >= params.width || y >= params.height) continue;
+      uint at = image_word + y * params.width + x;
+      if (load) v[p] = images.words[at] & value_mask;
+      else images.words[at] = v[p] & value_mask;
+    }
+    if (load) memory.v[block] = v;
     return;
   }
+  if (words_per_pixel == 2u) {
+    // Pixel p's two words: component 2 (p & 1) of uvec4 p >> 1 of the block; in the image,
+    // words 2 (y * width + x) of the region (8-byte texels start at even words).
+    uvec4 top = load ? uvec4(0u) : memory.v[block];
+    uvec4 bottom = load ? uvec4(0u) : memory.v[block + 1u];
+    for (uint p = 0u; p < 4u; ++p) {
+      uint x = x0 + (p & 1u), y = y0 + (p >> 1);
+      if (x >= params.width || y >= params.height) continue;
+      uint at = image_word + 2u * (y * params.width + x);
+      uint k = 2u * (p & 1u);
+      if (load) {
+        uvec2 texel = uvec2(images.words[at], images.words[at + 1u]);
+        if (p < 2u) {
+          top[k] = texel.x;
+          top[k + 1u] = texel.y;
+        } else {
+          bottom[k] = texel.x;
+          bottom[k + 1u] = texel.y;
+        }
+      } else {
+        uvec4 half_block = p < 2u ? top : bottom;
+        images.words[at] = half_block[k];
+        images.words[at + 1u] = half_block[k + 1u];
+      }
+    }
+    if (load) {
+      memory.v[block] = top;
+      memory.v[block + 1u] = bottom;
+    }
+    return;
+  }
+  // 16-byte texels: pixel p is uvec4 p of the block, and one uvec4 of the image.
+  for (uint p = 0u; p < 4u; ++p) {
+    uint x = x0 + (p & 1u), y = y0 + (p >> 1);
+    if (x >= params.width || y >= params.height) continue;
+    uint at = (image_word >> 2) + y * params.width + x;
+    if (load) memory.v[block + p] = image_vectors.v[at];
+    else image_vectors.v[at] = memory.v[block + p];
+  }
+  if (load) {
+    // The block's pixels outside the image get 0, as with the smaller texels.
+    for (uint p = 0u; p < 4u; ++p)
+      if (x0 + (p & 1u) >= params.width || y0 + (p >> 1) >= params.height) memory.v[block + p] = uvec4(0u);
+  }
+}
+
+// One word of a region of 1 or 2-byte texels.
+void move_word(uint w, uint component, uint image_word, uint bpp, uint value_mask) {
+  uint pixels = params.width * params.height;
   uint per_word = 4u / bpp;
   uint texel_mask = (1u << (8u * bpp)) - 1u;
   uint packed = params.direction == 0u ? 0u : images.words[image_word + w];
   for (uint i = 0u; i < per_word; ++i) {
     uint pixel = w * per_word + i;
     if (pixel >= pixels) break;
-    uint m = pixel_word(pixel, 1u);
+    uint y = pixel / params.width;
+    uint x = pixel - y * params.width;
+    uint m = pom_fragment_slot_component_word(quad_slot(x / 2u, y / 2u), x, y, params.slot_words, component, 1u);
     uint shift = 8u * bpp * i;
-    if (params.direction == 0u) packed |= (memory.words[m] & texel_mask & value_mask) << shift;
-    else memory.words[m] = (packed >> shift) & texel_mask & value_mask;
+    if (params.direction == 0u) packed |= (MEM_WORD(m) & texel_mask & value_mask) << shift;
+    else MEM_WORD(m) = (packed >> shift) & texel_mask & value_mask;
   }
   if (params.direction == 0u) images.words[image_word + w] = packed;
+}
+
+void main() {
+  uint region = gl_WorkGroupID.z;
+  if (region >= params.regions) return;
+  uvec4 r = regions.v[kDisplayRegionVec4s * region];
+  uint image_words = regions.v[kDisplayRegionVec4s * region + 1u].x;
+  uint component = r.x, image_word = r.y, bpp = r.z, value_mask = r.w;
+  g_stride = pom_fragment_interleave_stride(params.units);
+  uint qx = gl_GlobalInvocationID.x, qy = gl_WorkGroupID.y;
+  if (bpp >= 4u) {
+    // kDisplayGroupRows quad rows a workgroup: a workgroup costs lavapipe a call of the
+    // kernel and its setup.
+    uint rows = (params.height + 1u) / 2u;
+    if (qx < pom_quads_per_row(params.width))
+      for (uint k = 0u; k < kDisplayGroupRows; ++k) {
+        uint row = qy * kDisplayGroupRows + k;
+        if (row < rows) move_quad(qx, row, component, image_word, bpp / 4u, value_mask);
+      }
+    return;
+  }
+  // The invocations of one region, in order, stride over its words.
+  uint invocations = gl_NumWorkGroups.x * gl_WorkGroupSize.x * gl_NumWorkGroups.y;
+  uint first = qy * gl_NumWorkGroups.x * gl_WorkGroupSize.x + qx;
+  for (uint w = first; w < image_words; w += invocations) move_word(w, component, image_word, bpp, value_mask);
 }

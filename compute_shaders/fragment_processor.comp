@@ -60,6 +60,7 @@ layout(push_constant) uniform Params {
   uint width;
   uint height;
   uint states;  // the run's states (kStateFragmentState indices below it)
+  uint units_reciprocal;  // float bits of 1 / units (small_division.glsl)
 } params;
 
 // POMEGRANATE_VIS (specialized: spec_visualisation): 0 off; 1 the rasterizer (= texture
@@ -84,6 +85,7 @@ vec3 unit_color(uint unit) {
 #include "records/fragment_state_records.h"
 #include "records/schedule_records.h"
 #include "records/texture_records.h"
+#include "small_division.glsl"
 
 // The run's states (fragment_state_records.h) are a uniform buffer: llvmpipe loads a word
 // the lanes read at one address once for the vector, where every storage-buffer access
@@ -266,7 +268,9 @@ uint g_stride;
 // pom_fragment_slots and pom_fragment_slots_per_row of the framebuffer, computed once
 // (divisions are a scalar loop over the lanes).
 uint g_slots, g_slots_per_row;
-uint owner_of(uint qx, uint qy) { return pom_fragment_owner_strided(qx, qy, g_stride, params.units); }
+uint owner_of(uint qx, uint qy) {
+  return pom_owner_by(qx, qy, g_stride, params.units, uintBitsToFloat(params.units_reciprocal));
+}
 
 // Merges one shaded quad (entry e) into unit f's memory; returns its pixels that passed.
 uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
@@ -279,7 +283,7 @@ uint merge_quad(uint f, uint cursor, uint e, uint header, uint position) {
     return 0u;
   }
   uint slot_words = fs_word(kFsWordSlotWords);
-  uint base = pom_fragment_slot_of(f, qx, qy, g_slots, g_slots_per_row, params.units) * slot_words;
+  uint base = pom_slot_by(f, qx, qy, g_slots, g_slots_per_row, uintBitsToFloat(params.units_reciprocal)) * slot_words;
   bool front = (pom_header_flags(header) & kQuadFlagFrontFacing) != 0u;
   uint colors = kSpecColorCount;
   uvec4 depths = in_rings.v[(e + kShadedWordDepth) >> 2];

@@ -68,6 +68,7 @@ layout(push_constant) uniform Params {
   uint batch_quads;   // B of texture_gather.glsl; 0: no gather
   uint packet_count;  // packets of the pass (primitive-table entries)
   uint frag_ring_words;  // words of a fragment ring (texture_gather.glsl)
+  uint units_reciprocal;  // float bits of 1 / rasterizers (small_division.glsl)
 } params;
 
 #define POM_RING_WORDS in_rings.words
@@ -549,6 +550,7 @@ void rasterize_batch(uint r, uint cursor, uint out_ring, uint lane) {
 #define POM_GATHER_PAIR_QUADS params.pair_quads
 #define POM_GATHER_UNITS params.rasterizers
 #define POM_GATHER_FRAG_RING_WORDS params.frag_ring_words
+#define POM_GATHER_UNITS_RECIPROCAL params.units_reciprocal
 #include "texture_gather.glsl"
 
 void main() {

@@ -36,7 +36,8 @@
 // (i, f) at (i * POM_GATHER_UNITS + f) * POM_GATHER_FRAG_RING_WORDS), and defines
 // POM_GATHER_RINGS (the raster output rings' words, ring i at i * POM_GATHER_RING_STRIDE),
 // POM_GATHER_CURSORS (the texture cursors' words), POM_GATHER_BATCH_QUADS,
-// POM_GATHER_PACKET_COUNT, POM_GATHER_PAIR_QUADS, POM_GATHER_UNITS and
+// POM_GATHER_PACKET_COUNT, POM_GATHER_PAIR_QUADS, POM_GATHER_UNITS,
+// POM_GATHER_UNITS_RECIPROCAL (float bits of 1 / n: small_division.glsl) and
 // POM_GATHER_FRAG_RING_WORDS.
 #ifndef POM_TEXTURE_GATHER_GLSL
 #define POM_TEXTURE_GATHER_GLSL
@@ -48,6 +49,7 @@
 #include "records/schedule_records.h"
 #include "ring_control.glsl"
 #include "loop_budget.glsl"
+#include "small_division.glsl"
 
 const uint kGatherLanes = 8u;
 const uint kGatherNoOwner = 0xffffffffu;
@@ -55,8 +57,8 @@ const uint kGatherNoOwner = 0xffffffffu;
 
 uint g_gather_stride;  // pom_fragment_interleave_stride, once (its loop counts against the budget)
 uint gather_owner(uint position) {
-  return pom_fragment_owner_strided(pom_unpack_x(position) / 2u, pom_unpack_y(position) / 2u, g_gather_stride,
-                                    POM_GATHER_UNITS);
+  return pom_owner_by(pom_unpack_x(position) / 2u, pom_unpack_y(position) / 2u, g_gather_stride, POM_GATHER_UNITS,
+                      uintBitsToFloat(POM_GATHER_UNITS_RECIPROCAL));
 }
 uint gather_frag_ring(uint i, uint f) { return (i * POM_GATHER_UNITS + f) * POM_GATHER_FRAG_RING_WORDS; }
 

@@ -25,7 +25,7 @@ namespace {
 
 constexpr uint32_t kMaxPipelines = 64;
 constexpr uint32_t kMaxExtent = 16384;      // lavapipe's maxFramebufferWidth / Height
-constexpr uint32_t kDisplayPushWords = 6;
+constexpr uint32_t kDisplayPushWords = 9;
 static_assert(rec::kDisplayMaxRegions >= rec::kMaxColorAttachments + 2, "a region per attachment image");
 
 void record_barrier(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, VkPipelineStageFlags src_stages,
@@ -146,7 +146,7 @@ VkResult FragmentMachine::create_kernels() {
     r = gpu::create_storage_kernel(ctx, nullptr, 0, 7, kFragmentPushWords, &fragment_, 1u << rec::kFsStateBinding);
   // The display moves every region in one dispatch, from a uniform-buffer table of them.
   if (r == VK_SUCCESS)
-    r = gpu::create_storage_kernel(ctx, display_comp_spv, 3, kDisplayPushWords, &display_,
+    r = gpu::create_storage_kernel(ctx, display_comp_spv, 4, kDisplayPushWords, &display_,
                                    1u << rec::kDisplayRegionBinding);
   if (r != VK_SUCCESS) return r;
   // Every kernel is bound by set_framebuffer (bind_kernels): the fragment rings are sized
@@ -242,7 +242,8 @@ void FragmentMachine::bind_kernels() {
   gpu::bind_storage_buffers(*ctx_, fragment_, {frag_rings_.buffer, memory_.buffer, fragment_cursors_.buffer,
                                                state_.buffer, schedule_.buffer, dispatch_.buffer,
                                                fragment_sources_.buffer});
-  gpu::bind_storage_buffers(*ctx_, display_, {memory_.buffer, images_.buffer, display_regions_.buffer});
+  gpu::bind_storage_buffers(*ctx_, display_,
+                            {memory_.buffer, images_.buffer, display_regions_.buffer, images_.buffer});
   if (wrapper_primitives_.buffer) bind_layer_set();
 }
 
@@ -392,15 +393,30 @@ void FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t direction) co
       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT;
   record_barrier(*ctx_, cmd, stages, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-  uint32_t groups = 0;
-  for (const ImageRegion& region : regions_) {
-    const uint64_t words = (region.bytes + 3) / 4;
-    groups = std::max(groups, static_cast<uint32_t>((words + rec::kDisplayGroupWords - 1) / rec::kDisplayGroupWords));
-  }
-  const uint32_t push[kDisplayPushWords] = {config_.pipelines, config_.width,      config_.height,
-                                            direction,         layout_.slot_words, static_cast<uint32_t>(regions_.size())};
-  if (groups != 0) gpu::record_dispatch(*ctx_, cmd, display_, push, groups, static_cast<uint32_t>(regions_.size()));
+  // A workgroup row per quad row, 64 quad columns a workgroup, a layer per region
+  // (display.comp; regions of smaller texels stride over the same invocations).
+  const uint32_t groups_x = (rec::pom_quads_per_row(config_.width) + rec::kDisplayGroupQuads - 1) / rec::kDisplayGroupQuads;
+  const uint32_t groups_y = ((config_.height + 1) / 2 + rec::kDisplayGroupRows - 1) / rec::kDisplayGroupRows;
+  const uint32_t n = config_.pipelines;
+  const uint32_t push[kDisplayPushWords] = {n,
+                                            config_.width,
+                                            config_.height,
+                                            direction,
+                                            layout_.slot_words,
+                                            static_cast<uint32_t>(regions_.size()),
+                                            units_reciprocal_bits(),
+                                            rec::pom_fragment_slots(config_.width, config_.height, n),
+                                            rec::pom_fragment_slots_per_row(config_.width, n)};
+  if (!regions_.empty())
+    gpu::record_dispatch(*ctx_, cmd, display_, push, groups_x, groups_y, static_cast<uint32_t>(regions_.size()));
   record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);
+}
+
+uint32_t FragmentMachine::units_reciprocal_bits() const {
+  const float reciprocal = 1.0f / static_cast<float>(config_.pipelines);  // IEEE division: rounded to nearest
+  uint32_t bits = 0;
+  std::memcpy(&bits, &reciprocal, sizeof bits);
+  return bits;
 }
 
 void FragmentMachine::record_load(VkCommandBuffer cmd) const { record_display(cmd, 1u); }

@@ -249,6 +249,9 @@ class FragmentMachine {
   void bind_layer_set();
   void reset_pass(uint32_t first_rasterizer);
   void record_round(VkCommandBuffer cmd, const TextureShader& shader) const;
+  // Float bits of 1 / n rounded to nearest, for the kernels' divisions by n
+  // (compute_shaders/small_division.glsl).
+  uint32_t units_reciprocal_bits() const;
   void reset_schedule();
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
@@ -275,7 +278,7 @@ class FragmentMachine {
   int32_t depth_region_ = -1, stencil_region_ = -1;
 
   gpu::StorageKernel raster_, fragment_, display_;  // raster_ gathers too
-  static constexpr uint32_t kRasterPushWords = 10, kFragmentPushWords = 5;
+  static constexpr uint32_t kRasterPushWords = 11, kFragmentPushWords = 6;
   // fragment_processor.comp per state structure (fragment_ holds only its layout and set).
   std::map<FragmentSpecialization, VkPipeline> fragment_pipelines_;
   VkPipeline fragment_pipeline_ = VK_NULL_HANDLE;  // this run's

@@ -147,7 +147,8 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
                                                  prim_net_.ring_words(), raster_net_.ring_words(),
                                                  config_.width,          config_.height,
                                                  pairs,                  config_.batch_quads,
-                                                 packet_count_,          frag_net_.ring_words()};
+                                                 packet_count_,          frag_net_.ring_words(),
+                                                 units_reciprocal_bits()};
   // Indirect: the schedule ends the submit's rounds once one moves nothing (reset_schedule).
   const auto args = [](uint32_t word) { return VkDeviceSize(4) * word; };
   // One workgroup per rasterizer, which then gathers its texture processor's quads and
@@ -168,7 +169,7 @@ void FragmentMachine::record_round(VkCommandBuffer cmd, const TextureShader& sha
   timer_.mark(cmd, kKernelShader);
 
   const uint32_t fragment_push[kFragmentPushWords] = {n, frag_net_.ring_words(), config_.width, config_.height,
-                                                      state_count_};
+                                                      state_count_, units_reciprocal_bits()};
   gpu::record_dispatch_indirect(ctx, cmd, fragment_, fragment_pipeline_, fragment_push, schedule_.buffer,
                                 args(rec::kScheduleFragment));
   gpu::record_compute_barrier(ctx, cmd);

@@ -165,13 +165,16 @@ POM_CONST uint kFragSourceFragments = 1u;
 POM_CONST uint kFragSourceKilled = 2u;
 
 // ---- The display pass (display.comp) ------------------------------------------------------
-// One dispatch moves every image region of the framebuffer (workgroup row y: region y).
-// The regions are a uniform buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a
-// region: (component, first image word, bytes per pixel, value mask), (image words, 0, 0, 0).
+// One dispatch moves every image region of the framebuffer: workgroups (x, y, z) cover
+// quad columns [64 x, 64 x + 64) of quad rows [8 y, 8 y + 8) of region z. The regions are a uniform
+// buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a region: (component, first
+// image word (a multiple of 4), bytes per pixel, value mask), (image words, 0, 0, 0).
+// Binding 1 and binding 3 are the same image buffer, as words and as uvec4s.
 POM_CONST uint kDisplayRegionBinding = 2u;
 POM_CONST uint kDisplayMaxRegions = 10u;  // 8 colour attachments (kMaxColorAttachments), depth, stencil
 POM_CONST uint kDisplayRegionVec4s = 2u;
-POM_CONST uint kDisplayGroupWords = 64u;  // display.comp's local size: one image word an invocation
+POM_CONST uint kDisplayGroupQuads = 64u;  // display.comp's local size: one quad (column) an invocation
+POM_CONST uint kDisplayGroupRows = 8u;    // quad rows a workgroup moves
 
 #ifdef __cplusplus
 static_assert(pom_shaded_quad_words(1) == kShadedQuadWords && pom_shaded_quad_words(8) == kShadedQuadMaxWords,

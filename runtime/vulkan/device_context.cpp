@@ -159,9 +159,9 @@ void bind_kernel(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKer
 }  // namespace
 
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,
-                     uint32_t groups_x, uint32_t groups_y) {
+                     uint32_t groups_x, uint32_t groups_y, uint32_t groups_z) {
   bind_kernel(ctx, cmd, kernel, kernel.pipeline, push);
-  ctx.vk.CmdDispatch(cmd, groups_x, groups_y, 1);
+  ctx.vk.CmdDispatch(cmd, groups_x, groups_y, groups_z);
 }
 
 void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,

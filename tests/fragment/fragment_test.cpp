@@ -57,6 +57,13 @@
 
 namespace {
 
+// Float bits, for kernels' push constants.
+uint32_t float_bits(float f) {
+  uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits;
+}
+
 namespace rec = pom::records;
 using namespace pom::harness;
 using pom::rings::RingNetwork;
@@ -236,7 +243,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
       ctx, pool, rasterizer_comp_spv,
       {prim_rings.buffer, raster_rings.buffer, raster_cursors.buffer, schedule.buffer, no_gather.buffer,
        no_gather.buffer, no_gather.buffer, no_gather.buffer, no_gather.buffer},
-      {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u, 0u, 0u, 0u});
+      {n, 1, prim_net.ring_words(), raster_net.ring_words(), width, height, 0u, 0u, 0u, 0u, 0u});
   const StorageKernel router = create_storage_kernel(
       ctx, pool, quad_router_comp_spv,
       {raster_rings.buffer, frag_rings.buffer, router_cursors.buffer, packets.buffer, colors.buffer},
@@ -248,9 +255,10 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   const StorageKernel fragment = create_storage_kernel(ctx, pool, fragment_processor_comp_spv,
                                       {frag_rings.buffer, memory.buffer, fragment_cursors.buffer, state.buffer,
                                        schedule.buffer, fragment_dispatch.buffer, fragment_sources.buffer},
-                                      {n, frag_net.ring_words(), width, height, 1u}, {spec.begin(), spec.end()},
+                                      {n, frag_net.ring_words(), width, height, 1u, float_bits(1.0f / float(n))},
+                                      {spec.begin(), spec.end()},
                                       1u << rec::kFsStateBinding);
-  // The display moves both regions in one dispatch (workgroup row = region): the table
+  // The display moves both regions in one dispatch (workgroup layer = region): the table
   // of records/fragment_records.h, colour words at 0 and depth words after them.
   std::vector<uint32_t> region_table(4 * rec::kDisplayRegionVec4s * rec::kDisplayMaxRegions, 0u);
   const uint32_t region_words[2][5] = {{rec::kFragmentWordColor, 0u, 4u, 0xffffffffu, pixels},
@@ -260,18 +268,26 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   Buffer regions = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, region_table);
   // Push constants: {units, width, height, direction, slot words, regions}.
   StorageKernel display_kernel = create_storage_kernel(ctx, pool, display_comp_spv,
-                                                       {memory.buffer, images.buffer, regions.buffer},
-                                                       {n, width, height, 1u, rec::kFragmentQuadWords, 2u}, {},
+                                                       {memory.buffer, images.buffer, regions.buffer, images.buffer},
+                                                       {n, width, height, 1u, rec::kFragmentQuadWords, 2u,
+                                                        float_bits(1.0f / float(n)),
+                                                        rec::pom_fragment_slots(width, height, n),
+                                                        rec::pom_fragment_slots_per_row(width, n)},
+                                                       {},
                                                        1u << rec::kDisplayRegionBinding);
-  const auto display = [&display_kernel](VkCommandBuffer c, uint32_t groups) {
+  // Workgroups: 64 quad columns each, a quad row, a region (display.comp).
+  const uint32_t display_groups_x = (pom::records::pom_quads_per_row(width) + rec::kDisplayGroupQuads - 1) /
+                                    rec::kDisplayGroupQuads;
+  const uint32_t display_groups_y = ((height + 1) / 2 + rec::kDisplayGroupRows - 1) / rec::kDisplayGroupRows;
+  const auto display = [&display_kernel, display_groups_x, display_groups_y](VkCommandBuffer c) {
     vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.pipeline);
     vkCmdBindDescriptorSets(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.layout, 0, 1, &display_kernel.set, 0,
                             nullptr);
     vkCmdPushConstants(c, display_kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
                        uint32_t(display_kernel.push.size() * 4), display_kernel.push.data());
-    vkCmdDispatch(c, groups, 2, 1);  // y: the two regions
+    vkCmdDispatch(c, display_groups_x, display_groups_y, 2);  // z: the two regions
   };
-  const uint32_t unit_groups = (n + 15) / 16, pixel_groups = (pixels + 63) / 64;
+  const uint32_t unit_groups = (n + 15) / 16;
 
   const VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER, nullptr, VK_ACCESS_SHADER_WRITE_BIT,
                                 VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT};
@@ -285,7 +301,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
 
   // Load (clear) the fragment memory.
   begin_command_buffer(cmd);
-  display(cmd, pixel_groups);
+  display(cmd);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);
@@ -353,7 +369,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   // Display.
   display_kernel.push[3] = 0u;  // direction: memory -> image
   begin_command_buffer(cmd);
-  display(cmd, pixel_groups);
+  display(cmd);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);

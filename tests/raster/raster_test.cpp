@@ -382,7 +382,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
       ctx, {binding(0), binding(1), binding(2), binding(3), binding(4), binding(5), binding(6), binding(7), binding(8)});
   VkDescriptorSetLayout sink_set_layout = create_set_layout(ctx, {binding(0), binding(1)});
   VkPipelineLayout raster_layout =
-      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 10 * sizeof(uint32_t)}});
+      create_pipeline_layout(ctx, {raster_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 11 * sizeof(uint32_t)}});
   VkPipelineLayout sink_layout =
       create_pipeline_layout(ctx, {sink_set_layout}, {{VK_SHADER_STAGE_COMPUTE_BIT, 0, 3 * sizeof(uint32_t)}});
   VkPipeline raster = create_compute_pipeline(ctx, raster_layout, create_shader(ctx, rasterizer_comp_spv));
@@ -400,7 +400,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const Expected& expected, 
   write_buffer_descriptor(ctx, sink_set, 1, storage, log.buffer, 0, VK_WHOLE_SIZE);
 
   // No quad pairs, no gather.
-  const uint32_t raster_params[10] = {n, 1, in_net.ring_words(), out_net.ring_words(), width, height, 0u, 0u, 0u, 0u};
+  const uint32_t raster_params[11] = {n,     1,  in_net.ring_words(), out_net.ring_words(), width, height, 0u, 0u,
+                                      0u,    0u, 0u};
   const uint32_t sink_params[3] = {n, out_net.ring_words(), log_stride};
   constexpr uint32_t kRoundsPerSubmit = 16;
   VkCommandBuffer cmd = allocate_command_buffer(ctx);
