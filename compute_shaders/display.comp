@@ -35,13 +35,13 @@ layout(push_constant) uniform Params {
   uint direction;
   uint slot_words;  // memory words per quad slot
   uint regions;     // entries of the region table
-  uint units_reciprocal;  // float bits of 1 / units (small_division.glsl)
+  uint units_reciprocal;  // float bits of 1 / units (records/small_division.h)
   uint slots;             // pom_fragment_slots and pom_fragment_slots_per_row of the framebuffer
   uint slots_per_row;
 } params;
 
 #include "records/fragment_records.h"
-#include "small_division.glsl"
+#include "records/small_division.h"
 
 // Per region: (component: first word of the image's component in a slot; first word of
 // the region in the image buffer, a multiple of 4; bytes per pixel: 1, 2, 4, 8 or 16;
@@ -51,7 +51,7 @@ layout(std140, binding = kDisplayRegionBinding) uniform Regions {
   uvec4 v[kDisplayMaxRegions * kDisplayRegionVec4s];
 } regions;
 
-// pom_fragment_slot_of of a quad, the divisions by n as multiplies (small_division.glsl).
+// pom_fragment_slot_of of a quad, the divisions by n as multiplies (records/small_division.h).
 uint g_stride;  // the interleave stride, once per invocation
 uint quad_slot(uint qx, uint qy) {
   float reciprocal = uintBitsToFloat(params.units_reciprocal);

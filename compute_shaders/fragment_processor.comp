@@ -60,7 +60,7 @@ layout(push_constant) uniform Params {
   uint width;
   uint height;
   uint states;  // the run's states (kStateFragmentState indices below it)
-  uint units_reciprocal;  // float bits of 1 / units (small_division.glsl)
+  uint units_reciprocal;  // float bits of 1 / units (records/small_division.h)
 } params;
 
 // POMEGRANATE_VIS (specialized: spec_visualisation): 0 off; 1 the rasterizer (= texture
@@ -85,7 +85,7 @@ vec3 unit_color(uint unit) {
 #include "records/fragment_state_records.h"
 #include "records/schedule_records.h"
 #include "records/texture_records.h"
-#include "small_division.glsl"
+#include "records/small_division.h"
 
 // The run's states (fragment_state_records.h) are a uniform buffer: llvmpipe loads a word
 // the lanes read at one address once for the vector, where every storage-buffer access

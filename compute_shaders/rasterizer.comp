@@ -68,7 +68,7 @@ layout(push_constant) uniform Params {
   uint batch_quads;   // B of texture_gather.glsl; 0: no gather
   uint packet_count;  // packets of the pass (primitive-table entries)
   uint frag_ring_words;  // words of a fragment ring (texture_gather.glsl)
-  uint units_reciprocal;  // float bits of 1 / rasterizers (small_division.glsl)
+  uint units_reciprocal;  // float bits of 1 / rasterizers (records/small_division.h)
 } params;
 
 #define POM_RING_WORDS in_rings.words

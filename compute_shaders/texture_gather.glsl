@@ -37,7 +37,7 @@
 // POM_GATHER_RINGS (the raster output rings' words, ring i at i * POM_GATHER_RING_STRIDE),
 // POM_GATHER_CURSORS (the texture cursors' words), POM_GATHER_BATCH_QUADS,
 // POM_GATHER_PACKET_COUNT, POM_GATHER_PAIR_QUADS, POM_GATHER_UNITS,
-// POM_GATHER_UNITS_RECIPROCAL (float bits of 1 / n: small_division.glsl) and
+// POM_GATHER_UNITS_RECIPROCAL (float bits of 1 / n: records/small_division.h) and
 // POM_GATHER_FRAG_RING_WORDS.
 #ifndef POM_TEXTURE_GATHER_GLSL
 #define POM_TEXTURE_GATHER_GLSL
@@ -49,7 +49,7 @@
 #include "records/schedule_records.h"
 #include "ring_control.glsl"
 #include "loop_budget.glsl"
-#include "small_division.glsl"
+#include "records/small_division.h"
 
 const uint kGatherLanes = 8u;
 const uint kGatherNoOwner = 0xffffffffu;

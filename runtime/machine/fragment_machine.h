@@ -250,7 +250,7 @@ class FragmentMachine {
   void reset_pass(uint32_t first_rasterizer);
   void record_round(VkCommandBuffer cmd, const TextureShader& shader) const;
   // Float bits of 1 / n rounded to nearest, for the kernels' divisions by n
-  // (compute_shaders/small_division.glsl).
+  // (records/small_division.h).
   uint32_t units_reciprocal_bits() const;
   void reset_schedule();
   void record_display(VkCommandBuffer cmd, uint32_t direction) const;
