@@ -59,11 +59,29 @@ uint quad_slot(uint qx, uint qy) {
   return pom_slot_by(owner, qx, qy, params.slots, params.slots_per_row, reciprocal);
 }
 
+// A load of a region that holds one texel (the fill word of the region table): its words,
+// which every pixel of the quad gets.
+bool g_fill = false;
+uvec4 g_fill_texel = uvec4(0u);
+
 // One quad of a region of 4, 8 or 16-byte texels.
 void move_quad(uint qx, uint qy, uint component, uint image_word, uint words_per_pixel, uint value_mask) {
   uint x0 = 2u * qx, y0 = 2u * qy;
   uint block = (quad_slot(qx, qy) * params.slot_words + component) >> 2;  // uvec4s: 4 * words_per_pixel words
   bool load = params.direction != 0u;
+  if (load && g_fill) {
+    // Every pixel's words, inside the image or not (nothing reads the others).
+    uvec4 t = g_fill_texel;
+    if (words_per_pixel == 1u) {
+      memory.v[block] = uvec4(t.x & value_mask);
+    } else if (words_per_pixel == 2u) {
+      memory.v[block] = t.xyxy;
+      memory.v[block + 1u] = t.xyxy;
+    } else {
+      for (uint p = 0u; p < 4u; ++p) memory.v[block + p] = t;
+    }
+    return;
+  }
   if (words_per_pixel == 1u) {
     uvec4 v = load ? uvec4(0u) : memory.v[block];
     for (uint p = 0u; p < 4u; ++p) {
@@ -128,6 +146,12 @@ void move_word(uint w, uint component, uint image_word, uint bpp, uint value_mas
   uint per_word = 4u / bpp;
   uint texel_mask = (1u << (8u * bpp)) - 1u;
   uint packed = params.direction == 0u ? 0u : images.words[image_word + w];
+  if (params.direction != 0u && g_fill) {
+    // The one texel, in every texel of the word.
+    uint texel = g_fill_texel.x & texel_mask;
+    packed = 0u;
+    for (uint i = 0u; i < per_word; ++i) packed |= texel << (8u * bpp * i);
+  }
   for (uint i = 0u; i < per_word; ++i) {
     uint pixel = w * per_word + i;
     if (pixel >= pixels) break;
@@ -145,8 +169,15 @@ void main() {
   uint region = gl_WorkGroupID.z;
   if (region >= params.regions) return;
   uvec4 r = regions.v[kDisplayRegionVec4s * region];
-  uint image_words = regions.v[kDisplayRegionVec4s * region + 1u].x;
+  uvec4 r1 = regions.v[kDisplayRegionVec4s * region + 1u];
+  uint image_words = r1.x;
   uint component = r.x, image_word = r.y, bpp = r.z, value_mask = r.w;
+  g_fill = params.direction != 0u && r1.y != 0u;
+  if (g_fill) {
+    // One load of the texel's words for the invocation (a region starts at a multiple of
+    // 4 words; a texel has at most 4).
+    g_fill_texel = image_vectors.v[image_word >> 2];
+  }
   g_stride = pom_fragment_interleave_stride(params.units);
   uint qx = gl_GlobalInvocationID.x, qy = gl_WorkGroupID.y;
   if (bpp >= 4u) {

@@ -125,21 +125,33 @@ std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machi
   return out;
 }
 
+bool cleared_whole(const RenderPassPlan& plan, const PlannedAttachment& a) {
+  return a.load_op == VK_ATTACHMENT_LOAD_OP_CLEAR && (a.aspect & VK_IMAGE_ASPECT_STENCIL_BIT) == 0 &&
+         plan.render_area.offset.x == 0 && plan.render_area.offset.y == 0 &&
+         plan.render_area.extent.width >= plan.framebuffer_width &&
+         plan.render_area.extent.height >= plan.framebuffer_height;
+}
+
 void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
                                    const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
-                                   bool from_final_layout) {
+                                   bool from_final_layout, bool cleared) {
+  uint32_t fill_regions = 0;  // bit i: attachments[i]'s region is one texel, loaded into every pixel
   // Aspects of one attachment are adjacent: one layout change around all of them.
   for (size_t i = 0; i < attachments.size(); ++i) {
     const MirroredAttachment& a = attachments[i];
     const VkImageLayout from = from_final_layout ? a.attachment->final_layout : waiting_layout(*a.attachment);
     if (i == 0 || attachments[i - 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, from, VK_IMAGE_LAYOUT_GENERAL);
-    const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
+    if (cleared && cleared_whole(plan, *a.attachment)) {
+      region.imageExtent = {1, 1, 1};  // every texel holds the clear's bits
+      fill_regions |= 1u << i;
+    }
     ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m.image_buffer(), 1, &region);
     if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
   }
-  m.record_load(cmd);
+  m.record_load(cmd, fill_regions);
 }
 
 void record_machine_to_attachments(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,

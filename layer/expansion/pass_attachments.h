@@ -35,9 +35,16 @@ std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machi
 
 // The attachments into the machine: copied out of the images (which leave their final
 // layout, or the waiting one) into the image buffer, then loaded into fragment memory.
+// `cleared_whole`: the images were just cleared over the whole framebuffer (the pass's
+// CLEAR load ops, replayed): then one texel of each colour or depth-only image is copied
+// and loaded into every pixel (the driver's clear bits, without moving the image).
 void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
                                    const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
-                                   bool from_final_layout);
+                                   bool from_final_layout, bool cleared_whole = false);
+
+// Whether the pass's begin clears attachment `a` over the whole framebuffer (load op
+// CLEAR, the render area the framebuffer, no stencil aspect: the plan tracks one load op).
+bool cleared_whole(const RenderPassPlan& plan, const PlannedAttachment& a);
 
 // Fragment memory back into the attachments, which end in their final layouts (the
 // pass's end) or in the waiting one (a clear in the middle of the pass).

@@ -419,7 +419,13 @@ uint32_t FragmentMachine::units_reciprocal_bits() const {
   return bits;
 }
 
-void FragmentMachine::record_load(VkCommandBuffer cmd) const { record_display(cmd, 1u); }
+void FragmentMachine::record_load(VkCommandBuffer cmd, uint32_t fill_regions) {
+  // The region table's fill words, read by this command buffer's load only (nothing of
+  // the machine's is in flight while commands are recorded).
+  uint32_t* table = display_regions_.words();
+  for (size_t i = 0; i < regions_.size(); ++i) table[4 * rec::kDisplayRegionVec4s * i + 5] = (fill_regions >> i) & 1u;
+  record_display(cmd, 1u);
+}
 void FragmentMachine::record_store(VkCommandBuffer cmd) const { record_display(cmd, 0u); }
 
 std::vector<std::string> FragmentMachine::check_rings() const {

@@ -206,7 +206,10 @@ class FragmentMachine {
   // display.comp: image regions -> fragment memory (load) and back (store). Each records
   // a barrier before (host, transfer and compute writes -> its reads) and after (its
   // writes -> compute, transfer and host access).
-  void record_load(VkCommandBuffer cmd) const;
+  // `fill_regions` bit i: region i (colour attachments, then depth, then stencil, as
+  // mirrored) holds one texel at its start, which the load puts into every pixel (an image
+  // the driver cleared whole); the others hold the whole image.
+  void record_load(VkCommandBuffer cmd, uint32_t fill_regions = 0);
   void record_store(VkCommandBuffer cmd) const;
 
   // The fragment wrapper's own set (params, quads, primitives, output; COMPUTE stage).

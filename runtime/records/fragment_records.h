@@ -168,7 +168,9 @@ POM_CONST uint kFragSourceKilled = 2u;
 // One dispatch moves every image region of the framebuffer: workgroups (x, y, z) cover
 // quad columns [64 x, 64 x + 64) of quad rows [8 y, 8 y + 8) of region z. The regions are a uniform
 // buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a region: (component, first
-// image word (a multiple of 4), bytes per pixel, value mask), (image words, 0, 0, 0).
+// image word (a multiple of 4), bytes per pixel, value mask), (image words, fill, 0, 0):
+// fill 1 on a load: the region holds one texel, loaded into every pixel (an image the
+// driver cleared whole).
 // Binding 1 and binding 3 are the same image buffer, as words and as uvec4s.
 POM_CONST uint kDisplayRegionBinding = 2u;
 POM_CONST uint kDisplayMaxRegions = 10u;  // 8 colour attachments (kMaxColorAttachments), depth, stencil
