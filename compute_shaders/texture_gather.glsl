@@ -123,8 +123,12 @@ uint gather_ring_room(uint i, uint owner) {
 // The staged wrapper quad of a raster quad record at raster-ring word `e`.
 uvec4 gather_wrapper_quad(uint e, uint entry) {
   uint header = POM_GATHER_RINGS[e];
-  uint flags = pom_header_flags(header) & (kQuadFlagCoverageMask | kQuadFlagFrontFacing);
-  return uvec4(POM_GATHER_RINGS[e + kQuadWordPosition], POM_GATHER_RINGS[e + kQuadWordSequence], flags, entry);
+  uvec4 q;
+  q[kWrapperQuadPosition] = POM_GATHER_RINGS[e + kQuadWordPosition];
+  q[kWrapperQuadSequence] = POM_GATHER_RINGS[e + kQuadWordSequence];
+  q[kWrapperQuadFlags] = pom_header_flags(header) & (kQuadFlagCoverageMask | kQuadFlagFrontFacing);
+  q[kWrapperQuadEntry] = entry;
+  return q;
 }
 
 // Lane 0, pair_quads: one record at a time. Returns the slots staged (`quads`: the

@@ -35,12 +35,12 @@ std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machi
 
 // The attachments into the machine: copied out of the images (which leave their final
 // layout, or the waiting one) into the image buffer, then loaded into fragment memory.
-// `cleared_whole`: the images were just cleared over the whole framebuffer (the pass's
-// CLEAR load ops, replayed): then one texel of each colour or depth-only image is copied
-// and loaded into every pixel (the driver's clear bits, without moving the image).
+// `cleared`: the pass's begin was just replayed, so the attachments cleared_whole() says
+// are clear: one texel of each is copied and loaded into every pixel (the driver's clear
+// bits, without moving the image).
 void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
                                    const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
-                                   bool from_final_layout, bool cleared_whole = false);
+                                   bool from_final_layout, bool cleared = false);
 
 // Whether the pass's begin clears attachment `a` over the whole framebuffer (load op
 // CLEAR, the render area the framebuffer, no stencil aspect: the plan tracks one load op).

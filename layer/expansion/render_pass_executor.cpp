@@ -74,7 +74,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     replay_command(*plan.end_command, replay);
     if (replay.result() != VK_SUCCESS) return replay.result();
   }
-  record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared_whole=*/true);
+  record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared=*/true);
   r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
   const uint64_t load_ns = wall_ns() - start_wall;

@@ -82,8 +82,9 @@ constexpr uint32_t kMaxBatchQuads = 1024;
 
 // The layer's batch for n pipelines: rounds are bounded by the batch where the rings are
 // not (steady state at n = 4, texture FIFO 1024: stencil_s8 11.7 -> 7.5 ms from 256 to
-// 1024 quads), and the batches and the shader's buffers grow with n * B, so many
-// pipelines take smaller ones (n = 64: 256, about 80 MB of buffers at 1024).
+// 1024 quads). The wrapper's slot buffers grow with n * B; many pipelines take smaller
+// batches (n = 64: 256), chosen when the shader's output buffer was 80 MB at 1024 and not
+// measured again since it went.
 constexpr uint32_t default_batch_quads(uint32_t pipelines) {
   const uint32_t b = 16384 / (pipelines ? pipelines : 1);
   return b < 256 ? 256 : b > kMaxBatchQuads ? kMaxBatchQuads : b;
@@ -139,7 +140,6 @@ struct UnitStats {
   uint32_t next_r = 0, barriers = 0, states = 0, fragment_stalls = 0;
   uint32_t texel_requests = 0;  // texel-block requests to this pipeline's texture memory
 };
-
 
 // How full one network's rings got in a run: the high-water marks the producers keep
 // (records/ring_layout.h), over all (source, destination) rings.

@@ -37,8 +37,10 @@ namespace pom::records {
 // The gather stages a round's wrapper quads (one uvec4 each, B per texture processor)
 // before it knows where its slots start.
 POM_CONST uint kWrapperQuadWords = 4u;
-POM_CONST uint kWrapperQuadFlags = 2u;  // word of the coverage mask and facing in a wrapper quad
-POM_CONST uint kWrapperQuadEntry = 3u;  // word of 1 + the fragment-ring entry's word offset
+POM_CONST uint kWrapperQuadPosition = 0u;  // words of a wrapper quad (above)
+POM_CONST uint kWrapperQuadSequence = 1u;
+POM_CONST uint kWrapperQuadFlags = 2u;
+POM_CONST uint kWrapperQuadEntry = 3u;
 POM_CONST uint kTextureShaderLocalSize = 64u;
 POM_CONST uint kDispatchWords = 4u;      // the shader's indirect dispatch: groups x, y, z and
 POM_CONST uint kDispatchWordSlots = 3u;  // the wrapper slots handed out to this round's batches

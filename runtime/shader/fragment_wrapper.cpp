@@ -7,6 +7,8 @@
 
 #include "records/fragment_records.h"
 #include "records/quad_records.h"
+#include "records/ring_records.h"
+#include "records/texture_records.h"
 #include "shader/fragment_lod.h"
 #include "shader/texel_requests.h"
 
@@ -195,6 +197,9 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "ivec2 pom_pixel_coord() { return pom_pixel; }\n";
   layout.input_attachments = helpers.input_attachments;
   g << "void pom_entry() {}\n";
+  static_assert(records::kParamsQuadCount == 0 && records::kParamsPipelines == 1 && records::kParamsAttachments == 2 &&
+                    records::kParamsSecondSource == 3 && records::kParamsTexelRequests == 4,
+                "PomFragmentParams declares the words of records/texture_records.h in this order");
   g << "layout(set = " << set
     << ", binding = 0, std430) buffer PomFragmentParams { uint quad_count; uint pipelines; uint attachments; "
        "uint second_source; uint texel_requests[]; } pom_params;\n"
@@ -274,12 +279,17 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "  pom_counts_texels = pom_valid;\n"
        "  pom_lane = gl_SubgroupInvocationID & 3u;\n"
        "  uvec4 q = pom_quads.quads[quad];\n"
-       "  uint px = (q.x & 0xffffu) + (pom_lane & 1u), py = (q.x >> 16u) + (pom_lane >> 1u);\n"
+       // The wrapper quad's words (records/texture_records.h).
+    << "  uint pom_position = q[" << records::kWrapperQuadPosition << "], pom_sequence = q["
+    << records::kWrapperQuadSequence << "];\n"
+    << "  uint pom_quad_flags = q[" << records::kWrapperQuadFlags << "], pom_quad_entry = q["
+    << records::kWrapperQuadEntry << "];\n"
+       "  uint px = (pom_position & 0xffffu) + (pom_lane & 1u), py = (pom_position >> 16u) + (pom_lane >> 1u);\n"
        "  pom_pixel = ivec2(px, py);\n"
-       "  uint prim = q.y * "
+       "  uint prim = pom_sequence * "
     << primitive_words
     << "u;\n"
-       "  bool covered = pom_valid && ((q.z >> pom_lane) & 1u) != 0u;\n"
+       "  bool covered = pom_valid && ((pom_quad_flags >> pom_lane) & 1u) != 0u;\n"
        "  pom_helper = !covered;\n"
        "  pom_discarded = false;\n"
        "  pom_opaque_zero = pom_params.quad_count >> 31u;\n"
@@ -370,7 +380,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "  bool pom_alive = covered && !pom_discarded"
     << (mask_var ? " && (uint(" + mask_var->link_name + mask->access + "[0]) & 1u) != 0u" : std::string()) << ";\n"
     << "  uint pom_coverage = (subgroupBallot(pom_alive).x >> (gl_SubgroupInvocationID & ~3u)) & 15u;\n"
-    << "  if (!pom_valid || q.w == 0u) return;\n";  // no entry: a quad pair's uncovered partner
+    << "  if (!pom_valid || pom_quad_entry == 0u) return;\n";  // no entry: a quad pair's uncovered partner
   // The shaded record (records/fragment_records.h) into the entry: colour block c from the
   // shader's location c (zeros where it writes none), the second source after them, the
   // depth, and the header (lane 0 of the quad). Colour words no output covers (components
@@ -390,7 +400,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   const auto vector = [&words](uint32_t first) {
     return "uvec4(" + words[first] + ", " + words[first + 1] + ", " + words[first + 2] + ", " + words[first + 3] + ")";
   };
-  g << "  uint pom_entry_word = q.w - 1u;\n"
+  g << "  uint pom_entry_word = pom_quad_entry - 1u;\n"
        "  uint pom_colors = (pom_entry_word + "
     << records::kShadedWordColor << "u) >> 2u;\n"
     << "  uint pom_attachments = pom_params.attachments;\n";
@@ -409,12 +419,17 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
   g << "  pom_rings.v[(pom_entry_word + " << records::kShadedWordDepth << "u) >> 2u][pom_lane] = " << depth_bits << ";\n";
   g << "  if (pom_lane == 0u) {\n"
        "    uint blocks = pom_attachments + (pom_params.second_source != 0u ? 1u : 0u);\n"
-       "    uint flags = pom_coverage | (q.z & "
+       "    uint flags = pom_coverage | (pom_quad_flags & "
     << records::kQuadFlagFrontFacing << "u);\n"
+    // pom_shaded_quad_header_sized (records/fragment_records.h) of the record's words.
     << "    uint header = " << records::kRecordShadedQuad << "u | ((" << records::kShadedWordColor << "u + "
-    << records::kShadedColorWords << "u * blocks) << 8u) | (flags << 24u);\n"
-    << "    pom_rings.v[pom_entry_word >> 2u] = uvec4(header, q.y, q.x, pom_prims.v[(prim >> 2u)].y);\n"
-       "    pom_quads.quads[quad].w = 0u;  // the slot shades nothing until the gather fills it again\n"
+    << records::kShadedColorWords << "u * blocks) << " << records::kHeaderSizeShift << "u) | (flags << "
+    << records::kHeaderFlagsShift << "u);\n";
+  static_assert(records::kShadedWordHeader == 0 && records::kShadedWordSequence == 1 &&
+                    records::kShadedWordPosition == 2 && records::kShadedWordPrimitiveId == 3,
+                "the shaded record's first uvec4");
+  g << "    pom_rings.v[pom_entry_word >> 2u] = uvec4(header, pom_sequence, pom_position, pom_prims.v[(prim >> 2u)].y);\n"
+       "    pom_quads.quads[quad][" << records::kWrapperQuadEntry << "] = 0u;  // the slot shades nothing until the gather fills it again\n"
        "  }\n";
   g << "}\n";
   out->glsl = g.str();

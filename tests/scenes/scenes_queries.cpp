@@ -100,8 +100,7 @@ SceneOutput render_occlusion_queries(GpuContext& ctx) {
     ClearValues clear;
     clear.depth = 1.0f;
     begin_render_pass(cmd, target, clear);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &q.vertex_buffer.buffer, &zero);
+    bind_vertex_buffer(cmd, q.vertex_buffer);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_less);
     vkCmdBeginQuery(cmd, occlusion, 0, VK_QUERY_CONTROL_PRECISE_BIT);
     vkCmdDraw(cmd, 12, 1, 0, 0);
@@ -146,8 +145,7 @@ SceneOutput render_occlusion_query_across_pass(GpuContext& ctx) {
     ClearValues clear;
     clear.depth = 1.0f;
     begin_render_pass(cmd, target, clear);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &q.vertex_buffer.buffer, &zero);
+    bind_vertex_buffer(cmd, q.vertex_buffer);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, q.depth_less);
     vkCmdDraw(cmd, static_cast<uint32_t>(g.vertices.size()), 1, 0, 0);
     vkCmdEndRenderPass(cmd);
@@ -184,8 +182,7 @@ SceneOutput render_occlusion_queries_large(GpuContext& ctx) {
     ClearValues clear;
     clear.depth = 1.0f;
     begin_render_pass(cmd, target, clear);
-    const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    bind_vertex_buffer(cmd, vertex_buffer);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, always);
     vkCmdBeginQuery(cmd, occlusion, 0, VK_QUERY_CONTROL_PRECISE_BIT);
     vkCmdDraw(cmd, 6, 1, 0, 0);

@@ -7,6 +7,7 @@
 
 #include "records/fragment_records.h"
 #include "records/quad_records.h"
+#include "records/texture_records.h"
 
 namespace pom::shader_test {
 namespace {
@@ -379,10 +380,10 @@ Images render_translated(ShaderGpu& gpu, const pom::shader::TranslationResult& t
   for (uint32_t q = 0; q < quad_count; ++q) {
     const uint32_t* in = &work.quads[4 * size_t(q)];  // x, y, primitive, coverage
     uint32_t* out = &wrapper_quads[4 * size_t(q)];
-    out[0] = in[0] | (in[1] << 16);
-    out[1] = in[2];
-    out[2] = in[3];
-    out[3] = 1u + q * record_words;
+    out[pom::records::kWrapperQuadPosition] = in[0] | (in[1] << 16);
+    out[pom::records::kWrapperQuadSequence] = in[2];
+    out[pom::records::kWrapperQuadFlags] = in[3];
+    out[pom::records::kWrapperQuadEntry] = 1u + q * record_words;
   }
   work.primitives.resize(work.primitives.size() + 4, 0u);
   GpuBuffer quads = gpu.buffer(wrapper_quads.size() * 4, usage, wrapper_quads.data());
