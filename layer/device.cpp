@@ -1,10 +1,12 @@
 // Device-level entry points other than command buffers and submission: device
-// destruction, queues (the layer needs each queue's family) and descriptor update
-// templates (push descriptors with a template need their layout at record time).
+// destruction, queues (the layer needs each queue's family), presents (the statistics
+// number frames by them) and descriptor update templates (push descriptors with a
+// template need their layout at record time).
 #include <mutex>
 
 #include "common/log.h"
 #include "entry_points.h"
+#include "expansion/pomegranate_device.h"
 #include "layer_state.h"
 
 namespace pom {
@@ -68,6 +70,22 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueWaitIdle(VkQueue queue) {
   return r;
 }
 
+// Pomegranate mode only: the statistics' `frame` of a pass is the presents before it.
+VKAPI_ATTR VkResult VKAPI_CALL QueuePresentKHR(VkQueue queue, const VkPresentInfoKHR* info) {
+  DeviceState* state = find_device(dispatch_key(queue));
+  std::shared_ptr<expansion::PomegranateDevice> pd;
+  {
+    std::lock_guard<std::mutex> lock(state->pomegranate_mutex);
+    pd = state->pomegranate;
+  }
+  if (pd) {
+    // The machine's lock: submits on other queues record passes meanwhile.
+    std::lock_guard<std::mutex> lock(pd->mutex());
+    pd->statistics().next_frame();
+  }
+  return state->dispatch.QueuePresentKHR(queue, info);
+}
+
 VKAPI_ATTR VkResult VKAPI_CALL CreateDescriptorUpdateTemplate(VkDevice device,
                                                               const VkDescriptorUpdateTemplateCreateInfo* info,
                                                               const VkAllocationCallbacks* allocator,
@@ -100,6 +118,7 @@ PFN_vkGetDeviceQueue const layer_GetDeviceQueue = &GetDeviceQueue;
 PFN_vkGetDeviceQueue2 const layer_GetDeviceQueue2 = &GetDeviceQueue2;
 PFN_vkDeviceWaitIdle const layer_DeviceWaitIdle = &DeviceWaitIdle;
 PFN_vkQueueWaitIdle const layer_QueueWaitIdle = &QueueWaitIdle;
+PFN_vkQueuePresentKHR const layer_QueuePresentKHR = &QueuePresentKHR;
 PFN_vkCreateDescriptorUpdateTemplate const layer_CreateDescriptorUpdateTemplate = &CreateDescriptorUpdateTemplate;
 PFN_vkDestroyDescriptorUpdateTemplate const layer_DestroyDescriptorUpdateTemplate = &DestroyDescriptorUpdateTemplate;
 

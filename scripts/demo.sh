@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The main demo: installs what is missing, builds, and runs real applications natively
-# and through the layer, side by side: the layer in its default mode (pomegranate: render
-# passes on the machine, the others through the driver, logged) under three gfxreconstruct traces of real programs (vkcube, a textured Sascha Willems
-# sample, vkmark's six scenes); the frames of both runs land in out/demo/ and the
-# summary says whether they are identical. Then the paper's three scenes
+# and through the layer, side by side (`pomegranate compare`): the layer in its default
+# mode (pomegranate: render passes on the machine, the others through the driver,
+# logged) under three gfxreconstruct traces of real programs that the repository holds
+# (tests/data/traces: vkcube, a textured Sascha Willems sample, vkmark's six scenes); the
+# frames of both runs land in out/demo/ and the summary says whether they are identical. Then the paper's three scenes
 # (samples/: March, Nurbs, Tex3D) natively and on the Pomegranate model at n = 4, 16, 64,
 # with statistics, and tools/report turns them into out/report.html (the paper's tables,
 # plots, a scalability model, pixel comparisons).
@@ -14,17 +15,22 @@ root="$PWD"
 build_dir="${BUILD_DIR:-build}"
 out="$root/out/demo"
 
-step() { printf '\ndemo: %s\n' "$*"; }
+# One line per step with its number and the time since the start.
+steps_total=13
+steps_done=0
+step() {
+  steps_done=$((steps_done + 1))
+  printf '\ndemo: [%d/%d %02d:%02d] %s\n' "$steps_done" "$steps_total" $((SECONDS / 60)) $((SECONDS % 60)) "$*"
+}
 
 step "installing missing packages"
 bash scripts/install-deps.sh
 step "building into $build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-cmake --build "$build_dir" -j "$(nproc)" --target VkLayer_pomegranate pom_apps_test_deps \
+cmake --build "$build_dir" -j "$(nproc)" --target VkLayer_pomegranate pomegranate_command \
   pom_sample_march pom_sample_nurbs pom_sample_tex3d
-
-traces_dir="$(sed -n 's/^POMEGRANATE_TRACES_DIR:[A-Z]*=//p' "$build_dir/CMakeCache.txt")"
-[ -d "$traces_dir" ] || { echo "demo: error: traces not found in '$traces_dir' (configure with -DPOMEGRANATE_TRACES_DIR=...)" >&2; exit 1; }
+pomegranate="$root/$build_dir/bin/pomegranate"
+traces_dir="$root/tests/data/traces"
 
 step "the layer as the Vulkan loader sees it"
 VK_ADD_LAYER_PATH="$root/$build_dir/icd_json" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere \
@@ -40,17 +46,20 @@ trap 'bash tests/apps/xvfb_fixture.sh stop --state-dir "$out/xvfb" >/dev/null 2>
 
 declare -A frames=([vkcube_50f]=1,25,50 [sw_texture]=1,10,20 [vkmark_6scenes]=1,60,100,125,150,200)
 summary=()
+DISPLAY="$(cat "$out/xvfb/display")"
+export DISPLAY
 for trace in vkcube_50f sw_texture vkmark_6scenes; do
   step "replaying $trace natively and through the layer (frames ${frames[$trace]})"
-  if POM_KEEP_FRAMES=1 bash tests/apps/run_trace_test.sh --trace "$traces_dir/$trace.gfxr" --frames "${frames[$trace]}" \
-      --layers VK_LAYER_POMEGRANATE_sort_everywhere --layer-path "$root/$build_dir/icd_json" \
-      --image-tool "$root/$build_dir/tests/apps/pom_image_compare" --xvfb-state "$out/xvfb" \
-      --work-dir "$out/$trace" --artifact-dir "$out/$trace/differences" --timeout 300 >"$out/$trace.log" 2>&1; then
-    summary+=("  $trace: frames ${frames[$trace]} identical to native lavapipe")
-  else
-    summary+=("  $trace: DIFFERENT from native (see $out/$trace.log and $out/$trace/differences)")
-  fi
-  grep -E "identical|differ|FAIL" "$out/$trace.log" | sed 's/^/  /' | head -10 || true
+  set +e
+  "$pomegranate" compare --frames "${frames[$trace]}" --timeout 300 --out "$out/$trace" \
+    "$traces_dir/$trace.gfxr" 2>&1 | tee "$out/$trace.log" | sed -u 's/^pomegranate: */  /'
+  status="${PIPESTATUS[0]}"
+  set -e
+  case "$status" in
+    0) summary+=("  $trace: frames ${frames[$trace]} identical to native lavapipe") ;;
+    1) summary+=("  $trace: DIFFERENT from native (see $out/$trace.log and $out/$trace/difference)") ;;
+    *) summary+=("  $trace: the comparison failed (exit status $status, see $out/$trace.log)") ;;
+  esac
 done
 
 # The samples: natively, then through the layer in pomegranate mode at each n. The sizes

@@ -1,5 +1,10 @@
-# Developer tools that are not tests: benchmarks.
+# Tools: benchmarks (programs that print figures), the frame-dump layer and the image
+# comparer (used by the application tests and the `pomegranate` command), and the
+# `pomegranate` command itself with the report generator it calls.
 add_subdirectory(bench)
+add_subdirectory(frame_dump)
+add_subdirectory(image_compare)
+add_subdirectory(pomegranate)
 
 # The report generator's unit test (tools/report: Python standard library only). This
 # directory is added before the top level enables testing, so it enables it itself.

@@ -66,7 +66,8 @@
   X(GetDeviceImageMemoryRequirements, POMEGRANATE)  \
   X(CreateSwapchainKHR, POMEGRANATE)         \
   X(DestroySwapchainKHR, POMEGRANATE)        \
-  X(GetSwapchainImagesKHR, POMEGRANATE)
+  X(GetSwapchainImagesKHR, POMEGRANATE)      \
+  X(QueuePresentKHR, POMEGRANATE)
 
 #define POM_DEVICE_LAYER_ENTRY_POINTS(X) \
   X(CreateGraphicsBarrierPOM)            \

@@ -123,6 +123,7 @@ class RenderStatistics {
   RenderPassRecord& begin_pass(uint32_t width, uint32_t height);
   // A pass the driver rendered.
   void record_fallback(uint32_t width, uint32_t height, const std::string& reason);
+  // A present: later passes belong to the next frame.
   void next_frame() { ++frame_; }
   // The architecture named in the document (POMEGRANATE_ARCH); "pomegranate" by default.
   void set_architecture(const std::string& name) { architecture_ = name; }

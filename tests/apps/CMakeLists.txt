@@ -3,12 +3,17 @@
 # required to be identical. All carry the CTest label `apps` (run them alone with
 # `ctest -L apps`); POMEGRANATE_APP_TESTS=OFF leaves them out.
 #
-# Also builds the two helpers these tests need: the test-only frame-dump layer (vkcube
-# has no screenshot option) and pom_image_compare (BMP/PNG to alpha-free PNG, exact
-# comparison, diff image).
+# The helpers these tests need are tools of their own, built with the layer:
+# tools/frame_dump (a layer that writes presented frames: vkcube has no screenshot
+# option) and tools/image_compare (BMP/PNG to alpha-free PNG, exact comparison, diff
+# image).
 option(POMEGRANATE_APP_TESTS "Register the vkcube and gfxreconstruct trace tests (need Xvfb)" ON)
+# Traces come from two places: the three the demo uses are in the repository
+# (tests/data/traces, so that a plain clone runs alone), the others in the shared trace
+# set, used when it is there.
 set(POMEGRANATE_TRACES_DIR "${CMAKE_SOURCE_DIR}/../shared/traces" CACHE PATH
-    "Directory holding the gfxreconstruct traces (*.gfxr) replayed by the application tests")
+    "Directory holding the shared gfxreconstruct traces (*.gfxr) replayed by the application tests")
+set(POM_BUNDLED_TRACES_DIR "${CMAKE_SOURCE_DIR}/tests/data/traces")
 # AddressSanitizer and UBSan make the layer's replays several times slower (measured: the
 # heavy traces passed 240 s in pomegranate mode under the sanitizers on 2 shared cores).
 if(POMEGRANATE_SANITIZE)
@@ -19,16 +24,9 @@ endif()
 set(POMEGRANATE_APPS_RUN_TIMEOUT ${POM_APPS_DEFAULT_RUN_TIMEOUT} CACHE STRING
     "Seconds one application run (a replay or a vkcube run) may take before it counts as hung")
 
-find_package(PNG REQUIRED)
-
-add_subdirectory(frame_dump_layer)
-
-add_executable(pom_image_compare image_compare/pom_image_compare.cpp)
-target_link_libraries(pom_image_compare PRIVATE PNG::PNG)
-
 # Everything the application tests load or run, for `--target pom_apps_test_deps`.
 add_custom_target(pom_apps_test_deps)
-add_dependencies(pom_apps_test_deps VkLayer_pomegranate VkLayer_pomegranate_test_frame_dump pom_image_compare)
+add_dependencies(pom_apps_test_deps VkLayer_pomegranate VkLayer_pomegranate_frame_dump pom_image_compare)
 
 if(NOT POMEGRANATE_APP_TESTS)
   return()
@@ -106,21 +104,49 @@ set(POM_TRACE_FRAMES
   "sw_computeparticles=1,4,8")
 
 cmake_path(ABSOLUTE_PATH POMEGRANATE_TRACES_DIR NORMALIZE OUTPUT_VARIABLE POM_TRACES_DIR)
+# Where each trace is: the repository's copy first, then the shared set. With no shared
+# set at all, its traces are skipped (one configure line and one skipped test say which);
+# a shared set that lacks one of them still gets that trace's test, which then fails
+# saying so: an incomplete shared/ checkout should not pass quietly.
+set(POM_AVAILABLE_TRACE_FRAMES "")
+set(POM_SKIPPED_TRACES "")
+foreach(entry IN LISTS POM_TRACE_FRAMES)
+  string(REPLACE "=" ";" entry_parts "${entry}")
+  list(GET entry_parts 0 trace_name)
+  if(EXISTS "${POM_BUNDLED_TRACES_DIR}/${trace_name}.gfxr")
+    set(POM_TRACE_FILE_${trace_name} "${POM_BUNDLED_TRACES_DIR}/${trace_name}.gfxr")
+  elseif(IS_DIRECTORY "${POM_TRACES_DIR}")
+    set(POM_TRACE_FILE_${trace_name} "${POM_TRACES_DIR}/${trace_name}.gfxr")
+  else()
+    list(APPEND POM_SKIPPED_TRACES ${trace_name})
+    continue()
+  endif()
+  list(APPEND POM_AVAILABLE_TRACE_FRAMES "${entry}")
+endforeach()
+if(POM_SKIPPED_TRACES)
+  list(LENGTH POM_SKIPPED_TRACES skipped_count)
+  list(JOIN POM_SKIPPED_TRACES ", " skipped_names)
+  set(POM_SKIPPED_TRACES_LINE
+      "${skipped_count} traces skipped, no shared trace set at ${POM_TRACES_DIR} (set POMEGRANATE_TRACES_DIR): ${skipped_names}")
+  message(STATUS "Application tests: ${POM_SKIPPED_TRACES_LINE}")
+endif()
 if(NOT POM_GFXRECON_REPLAY)
   message(WARNING "gfxrecon-replay not found (Debian package gfxreconstruct): trace tests not registered")
-elseif(NOT IS_DIRECTORY "${POM_TRACES_DIR}")
-  message(WARNING "No trace directory ${POM_TRACES_DIR} (set POMEGRANATE_TRACES_DIR): trace tests not registered")
 else()
-  foreach(entry IN LISTS POM_TRACE_FRAMES)
+  if(POM_SKIPPED_TRACES)
+    # CTest lists it among the tests that did not run, with the reason in its output.
+    add_test(NAME apps.trace.skipped
+             COMMAND "${POM_BASH}" -c "echo \"trace tests: $1\"; exit 77" skipped "${POM_SKIPPED_TRACES_LINE}")
+    set_tests_properties(apps.trace.skipped PROPERTIES SKIP_RETURN_CODE 77 LABELS apps)
+  endif()
+  foreach(entry IN LISTS POM_AVAILABLE_TRACE_FRAMES)
     string(REPLACE "=" ";" entry_parts "${entry}")
     list(GET entry_parts 0 trace_name)
     list(GET entry_parts 1 trace_frames)
     set(test_name "apps.trace.${trace_name}")
-    # A trace missing from the directory still gets its test, which then fails saying
-    # so: an incomplete shared/ checkout should not pass quietly.
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
-                     --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
+                     --trace "${POM_TRACE_FILE_${trace_name}}"
                      --frames "${trace_frames}"
                      --layers "${POM_APPS_LAYER}"
                      --layer-path "${POM_APPS_LAYER_PATH}"
@@ -148,7 +174,7 @@ else()
   # cores the 20-frame Sascha Willems traces replay their first 10 frames here (all 20 in
   # capture mode above), and sw_computeparticles, which adds up 262144 point sprites (17
   # million fragments, about a minute) a frame, replays frame 1 only.
-  foreach(entry IN LISTS POM_TRACE_FRAMES)
+  foreach(entry IN LISTS POM_AVAILABLE_TRACE_FRAMES)
     string(REPLACE "=" ";" entry_parts "${entry}")
     list(GET entry_parts 0 trace_name)
     list(GET entry_parts 1 trace_frames)
@@ -170,7 +196,7 @@ else()
     endif()
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
-                     --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
+                     --trace "${POM_TRACE_FILE_${trace_name}}"
                      --frames "${trace_frames}"
                      --layers "${POM_APPS_LAYER}"
                      --layer-path "${POM_APPS_LAYER_PATH}"
@@ -189,10 +215,13 @@ else()
   # pomegranate: the machine's own dispatches, rings and display pass are checked. Three
   # frames each: the first creates everything, the later ones reuse it.
   foreach(trace_name IN ITEMS vkcube_50f sw_texture sw_dynamicrendering sw_offscreen)
+    if(NOT DEFINED POM_TRACE_FILE_${trace_name})
+      continue()  # in the skipped line above
+    endif()
     set(test_name "apps.validation.${trace_name}")
     add_test(NAME ${test_name}
              COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/run_trace_test.sh"
-                     --trace "${POM_TRACES_DIR}/${trace_name}.gfxr"
+                     --trace "${POM_TRACE_FILE_${trace_name}}"
                      --frames 1,3
                      --last-frame 3
                      --layers "${POM_APPS_LAYER}:VK_LAYER_KHRONOS_validation"
@@ -235,4 +264,23 @@ else()
     pom_set_app_test_properties(${test_name})
   endforeach()
   set_tests_properties(apps.vkcube.layer PROPERTIES DEPENDS apps.vkcube.deterministic)
+endif()
+
+# --- a clone with nothing beside it -----------------------------------------------------
+# The repository alone runs the demo's traces and the samples (tests/data/traces): a
+# clone of HEAD in an empty folder configures, registers those trace tests, says which
+# shared traces it skipped, and renders the demo's first trace and a sample identically.
+find_program(POM_GIT git)
+if(POM_GIT AND POM_GFXRECON_REPLAY)
+  add_test(NAME apps.clone_alone
+           COMMAND "${POM_BASH}" "${CMAKE_CURRENT_SOURCE_DIR}/clone_test.sh"
+                   --source "${CMAKE_SOURCE_DIR}"
+                   --launcher "${CMAKE_BINARY_DIR}/bin/pomegranate"
+                   --sample "$<TARGET_FILE:pom_sample_march>"
+                   --image-tool "${POM_APPS_IMAGE_TOOL}"
+                   --work-dir "${POM_APPS_WORK}/clone_alone")
+  pom_set_app_test_properties(apps.clone_alone)
+  set_tests_properties(apps.clone_alone PROPERTIES SKIP_RETURN_CODE 77)
+else()
+  message(WARNING "git or gfxrecon-replay missing: apps.clone_alone not registered")
 endif()

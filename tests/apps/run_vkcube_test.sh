@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # vkcube tests on the fixture's Xvfb. vkcube (Debian vulkan-tools) has no screenshot
-# option, so the test-only layer VK_LAYER_POMEGRANATE_TEST_frame_dump writes the chosen
+# option, so the layer VK_LAYER_POMEGRANATE_frame_dump (tools/frame_dump) writes the chosen
 # presented frames as PNGs; it is the only layer in a native run and sits below the
 # layer under test in a layer run, so it sees what reaches the driver's present.
 #
@@ -19,7 +19,7 @@ POM_LOG_TAG="vkcube_test"
 # shellcheck source=apps_common.sh
 source "$(dirname "${BASH_SOURCE[0]}")/apps_common.sh"
 
-readonly FRAME_DUMP_LAYER="VK_LAYER_POMEGRANATE_TEST_frame_dump"
+readonly FRAME_DUMP_LAYER="VK_LAYER_POMEGRANATE_frame_dump"
 
 mode="" frame_count="" dump_frames="" frame_dump_path="" layers="" layer_path="" image_tool="" xvfb_state=""
 work_dir="" artifact_dir="" timeout_s=""
@@ -51,8 +51,8 @@ case "$mode" in
 esac
 [[ "$frame_count" =~ ^[0-9]+$ ]] || die "--frame-count must be a number, got '$frame_count'"
 [[ "$dump_frames" =~ ^[0-9]+(,[0-9]+)*$ ]] || die "--dump-frames must be a comma-separated list, got '$dump_frames'"
-[ -f "$frame_dump_path/VkLayer_pomegranate_test_frame_dump.json" ] ||
-  die "no frame-dump layer manifest in $frame_dump_path (build target VkLayer_pomegranate_test_frame_dump)"
+[ -f "$frame_dump_path/VkLayer_pomegranate_frame_dump.json" ] ||
+  die "no frame-dump layer manifest in $frame_dump_path (build target VkLayer_pomegranate_frame_dump)"
 [ -x "$image_tool" ] || die "image tool $image_tool not built (build target pom_image_compare)"
 require_command vkcube "Debian package vulkan-tools"
 require_command timeout "Debian package coreutils"

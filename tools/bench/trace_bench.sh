@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The trace benchmark (issue "end to end", benchmark; not a test): replays each
-# gfxreconstruct trace of ../shared/traces natively and through the layer in pomegranate
+# gfxreconstruct trace (the repository's tests/data/traces, and the shared set in
+# ../shared/traces or $POMEGRANATE_TRACES_DIR when it is there) natively and through the layer in pomegranate
 # mode for several pipeline counts, in the same run, and prints the median frame time of
 # the runs after a warm-up and the ratio layer / native. Frame time is gfxrecon-replay's
 # own measurement over frames [2, last] (--measurement-frame-range, GPU work flushed at
@@ -27,7 +28,8 @@ while [ $# -gt 0 ]; do
   shift 2
 done
 [[ "$runs" =~ ^[1-9][0-9]*$ ]] || { echo "trace_bench: --runs takes a positive number" >&2; exit 2; }
-trace_dir="$root/../shared/traces"
+bundled_dir="$root/tests/data/traces"
+shared_dir="${POMEGRANATE_TRACES_DIR:-$root/../shared/traces}"
 layer_path="$root/$build_dir/icd_json"
 [ -d "$layer_path" ] || { echo "trace_bench: no layer manifest in $layer_path (build first)" >&2; exit 2; }
 command -v gfxrecon-replay >/dev/null || { echo "trace_bench: gfxrecon-replay missing (package gfxreconstruct)" >&2; exit 2; }
@@ -61,7 +63,12 @@ median() { sort -g | awk '{ v[NR] = $1 } END { if (NR == 0) print "fail"; else i
 IFS=',' read -r -a ns <<<"$pipelines"
 if [ -n "$traces" ]; then IFS=',' read -r -a names <<<"$traces"; else
   names=()
-  for f in "$trace_dir"/*.gfxr; do names+=("$(basename "$f" .gfxr)"); done
+  for f in "$bundled_dir"/*.gfxr "$shared_dir"/*.gfxr; do
+    [ -e "$f" ] || continue
+    name="$(basename "$f" .gfxr)"
+    [[ " ${names[*]} " == *" $name "* ]] || names+=("$name")
+  done
+  [ -d "$shared_dir" ] || echo "trace_bench: no shared trace set at $shared_dir: the repository's ${#names[@]} traces only"
 fi
 header="$(printf '%-22s %12s' trace "native ms")"
 for n in "${ns[@]}"; do header+="$(printf ' %20s' "n=$n ms (x native)")"; done
@@ -71,7 +78,8 @@ echo "trace_bench: during the measurement reaches all of them alike"
 echo "$header"
 layer_env=(VK_ADD_LAYER_PATH="$layer_path" VK_INSTANCE_LAYERS=VK_LAYER_POMEGRANATE_sort_everywhere POMEGRANATE_MODE=pomegranate)
 for name in "${names[@]}"; do
-  trace="$trace_dir/$name.gfxr"
+  trace="$bundled_dir/$name.gfxr"
+  [ -r "$trace" ] || trace="$shared_dir/$name.gfxr"
   [ -r "$trace" ] || { printf '%-22s %s
 ' "$name" "no such trace"; continue; }
   # Configuration 0 is native, configuration k the layer at n = ns[k-1].

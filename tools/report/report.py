@@ -207,13 +207,26 @@ def architectures_section(runs, scenes, notes):
 
 
 def build(directory, notes):
+    """The page for a directory the demo wrote (statistics, images and sample logs)."""
     runs, problems = runstats.load_dir(directory)
-    found = sorted({r.scene for r in runs})
-    scenes = [s for s in SCENE_ORDER if s in found] + [s for s in found if s not in SCENE_ORDER]
+    scenes = scene_order(runs)
     logs = sample_logs(directory, scenes) if os.path.isdir(directory) else {}
     sets = image_sets(directory, scenes) if os.path.isdir(directory) else {}
-    body = ["<h1>Pomegranate-VK: the paper's scenes on the model</h1>",
-            '<p class="muted">Inputs: %d statistics files in <code>%s</code>.</p>' % (len(runs), escape(directory))]
+    inputs = "%d statistics files in <code>%s</code>" % (len(runs), escape(directory))
+    return build_page(runs, problems, scenes, logs, sets, inputs, notes)
+
+
+def scene_order(runs):
+    found = sorted({r.scene for r in runs})
+    return [s for s in SCENE_ORDER if s in found] + [s for s in found if s not in SCENE_ORDER]
+
+
+def build_page(runs, problems, scenes, logs, sets, inputs, notes,
+               title="Pomegranate-VK: the paper's scenes on the model"):
+    """The page from loaded runs; `inputs` (HTML) says where they came from. Returns
+    (page, runs, scenes, image summary)."""
+    body = ["<h1>%s</h1>" % escape(title),
+            '<p class="muted">Inputs: %s.</p>' % inputs]
     if notes:
         body.append("<ul>%s</ul>" % "".join("<li>%s</li>" % escape(n) for n in notes))
     for path, why in problems:

@@ -1,6 +1,6 @@
-// VK_LAYER_POMEGRANATE_TEST_frame_dump: a test-only Vulkan layer that writes chosen
-// presented frames to PNG files, for applications that have no screenshot option of
-// their own (vkcube). The application tests place it below the layer under test, so
+// VK_LAYER_POMEGRANATE_frame_dump: a Vulkan layer that writes chosen presented frames to
+// PNG files, for applications that have no screenshot option of their own (vkcube). The
+// application tests and `pomegranate compare` place it below the layer under test, so
 // what it dumps is exactly what reaches the driver's present.
 //
 // Configuration (environment):
@@ -41,7 +41,7 @@ using pom_frame_dump::PixelOrder;
 using pom_frame_dump::PixelOrderOf;
 using pom_frame_dump::WritePng;
 
-constexpr const char* kLayerName = "VK_LAYER_POMEGRANATE_TEST_frame_dump";
+constexpr const char* kLayerName = "VK_LAYER_POMEGRANATE_frame_dump";
 
 void Log(const char* format, ...) __attribute__((format(printf, 1, 2)));
 void Log(const char* format, ...) {

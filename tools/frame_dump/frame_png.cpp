@@ -1,4 +1,4 @@
-// PNG output of the frame-dump test layer (see frame_png.h).
+// PNG output of the frame-dump layer (see frame_png.h).
 #include "frame_png.h"
 
 #include <png.h>

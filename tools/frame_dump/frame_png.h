@@ -1,4 +1,4 @@
-// PNG output of the frame-dump test layer: which swapchain formats it can write, and
+// PNG output of the frame-dump layer: which swapchain formats it can write, and
 // writing one frame as opaque RGB.
 #pragma once
 

@@ -1,6 +1,7 @@
-// pom_image_compare: the application tests' image tool. Converts gfxreconstruct BMP
-// screenshots (and the frame-dump layer's PNGs) to RGB PNGs with alpha dropped, and
-// compares two images exactly, writing a diff image when they differ. Written here
+// pom_image_compare: the image tool of the application tests and `pomegranate compare`.
+// Converts gfxreconstruct BMP screenshots (and the frame-dump layer's PNGs) to RGB PNGs
+// with alpha dropped, and compares two images exactly, writing a diff image when they
+// differ. Written here
 // rather than relying on ImageMagick so that the comparison rule (exact RGB equality,
 // alpha ignored) is ours and visible, and so CI needs only libpng.
 //
