@@ -3,6 +3,7 @@ a summary of what the Pomegranate machine did (summary.py). The program keeps th
 terminal (its output, its input); the command's own lines go to stderr.
 """
 
+import argparse
 import os
 import tempfile
 import time
@@ -29,7 +30,7 @@ EPILOG = """examples:
 def add_parser(subparsers):
     p = subparsers.add_parser("run", help="run a program under the layer and summarise what the model did",
                               description=DESCRIPTION, epilog=EPILOG,
-                              formatter_class=__import__("argparse").RawDescriptionHelpFormatter)
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
     settings.add_layer_options(p)
     p.add_argument("--stats", metavar="FILE",
                    help="keep the statistics JSON in FILE (docs/statistics.md; default: a temporary file)")
