@@ -3,10 +3,12 @@
 // per owned quad, component-major; the per-format words of records/
 // fragment_state_records.h) and an image-shaped region of the machine's image buffer laid
 // out as vkCmdCopyImageToBuffer writes the attachment (tightly packed rows,
-// bytes_per_pixel per texel, one aspect). direction 0 displays (memory -> image),
-// direction 1 loads (image -> memory; a clear is a load of a cleared image). One dispatch
-// moves every image of the framebuffer (workgroup z is region z of the region table,
-// records/fragment_records.h), since every dispatch costs lavapipe a thread hand-off.
+// bytes_per_pixel per texel, one aspect). One dispatch a region (an aspect of an
+// attachment), in a pipeline specialized for its direction, its texel size and, on a
+// load, whether the region is one cleared texel: llvmpipe runs both sides of every branch
+// (an if only masks lanes, lp_bld_nir_soa.c), so a kernel that chose its path at run
+// time paid for every path's storage accesses (the load of a 1280x720 pass took 16 ms
+// instead of 4).
 //
 // Texels of 4 bytes and more: one invocation per quad column of kDisplayGroupRows quad
 // rows (x: the quad column, workgroup y: the rows, so no division finds the quad; fewer
@@ -28,13 +30,17 @@ layout(std430, binding = 0) buffer Memory { uvec4 v[]; } memory;
 layout(std430, binding = 1) buffer Images { uint words[]; } images;
 layout(std430, binding = 3) buffer ImageVectors { uvec4 v[]; } image_vectors;  // binding 1's buffer
 
+// The dispatch's path (records/fragment_records.h kDisplaySpec*).
+layout(constant_id = 0) const uint kLoad = 0u;        // 0: memory -> image (display), 1: image -> memory
+layout(constant_id = 1) const uint kTexelWords = 1u;  // words a texel: 1, 2 or 4; 0 for 1 and 2-byte texels
+layout(constant_id = 2) const uint kFill = 0u;        // a load of one texel into every pixel
+
 layout(push_constant) uniform Params {
   uint units;
   uint width;
   uint height;
-  uint direction;
-  uint slot_words;  // memory words per quad slot
-  uint regions;     // entries of the region table
+  uint slot_words;        // memory words per quad slot
+  uint region;            // the region table's entry this dispatch moves
   uint units_reciprocal;  // float bits of 1 / units (records/small_division.h)
   uint slots;             // pom_fragment_slots and pom_fragment_slots_per_row of the framebuffer
   uint slots_per_row;
@@ -46,7 +52,8 @@ layout(push_constant) uniform Params {
 // Per region: (component: first word of the image's component in a slot; first word of
 // the region in the image buffer, a multiple of 4; bytes per pixel: 1, 2, 4, 8 or 16;
 // value mask: the bits of a texel that are loaded, 0x00ffffff for X8_D24), (image words:
-// ceil(width * height * bytes per pixel / 4), 0, 0, 0).
+// ceil(width * height * bytes per pixel / 4), 0, 0, 0). A region to fill holds its one
+// texel at its first word.
 layout(std140, binding = kDisplayRegionBinding) uniform Regions {
   uvec4 v[kDisplayMaxRegions * kDisplayRegionVec4s];
 } regions;
@@ -59,17 +66,16 @@ uint quad_slot(uint qx, uint qy) {
   return pom_slot_by(owner, qx, qy, params.slots, params.slots_per_row, reciprocal);
 }
 
-// A load of a region that holds one texel (the fill word of the region table): its words,
-// which every pixel of the quad gets.
-bool g_fill = false;
+// With kFill: the region's one texel, which every pixel gets.
 uvec4 g_fill_texel = uvec4(0u);
 
 // One quad of a region of 4, 8 or 16-byte texels.
-void move_quad(uint qx, uint qy, uint component, uint image_word, uint words_per_pixel, uint value_mask) {
+void move_quad(uint qx, uint qy, uint component, uint image_word, uint value_mask) {
+  const uint words_per_pixel = kTexelWords;
   uint x0 = 2u * qx, y0 = 2u * qy;
   uint block = (quad_slot(qx, qy) * params.slot_words + component) >> 2;  // uvec4s: 4 * words_per_pixel words
-  bool load = params.direction != 0u;
-  if (load && g_fill) {
+  const bool load = kLoad != 0u;
+  if (kFill != 0u) {
     // Every pixel's words, inside the image or not (nothing reads the others).
     uvec4 t = g_fill_texel;
     if (words_per_pixel == 1u) {
@@ -145,8 +151,8 @@ void move_word(uint w, uint component, uint image_word, uint bpp, uint value_mas
   uint pixels = params.width * params.height;
   uint per_word = 4u / bpp;
   uint texel_mask = (1u << (8u * bpp)) - 1u;
-  uint packed = params.direction == 0u ? 0u : images.words[image_word + w];
-  if (params.direction != 0u && g_fill) {
+  uint packed = kLoad == 0u || kFill != 0u ? 0u : images.words[image_word + w];
+  if (kFill != 0u) {
     // The one texel, in every texel of the word.
     uint texel = g_fill_texel.x & texel_mask;
     packed = 0u;
@@ -159,40 +165,37 @@ void move_word(uint w, uint component, uint image_word, uint bpp, uint value_mas
     uint x = pixel - y * params.width;
     uint m = pom_fragment_slot_component_word(quad_slot(x / 2u, y / 2u), x, y, params.slot_words, component, 1u);
     uint shift = 8u * bpp * i;
-    if (params.direction == 0u) packed |= (MEM_WORD(m) & texel_mask & value_mask) << shift;
+    if (kLoad == 0u) packed |= (MEM_WORD(m) & texel_mask & value_mask) << shift;
     else MEM_WORD(m) = (packed >> shift) & texel_mask & value_mask;
   }
-  if (params.direction == 0u) images.words[image_word + w] = packed;
+  if (kLoad == 0u) images.words[image_word + w] = packed;
 }
 
 void main() {
-  uint region = gl_WorkGroupID.z;
-  if (region >= params.regions) return;
-  uvec4 r = regions.v[kDisplayRegionVec4s * region];
-  uvec4 r1 = regions.v[kDisplayRegionVec4s * region + 1u];
+  uvec4 r = regions.v[kDisplayRegionVec4s * params.region];
+  uvec4 r1 = regions.v[kDisplayRegionVec4s * params.region + 1u];
   uint image_words = r1.x;
   uint component = r.x, image_word = r.y, bpp = r.z, value_mask = r.w;
-  g_fill = params.direction != 0u && r1.y != 0u;
-  if (g_fill) {
+  if (kFill != 0u) {
     // One load of the texel's words for the invocation (a region starts at a multiple of
     // 4 words; a texel has at most 4).
     g_fill_texel = image_vectors.v[image_word >> 2];
   }
   g_stride = pom_fragment_interleave_stride(params.units);
   uint qx = gl_GlobalInvocationID.x, qy = gl_WorkGroupID.y;
-  if (bpp >= 4u) {
+  if (kTexelWords != 0u) {
     // kDisplayGroupRows quad rows a workgroup: a workgroup costs lavapipe a call of the
     // kernel and its setup.
     uint rows = (params.height + 1u) / 2u;
     if (qx < pom_quads_per_row(params.width))
       for (uint k = 0u; k < kDisplayGroupRows; ++k) {
         uint row = qy * kDisplayGroupRows + k;
-        if (row < rows) move_quad(qx, row, component, image_word, bpp / 4u, value_mask);
+        if (row < rows) move_quad(qx, row, component, image_word, value_mask);
       }
-    return;
+  } else {
+    // The invocations of the dispatch, in order, stride over the region's words.
+    uint invocations = gl_NumWorkGroups.x * gl_WorkGroupSize.x * gl_NumWorkGroups.y;
+    uint first = qy * gl_NumWorkGroups.x * gl_WorkGroupSize.x + qx;
+    for (uint w = first; w < image_words; w += invocations) move_word(w, component, image_word, bpp, value_mask);
   }
-  // The invocations of one region, in order, stride over its words.
-  uint invocations = gl_NumWorkGroups.x * gl_WorkGroupSize.x * gl_NumWorkGroups.y;
-  uint first = qy * gl_NumWorkGroups.x * gl_WorkGroupSize.x + qx;
-  for (uint w = first; w < image_words; w += invocations) move_word(w, component, image_word, bpp, value_mask);
 }

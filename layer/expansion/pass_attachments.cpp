@@ -110,31 +110,73 @@ VkResult create_clear_pass(DeviceState& device, const RenderPassPlan& plan, Clea
   return device.dispatch.CreateFramebuffer(device.handle, &fb, nullptr, &out->framebuffer);
 }
 
+VkAttachmentLoadOp load_op_of(const PlannedAttachment& a, VkImageAspectFlags aspect) {
+  return aspect == VK_IMAGE_ASPECT_STENCIL_BIT ? a.stencil_load_op : a.load_op;
+}
+
+VkAttachmentStoreOp store_op_of(const PlannedAttachment& a, VkImageAspectFlags aspect) {
+  return aspect == VK_IMAGE_ASPECT_STENCIL_BIT ? a.stencil_store_op : a.store_op;
+}
+
+// Whether a draw of the pass reads the aspect's old values into what it keeps: the depth
+// and depth bounds tests read depth, the stencil test stencil (writes need the test on).
+// Colour is read only to blend or logic-op into the same pixel's colour.
+bool read_by_draws(const RenderPassPlan& plan, VkImageAspectFlags aspect) {
+  if (aspect == VK_IMAGE_ASPECT_COLOR_BIT) return false;
+  for (const PlannedDraw& d : plan.draws) {
+    if (!d.state.depth_stencil_present) continue;
+    const VkPipelineDepthStencilStateCreateInfo& ds = d.state.depth_stencil;
+    if (aspect == VK_IMAGE_ASPECT_DEPTH_BIT && (ds.depthTestEnable || ds.depthBoundsTestEnable)) return true;
+    if (aspect == VK_IMAGE_ASPECT_STENCIL_BIT && ds.stencilTestEnable) return true;
+  }
+  return false;
+}
+
+uint32_t region_mask(const std::vector<MirroredAttachment>& attachments, bool MirroredAttachment::*moved) {
+  uint32_t mask = 0;
+  for (size_t i = 0; i < attachments.size(); ++i)
+    if (attachments[i].*moved) mask |= 1u << i;
+  return mask;
+}
+
 }  // namespace
+
+MirroredAttachment mirror_aspect(const RenderPassPlan& plan, const PlannedAttachment& a, VkImageAspectFlags aspect,
+                          VkDeviceSize offset) {
+  MirroredAttachment m{&a, aspect, offset};
+  m.stored = store_op_of(a, aspect) == VK_ATTACHMENT_STORE_OP_STORE;
+  m.loaded = m.stored || load_op_of(a, aspect) != VK_ATTACHMENT_LOAD_OP_DONT_CARE || read_by_draws(plan, aspect);
+  return m;
+}
 
 std::vector<MirroredAttachment> mirrored(const RenderPassPlan& plan, const machine::FragmentMachine& m) {
   std::vector<MirroredAttachment> out;
   for (uint32_t c = 0; c < plan.color_attachments.size(); ++c)
-    out.push_back({&plan.color_attachments[c], VK_IMAGE_ASPECT_COLOR_BIT, m.color_image(c).offset});
+    out.push_back(mirror_aspect(plan, plan.color_attachments[c], VK_IMAGE_ASPECT_COLOR_BIT, m.color_image(c).offset));
   if (plan.depth_attachment) {
     if (plan.depth_attachment->aspect & VK_IMAGE_ASPECT_DEPTH_BIT)
-      out.push_back({&*plan.depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT, m.depth_image().offset});
+      out.push_back(mirror_aspect(plan, *plan.depth_attachment, VK_IMAGE_ASPECT_DEPTH_BIT, m.depth_image().offset));
     if (plan.depth_attachment->aspect & VK_IMAGE_ASPECT_STENCIL_BIT)
-      out.push_back({&*plan.depth_attachment, VK_IMAGE_ASPECT_STENCIL_BIT, m.stencil_image().offset});
+      out.push_back(mirror_aspect(plan, *plan.depth_attachment, VK_IMAGE_ASPECT_STENCIL_BIT, m.stencil_image().offset));
   }
   return out;
 }
 
-bool cleared_whole(const RenderPassPlan& plan, const PlannedAttachment& a) {
-  return a.load_op == VK_ATTACHMENT_LOAD_OP_CLEAR && (a.aspect & VK_IMAGE_ASPECT_STENCIL_BIT) == 0 &&
+std::vector<MirroredAttachment> moving_everything(std::vector<MirroredAttachment> attachments) {
+  for (MirroredAttachment& a : attachments) a.loaded = a.stored = true;
+  return attachments;
+}
+
+bool cleared_whole(const RenderPassPlan& plan, const PlannedAttachment& a, VkImageAspectFlags aspect) {
+  return load_op_of(a, aspect) == VK_ATTACHMENT_LOAD_OP_CLEAR &&
          plan.render_area.offset.x == 0 && plan.render_area.offset.y == 0 &&
          plan.render_area.extent.width >= plan.framebuffer_width &&
          plan.render_area.extent.height >= plan.framebuffer_height;
 }
 
-void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
-                                   const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
-                                   bool from_final_layout, bool cleared) {
+VkResult record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
+                                       const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
+                                       bool from_final_layout, bool cleared) {
   uint32_t fill_regions = 0;  // bit i: attachments[i]'s region is one texel, loaded into every pixel
   // Aspects of one attachment are adjacent: one layout change around all of them.
   for (size_t i = 0; i < attachments.size(); ++i) {
@@ -143,31 +185,35 @@ void record_attachments_to_machine(const gpu::DeviceContext& ctx, VkCommandBuffe
     if (i == 0 || attachments[i - 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, from, VK_IMAGE_LAYOUT_GENERAL);
     VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
-    if (cleared && cleared_whole(plan, *a.attachment)) {
+    if (cleared && cleared_whole(plan, *a.attachment, a.aspect)) {
       region.imageExtent = {1, 1, 1};  // every texel holds the clear's bits
       fill_regions |= 1u << i;
     }
-    ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m.image_buffer(), 1, &region);
+    if (a.loaded)
+      ctx.vk.CmdCopyImageToBuffer(cmd, a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, m.image_buffer(), 1, &region);
     if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL, waiting_layout(*a.attachment));
   }
-  m.record_load(cmd, fill_regions);
+  return m.record_load(cmd, fill_regions, region_mask(attachments, &MirroredAttachment::loaded));
 }
 
-void record_machine_to_attachments(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
-                                   const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
-                                   bool to_final_layout) {
-  m.record_store(cmd);
+VkResult record_machine_to_attachments(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, const RenderPassPlan& plan,
+                                       const std::vector<MirroredAttachment>& attachments, machine::FragmentMachine& m,
+                                       bool to_final_layout) {
+  const VkResult r = m.record_store(cmd, region_mask(attachments, &MirroredAttachment::stored));
+  if (r != VK_SUCCESS) return r;
   for (size_t i = 0; i < attachments.size(); ++i) {
     const MirroredAttachment& a = attachments[i];
     const VkBufferImageCopy region = attachment_region(plan, *a.attachment, a.aspect, a.offset);
     if (i == 0 || attachments[i - 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, waiting_layout(*a.attachment), VK_IMAGE_LAYOUT_GENERAL);
-    ctx.vk.CmdCopyBufferToImage(cmd, m.image_buffer(), a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
+    if (a.stored)
+      ctx.vk.CmdCopyBufferToImage(cmd, m.image_buffer(), a.attachment->image, VK_IMAGE_LAYOUT_GENERAL, 1, &region);
     if (i + 1 == attachments.size() || attachments[i + 1].attachment != a.attachment)
       record_layout_change(ctx, cmd, *a.attachment, VK_IMAGE_LAYOUT_GENERAL,
                            to_final_layout ? a.attachment->final_layout : waiting_layout(*a.attachment));
   }
+  return VK_SUCCESS;
 }
 
 VkResult run_clear(DeviceState& device, PomegranateDevice& pd, const RenderPassPlan& plan,
@@ -182,7 +228,12 @@ VkResult run_clear(DeviceState& device, PomegranateDevice& pd, const RenderPassP
     return r;
   }
   VkCommandBuffer cmd = pd.runner().cmd();
-  record_machine_to_attachments(ctx, cmd, plan, attachments, m, false);
+  const std::vector<MirroredAttachment> everything = moving_everything(attachments);
+  r = record_machine_to_attachments(ctx, cmd, plan, everything, m, false);
+  if (r != VK_SUCCESS) {
+    pass.destroy(device);
+    return r;
+  }
   VkRenderPassBeginInfo begin{VK_STRUCTURE_TYPE_RENDER_PASS_BEGIN_INFO};
   begin.renderPass = pass.render_pass;
   begin.framebuffer = pass.framebuffer;
@@ -191,8 +242,8 @@ VkResult run_clear(DeviceState& device, PomegranateDevice& pd, const RenderPassP
   device.dispatch.commands.CmdClearAttachments(cmd, clear.attachmentCount, clear.pAttachments, clear.rectCount,
                                                clear.pRects);
   device.dispatch.commands.CmdEndRenderPass(cmd);
-  record_attachments_to_machine(ctx, cmd, plan, attachments, m, false);
-  r = pd.runner().submit_and_wait();
+  r = record_attachments_to_machine(ctx, cmd, plan, everything, m, false);
+  if (r == VK_SUCCESS) r = pd.runner().submit_and_wait();
   pass.destroy(device);
   return r;
 }

@@ -100,6 +100,8 @@ std::string render_pass_attachment(const ObjectTracker& objects, const RenderPas
   out.aspect = depth ? depth_stencil_aspects(desc.format) : VkImageAspectFlags(VK_IMAGE_ASPECT_COLOR_BIT);
   out.load_op = desc.load_op;
   out.store_op = desc.store_op;
+  out.stencil_load_op = desc.stencil_load_op;
+  out.stencil_store_op = desc.stencil_store_op;
   // pClearValues only needs entries up to the last attachment that is cleared.
   if (ref.attachment < begin.clearValueCount && begin.pClearValues) out.clear_value = begin.pClearValues[ref.attachment];
   out.initial_layout = desc.initial_layout;
@@ -213,6 +215,11 @@ std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& 
     PlannedAttachment depth;
     reason = rendering_attachment(objects, depth_info ? *depth_info : *stencil_info, true, depth);
     if (!reason.empty()) return reason;
+    // Each aspect's own ops; an aspect not attached keeps its bits (loaded and stored).
+    depth.load_op = depth_info ? depth_info->loadOp : VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.store_op = depth_info ? depth_info->storeOp : VK_ATTACHMENT_STORE_OP_STORE;
+    depth.stencil_load_op = stencil_info ? stencil_info->loadOp : VK_ATTACHMENT_LOAD_OP_LOAD;
+    depth.stencil_store_op = stencil_info ? stencil_info->storeOp : VK_ATTACHMENT_STORE_OP_STORE;
     plan.depth_attachment = depth;
     const bool first = plan.color_attachments.empty();
     plan.framebuffer_width = first ? depth.mip_extent.width : std::min(plan.framebuffer_width, depth.mip_extent.width);

@@ -74,8 +74,8 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     replay_command(*plan.end_command, replay);
     if (replay.result() != VK_SUCCESS) return replay.result();
   }
-  record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared=*/true);
-  r = runner.submit_and_wait();
+  r = record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared=*/true);
+  if (r == VK_SUCCESS) r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
   const uint64_t load_ns = wall_ns() - start_wall;
 
@@ -93,7 +93,8 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
   r = runner.begin();
   if (r != VK_SUCCESS) return r;
   cmd = runner.cmd();
-  record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
+  r = record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
+  if (r != VK_SUCCESS) return r;
   r = pd.query_writer().record(device, cmd, draws.query_actions());
   if (r != VK_SUCCESS) return r;
   r = runner.submit_and_wait();

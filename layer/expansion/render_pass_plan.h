@@ -74,9 +74,14 @@ struct PlannedAttachment {
   uint32_t base_array_layer = 0;
   uint32_t layer_count = 1;                   // always 1 in this version
   VkExtent2D mip_extent{};                    // the image's extent at mip_level
+  // The ops of the colour or depth aspect, and of the stencil aspect (an aspect the
+  // attachment has but the pass does not attach, as with a depth-only attachment of
+  // dynamic rendering on a depth/stencil image, is loaded and stored: it keeps its bits).
   VkAttachmentLoadOp load_op = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
   VkAttachmentStoreOp store_op = VK_ATTACHMENT_STORE_OP_DONT_CARE;
-  VkClearValue clear_value{};                 // meaningful when load_op is CLEAR
+  VkAttachmentLoadOp stencil_load_op = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
+  VkAttachmentStoreOp stencil_store_op = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  VkClearValue clear_value{};                 // meaningful when a load op is CLEAR
   // The layout the image is in at the begin command: the render pass attachment's
   // initialLayout (may be UNDEFINED), or VkRenderingAttachmentInfo::imageLayout.
   VkImageLayout initial_layout = VK_IMAGE_LAYOUT_UNDEFINED;

@@ -25,7 +25,7 @@ namespace {
 
 constexpr uint32_t kMaxPipelines = 64;
 constexpr uint32_t kMaxExtent = 16384;      // lavapipe's maxFramebufferWidth / Height
-constexpr uint32_t kDisplayPushWords = 9;
+constexpr uint32_t kDisplayPushWords = 8;
 static_assert(rec::kDisplayMaxRegions >= rec::kMaxColorAttachments + 2, "a region per attachment image");
 
 void record_barrier(const gpu::DeviceContext& ctx, VkCommandBuffer cmd, VkPipelineStageFlags src_stages,
@@ -144,10 +144,10 @@ VkResult FragmentMachine::create_kernels() {
   // uniform buffer (read at uniform offsets: one load a vector).
   if (r == VK_SUCCESS)
     r = gpu::create_storage_kernel(ctx, nullptr, 0, 7, kFragmentPushWords, &fragment_, 1u << rec::kFsStateBinding);
-  // The display moves every region in one dispatch, from a uniform-buffer table of them.
+  // The display's pipelines are specialized per path (display_pipeline); its regions are a
+  // uniform-buffer table.
   if (r == VK_SUCCESS)
-    r = gpu::create_storage_kernel(ctx, display_comp_spv, 4, kDisplayPushWords, &display_,
-                                   1u << rec::kDisplayRegionBinding);
+    r = gpu::create_storage_kernel(ctx, nullptr, 0, 4, kDisplayPushWords, &display_, 1u << rec::kDisplayRegionBinding);
   if (r != VK_SUCCESS) return r;
   // Every kernel is bound by set_framebuffer (bind_kernels): the fragment rings are sized
   // for the framebuffer's attachments.
@@ -189,6 +189,25 @@ VkResult FragmentMachine::select_fragment_pipeline(const FragmentSpecialization&
   return VK_SUCCESS;
 }
 
+VkResult FragmentMachine::display_pipeline(uint32_t load, uint32_t texel_words, uint32_t fill, VkPipeline* out) {
+  const uint32_t key = load | texel_words << 1 | fill << 4;
+  auto it = display_pipelines_.find(key);
+  if (it == display_pipelines_.end()) {
+    const uint32_t values[3] = {load, texel_words, fill};
+    const VkSpecializationMapEntry entries[3] = {{rec::kDisplaySpecLoad, 0, 4},
+                                                 {rec::kDisplaySpecTexelWords, 4, 4},
+                                                 {rec::kDisplaySpecFill, 8, 4}};
+    const VkSpecializationInfo info{3, entries, sizeof(values), values};
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r =
+        gpu::create_compute_pipeline(*ctx_, display_.layout, display_comp_spv, sizeof(display_comp_spv), &pipeline, &info);
+    if (r != VK_SUCCESS) return r;
+    it = display_pipelines_.emplace(key, pipeline).first;
+  }
+  *out = it->second;
+  return VK_SUCCESS;
+}
+
 void FragmentMachine::destroy_fragment_pipelines() {
   for (auto& [spec, pipeline] : fragment_pipelines_) ctx_->vk.DestroyPipeline(ctx_->device, pipeline, nullptr);
   fragment_pipelines_.clear();
@@ -201,6 +220,8 @@ void FragmentMachine::destroy() {
   runner_.destroy();
   timer_.destroy();
   destroy_fragment_pipelines();
+  for (auto& [key, pipeline] : display_pipelines_) ctx.vk.DestroyPipeline(ctx.device, pipeline, nullptr);
+  display_pipelines_.clear();
   for (gpu::StorageKernel* k : {&raster_, &fragment_, &display_}) gpu::destroy_storage_kernel(ctx, k);
   if (layer_pool_) ctx.vk.DestroyDescriptorPool(ctx.device, layer_pool_, nullptr);
   if (layer_set_layout_) ctx.vk.DestroyDescriptorSetLayout(ctx.device, layer_set_layout_, nullptr);
@@ -348,6 +369,7 @@ VkResult FragmentMachine::set_framebuffer(const FramebufferFormats& formats) {
     entry[2] = region.bytes_per_pixel;
     entry[3] = region.value_mask;
     entry[4] = static_cast<uint32_t>((region.bytes + 3) / 4);
+    entry[5] = entry[6] = entry[7] = 0;
   }
   depth_region_ = depth_region;
   stencil_region_ = stencil_region;
@@ -386,30 +408,38 @@ void FragmentMachine::bind_layer_set() {
   ctx_->vk.UpdateDescriptorSets(ctx_->device, 4, writes, 0, nullptr);
 }
 
-void FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t direction) const {
+VkResult FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t load, uint32_t moved_regions,
+                                         uint32_t fill_regions) {
   const VkAccessFlags all = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_READ_BIT |
                             VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_READ_BIT | VK_ACCESS_HOST_WRITE_BIT;
   const VkPipelineStageFlags stages =
       VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT | VK_PIPELINE_STAGE_HOST_BIT;
   record_barrier(*ctx_, cmd, stages, VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_TRANSFER_WRITE_BIT | VK_ACCESS_HOST_WRITE_BIT,
                  VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT);
-  // A workgroup row per quad row, 64 quad columns a workgroup, a layer per region
-  // (display.comp; regions of smaller texels stride over the same invocations).
+  // A workgroup row per kDisplayGroupRows quad rows, 64 quad columns a workgroup
+  // (display.comp; regions of smaller texels stride over the same invocations). The
+  // regions' words are disjoint, so their dispatches need no barrier between them.
   const uint32_t groups_x = (rec::pom_quads_per_row(config_.width) + rec::kDisplayGroupQuads - 1) / rec::kDisplayGroupQuads;
   const uint32_t groups_y = ((config_.height + 1) / 2 + rec::kDisplayGroupRows - 1) / rec::kDisplayGroupRows;
   const uint32_t n = config_.pipelines;
-  const uint32_t push[kDisplayPushWords] = {n,
-                                            config_.width,
-                                            config_.height,
-                                            direction,
-                                            layout_.slot_words,
-                                            static_cast<uint32_t>(regions_.size()),
-                                            units_reciprocal_bits(),
-                                            rec::pom_fragment_slots(config_.width, config_.height, n),
-                                            rec::pom_fragment_slots_per_row(config_.width, n)};
-  if (!regions_.empty())
-    gpu::record_dispatch(*ctx_, cmd, display_, push, groups_x, groups_y, static_cast<uint32_t>(regions_.size()));
+  for (uint32_t i = 0; i < regions_.size(); ++i) {
+    if (((moved_regions >> i) & 1u) == 0) continue;
+    const uint32_t bpp = regions_[i].bytes_per_pixel;
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const VkResult r = display_pipeline(load, bpp >= 4 ? bpp / 4 : 0, load & (fill_regions >> i) & 1u, &pipeline);
+    if (r != VK_SUCCESS) return r;
+    const uint32_t push[kDisplayPushWords] = {n,
+                                              config_.width,
+                                              config_.height,
+                                              layout_.slot_words,
+                                              i,
+                                              units_reciprocal_bits(),
+                                              rec::pom_fragment_slots(config_.width, config_.height, n),
+                                              rec::pom_fragment_slots_per_row(config_.width, n)};
+    gpu::record_dispatch(*ctx_, cmd, display_, pipeline, push, groups_x, groups_y);
+  }
   record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);
+  return VK_SUCCESS;
 }
 
 uint32_t FragmentMachine::units_reciprocal_bits() const {
@@ -419,14 +449,12 @@ uint32_t FragmentMachine::units_reciprocal_bits() const {
   return bits;
 }
 
-void FragmentMachine::record_load(VkCommandBuffer cmd, uint32_t fill_regions) {
-  // The region table's fill words, read by this command buffer's load only (nothing of
-  // the machine's is in flight while commands are recorded).
-  uint32_t* table = display_regions_.words();
-  for (size_t i = 0; i < regions_.size(); ++i) table[4 * rec::kDisplayRegionVec4s * i + 5] = (fill_regions >> i) & 1u;
-  record_display(cmd, 1u);
+VkResult FragmentMachine::record_load(VkCommandBuffer cmd, uint32_t fill_regions, uint32_t moved_regions) {
+  return record_display(cmd, 1u, moved_regions, fill_regions);
 }
-void FragmentMachine::record_store(VkCommandBuffer cmd) const { record_display(cmd, 0u); }
+VkResult FragmentMachine::record_store(VkCommandBuffer cmd, uint32_t moved_regions) {
+  return record_display(cmd, 0u, moved_regions, 0u);
+}
 
 std::vector<std::string> FragmentMachine::check_rings() const {
   std::vector<std::string> problems;

@@ -208,9 +208,13 @@ class FragmentMachine {
   // writes -> compute, transfer and host access).
   // `fill_regions` bit i: region i (colour attachments, then depth, then stencil, as
   // mirrored) holds one texel at its start, which the load puts into every pixel (an image
-  // the driver cleared whole); the others hold the whole image.
-  void record_load(VkCommandBuffer cmd, uint32_t fill_regions = 0);
-  void record_store(VkCommandBuffer cmd) const;
+  // the driver cleared whole); the others hold the whole image. `moved_regions` bit i:
+  // region i is loaded / stored at all (the others' memory or image is left as it is: an
+  // aspect the pass neither reads nor keeps, a DONT_CARE store).
+  // Each region is one dispatch of a pipeline specialized for its path, made on first use
+  // (the Vulkan error of making it is returned).
+  VkResult record_load(VkCommandBuffer cmd, uint32_t fill_regions = 0, uint32_t moved_regions = ~0u);
+  VkResult record_store(VkCommandBuffer cmd, uint32_t moved_regions = ~0u);
 
   // The fragment wrapper's own set (params, quads, primitives, output; COMPUTE stage).
   VkDescriptorSetLayout fragment_layer_set_layout() const { return layer_set_layout_; }
@@ -256,7 +260,9 @@ class FragmentMachine {
   // (records/small_division.h).
   uint32_t units_reciprocal_bits() const;
   void reset_schedule();
-  void record_display(VkCommandBuffer cmd, uint32_t direction) const;
+  VkResult record_display(VkCommandBuffer cmd, uint32_t load, uint32_t moved_regions, uint32_t fill_regions);
+  // display.comp specialized for a load or a store, 1/2/4-word texels (0: smaller) and a fill.
+  VkResult display_pipeline(uint32_t load, uint32_t texel_words, uint32_t fill, VkPipeline* out);
   bool push_streams(const distribution::Distributor& work, const PassWork& pass, std::vector<size_t>* next,
                     uint64_t* pushed) const;
   bool drained() const;
@@ -284,6 +290,7 @@ class FragmentMachine {
   static constexpr uint32_t kRasterPushWords = 11, kFragmentPushWords = 6;
   // fragment_processor.comp per state structure (fragment_ holds only its layout and set).
   std::map<FragmentSpecialization, VkPipeline> fragment_pipelines_;
+  std::map<uint32_t, VkPipeline> display_pipelines_;  // display_pipeline's key: load | words << 1 | fill << 4
   VkPipeline fragment_pipeline_ = VK_NULL_HANDLE;  // this run's
   VkDescriptorSetLayout layer_set_layout_ = VK_NULL_HANDLE;
   VkDescriptorPool layer_pool_ = VK_NULL_HANDLE;

@@ -165,18 +165,22 @@ POM_CONST uint kFragSourceFragments = 1u;
 POM_CONST uint kFragSourceKilled = 2u;
 
 // ---- The display pass (display.comp) ------------------------------------------------------
-// One dispatch moves every image region of the framebuffer: workgroups (x, y, z) cover
-// quad columns [64 x, 64 x + 64) of quad rows [8 y, 8 y + 8) of region z. The regions are a uniform
-// buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a region: (component, first
-// image word (a multiple of 4), bytes per pixel, value mask), (image words, fill, 0, 0):
-// fill 1 on a load: the region holds one texel, loaded into every pixel (an image the
-// driver cleared whole).
+// One dispatch moves one image region (an aspect of an attachment): workgroups (x, y)
+// cover quad columns [64 x, 64 x + 64) of quad rows [8 y, 8 y + 8). The regions are a
+// uniform buffer at kDisplayRegionBinding, kDisplayRegionVec4s uvec4s a region:
+// (component, first image word (a multiple of 4), bytes per pixel, value mask), (image
+// words, 0, 0, 0). The dispatch's pipeline is specialized (constant ids kDisplaySpec*)
+// for its direction, its texel size and whether it fills: on a load, the region holds one
+// texel, loaded into every pixel (an image the driver cleared whole).
 // Binding 1 and binding 3 are the same image buffer, as words and as uvec4s.
 POM_CONST uint kDisplayRegionBinding = 2u;
 POM_CONST uint kDisplayMaxRegions = 10u;  // 8 colour attachments (kMaxColorAttachments), depth, stencil
 POM_CONST uint kDisplayRegionVec4s = 2u;
 POM_CONST uint kDisplayGroupQuads = 64u;  // display.comp's local size: one quad (column) an invocation
 POM_CONST uint kDisplayGroupRows = 8u;    // quad rows a workgroup moves
+POM_CONST uint kDisplaySpecLoad = 0u;        // 0 display (memory -> image), 1 load
+POM_CONST uint kDisplaySpecTexelWords = 1u;  // 1, 2 or 4 words a texel; 0: 1 or 2-byte texels
+POM_CONST uint kDisplaySpecFill = 2u;        // 1: a load of one texel into every pixel
 
 #ifdef __cplusplus
 static_assert(pom_shaded_quad_words(1) == kShadedQuadWords && pom_shaded_quad_words(8) == kShadedQuadMaxWords,

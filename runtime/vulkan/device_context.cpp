@@ -164,6 +164,12 @@ void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const Storag
   ctx.vk.CmdDispatch(cmd, groups_x, groups_y, groups_z);
 }
 
+void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, VkPipeline pipeline,
+                     const uint32_t* push, uint32_t groups_x, uint32_t groups_y, uint32_t groups_z) {
+  bind_kernel(ctx, cmd, kernel, pipeline, push);
+  ctx.vk.CmdDispatch(cmd, groups_x, groups_y, groups_z);
+}
+
 void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
                               VkPipeline pipeline, const uint32_t* push, VkBuffer args, VkDeviceSize offset) {
   bind_kernel(ctx, cmd, kernel, pipeline ? pipeline : kernel.pipeline, push);

@@ -86,6 +86,9 @@ void bind_storage_buffers(const DeviceContext& ctx, const StorageKernel& kernel,
 // Binds the kernel and its set, pushes `push` (kernel.push_words words) and dispatches.
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,
                      const uint32_t* push, uint32_t groups_x, uint32_t groups_y = 1, uint32_t groups_z = 1);
+// The same with one of the kernel's specialized pipelines.
+void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, VkPipeline pipeline,
+                     const uint32_t* push, uint32_t groups_x, uint32_t groups_y = 1, uint32_t groups_z = 1);
 // Binds the kernel (`pipeline`: its own when null), its set and `push`, and dispatches the
 // VkDispatchIndirectCommand at `offset` of `args`.
 void record_dispatch_indirect(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel,

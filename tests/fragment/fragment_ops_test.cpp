@@ -240,7 +240,7 @@ void run_case(const OpsCase& c) {
     ASSERT_EQ(spans[i].size, cleared[i].bytes.size()) << cleared[i].what;
     std::memcpy(machine.image_data() + spans[i].offset, cleared[i].bytes.data(), cleared[i].bytes.size());
   }
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { machine.record_load(cmd); });
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { ASSERT_EQ(machine.record_load(cmd), VK_SUCCESS); });
 
   const pom::machine::TextureShader shader = make_shader(ctx, dc, machine, c.shader);
   ASSERT_NE(shader.pipeline, VK_NULL_HANDLE);
@@ -250,7 +250,7 @@ void run_case(const OpsCase& c) {
   pom::machine::FragmentRunStats stats;
   ASSERT_EQ(machine.run(d, shader, c.state, &stats), VK_SUCCESS);
   EXPECT_EQ(machine.check_rings(), std::vector<std::string>{});
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { machine.record_store(cmd); });
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { ASSERT_EQ(machine.record_store(cmd), VK_SUCCESS); });
 
   const std::vector<Readback> native = native_render(ctx, c, vertices, true);
   for (size_t i = 0; i < spans.size(); ++i) {

@@ -236,7 +236,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   std::fill(depth_words, depth_words + pixels, clear_depth_bits);
 
   VkDescriptorPool pool = create_descriptor_pool(
-      ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 32}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2}}, 8);
+      ctx, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 40}, {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 4}}, 8);
   // No quad pairs, no gather (bindings 4-8 unused): quad_router drains the raster rings.
   const Buffer no_gather = create_buffer(ctx, 64, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT);
   const StorageKernel raster = create_storage_kernel(
@@ -258,34 +258,39 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
                                       {n, frag_net.ring_words(), width, height, 1u, float_bits(1.0f / float(n))},
                                       {spec.begin(), spec.end()},
                                       1u << rec::kFsStateBinding);
-  // The display moves both regions in one dispatch (workgroup layer = region): the table
-  // of records/fragment_records.h, colour words at 0 and depth words after them.
+  // The display moves each region in a dispatch of its own, with a pipeline specialized
+  // for the direction and the texel size (display.comp): the table of
+  // records/fragment_records.h, colour words at 0 and depth words after them.
   std::vector<uint32_t> region_table(4 * rec::kDisplayRegionVec4s * rec::kDisplayMaxRegions, 0u);
   const uint32_t region_words[2][5] = {{rec::kFragmentWordColor, 0u, 4u, 0xffffffffu, pixels},
                                        {rec::kFragmentWordDepth, pixels, 4u, 0xffffffffu, pixels}};
   for (uint32_t i = 0; i < 2; ++i)
     std::copy(region_words[i], region_words[i] + 5, region_table.begin() + 4 * rec::kDisplayRegionVec4s * i);
   Buffer regions = create_buffer_from(ctx, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, region_table);
-  // Push constants: {units, width, height, direction, slot words, regions}.
-  StorageKernel display_kernel = create_storage_kernel(ctx, pool, display_comp_spv,
-                                                       {memory.buffer, images.buffer, regions.buffer, images.buffer},
-                                                       {n, width, height, 1u, rec::kFragmentQuadWords, 2u,
-                                                        float_bits(1.0f / float(n)),
-                                                        rec::pom_fragment_slots(width, height, n),
-                                                        rec::pom_fragment_slots_per_row(width, n)},
-                                                       {},
-                                                       1u << rec::kDisplayRegionBinding);
-  // Workgroups: 64 quad columns each, a quad row, a region (display.comp).
+  // Push constants: {units, width, height, slot words, region, 1 / units, slots, slots a row};
+  // specialization: {load, words a texel, fill}.
+  const auto display_kernel = [&](uint32_t load) {
+    return create_storage_kernel(ctx, pool, display_comp_spv,
+                                 {memory.buffer, images.buffer, regions.buffer, images.buffer},
+                                 {n, width, height, rec::kFragmentQuadWords, 0u, float_bits(1.0f / float(n)),
+                                  rec::pom_fragment_slots(width, height, n), rec::pom_fragment_slots_per_row(width, n)},
+                                 {load, 1u, 0u}, 1u << rec::kDisplayRegionBinding);
+  };
+  StorageKernel load_kernel = display_kernel(1u);
+  StorageKernel store_kernel = display_kernel(0u);
+  // Workgroups: 64 quad columns each, kDisplayGroupRows quad rows (display.comp).
   const uint32_t display_groups_x = (pom::records::pom_quads_per_row(width) + rec::kDisplayGroupQuads - 1) /
                                     rec::kDisplayGroupQuads;
   const uint32_t display_groups_y = ((height + 1) / 2 + rec::kDisplayGroupRows - 1) / rec::kDisplayGroupRows;
-  const auto display = [&display_kernel, display_groups_x, display_groups_y](VkCommandBuffer c) {
-    vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.pipeline);
-    vkCmdBindDescriptorSets(c, VK_PIPELINE_BIND_POINT_COMPUTE, display_kernel.layout, 0, 1, &display_kernel.set, 0,
-                            nullptr);
-    vkCmdPushConstants(c, display_kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,
-                       uint32_t(display_kernel.push.size() * 4), display_kernel.push.data());
-    vkCmdDispatch(c, display_groups_x, display_groups_y, 2);  // z: the two regions
+  const auto display = [display_groups_x, display_groups_y](VkCommandBuffer c, StorageKernel& kernel) {
+    vkCmdBindPipeline(c, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.pipeline);
+    vkCmdBindDescriptorSets(c, VK_PIPELINE_BIND_POINT_COMPUTE, kernel.layout, 0, 1, &kernel.set, 0, nullptr);
+    for (uint32_t region = 0; region < 2; ++region) {
+      kernel.push[4] = region;
+      vkCmdPushConstants(c, kernel.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, uint32_t(kernel.push.size() * 4),
+                         kernel.push.data());
+      vkCmdDispatch(c, display_groups_x, display_groups_y, 1);
+    }
   };
   const uint32_t unit_groups = (n + 15) / 16;
 
@@ -301,7 +306,7 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
 
   // Load (clear) the fragment memory.
   begin_command_buffer(cmd);
-  display(cmd);
+  display(cmd, load_kernel);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);
@@ -367,9 +372,8 @@ PumpResult pump(GpuContext& ctx, const CpuPass& pass, const SceneData& scene, ui
   }
 
   // Display.
-  display_kernel.push[3] = 0u;  // direction: memory -> image
   begin_command_buffer(cmd);
-  display(cmd);
+  display(cmd, store_kernel);
   vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &to_host, 0,
                        nullptr, 0, nullptr);
   end_command_buffer(cmd);

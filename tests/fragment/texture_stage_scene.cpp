@@ -342,7 +342,7 @@ void load_clear(GpuContext& ctx, FragmentMachine& machine, bool bgra) {
   std::memcpy(&clear_depth_bits, &kClearDepth, 4);
   std::fill(machine.color_words(), machine.color_words() + pixels, packed_clear(bgra));
   std::fill(machine.depth_words(), machine.depth_words() + pixels, clear_depth_bits);
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { machine.record_load(cmd); });
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { ASSERT_EQ(machine.record_load(cmd), VK_SUCCESS); });
 }
 
 // One pass through the machine; the counters checked (every quad shaded once; sent once
@@ -443,7 +443,7 @@ void render_and_compare(const TexCase& tc, const std::vector<Pass>& passes, bool
     if (::testing::Test::HasFatalFailure()) return;
     k = last;
   }
-  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { machine.record_store(cmd); });
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) { ASSERT_EQ(machine.record_store(cmd), VK_SUCCESS); });
   const uint32_t pixels = tc.width * tc.height;
   const std::vector<uint32_t> got_color(machine.color_words(), machine.color_words() + pixels);
   const std::vector<uint32_t> got_depth(machine.depth_words(), machine.depth_words() + pixels);

@@ -62,6 +62,7 @@ pomegranate_compile_shaders(pom_plan_test_shaders "${CMAKE_CURRENT_BINARY_DIR}/s
   shaders/plan.vert
   shaders/plan.frag)
 add_executable(pom_render_pass_plan_tests
+  attachment_moves_test.cpp
   in_process_layer.cpp
   plan_test_objects.cpp
   render_pass_plan_test.cpp
