@@ -63,6 +63,11 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     return VK_SUCCESS;
   }
   const std::vector<MirroredAttachment> attachments = mirrored(plan, *m);
+  // A pass without draws, clears or queries is its begin and end alone: the driver's
+  // replay of them (load ops, store ops, layout transitions) is the whole pass, exactly
+  // as natively, and nothing need move through the machine (a clear-only pass cost a
+  // load and a display of every attachment).
+  const bool begin_and_end_only = plan.draws.empty() && plan.clears.empty() && plan.queries.empty();
 
   // 1. The driver's load / clear / layout transitions, then the attachments into the machine.
   r = runner.begin();
@@ -74,7 +79,7 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
     replay_command(*plan.end_command, replay);
     if (replay.result() != VK_SUCCESS) return replay.result();
   }
-  r = record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared=*/true);
+  if (!begin_and_end_only) r = record_attachments_to_machine(ctx, cmd, plan, attachments, *m, true, /*cleared=*/true);
   if (r == VK_SUCCESS) r = runner.submit_and_wait();
   if (r != VK_SUCCESS) return r;
   const uint64_t load_ns = wall_ns() - start_wall;
@@ -90,15 +95,17 @@ VkResult execute_render_pass(DeviceState& device, PomegranateDevice& pd, VkQueue
 
   // 3. Display: the machine's memory back into the attachments.
   const uint64_t display_start = wall_ns();
-  r = runner.begin();
-  if (r != VK_SUCCESS) return r;
-  cmd = runner.cmd();
-  r = record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
-  if (r != VK_SUCCESS) return r;
-  r = pd.query_writer().record(device, cmd, draws.query_actions());
-  if (r != VK_SUCCESS) return r;
-  r = runner.submit_and_wait();
-  if (r != VK_SUCCESS) return r;
+  if (!begin_and_end_only) {
+    r = runner.begin();
+    if (r != VK_SUCCESS) return r;
+    cmd = runner.cmd();
+    r = record_machine_to_attachments(ctx, cmd, plan, attachments, *m, true);
+    if (r != VK_SUCCESS) return r;
+    r = pd.query_writer().record(device, cmd, draws.query_actions());
+    if (r != VK_SUCCESS) return r;
+    r = runner.submit_and_wait();
+    if (r != VK_SUCCESS) return r;
+  }
   record.time.planning_ns = plan.planning_ns;
   record.time.load_ns = load_ns;
   record.time.display_ns = wall_ns() - display_start;
