@@ -2,8 +2,9 @@
 // same images (render areas smaller than the image, a stencil cleared inside a loaded depth
 // attachment, STORE_OP_NONE on an attachment the pass only reads, a scratch attachment that
 // is neither loaded nor stored), dynamic rendering with three colour attachments of
-// different formats plus separate depth and stencil attachments of one image, and passes
-// without colour attachments (a depth prepass, a stencil-only pass).
+// different formats plus separate depth and stencil attachments of one image, passes
+// without colour attachments (a depth prepass, a stencil-only pass), and passes without
+// draws.
 #include "scene_common.h"
 
 #include "mrt.frag.h"
@@ -131,6 +132,82 @@ SceneOutput render_load_store_ops(GpuContext& ctx) {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, read_only_pipeline);
     vkCmdSetScissor(cmd, 0, 1, &third_area);
     vkCmdDraw(cmd, 48, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  SceneOutput output;
+  output.colors.push_back(read_color(ctx, color, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL));
+  output.depth_stencil = read_depth_stencil(ctx, depth, VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL);
+  return output;
+}
+
+// Passes without draws, which are their begin and end alone (the driver's replay of them is
+// the whole pass): 1. colour and D24S8 cleared over the whole image, nothing drawn; 2. both
+// loaded, triangles drawn with a depth test; 3. colour cleared inside a smaller render
+// area, depth and stencil loaded and stored, nothing drawn; 4. colour loaded, blended
+// triangles over everything.
+SceneOutput render_passes_without_draws(GpuContext& ctx) {
+  const uint32_t width = 66, height = 50;
+  const VkFormat depth_format = VK_FORMAT_D24_UNORM_S8_UINT;
+  Image color = create_color_target(ctx, VK_FORMAT_R8G8B8A8_UNORM, width, height);
+  Image depth = create_depth_target(ctx, depth_format, width, height);
+
+  AttachmentDesc color_clear;
+  AttachmentDesc depth_clear;
+  depth_clear.format = depth_format;
+  depth_clear.stencil_load_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth_clear.stencil_store_op = VK_ATTACHMENT_STORE_OP_STORE;
+  depth_clear.final_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkRenderPass clear_pass = RenderPassBuilder().color(color_clear).depth(depth_clear).build(ctx);
+  AttachmentDesc color_load = color_clear;
+  color_load.load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  color_load.initial_layout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  AttachmentDesc depth_load = depth_clear;
+  depth_load.load_op = depth_load.stencil_load_op = VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth_load.initial_layout = VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL;
+  VkRenderPass load_pass = RenderPassBuilder().color(color_load).depth(depth_load).build(ctx);
+  AttachmentDesc color_clear_loaded = color_load;
+  color_clear_loaded.load_op = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  VkRenderPass partial_clear_pass = RenderPassBuilder().color(color_clear_loaded).depth(depth_load).build(ctx);
+  VkFramebuffer clear_framebuffer = create_framebuffer(ctx, clear_pass, {color.view, depth.view}, width, height);
+  VkFramebuffer load_framebuffer = create_framebuffer(ctx, load_pass, {color.view, depth.view}, width, height);
+  VkFramebuffer partial_framebuffer =
+      create_framebuffer(ctx, partial_clear_pass, {color.view, depth.view}, width, height);
+
+  std::vector<ColorVertex> vertices = random_triangles(9337, 8, 0.2f, 0.9f, 1.0f);  // 0-23
+  const std::vector<ColorVertex> more = random_triangles(9441, 6, 0.0f, 1.0f, 0.5f);  // 24-41
+  vertices.insert(vertices.end(), more.begin(), more.end());
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline depth_tested = color_vertex_pipeline(ctx, layout, width, height)
+                                .depth(true, true, VK_COMPARE_OP_LESS)
+                                .render_pass(load_pass)
+                                .build(ctx);
+  VkPipeline blended =
+      color_vertex_pipeline(ctx, layout, width, height).blend(alpha_over_blend()).render_pass(load_pass).build(ctx);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    bind_vertex_buffer(cmd, vertex_buffer);
+    const VkRect2D full{{0, 0}, {width, height}};
+    const std::vector<VkClearValue> clears = {clear_color(0.3f, 0.6f, 0.1f, 1.0f), clear_depth_stencil(0.7f, 9)};
+    VkRenderPassBeginInfo begin = begin_info(clear_pass, clear_framebuffer, full, clears);
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdEndRenderPass(cmd);
+
+    begin = begin_info(load_pass, load_framebuffer, full, clears);
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, depth_tested);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+
+    const std::vector<VkClearValue> partial_clears = {clear_color(0.9f, 0.1f, 0.5f, 1.0f), clear_depth_stencil(0, 0)};
+    begin = begin_info(partial_clear_pass, partial_framebuffer, {{12, 8}, {30, 20}}, partial_clears);
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdEndRenderPass(cmd);
+
+    begin = begin_info(load_pass, load_framebuffer, full, clears);
+    vkCmdBeginRenderPass(cmd, &begin, VK_SUBPASS_CONTENTS_INLINE);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, blended);
+    vkCmdDraw(cmd, 18, 1, 24, 0);
     vkCmdEndRenderPass(cmd);
   });
   SceneOutput output;
@@ -332,6 +409,9 @@ std::vector<Scene> pass_scenes() {
       {"depth_only_pass", "a D32 depth prepass without colour attachments then a colour pass with an EQUAL depth "
                           "test; an S8 stencil-only pass counting overlaps then a colour pass testing the counts",
        render_depth_only_pass},
+      {"passes_without_draws", "passes of a begin and an end alone (a whole clear, a clear inside a smaller area of "
+                               "loaded D24S8) between passes that draw",
+       render_passes_without_draws},
   };
 }
 
