@@ -11,7 +11,13 @@ option(POMEGRANATE_APP_TESTS "Register the vkcube and gfxreconstruct trace tests
 # Traces come from two places: the three the demo uses are in the repository
 # (tests/data/traces, so that a plain clone runs alone), the others in the shared trace
 # set, used when it is there.
-set(POMEGRANATE_TRACES_DIR "${CMAKE_SOURCE_DIR}/../shared/traces" CACHE PATH
+# The environment's POMEGRANATE_TRACES_DIR, when set at the first configure, names it too.
+if(DEFINED ENV{POMEGRANATE_TRACES_DIR})
+  set(pom_default_traces_dir "$ENV{POMEGRANATE_TRACES_DIR}")
+else()
+  set(pom_default_traces_dir "${CMAKE_SOURCE_DIR}/../shared/traces")
+endif()
+set(POMEGRANATE_TRACES_DIR "${pom_default_traces_dir}" CACHE PATH
     "Directory holding the shared gfxreconstruct traces (*.gfxr) replayed by the application tests")
 set(POM_BUNDLED_TRACES_DIR "${CMAKE_SOURCE_DIR}/tests/data/traces")
 # AddressSanitizer and UBSan make the layer's replays several times slower (measured: the
