@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <iomanip>
 #include <sstream>
 
 namespace pom::harness {
@@ -156,12 +157,33 @@ std::string ColorDifference::describe() const {
   text << "colour '" << label << "': ";
   if (shape_mismatch) return text.str() + "images differ in size or format";
   text << exact_pixels << "/" << pixel_count << " pixels exact (fraction " << exact_fraction << "), ";
-  if (whole_texels) return text.str() + "texels compared whole (no 8-bit channels)";
-  text << pixels_over_one_lsb << " differ by more than 1/255, max channel difference (" << max_channel_difference[0]
-       << "," << max_channel_difference[1] << "," << max_channel_difference[2] << "," << max_channel_difference[3]
-       << ")";
+  if (whole_texels) {
+    text << "texels compared whole (no 8-bit channels)";
+  } else {
+    text << pixels_over_one_lsb << " differ by more than 1/255, max channel difference (" << max_channel_difference[0]
+         << "," << max_channel_difference[1] << "," << max_channel_difference[2] << "," << max_channel_difference[3]
+         << ")";
+  }
+  for (const std::string& d : first_differences) text << "; " << d;
   return text.str();
 }
+
+namespace {
+
+// A texel's bytes as 32-bit words (the last one zero-padded), hex.
+std::string texel_words(const uint8_t* texel, uint32_t bytes) {
+  std::ostringstream text;
+  for (uint32_t w = 0; w * 4 < bytes; ++w) {
+    uint32_t word = 0;
+    std::memcpy(&word, texel + 4 * w, std::min<uint32_t>(4, bytes - 4 * w));
+    text << (w ? " " : "") << "0x" << std::hex << std::setw(8) << std::setfill('0') << word;
+  }
+  return text.str();
+}
+
+constexpr size_t kReportedDifferences = 4;
+
+}  // namespace
 
 ColorDifference compare_images(const ColorImage& native, const ColorImage& layer) {
   ColorDifference result;
@@ -195,6 +217,10 @@ ColorDifference compare_images(const ColorImage& native, const ColorImage& layer
     }
     result.exact_pixels += exact ? 1 : 0;
     result.pixels_over_one_lsb += over_one ? 1 : 0;
+    if (!exact && result.first_differences.size() < kReportedDifferences)
+      result.first_differences.push_back("(" + std::to_string(p % native.width) + ", " +
+                                         std::to_string(p / native.width) + ") native " + texel_words(a, bytes) +
+                                         " layer " + texel_words(b, bytes));
   }
   result.exact_fraction = result.pixel_count ? double(result.exact_pixels) / double(result.pixel_count) : 1.0;
   return result;

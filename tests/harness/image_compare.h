@@ -23,6 +23,9 @@ struct ColorDifference {
   // A format without 8-bit channels (floats, R32_UINT, A2B10G10R10): texels are equal or
   // not, a differing one counts as over one LSB, and max_channel_difference stays 0.
   bool whole_texels = false;
+  // The first few differing texels, "(x, y) native <words> layer <words>" (hex, 32-bit
+  // words of the texel in memory order), so a report says what differs, not only where.
+  std::vector<std::string> first_differences;
   bool identical() const { return !shape_mismatch && exact_pixels == pixel_count; }
   std::string describe() const;
 };
