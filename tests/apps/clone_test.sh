@@ -72,14 +72,12 @@ if grep -qE "apps\.(pomegranate\.)?trace\.sw_triangle_30f\$" "$work_dir/tests.tx
   failed=1
 fi
 
-# The demo's first trace, from the clone.
-set +e
-"$launcher" compare --frames 1,25,50 --timeout 300 --out "$work_dir/trace" \
-  "$clone/tests/data/traces/vkcube_50f.gfxr" >"$work_dir/compare.log" 2>&1
-status=$?
-set -e
+# The demo's first trace, from the clone (run_timed: in a sanitizer build the programs
+# get ASan's runtime preloaded, as the instrumented layer needs).
+run_timed "pomegranate compare" 300 "$work_dir/compare.log" "$launcher" compare --frames 1,25,50 --timeout 300 \
+  --out "$work_dir/trace" "$clone/tests/data/traces/vkcube_50f.gfxr"
 sed 's/^/    /' "$work_dir/compare.log"
-[ "$status" -eq 0 ] || { log "FAIL: pomegranate compare on the clone's vkcube_50f exited with $status"; failed=1; }
+[ "$RUN_STATUS" -eq 0 ] || { log "FAIL: pomegranate compare on the clone's vkcube_50f exited with $RUN_STATUS"; failed=1; }
 
 # One sample, natively and through the layer.
 layer_dir="$(dirname "$(dirname "$launcher")")/icd_json"
