@@ -309,8 +309,13 @@ uvec4 blend_integer(uint word, uint paths, uvec4 s, uvec4 s1, uvec4 d, uvec4 c, 
   return r;
 }
 
-// lp_build_mul / add / sub with their shortcuts for the constant factors ZERO and ONE.
-float term(float x, float f, uint code) { return code == 0u ? 0.0 : code == 1u ? x : x * f; }
+// lp_build_mul with its shortcuts. lavapipe blends a pixel's channels as one vector
+// (lp_bld_blend_aos.c): a factor vector is the constant zero, whose products lp_build_mul
+// and lp_build_add / sub skip, only when the colour and the alpha factor are both ZERO
+// (or the format has no alpha channel); a ZERO colour factor beside another alpha factor
+// is a vector like any other, and x * 0 is computed: NaN for an infinite x, -0 for a
+// negative one (the fuzzer's seed 489). A factor ONE is exact either way (x * 1 = x).
+float term(float x, float f, uint code, bool zero_vector) { return zero_vector ? 0.0 : code == 1u ? x : x * f; }
 float float_op(uint op, float a, float b, bool a_zero, bool b_zero) {
   switch (op) {
     case 0u: return a_zero ? b : b_zero ? a : a + b;
@@ -330,6 +335,8 @@ float fused_lerp(float w, float v0, float v1) {
 
 vec4 blend_float(uint word, uint paths, vec4 s, vec4 s1, vec4 d, vec4 c, bool has_dst_alpha) {
   vec4 r;
+  bool src_zero = pom_blend_src_color(word) == 0u && (!has_dst_alpha || pom_blend_src_alpha(word) == 0u);
+  bool dst_zero = pom_blend_dst_color(word) == 0u && (!has_dst_alpha || pom_blend_dst_alpha(word) == 0u);
   for (uint k = 0u; k < 4u; ++k) {
     bool alpha = k == 3u;
     uint sf_code = alpha ? pom_blend_src_alpha(word) : pom_blend_src_color(word);
@@ -350,9 +357,12 @@ vec4 blend_float(uint word, uint paths, vec4 s, vec4 s1, vec4 d, vec4 c, bool ha
       precise float sum = s[k] + d[k];
       v = op == 1u ? s[k] - sum * df : sum * df - s[k];
     } else if (path == kPathSameFactor) {
-      v = term(float_op(op, s[k], d[k], false, false), sf, sf_code);
+      precise float combined = float_op(op, s[k], d[k], false, false);
+      v = term(combined, sf, sf_code, src_zero);
     } else {
-      v = float_op(op, term(s[k], sf, sf_code), term(d[k], df, df_code), sf_code == 0u, df_code == 0u);
+      precise float src_term = term(s[k], sf, sf_code, src_zero);
+      precise float dst_term = term(d[k], df, df_code, dst_zero);
+      v = float_op(op, src_term, dst_term, src_zero, dst_zero);
     }
     r[k] = v;
   }

@@ -59,4 +59,24 @@ TEST(FuzzRegressions, LinearPathFramebufferGoesToTheDriver) {
   EXPECT_TRUE(linear) << "the pass was not handed to the driver for llvmpipe's linear path";
 }
 
+// Issue 16: seed 489 (an RGBA32F target, one triangle in polygon mode LINE whose colour
+// the shader scales far beyond fp32's reach, blended REVERSE_SUBTRACT with SRC_COLOR /
+// ZERO for colour and another alpha factor) differed in R and G along the lines: natively
+// -NaN where pixels were drawn twice, through the machine -inf. lavapipe blends the
+// channels as one vector, so a ZERO colour factor beside another alpha factor is a
+// product computed like any other (-inf * 0 = NaN), not the ZERO shortcut
+// (fragment_color.glsl term()). It must render on the machine and match.
+TEST(FuzzRegressions, ZeroColourFactorBesideAnotherAlphaFactorIsAProduct) {
+  const pom::fuzz::FuzzScene scene = pom::fuzz::generate_scene(489, {});
+  ASSERT_EQ(scene.color_format, VK_FORMAT_R32G32B32A32_SFLOAT) << pom::fuzz::describe(scene);
+  pom::fuzz::FuzzRunOptions options;
+  options.first_seed = options.last_seed = 489;
+  options.progress = false;
+  const pom::fuzz::FuzzRunResult result = pom::fuzz::run_fuzz(options, std::cerr);
+  EXPECT_EQ(result.exact, 1u);
+  EXPECT_EQ(result.driver_passes, 0u) << "the pass must reach the machine";
+  for (const pom::fuzz::FuzzFailure& f : result.failures)
+    ADD_FAILURE() << "seed " << f.seed << ": " << f.difference << "reduced:\n" << f.reduced;
+}
+
 }  // namespace
