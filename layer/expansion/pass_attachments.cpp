@@ -142,7 +142,7 @@ uint32_t region_mask(const std::vector<MirroredAttachment>& attachments, bool Mi
 }  // namespace
 
 MirroredAttachment mirror_aspect(const RenderPassPlan& plan, const PlannedAttachment& a, VkImageAspectFlags aspect,
-                          VkDeviceSize offset) {
+                                 VkDeviceSize offset) {
   MirroredAttachment m{&a, aspect, offset};
   m.stored = store_op_of(a, aspect) == VK_ATTACHMENT_STORE_OP_STORE;
   m.loaded = m.stored || load_op_of(a, aspect) != VK_ATTACHMENT_LOAD_OP_DONT_CARE || read_by_draws(plan, aspect);

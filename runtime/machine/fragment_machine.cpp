@@ -422,20 +422,22 @@ VkResult FragmentMachine::record_display(VkCommandBuffer cmd, uint32_t load, uin
   const uint32_t groups_x = (rec::pom_quads_per_row(config_.width) + rec::kDisplayGroupQuads - 1) / rec::kDisplayGroupQuads;
   const uint32_t groups_y = ((config_.height + 1) / 2 + rec::kDisplayGroupRows - 1) / rec::kDisplayGroupRows;
   const uint32_t n = config_.pipelines;
+  constexpr uint32_t kRegionWord = 4;  // display.comp's push word `region`
+  uint32_t push[kDisplayPushWords] = {n,
+                                      config_.width,
+                                      config_.height,
+                                      layout_.slot_words,
+                                      0,
+                                      units_reciprocal_bits(),
+                                      rec::pom_fragment_slots(config_.width, config_.height, n),
+                                      rec::pom_fragment_slots_per_row(config_.width, n)};
   for (uint32_t i = 0; i < regions_.size(); ++i) {
     if (((moved_regions >> i) & 1u) == 0) continue;
     const uint32_t bpp = regions_[i].bytes_per_pixel;
     VkPipeline pipeline = VK_NULL_HANDLE;
     const VkResult r = display_pipeline(load, bpp >= 4 ? bpp / 4 : 0, load & (fill_regions >> i) & 1u, &pipeline);
     if (r != VK_SUCCESS) return r;
-    const uint32_t push[kDisplayPushWords] = {n,
-                                              config_.width,
-                                              config_.height,
-                                              layout_.slot_words,
-                                              i,
-                                              units_reciprocal_bits(),
-                                              rec::pom_fragment_slots(config_.width, config_.height, n),
-                                              rec::pom_fragment_slots_per_row(config_.width, n)};
+    push[kRegionWord] = i;
     gpu::record_dispatch(*ctx_, cmd, display_, pipeline, push, groups_x, groups_y);
   }
   record_barrier(*ctx_, cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_ACCESS_SHADER_WRITE_BIT, stages, all);

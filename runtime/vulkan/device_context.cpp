@@ -160,8 +160,7 @@ void bind_kernel(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKer
 
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, const uint32_t* push,
                      uint32_t groups_x, uint32_t groups_y, uint32_t groups_z) {
-  bind_kernel(ctx, cmd, kernel, kernel.pipeline, push);
-  ctx.vk.CmdDispatch(cmd, groups_x, groups_y, groups_z);
+  record_dispatch(ctx, cmd, kernel, kernel.pipeline, push, groups_x, groups_y, groups_z);
 }
 
 void record_dispatch(const DeviceContext& ctx, VkCommandBuffer cmd, const StorageKernel& kernel, VkPipeline pipeline,

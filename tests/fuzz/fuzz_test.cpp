@@ -18,6 +18,14 @@ namespace {
 // a lone B8G8R8A8_UNORM target without depth is llvmpipe's linear path (issue 16 item 1).
 const char* const kExplainedFallbacks[] = {"destination-dependent", "linear path"};
 
+// One seed through the fuzzer, quietly (the regressions below).
+pom::fuzz::FuzzRunResult run_seed(uint32_t seed) {
+  pom::fuzz::FuzzRunOptions options;
+  options.first_seed = options.last_seed = seed;
+  options.progress = false;
+  return pom::fuzz::run_fuzz(options, std::cerr);
+}
+
 TEST(Fuzz, RandomScenesMatchNative) {
   pom::fuzz::FuzzRunOptions options;
   const char* range = std::getenv("POM_FUZZ_SEEDS");
@@ -49,10 +57,7 @@ TEST(FuzzRegressions, LinearPathFramebufferGoesToTheDriver) {
   const pom::fuzz::FuzzScene scene = pom::fuzz::generate_scene(89, {});
   ASSERT_EQ(scene.color_format, VK_FORMAT_B8G8R8A8_UNORM) << pom::fuzz::describe(scene);
   ASSERT_EQ(scene.depth_format, VK_FORMAT_UNDEFINED) << pom::fuzz::describe(scene);
-  pom::fuzz::FuzzRunOptions options;
-  options.first_seed = options.last_seed = 89;
-  options.progress = false;
-  const pom::fuzz::FuzzRunResult result = pom::fuzz::run_fuzz(options, std::cerr);
+  const pom::fuzz::FuzzRunResult result = run_seed(89);
   EXPECT_EQ(result.exact, 1u);
   bool linear = false;
   for (const auto& [reason, count] : result.fallback_reasons) linear = linear || reason.find("linear path") != std::string::npos;
@@ -69,10 +74,7 @@ TEST(FuzzRegressions, LinearPathFramebufferGoesToTheDriver) {
 TEST(FuzzRegressions, ZeroColourFactorBesideAnotherAlphaFactorIsAProduct) {
   const pom::fuzz::FuzzScene scene = pom::fuzz::generate_scene(489, {});
   ASSERT_EQ(scene.color_format, VK_FORMAT_R32G32B32A32_SFLOAT) << pom::fuzz::describe(scene);
-  pom::fuzz::FuzzRunOptions options;
-  options.first_seed = options.last_seed = 489;
-  options.progress = false;
-  const pom::fuzz::FuzzRunResult result = pom::fuzz::run_fuzz(options, std::cerr);
+  const pom::fuzz::FuzzRunResult result = run_seed(489);
   EXPECT_EQ(result.exact, 1u);
   EXPECT_EQ(result.driver_passes, 0u) << "the pass must reach the machine";
   for (const pom::fuzz::FuzzFailure& f : result.failures)

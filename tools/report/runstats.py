@@ -147,10 +147,11 @@ def _add_traffic(into, traffic):
             for i, b in enumerate(v):
                 old[i] += b
         else:
-            into[name] = _total(old) + _total(v)
+            into[name] = traffic_total(old) + traffic_total(v)
 
 
-def _total(v):
+def traffic_total(v):
+    """One traffic entry (per-pipeline list or total) as its total bytes."""
     return sum(v) if isinstance(v, list) else float(v)
 
 

@@ -194,7 +194,7 @@ def traffic_table(runs, scenes, model_times, n=64):
                 continue
             if t == "total":
                 per = runstats.traffic_per_pipeline(run)
-                value = per if per else sum(runstats._total(v) for v in run.traffic.values())
+                value = per if per else sum(runstats.traffic_total(v) for v in run.traffic.values())
             else:
                 value = run.traffic.get(t)
             if value is None:

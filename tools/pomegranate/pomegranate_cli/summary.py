@@ -88,8 +88,8 @@ def traffic_lines(run):
     parts = []
     for name in TRAFFIC_ORDER + tuple(k for k in sorted(run.traffic) if k not in TRAFFIC_ORDER):
         if name in run.traffic:
-            parts.append("%s %s" % (name, _bytes(runstats._total(run.traffic[name]))))
-    total = sum(runstats._total(v) for v in run.traffic.values())
+            parts.append("%s %s" % (name, _bytes(runstats.traffic_total(run.traffic[name]))))
+    total = sum(runstats.traffic_total(v) for v in run.traffic.values())
     return ["network traffic (paper's 20-byte flits): %s; total %s" % (", ".join(parts), _bytes(total))]
 
 
