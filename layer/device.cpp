@@ -95,6 +95,7 @@ VKAPI_ATTR VkResult VKAPI_CALL CreateDescriptorUpdateTemplate(VkDevice device,
   if (r != VK_SUCCESS) return r;
   DescriptorTemplateState t;
   t.type = info->templateType;
+  t.bind_point = info->pipelineBindPoint;
   t.entries.assign(info->pDescriptorUpdateEntries, info->pDescriptorUpdateEntries + info->descriptorUpdateEntryCount);
   std::unique_lock<std::shared_mutex> lock(state->template_mutex);
   state->templates[*tmpl] = std::move(t);

@@ -58,6 +58,7 @@ struct CommandBufferState {
 // What vkCmdPushDescriptorSetWithTemplateKHR needs to know to copy its data.
 struct DescriptorTemplateState {
   VkDescriptorUpdateTemplateType type = VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_DESCRIPTOR_SET;
+  VkPipelineBindPoint bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;  // push-descriptor templates only
   std::vector<VkDescriptorUpdateTemplateEntry> entries;
 };
 

@@ -86,6 +86,69 @@ size_t template_data_size(const DescriptorTemplateState& t) {
   return size;
 }
 
+// A push-descriptor template's data as the descriptor writes it stands for (one per
+// entry, elements packed), in the recorder's arena; nullptr when the template is not for
+// the graphics bind point or an entry's type has no plain element array.
+const CmdPushDescriptorSetKHR* template_push_as_writes(CommandRecorder& rec, const DescriptorTemplateState& t,
+                                                       VkPipelineLayout layout, uint32_t set, const void* data) {
+  if (t.type != VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_PUSH_DESCRIPTORS_KHR ||
+      t.bind_point != VK_PIPELINE_BIND_POINT_GRAPHICS)
+    return nullptr;
+  CommandArena& a = rec.arena();
+  auto* writes = static_cast<VkWriteDescriptorSet*>(
+      a.allocate(sizeof(VkWriteDescriptorSet) * std::max<size_t>(t.entries.size(), 1), alignof(VkWriteDescriptorSet)));
+  if (!writes) return nullptr;
+  uint32_t count = 0;
+  const auto* bytes = static_cast<const uint8_t*>(data);
+  for (const VkDescriptorUpdateTemplateEntry& e : t.entries) {
+    if (e.descriptorCount == 0) continue;
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstBinding = e.dstBinding;
+    w.dstArrayElement = e.dstArrayElement;
+    w.descriptorCount = e.descriptorCount;
+    w.descriptorType = e.descriptorType;
+    const uint8_t* at = bytes + e.offset;
+    switch (e.descriptorType) {
+      case VK_DESCRIPTOR_TYPE_SAMPLER:
+      case VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER:
+      case VK_DESCRIPTOR_TYPE_SAMPLED_IMAGE:
+      case VK_DESCRIPTOR_TYPE_STORAGE_IMAGE:
+      case VK_DESCRIPTOR_TYPE_INPUT_ATTACHMENT:
+        w.pImageInfo = a.copy_strided(reinterpret_cast<const VkDescriptorImageInfo*>(at), e.descriptorCount, e.stride);
+        break;
+      case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER:
+      case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER:
+      case VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC:
+      case VK_DESCRIPTOR_TYPE_STORAGE_BUFFER_DYNAMIC:
+        w.pBufferInfo = a.copy_strided(reinterpret_cast<const VkDescriptorBufferInfo*>(at), e.descriptorCount, e.stride);
+        break;
+      case VK_DESCRIPTOR_TYPE_UNIFORM_TEXEL_BUFFER:
+      case VK_DESCRIPTOR_TYPE_STORAGE_TEXEL_BUFFER:
+        w.pTexelBufferView = a.copy_strided(reinterpret_cast<const VkBufferView*>(at), e.descriptorCount, e.stride);
+        break;
+      case VK_DESCRIPTOR_TYPE_INLINE_UNIFORM_BLOCK: {
+        auto* block = a.allocate_object<VkWriteDescriptorSetInlineUniformBlock>();
+        if (!block) return nullptr;
+        block->sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET_INLINE_UNIFORM_BLOCK;
+        block->dataSize = e.descriptorCount;  // a byte count for inline uniform blocks
+        block->pData = a.copy_bytes(at, e.descriptorCount);
+        w.pNext = block;
+        break;
+      }
+      default: return nullptr;  // acceleration structures
+    }
+    writes[count++] = w;
+  }
+  CmdPushDescriptorSetKHR* push = rec.allocate<CmdPushDescriptorSetKHR>();
+  if (!push) return nullptr;
+  push->pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+  push->layout = layout;
+  push->set = set;
+  push->descriptorWriteCount = count;
+  push->pDescriptorWrites = writes;
+  return push;
+}
+
 VkSubpassContents inline_contents(VkSubpassContents contents) {
   // Secondaries are inlined by replay_CmdExecuteCommands.
   return contents == VK_SUBPASS_CONTENTS_SECONDARY_COMMAND_BUFFERS ? VK_SUBPASS_CONTENTS_INLINE : contents;
@@ -101,12 +164,14 @@ VKAPI_ATTR void VKAPI_CALL capture_CmdPushDescriptorSetWithTemplateKHR(
   DeviceState* device = find_device(dispatch_key(commandBuffer));
   size_t size = 0;
   bool known = false;
+  DescriptorTemplateState tmpl;
   if (device) {
     std::shared_lock<std::shared_mutex> lock(device->template_mutex);
     auto it = device->templates.find(descriptorUpdateTemplate);
     if (it != device->templates.end()) {
       known = true;
-      size = template_data_size(it->second);
+      tmpl = it->second;
+      size = template_data_size(tmpl);
     }
   }
   if (!known) {
@@ -121,6 +186,7 @@ VKAPI_ATTR void VKAPI_CALL capture_CmdPushDescriptorSetWithTemplateKHR(
   c->layout = layout;
   c->set = set;
   c->pData = rec->arena().copy_bytes(pData, size);
+  c->as_writes = template_push_as_writes(*rec, tmpl, layout, set, pData);
   rec->commit(c);
 }
 

@@ -40,6 +40,15 @@ LEN_OVERRIDES = {
 CUSTOM_STRUCT_COPY = {"VkWriteDescriptorSet"}
 # Commands captured by hand-written functions.
 CUSTOM_CAPTURE = {"vkCmdPushDescriptorSetWithTemplateKHR"}
+# Members the layer adds to a command's struct, filled by its hand-written capture.
+EXTRA_MEMBERS = {
+    "vkCmdPushDescriptorSetWithTemplateKHR": [
+        "// The same push as descriptor writes, decoded from the template's entries at capture",
+        "// (not in the list; null when the template is not for the graphics bind point or holds",
+        "// acceleration structures): what the planner hands to the machine's compute stages.",
+        "const struct CmdPushDescriptorSetKHR* as_writes;",
+    ],
+}
 # Commands replayed by hand-written handlers.
 CUSTOM_REPLAY = {
     "vkCmdExecuteCommands", "vkCmdBeginRenderPass", "vkCmdBeginRenderPass2",
@@ -366,6 +375,8 @@ class Generator:
             out.append(f"  static constexpr CmdType kType = CmdType::{s};")
             for p in self.reg.commands[c][1:]:
                 out.append(f"  {p.c_field()};")
+            for line in EXTRA_MEMBERS.get(c, []):
+                out.append(f"  {line}")
             out.append("};")
         out.append("// The layer's own commands (VK_POMEGRANATE_parallel_api): captured, never replayed.")
         for c, params in LAYER_ONLY_COMMANDS.items():

@@ -73,6 +73,7 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
                                                          : geometry::FrontFace::counter_clockwise;
   s.depth_clip_enable = r.depth_clip;
+  s.depth_zero_to_one = !d.negative_one_to_one;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;
@@ -112,7 +113,6 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
 
 
 machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const PlannedDraw& draw) {
-  const GraphicsPipelineState& p = *draw.pipeline;
   const DrawState& d = draw.state;
   machine::FragmentState f;
   const VkPipelineDepthStencilStateCreateInfo& ds = d.depth_stencil;
@@ -126,7 +126,7 @@ machine::FragmentState fragment_state_of(const RenderPassPlan& plan, const Plann
   }
   f.min_depth = d.viewport.minDepth;
   f.max_depth = d.viewport.maxDepth;
-  const ColorBlendState& cb = p.color_blend;
+  const ColorBlendState& cb = d.color_blend;
   for (size_t c = 0; c < cb.attachments.size() && c < f.attachments.size(); ++c) {
     const VkPipelineColorBlendAttachmentState& a = cb.attachments[c];
     machine::AttachmentBlend& b = f.attachments[c];
@@ -152,7 +152,7 @@ machine::FramebufferFormats framebuffer_formats_of(const RenderPassPlan& plan) {
   formats.depth_stencil = plan.depth_attachment ? plan.depth_attachment->format : VK_FORMAT_UNDEFINED;
   // A draw blending with a second source: the fragment rings then carry it with the quads.
   for (const PlannedDraw& d : plan.draws)
-    formats.dual_source = formats.dual_source || blends_with_second_source(*d.pipeline);
+    formats.dual_source = formats.dual_source || blends_with_second_source(d.state);
   return formats;
 }
 

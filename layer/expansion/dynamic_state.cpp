@@ -1,6 +1,8 @@
 // Dynamic state of the graphics bind point and its resolution per draw (dynamic_state.h).
 #include "expansion/dynamic_state.h"
 
+#include <utility>
+
 namespace pom {
 namespace {
 
@@ -108,6 +110,34 @@ std::string resolve_rasterization(const GraphicsPipelineState& p, const DynamicS
   r.depth_bias_slope = bias.slope;
   if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LINE_WIDTH), d.line_width, p.rasterization.line_width, &r.line_width))
     return not_set("line width");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT), d.depth_clamp, p.rasterization.depth_clamp,
+            &r.depth_clamp))
+    return not_set("depth clamp enable");
+  // Without a depth-clip state the z planes clip exactly when depth clamp is off, the
+  // dynamic clamp included.
+  const bool fixed_clip = p.rasterization.depth_clip_explicit ? p.rasterization.depth_clip : !r.depth_clamp;
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT), d.depth_clip, fixed_clip, &r.depth_clip))
+    return not_set("depth clip enable");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_POLYGON_MODE_EXT), d.polygon_mode, p.rasterization.polygon_mode,
+            &r.polygon_mode))
+    return not_set("polygon mode");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT), d.provoking_vertex_last,
+            p.rasterization.provoking_vertex_last, &r.provoking_vertex_last))
+    return not_set("provoking vertex mode");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT), d.line_mode, p.rasterization.line_mode,
+            &r.line_mode))
+    return not_set("line rasterization mode");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT), d.line_stipple_enable, p.rasterization.line_stipple,
+            &r.line_stipple))
+    return not_set("line stipple enable");
+  // The factor and pattern matter only while stippling is on.
+  const std::pair<uint32_t, uint16_t> fixed_stipple{p.rasterization.line_stipple_factor,
+                                                    p.rasterization.line_stipple_pattern};
+  std::pair<uint32_t, uint16_t> stipple;
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LINE_STIPPLE_EXT) && r.line_stipple, d.line_stipple, fixed_stipple, &stipple))
+    return not_set("line stipple");
+  r.line_stipple_factor = stipple.first;
+  r.line_stipple_pattern = stipple.second;
   return "";
 }
 
@@ -176,6 +206,151 @@ std::string resolve_vertex_input(const GraphicsPipelineState& p, const DynamicSt
   return "";
 }
 
+bool set_to(VkBool32 v) { return v != VK_FALSE; }
+
+// The commands of VK_EXT_extended_dynamic_state3, VK_EXT_line_rasterization's stipple,
+// VK_EXT_color_write_enable and extended dynamic state 2's logic op.
+void apply_dynamic_state3_command(const CommandHeader& cmd, DynamicState& s) {
+  switch (cmd.type) {
+    case CmdType::CmdSetLogicOpEXT: s.logic_op = static_cast<const CmdSetLogicOpEXT&>(cmd).logicOp; break;
+    case CmdType::CmdSetDepthClampEnableEXT:
+      s.depth_clamp = set_to(static_cast<const CmdSetDepthClampEnableEXT&>(cmd).depthClampEnable);
+      break;
+    case CmdType::CmdSetDepthClipEnableEXT:
+      s.depth_clip = set_to(static_cast<const CmdSetDepthClipEnableEXT&>(cmd).depthClipEnable);
+      break;
+    case CmdType::CmdSetDepthClipNegativeOneToOneEXT:
+      s.negative_one_to_one = set_to(static_cast<const CmdSetDepthClipNegativeOneToOneEXT&>(cmd).negativeOneToOne);
+      break;
+    case CmdType::CmdSetPolygonModeEXT: s.polygon_mode = static_cast<const CmdSetPolygonModeEXT&>(cmd).polygonMode; break;
+    case CmdType::CmdSetProvokingVertexModeEXT:
+      s.provoking_vertex_last = static_cast<const CmdSetProvokingVertexModeEXT&>(cmd).provokingVertexMode ==
+                                VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
+      break;
+    case CmdType::CmdSetLineRasterizationModeEXT:
+      s.line_mode = static_cast<const CmdSetLineRasterizationModeEXT&>(cmd).lineRasterizationMode;
+      break;
+    case CmdType::CmdSetLineStippleEnableEXT:
+      s.line_stipple_enable = set_to(static_cast<const CmdSetLineStippleEnableEXT&>(cmd).stippledLineEnable);
+      break;
+    case CmdType::CmdSetLineStippleEXT: {
+      auto& c = static_cast<const CmdSetLineStippleEXT&>(cmd);
+      s.line_stipple = std::make_pair(c.lineStippleFactor, c.lineStipplePattern);
+      break;
+    }
+    case CmdType::CmdSetRasterizationSamplesEXT:
+      s.rasterization_samples = static_cast<const CmdSetRasterizationSamplesEXT&>(cmd).rasterizationSamples;
+      break;
+    case CmdType::CmdSetSampleMaskEXT: {
+      auto& c = static_cast<const CmdSetSampleMaskEXT&>(cmd);
+      const uint32_t words = (static_cast<uint32_t>(c.samples) + 31u) / 32u;
+      s.sample_mask = std::vector<VkSampleMask>(c.pSampleMask, c.pSampleMask + words);
+      break;
+    }
+    case CmdType::CmdSetAlphaToCoverageEnableEXT:
+      s.alpha_to_coverage = set_to(static_cast<const CmdSetAlphaToCoverageEnableEXT&>(cmd).alphaToCoverageEnable);
+      break;
+    case CmdType::CmdSetAlphaToOneEnableEXT:
+      s.alpha_to_one = set_to(static_cast<const CmdSetAlphaToOneEnableEXT&>(cmd).alphaToOneEnable);
+      break;
+    case CmdType::CmdSetLogicOpEnableEXT:
+      s.logic_op_enable = set_to(static_cast<const CmdSetLogicOpEnableEXT&>(cmd).logicOpEnable);
+      break;
+    case CmdType::CmdSetColorBlendEnableEXT: {
+      auto& c = static_cast<const CmdSetColorBlendEnableEXT&>(cmd);
+      for (uint32_t i = 0; i < c.attachmentCount; ++i)
+        grow_to(s.color_blend_enables, c.firstAttachment + i) = set_to(c.pColorBlendEnables[i]);
+      break;
+    }
+    case CmdType::CmdSetColorBlendEquationEXT: {
+      auto& c = static_cast<const CmdSetColorBlendEquationEXT&>(cmd);
+      for (uint32_t i = 0; i < c.attachmentCount; ++i)
+        grow_to(s.color_blend_equations, c.firstAttachment + i) = c.pColorBlendEquations[i];
+      break;
+    }
+    case CmdType::CmdSetColorWriteMaskEXT: {
+      auto& c = static_cast<const CmdSetColorWriteMaskEXT&>(cmd);
+      for (uint32_t i = 0; i < c.attachmentCount; ++i)
+        grow_to(s.color_write_masks, c.firstAttachment + i) = c.pColorWriteMasks[i];
+      break;
+    }
+    case CmdType::CmdSetColorWriteEnableEXT: {
+      auto& c = static_cast<const CmdSetColorWriteEnableEXT&>(cmd);
+      uint32_t enables = ~0u;  // attachments beyond the count: as the spec's default
+      for (uint32_t i = 0; i < c.attachmentCount && i < 32; ++i)
+        if (!c.pColorWriteEnables[i]) enables &= ~(1u << i);
+      s.color_write_enables = enables;
+      break;
+    }
+    default: break;  // patch control points, tessellation domain origin: not kept
+  }
+}
+
+// The state of index `i` of a per-attachment dynamic array, if set.
+template <typename T>
+std::optional<T> at(const std::vector<std::optional<T>>& v, size_t i) {
+  return i < v.size() ? v[i] : std::nullopt;
+}
+
+std::string resolve_multisample(const GraphicsPipelineState& p, const DynamicState& d, DrawState* out) {
+  MultisampleState& m = out->multisample;
+  m = p.multisample;
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT), d.rasterization_samples, p.multisample.samples,
+            &m.samples))
+    return not_set("rasterization samples");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_SAMPLE_MASK_EXT), d.sample_mask, p.multisample.sample_mask, &m.sample_mask))
+    return not_set("sample mask");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_ALPHA_TO_COVERAGE_ENABLE_EXT), d.alpha_to_coverage,
+            p.multisample.alpha_to_coverage, &m.alpha_to_coverage))
+    return not_set("alpha to coverage enable");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT), d.alpha_to_one, p.multisample.alpha_to_one,
+            &m.alpha_to_one))
+    return not_set("alpha to one enable");
+  return "";
+}
+
+// The blend state with the dynamic enables, equations, write masks, colour write enables
+// (an attachment not enabled is written as with write mask 0, as lavapipe does) and logic op.
+std::string resolve_color_blend(const GraphicsPipelineState& p, const DynamicState& d, DrawState* out) {
+  ColorBlendState& b = out->color_blend;
+  b = p.color_blend;
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT), d.logic_op_enable, p.color_blend.logic_op_enable,
+            &b.logic_op_enable))
+    return not_set("logic op enable");
+  // The op matters only while logic ops are on.
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_LOGIC_OP_EXT) && b.logic_op_enable, d.logic_op, p.color_blend.logic_op,
+            &b.logic_op))
+    return not_set("logic op");
+  if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_COLOR_WRITE_ENABLE_EXT), d.color_write_enables,
+            p.color_blend.color_write_enables, &b.color_write_enables))
+    return not_set("colour write enable");
+  for (size_t c = 0; c < b.attachments.size(); ++c) {
+    VkPipelineColorBlendAttachmentState& a = b.attachments[c];
+    bool enable = a.blendEnable;
+    if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT), at(d.color_blend_enables, c), bool(enable), &enable))
+      return not_set("colour blend enable");
+    a.blendEnable = enable;
+    const VkColorBlendEquationEXT fixed{a.srcColorBlendFactor, a.dstColorBlendFactor, a.colorBlendOp,
+                                        a.srcAlphaBlendFactor, a.dstAlphaBlendFactor, a.alphaBlendOp};
+    VkColorBlendEquationEXT equation;
+    // The equation matters only while blending is on.
+    if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT) && a.blendEnable, at(d.color_blend_equations, c),
+              fixed, &equation))
+      return not_set("colour blend equation");
+    a.srcColorBlendFactor = equation.srcColorBlendFactor;
+    a.dstColorBlendFactor = equation.dstColorBlendFactor;
+    a.colorBlendOp = equation.colorBlendOp;
+    a.srcAlphaBlendFactor = equation.srcAlphaBlendFactor;
+    a.dstAlphaBlendFactor = equation.dstAlphaBlendFactor;
+    a.alphaBlendOp = equation.alphaBlendOp;
+    if (!pick(p.is_dynamic(VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT), at(d.color_write_masks, c), a.colorWriteMask,
+              &a.colorWriteMask))
+      return not_set("colour write mask");
+    if (c < 32 && (b.color_write_enables & (1u << c)) == 0) a.colorWriteMask = 0;
+  }
+  return "";
+}
+
 }  // namespace
 
 bool is_dynamic_state_command(CmdType type) {
@@ -203,7 +378,27 @@ bool is_dynamic_state_command(CmdType type) {
     case CmdType::CmdSetStencilCompareMask:
     case CmdType::CmdSetStencilWriteMask:
     case CmdType::CmdSetBlendConstants:
-    case CmdType::CmdSetVertexInputEXT: return true;
+    case CmdType::CmdSetVertexInputEXT:
+    case CmdType::CmdSetLogicOpEXT:
+    case CmdType::CmdSetDepthClampEnableEXT:
+    case CmdType::CmdSetDepthClipEnableEXT:
+    case CmdType::CmdSetDepthClipNegativeOneToOneEXT:
+    case CmdType::CmdSetPolygonModeEXT:
+    case CmdType::CmdSetProvokingVertexModeEXT:
+    case CmdType::CmdSetLineRasterizationModeEXT:
+    case CmdType::CmdSetLineStippleEnableEXT:
+    case CmdType::CmdSetLineStippleEXT:
+    case CmdType::CmdSetRasterizationSamplesEXT:
+    case CmdType::CmdSetSampleMaskEXT:
+    case CmdType::CmdSetAlphaToCoverageEnableEXT:
+    case CmdType::CmdSetAlphaToOneEnableEXT:
+    case CmdType::CmdSetLogicOpEnableEXT:
+    case CmdType::CmdSetColorBlendEnableEXT:
+    case CmdType::CmdSetColorBlendEquationEXT:
+    case CmdType::CmdSetColorWriteMaskEXT:
+    case CmdType::CmdSetColorWriteEnableEXT:
+    case CmdType::CmdSetPatchControlPointsEXT:
+    case CmdType::CmdSetTessellationDomainOriginEXT: return true;
     default: return false;
   }
 }
@@ -300,7 +495,7 @@ void apply_dynamic_state_command(const CommandHeader& cmd, DynamicState& s) {
       break;
     }
     case CmdType::CmdSetVertexInputEXT: set_vertex_input(static_cast<const CmdSetVertexInputEXT&>(cmd), s); break;
-    default: break;
+    default: apply_dynamic_state3_command(cmd, s); break;
   }
 }
 
@@ -338,6 +533,24 @@ void forget_static_states(const GraphicsPipelineState* p, DynamicState& s) {
   if (!dynamic(VK_DYNAMIC_STATE_VERTEX_INPUT_EXT)) s.vertex_input.reset();
   if (!dynamic(VK_DYNAMIC_STATE_VERTEX_INPUT_BINDING_STRIDE) && !dynamic(VK_DYNAMIC_STATE_VERTEX_INPUT_EXT))
     s.vertex_strides.clear();
+  if (!dynamic(VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT)) s.depth_clamp.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT)) s.depth_clip.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT)) s.negative_one_to_one.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_POLYGON_MODE_EXT)) s.polygon_mode.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT)) s.provoking_vertex_last.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT)) s.line_mode.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT)) s.line_stipple_enable.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_LINE_STIPPLE_EXT)) s.line_stipple.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT)) s.rasterization_samples.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_SAMPLE_MASK_EXT)) s.sample_mask.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_ALPHA_TO_COVERAGE_ENABLE_EXT)) s.alpha_to_coverage.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT)) s.alpha_to_one.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT)) s.logic_op_enable.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_LOGIC_OP_EXT)) s.logic_op.reset();
+  if (!dynamic(VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT)) s.color_blend_enables.clear();
+  if (!dynamic(VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT)) s.color_blend_equations.clear();
+  if (!dynamic(VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT)) s.color_write_masks.clear();
+  if (!dynamic(VK_DYNAMIC_STATE_COLOR_WRITE_ENABLE_EXT)) s.color_write_enables.reset();
 }
 
 std::string resolve_draw_state(const GraphicsPipelineState& p, const DynamicState& d, DrawState* out) {
@@ -352,13 +565,18 @@ std::string resolve_draw_state(const GraphicsPipelineState& p, const DynamicStat
   if (reason.empty() && out->rasterization.rasterizer_discard) return resolve_vertex_input(p, d, out);
   if (reason.empty()) reason = resolve_viewports(p, d, out);
   if (reason.empty()) reason = resolve_depth_stencil(p, d, out);
+  if (reason.empty()) reason = resolve_multisample(p, d, out);
+  if (reason.empty()) reason = resolve_color_blend(p, d, out);
+  if (reason.empty() && !pick(p.is_dynamic(VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT), d.negative_one_to_one,
+                              p.viewport.negative_one_to_one, &out->negative_one_to_one))
+    reason = not_set("depth clip negative one to one");
   if (!reason.empty()) return reason;
   std::array<float, 4> constants;
   const std::array<float, 4> fixed{p.color_blend.blend_constants[0], p.color_blend.blend_constants[1],
                                    p.color_blend.blend_constants[2], p.color_blend.blend_constants[3]};
   if (pick(p.is_dynamic(VK_DYNAMIC_STATE_BLEND_CONSTANTS), d.blend_constants, fixed, &constants)) {
     for (int k = 0; k < 4; ++k) out->blend_constants[k] = constants[k];
-  } else if (blends_with_factor(p.color_blend, is_constant_factor)) {
+  } else if (blends_with_factor(out->color_blend, is_constant_factor)) {
     return not_set("blend constants");  // unset constants that no blend factor reads are no reason
   }
   return resolve_vertex_input(p, d, out);

@@ -57,6 +57,26 @@ struct DynamicState {
 
   std::vector<std::optional<uint32_t>> vertex_strides;  // by binding number
   std::optional<VertexInput> vertex_input;
+
+  // VK_EXT_extended_dynamic_state3 (with extended dynamic state 2's logic op). Patch
+  // control points and the tessellation domain origin are not kept: they matter only to
+  // tessellation, which the planner refuses.
+  std::optional<bool> depth_clamp, depth_clip, negative_one_to_one;
+  std::optional<VkPolygonMode> polygon_mode;
+  std::optional<bool> provoking_vertex_last;
+  std::optional<VkLineRasterizationModeEXT> line_mode;
+  std::optional<bool> line_stipple_enable;
+  std::optional<std::pair<uint32_t, uint16_t>> line_stipple;  // factor, pattern
+  std::optional<VkSampleCountFlagBits> rasterization_samples;
+  std::optional<std::vector<VkSampleMask>> sample_mask;
+  std::optional<bool> alpha_to_coverage, alpha_to_one;
+  std::optional<bool> logic_op_enable;
+  std::optional<VkLogicOp> logic_op;
+  // By colour attachment.
+  std::vector<std::optional<bool>> color_blend_enables;
+  std::vector<std::optional<VkColorBlendEquationEXT>> color_blend_equations;
+  std::vector<std::optional<VkColorComponentFlags>> color_write_masks;
+  std::optional<uint32_t> color_write_enables;  // VK_EXT_color_write_enable: bit per attachment
 };
 
 // Whether `type` is a command that sets dynamic state the planner represents (the

@@ -139,10 +139,15 @@ StateCommandKind apply_state_command(const ObjectTracker& objects, const Command
       return StateCommandKind::graphics;
     }
     case CmdType::CmdPushDescriptorSetWithTemplateKHR: {
-      s.template_push_descriptors = true;
-      // The bind point is in the template; taken as graphics, which can only make a pass
-      // fall back, never render wrongly.
-      mark_pushed_descriptors(static_cast<const CmdPushDescriptorSetWithTemplateKHR&>(cmd).set, s);
+      auto& c = static_cast<const CmdPushDescriptorSetWithTemplateKHR&>(cmd);
+      mark_pushed_descriptors(c.set, s);
+      if (c.as_writes) {
+        grow_to(s.push_descriptor_commands, c.set).push_back(c.as_writes);
+      } else {
+        // Another bind point, or descriptors without writes the machine can push: taken
+        // as graphics, which can only make a pass fall back, never render wrongly.
+        s.template_push_descriptors = true;
+      }
       return StateCommandKind::graphics;
     }
     default: return StateCommandKind::not_state;

@@ -52,7 +52,28 @@ bool dynamic_state_resolved(VkDynamicState d) {
     case VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE:
     case VK_DYNAMIC_STATE_DEPTH_BIAS_ENABLE:
     case VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE:
-    case VK_DYNAMIC_STATE_VERTEX_INPUT_EXT: return true;
+    case VK_DYNAMIC_STATE_VERTEX_INPUT_EXT:
+    case VK_DYNAMIC_STATE_LOGIC_OP_EXT:
+    case VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT:
+    case VK_DYNAMIC_STATE_POLYGON_MODE_EXT:
+    case VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT:
+    case VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT:
+    case VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_LINE_STIPPLE_EXT:
+    case VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT:
+    case VK_DYNAMIC_STATE_SAMPLE_MASK_EXT:
+    case VK_DYNAMIC_STATE_ALPHA_TO_COVERAGE_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT:
+    case VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT:
+    case VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT:
+    case VK_DYNAMIC_STATE_COLOR_WRITE_ENABLE_EXT:
+    // Tessellation only, which stages_reason refuses.
+    case VK_DYNAMIC_STATE_PATCH_CONTROL_POINTS_EXT:
+    case VK_DYNAMIC_STATE_TESSELLATION_DOMAIN_ORIGIN_EXT: return true;
     default: return false;
   }
 }
@@ -67,10 +88,41 @@ std::string fixed_function_reason(const GraphicsPipelineState& p) {
   if (p.rasterization.has_extensions) return "a rasterization state extension";
   // With static rasterizer discard the remaining state is ignored (and was not copied).
   if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return "";
-  const MultisampleState& m = p.multisample;
+  if (p.viewport.has_extensions) return "a viewport state extension";
+  // Samples, sample mask and alpha to coverage / one may be dynamic: checked per draw
+  // (multisample_reason), static samples here already.
+  if (p.multisample.sample_shading) return "sample shading";
+  if (!p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT) && p.multisample.samples != VK_SAMPLE_COUNT_1_BIT)
+    return "multisampling";
+  return "";
+}
+
+// The machine draws one sample per pixel; a sample mask with sample 0 keeps every
+// fragment, one without it drops them all (fragment_wrapper.cpp).
+std::string multisample_reason(const MultisampleState& m) {
   if (m.samples != VK_SAMPLE_COUNT_1_BIT) return "multisampling";
-  if (m.sample_shading || m.alpha_to_coverage || m.alpha_to_one) return "sample shading or alpha to coverage/one";
+  if (m.alpha_to_coverage || m.alpha_to_one) return "alpha to coverage/one";
   if (!m.sample_mask.empty() && (m.sample_mask[0] & 1u) == 0) return "a sample mask without sample 0";
+  return "";
+}
+
+bool draws_lines(const DrawState& s) {
+  switch (s.topology) {
+    case VK_PRIMITIVE_TOPOLOGY_LINE_LIST:
+    case VK_PRIMITIVE_TOPOLOGY_LINE_STRIP: return true;
+    case VK_PRIMITIVE_TOPOLOGY_POINT_LIST: return false;
+    default: return s.rasterization.polygon_mode == VK_POLYGON_MODE_LINE;
+  }
+}
+
+// llvmpipe's lines are rectangular unless a pipeline asks for Bresenham or smooth ones
+// (lvp_pipeline.c: line_rectangular, line_smooth), and stippled in the draw module.
+std::string line_reason(const DrawState& s) {
+  if (!draws_lines(s)) return "";
+  const RasterizationState& r = s.rasterization;
+  if (r.line_mode != VK_LINE_RASTERIZATION_MODE_DEFAULT_EXT && r.line_mode != VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT)
+    return "line rasterization mode " + number(r.line_mode) + " (Bresenham or smooth lines)";
+  if (r.line_stipple) return "stippled lines";
   return "";
 }
 
@@ -83,7 +135,7 @@ std::string blend_reason(const ColorBlendState& b, size_t color_attachments) {
   if (color_attachments == 0) return "";
   if (!b.present || b.attachments.empty() || b.attachments.size() > 8)
     return "no colour blend state for 1 to 8 attachments";
-  if (b.has_extensions) return "a colour blend state extension (advanced blend, colour write enable)";
+  if (b.has_extensions) return "a colour blend state extension (advanced blend)";
   for (const VkPipelineColorBlendAttachmentState& a : b.attachments) {
     if (!a.blendEnable) continue;
     for (VkBlendFactor f : {a.srcColorBlendFactor, a.dstColorBlendFactor, a.srcAlphaBlendFactor, a.dstAlphaBlendFactor}) {
@@ -105,9 +157,9 @@ std::string depth_stencil_reason(const DepthStencilState& d) {
 
 }  // namespace
 
-std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& p, const RenderPassPlan& plan) {
+std::string draw_pass_unsupported_reason(const DrawState& state, const RenderPassPlan& plan) {
   // The fragment machine's own limits that depend on the attachments (machine/fragment_state.h).
-  const ColorBlendState& b = p.color_blend;
+  const ColorBlendState& b = state.color_blend;
   for (size_t c = 0; c < b.attachments.size() && c < plan.color_attachments.size(); ++c) {
     const VkPipelineColorBlendAttachmentState& a = b.attachments[c];
     const VkFormat f = plan.color_attachments[c].format;
@@ -130,9 +182,9 @@ bool blends_with_factor(const ColorBlendState& blend, bool (*matches)(VkBlendFac
   return false;
 }
 
-bool blends_with_second_source(const GraphicsPipelineState& p) {
-  if (p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE)) return false;
-  return blends_with_factor(p.color_blend, [](VkBlendFactor f) {
+bool blends_with_second_source(const DrawState& s) {
+  if (s.rasterization.rasterizer_discard) return false;
+  return blends_with_factor(s.color_blend, [](VkBlendFactor f) {
     return f >= VK_BLEND_FACTOR_SRC1_COLOR && f <= VK_BLEND_FACTOR_ONE_MINUS_SRC1_ALPHA;
   });
 }
@@ -143,12 +195,11 @@ std::string pipeline_unsupported_reason(const GraphicsPipelineState& p) {
   if (reason.empty()) reason = fixed_function_reason(p);
   const bool static_discard =
       p.rasterization.rasterizer_discard && !p.is_dynamic(VK_DYNAMIC_STATE_RASTERIZER_DISCARD_ENABLE);
-  if (reason.empty() && !static_discard) reason = blend_reason(p.color_blend, p.target.color_formats.size());
   if (reason.empty() && !static_discard) reason = depth_stencil_reason(p.depth_stencil);
   return reason;
 }
 
-std::string draw_state_unsupported_reason(const DrawState& s) {
+std::string draw_state_unsupported_reason(const DrawState& s, size_t color_attachments) {
   switch (s.topology) {
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST:
     case VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP:
@@ -171,7 +222,11 @@ std::string draw_state_unsupported_reason(const DrawState& s) {
   // (the geometry stage; prepare_render_pass refuses differing depth ranges).
   // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
   if (s.depth_stencil_present && s.depth_stencil.depthBoundsTestEnable) return "the depth bounds test";
-  return "";
+  if (r.provoking_vertex_last) return "the last-vertex provoking mode (VK_EXT_provoking_vertex)";
+  std::string reason = line_reason(s);
+  if (reason.empty()) reason = multisample_reason(s.multisample);
+  if (reason.empty()) reason = blend_reason(s.color_blend, color_attachments);
+  return reason;
 }
 
 }  // namespace pom

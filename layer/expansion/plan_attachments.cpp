@@ -15,6 +15,14 @@
 namespace pom {
 namespace {
 
+// An attachment in the feedback-loop layout may be sampled while it is rendered: the
+// shader would read the image while the machine holds the attachment's newer values.
+std::string feedback_loop_reason(VkImageLayout layout) {
+  if (layout == VK_IMAGE_LAYOUT_ATTACHMENT_FEEDBACK_LOOP_OPTIMAL_EXT)
+    return "an attachment in the feedback-loop layout (VK_EXT_attachment_feedback_loop_layout)";
+  return "";
+}
+
 constexpr uint32_t kMaxFramebufferSize = 4096;
 
 bool supported_color_format(VkFormat f) {
@@ -107,7 +115,7 @@ std::string render_pass_attachment(const ObjectTracker& objects, const RenderPas
   out.initial_layout = desc.initial_layout;
   out.subpass_layout = ref.layout;
   out.final_layout = desc.final_layout;
-  return "";
+  return feedback_loop_reason(ref.layout);
 }
 
 std::string plan_render_pass(const ObjectTracker& objects, const VkRenderPassBeginInfo& begin,
@@ -179,7 +187,7 @@ std::string rendering_attachment(const ObjectTracker& objects, const VkRendering
   out.store_op = info.storeOp;
   out.clear_value = info.clearValue;
   out.initial_layout = out.subpass_layout = out.final_layout = info.imageLayout;
-  return "";
+  return feedback_loop_reason(info.imageLayout);
 }
 
 std::string plan_rendering(const ObjectTracker& objects, const VkRenderingInfo& info, RenderPassPlan& plan) {

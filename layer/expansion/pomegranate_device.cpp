@@ -250,27 +250,17 @@ std::string PomegranateDevice::build(const GraphicsPipelineState& pipeline, cons
   if (!fragment.ok) return "fragment shader: " + fragment.message;
   const shader::FragmentOutputLayout& fl = fragment.fragment_layout;
   // Every colour attachment the shader has an output for takes that kind of value
-  // (integers for R32_UINT, floats for the others). One without an output gets undefined
-  // values unless its write mask is 0 (then it keeps its contents), and lavapipe's are not
-  // the machine's (fragment_wrapper.h, color_declared). A gl_SampleMask written without
+  // (integers for R32_UINT, floats for the others); one without an output is checked per
+  // draw against its write mask (prepare_render_pass). A gl_SampleMask written without
   // bit 0 drops the fragment (one sample), in the wrapper (fragment_wrapper.cpp).
-  const ColorBlendState& blend = pipeline.color_blend;
   for (size_t c = 0; c < pipeline.target.color_formats.size(); ++c) {
-    if ((fl.color_declared & (1u << c)) == 0) {
-      if (c < blend.attachments.size() && blend.attachments[c].colorWriteMask != 0)
-        return "colour attachment " + std::to_string(c) +
-               " has no fragment shader output and a non-zero write mask (undefined values)";
-      continue;
-    }
+    if ((fl.color_declared & (1u << c)) == 0) continue;
     const bool integer = pipeline.target.color_formats[c] == VK_FORMAT_R32_UINT;
     const shader::ScalarKind kind = fl.color_kind[c];
     if (integer != (kind == shader::ScalarKind::u32 || kind == shader::ScalarKind::i32))
       return "the fragment shader's output at location " + std::to_string(c) +
              " does not match its attachment's format (integer or float)";
   }
-
-  if (blends_with_second_source(pipeline) && !fl.dual_source)
-    return "a dual-source blend factor without a Location 0 Index 1 fragment output";
 
   shader::VertexRequest vreq;
   vreq.source = source_of(*vs, &vs_spec);

@@ -31,6 +31,18 @@ std::string prepare_render_pass(PomegranateDevice& pd, const RenderPassPlan& pla
   for (const PlannedDraw& d : plan.draws) {
     const TranslatedPipeline& t = translated(pd, plan, d);
     if (!t.unsupported_reason.empty()) return t.unsupported_reason;
+    // A colour attachment without a fragment shader output gets undefined values unless
+    // the draw's write mask for it is 0 (then it keeps its contents), and lavapipe's are
+    // not the machine's (fragment_wrapper.h, color_declared).
+    const shader::FragmentOutputLayout& fl = t.fragment_layout;
+    const std::vector<VkPipelineColorBlendAttachmentState>& blend = d.state.color_blend.attachments;
+    const bool discards = d.state.rasterization.rasterizer_discard;
+    for (size_t c = 0; !discards && c < plan.color_attachments.size() && c < blend.size(); ++c)
+      if ((fl.color_declared & (1u << c)) == 0 && blend[c].colorWriteMask != 0)
+        return "colour attachment " + std::to_string(c) +
+               " has no fragment shader output and a non-zero write mask (undefined values)";
+    if (blends_with_second_source(d.state) && !fl.dual_source)
+      return "a dual-source blend factor without a Location 0 Index 1 fragment output";
     // The fragment processors clamp depth to one range per run; llvmpipe clamps to the
     // primitive's viewport's.
     if (t.vertex_layout.viewport_index)

@@ -65,6 +65,7 @@ bool allowed_in_pass(CmdType t) {
     case CmdType::CmdBindVertexBuffers:
     case CmdType::CmdBindVertexBuffers2:
     case CmdType::CmdPushDescriptorSetKHR:
+    case CmdType::CmdPushDescriptorSetWithTemplateKHR:
     case CmdType::CmdBindIndexBuffer:
     case CmdType::CmdBindDescriptorSets:
     case CmdType::CmdPushConstants: return true;
@@ -103,12 +104,13 @@ std::string snapshot_draw(const GraphicsState& s, const RenderPassPlan& plan, Pl
   const GraphicsPipelineState& p = *s.pipeline;
   std::string reason = pipeline_unsupported_reason(p);
   if (reason.empty()) reason = target_mismatch(p, plan);
-  if (reason.empty()) reason = pipeline_pass_unsupported_reason(p, plan);
   if (!reason.empty()) return reason;
-  if (s.template_push_descriptors) return "push descriptors with an update template";
+  if (s.template_push_descriptors)
+    return "push descriptors with an update template for another bind point or of acceleration structures";
 
   reason = resolve_draw_state(p, s.dynamic, &draw.state);
-  if (reason.empty()) reason = draw_state_unsupported_reason(draw.state);
+  if (reason.empty()) reason = draw_state_unsupported_reason(draw.state, plan.color_attachments.size());
+  if (reason.empty()) reason = draw_pass_unsupported_reason(draw.state, plan);
   if (!reason.empty()) return reason;
   for (const VkVertexInputBindingDescription& b : draw.state.vertex_bindings) {
     if (b.binding >= s.vertex_buffers.size() || s.vertex_buffers[b.binding].buffer == VK_NULL_HANDLE)

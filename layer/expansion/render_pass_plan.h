@@ -162,8 +162,8 @@ struct DrawParameters {
 struct DrawState {
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
   bool primitive_restart = false;
-  // Cull mode, front face, rasterizer discard, depth bias (enable and factors), line width;
-  // polygon mode and depth clamp as the pipeline has them.
+  // Cull mode, front face, rasterizer discard, depth bias (enable and factors), line width,
+  // polygon mode, depth clamp and clip, provoking vertex, line mode and stipple.
   RasterizationState rasterization;
   // Depth test/write/compare, depth bounds test, stencil test, ops, masks and references.
   bool depth_stencil_present = false;
@@ -179,6 +179,12 @@ struct DrawState {
   // The vertex input: the pipeline's or vkCmdSetVertexInputEXT's, with dynamic strides in.
   std::vector<VkVertexInputBindingDescription> vertex_bindings;
   std::vector<VkVertexInputAttributeDescription> vertex_attributes;
+  // Samples, sample mask, alpha to coverage / one; the blend state with the dynamic
+  // enables, equations, write masks (colour write enables folded in as mask 0) and logic
+  // op; clip-space depth in [-1, 1] (VK_EXT_depth_clip_control).
+  MultisampleState multisample;
+  ColorBlendState color_blend;
+  bool negative_one_to_one = false;
 };
 
 // The full state one draw executes with.
@@ -263,14 +269,17 @@ RenderPassPlanResult plan_render_pass(const ObjectTracker& objects, const Comman
 // Whether the plan can render a pipeline; empty when it can, else the reason. Cheap, so
 // the executor may also call it once per pipeline to log.
 std::string pipeline_unsupported_reason(const GraphicsPipelineState& pipeline);
-// Whether the executor can render a draw's resolved state (topology, polygon mode with
-// depth bias, depth bounds); empty when it can, else the reason.
-std::string draw_state_unsupported_reason(const DrawState& state);
-// What the pass's attachments add (e.g. sRGB blending limits); empty when it can.
-std::string pipeline_pass_unsupported_reason(const GraphicsPipelineState& pipeline, const RenderPassPlan& plan);
+// Whether the executor can render a draw's resolved state (topology, polygon mode, depth
+// bounds, multisampling, blending, line and depth-clip extensions) in a pass with
+// `color_attachments` colour attachments; empty when it can, else the reason.
+std::string draw_state_unsupported_reason(const DrawState& state, size_t color_attachments);
+// What the pass's attachments add to a draw's resolved blend state (e.g. sRGB blending
+// limits); empty when it can.
+std::string draw_pass_unsupported_reason(const DrawState& state, const RenderPassPlan& plan);
 // Whether an attachment with blending enabled has a factor that `matches`.
 bool blends_with_factor(const ColorBlendState& blend, bool (*matches)(VkBlendFactor));
-// Whether the pipeline blends with a second source (a SRC1 factor on an enabled attachment).
-bool blends_with_second_source(const GraphicsPipelineState& pipeline);
+// Whether a draw's resolved blend state blends with a second source (a SRC1 factor on an
+// enabled attachment).
+bool blends_with_second_source(const DrawState& state);
 
 }  // namespace pom

@@ -18,7 +18,11 @@ constexpr VkPipelineCreateFlags kHarmlessFlags =
     VK_PIPELINE_CREATE_DISABLE_OPTIMIZATION_BIT | VK_PIPELINE_CREATE_ALLOW_DERIVATIVES_BIT |
     VK_PIPELINE_CREATE_DERIVATIVE_BIT | VK_PIPELINE_CREATE_FAIL_ON_PIPELINE_COMPILE_REQUIRED_BIT |
     VK_PIPELINE_CREATE_EARLY_RETURN_ON_FAILURE_BIT | VK_PIPELINE_CREATE_CAPTURE_STATISTICS_BIT_KHR |
-    VK_PIPELINE_CREATE_CAPTURE_INTERNAL_REPRESENTATIONS_BIT_KHR;
+    VK_PIPELINE_CREATE_CAPTURE_INTERNAL_REPRESENTATIONS_BIT_KHR |
+    // They only permit attachments in the feedback-loop layout (zink sets them on every
+    // pipeline); a pass with one falls back (plan_attachments.cpp).
+    VK_PIPELINE_CREATE_COLOR_ATTACHMENT_FEEDBACK_LOOP_BIT_EXT |
+    VK_PIPELINE_CREATE_DEPTH_STENCIL_ATTACHMENT_FEEDBACK_LOOP_BIT_EXT;
 
 void mark_unsupported(GraphicsPipelineState& p, const std::string& reason) {
   if (p.unsupported_reason.empty()) p.unsupported_reason = reason;
@@ -91,16 +95,39 @@ void copy_rasterization(const VkPipelineRasterizationStateCreateInfo& in, Raster
   out.depth_clip = !in.depthClampEnable;
   out.has_extensions = false;
   for (auto* s = static_cast<const VkBaseInStructure*>(in.pNext); s; s = s->pNext) {
-    if (s->sType == VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_DEPTH_CLIP_STATE_CREATE_INFO_EXT)
-      out.depth_clip = reinterpret_cast<const VkPipelineRasterizationDepthClipStateCreateInfoEXT*>(s)->depthClipEnable;
-    else
-      out.has_extensions = true;
+    switch (s->sType) {
+      case VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_DEPTH_CLIP_STATE_CREATE_INFO_EXT:
+        out.depth_clip = reinterpret_cast<const VkPipelineRasterizationDepthClipStateCreateInfoEXT*>(s)->depthClipEnable;
+        out.depth_clip_explicit = true;
+        break;
+      case VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_PROVOKING_VERTEX_STATE_CREATE_INFO_EXT:
+        out.provoking_vertex_last =
+            reinterpret_cast<const VkPipelineRasterizationProvokingVertexStateCreateInfoEXT*>(s)->provokingVertexMode ==
+            VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT;
+        break;
+      case VK_STRUCTURE_TYPE_PIPELINE_RASTERIZATION_LINE_STATE_CREATE_INFO_EXT: {
+        auto* line = reinterpret_cast<const VkPipelineRasterizationLineStateCreateInfoEXT*>(s);
+        out.line_mode = line->lineRasterizationMode;
+        out.line_stipple = line->stippledLineEnable;
+        out.line_stipple_factor = line->lineStippleFactor;
+        out.line_stipple_pattern = line->lineStipplePattern;
+        break;
+      }
+      default: out.has_extensions = true;
+    }
   }
 }
 
 void copy_viewports(const VkPipelineViewportStateCreateInfo& in, const GraphicsPipelineState& p, ViewportState& out) {
   out.viewport_count = in.viewportCount;
   out.scissor_count = in.scissorCount;
+  for (auto* s = static_cast<const VkBaseInStructure*>(in.pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_PIPELINE_VIEWPORT_DEPTH_CLIP_CONTROL_CREATE_INFO_EXT)
+      out.negative_one_to_one =
+          reinterpret_cast<const VkPipelineViewportDepthClipControlCreateInfoEXT*>(s)->negativeOneToOne;
+    else
+      out.has_extensions = true;
+  }
   if (!p.is_dynamic(VK_DYNAMIC_STATE_VIEWPORT) && in.pViewports)
     out.viewports.assign(in.pViewports, in.pViewports + in.viewportCount);
   if (!p.is_dynamic(VK_DYNAMIC_STATE_SCISSOR) && in.pScissors)
@@ -123,9 +150,25 @@ void copy_color_blend(const VkPipelineColorBlendStateCreateInfo& in, ColorBlendS
   out.present = true;
   out.logic_op_enable = in.logicOpEnable;
   out.logic_op = in.logicOp;
-  if (in.attachmentCount && in.pAttachments) out.attachments.assign(in.pAttachments, in.pAttachments + in.attachmentCount);
+  if (in.attachmentCount && in.pAttachments) {
+    out.attachments.assign(in.pAttachments, in.pAttachments + in.attachmentCount);
+  } else {
+    // pAttachments may be null when blend enable, equation and write mask are all dynamic
+    // (VK_EXT_extended_dynamic_state3): the draw's dynamic values fill them in.
+    out.attachments.assign(in.attachmentCount, VkPipelineColorBlendAttachmentState{});
+  }
   std::memcpy(out.blend_constants, in.blendConstants, sizeof(out.blend_constants));
-  out.has_extensions = in.pNext != nullptr;
+  out.has_extensions = false;
+  for (auto* s = static_cast<const VkBaseInStructure*>(in.pNext); s; s = s->pNext) {
+    if (s->sType == VK_STRUCTURE_TYPE_PIPELINE_COLOR_WRITE_CREATE_INFO_EXT) {
+      auto* write = reinterpret_cast<const VkPipelineColorWriteCreateInfoEXT*>(s);
+      out.color_write_enables = 0;
+      for (uint32_t c = 0; c < write->attachmentCount && c < 32; ++c)
+        if (write->pColorWriteEnables[c]) out.color_write_enables |= 1u << c;
+    } else {
+      out.has_extensions = true;
+    }
+  }
 }
 
 // Fills p.target; returns false when the attachments cannot be known (the render pass

@@ -66,8 +66,10 @@ struct InputAssemblyState {
 struct RasterizationState {
   bool depth_clamp = false;
   // Clipping against the z planes: VkPipelineRasterizationDepthClipStateCreateInfoEXT's
-  // depthClipEnable, else (Vulkan) !depthClampEnable.
+  // depthClipEnable (depth_clip_explicit), else (Vulkan) !depthClampEnable, which follows
+  // a dynamic depth clamp.
   bool depth_clip = true;
+  bool depth_clip_explicit = false;
   bool rasterizer_discard = false;
   VkPolygonMode polygon_mode = VK_POLYGON_MODE_FILL;
   VkCullModeFlags cull_mode = VK_CULL_MODE_NONE;
@@ -77,14 +79,24 @@ struct RasterizationState {
   float depth_bias_clamp = 0.0f;
   float depth_bias_slope = 0.0f;
   float line_width = 1.0f;
-  // pNext extensions the executor would have to honour (conservative rasterization,
-  // line rasterization, provoking vertex, ...): a reason for the planner.
+  // VK_EXT_provoking_vertex: the last vertex of a primitive provides its flat values.
+  bool provoking_vertex_last = false;
+  // VK_EXT_line_rasterization.
+  VkLineRasterizationModeEXT line_mode = VK_LINE_RASTERIZATION_MODE_DEFAULT_EXT;
+  bool line_stipple = false;
+  uint32_t line_stipple_factor = 1;
+  uint16_t line_stipple_pattern = 0xffff;
+  // Other pNext extensions the executor would have to honour (conservative
+  // rasterization, rasterization stream, ...): a reason for the planner.
   bool has_extensions = false;
 };
 
 struct ViewportState {
   uint32_t viewport_count = 0;
   uint32_t scissor_count = 0;
+  // VK_EXT_depth_clip_control: clip-space depth in [-1, 1] (OpenGL's) instead of [0, 1].
+  bool negative_one_to_one = false;
+  bool has_extensions = false;  // another pNext extension: a reason for the planner
   std::vector<VkViewport> viewports;  // static ones; empty when VIEWPORT is dynamic
   std::vector<VkRect2D> scissors;     // static ones; empty when SCISSOR is dynamic
 };
@@ -110,7 +122,10 @@ struct ColorBlendState {
   VkLogicOp logic_op = VK_LOGIC_OP_COPY;
   std::vector<VkPipelineColorBlendAttachmentState> attachments;
   float blend_constants[4] = {0, 0, 0, 0};
-  bool has_extensions = false;  // advanced blend, colour write enable, ...: a reason
+  // VK_EXT_color_write_enable: bit c clear, attachment c is not written (as a write mask
+  // of 0).
+  uint32_t color_write_enables = ~0u;
+  bool has_extensions = false;  // advanced blend, ...: a reason
 };
 
 // The attachments a pipeline renders to: a render pass and subpass, or dynamic rendering.

@@ -184,8 +184,45 @@ void GpuContext::create_device() {
   enabled13.dynamicRendering = VK_TRUE;
   enabled13.synchronization2 = VK_TRUE;
   enabled13.pNext = &enabled12;
+  // The fixed-function extensions OpenGL on Vulkan (zink) uses, each with every feature it
+  // offers, when the device has them (the extended-dynamic-state-3 and line scenes).
+  VkPhysicalDeviceExtendedDynamicState2FeaturesEXT dynamic2{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_2_FEATURES_EXT};  // its logic op
+  VkPhysicalDeviceExtendedDynamicState3FeaturesEXT dynamic3{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_EXTENDED_DYNAMIC_STATE_3_FEATURES_EXT};
+  VkPhysicalDeviceLineRasterizationFeaturesEXT lines{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_LINE_RASTERIZATION_FEATURES_EXT};
+  VkPhysicalDeviceProvokingVertexFeaturesEXT provoking{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROVOKING_VERTEX_FEATURES_EXT};
+  VkPhysicalDeviceDepthClipControlFeaturesEXT clip_control{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_CONTROL_FEATURES_EXT};
+  VkPhysicalDeviceDepthClipEnableFeaturesEXT clip_enable{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DEPTH_CLIP_ENABLE_FEATURES_EXT};
+  VkPhysicalDeviceColorWriteEnableFeaturesEXT write_enable{
+      VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_COLOR_WRITE_ENABLE_FEATURES_EXT};
+  struct OptionalExtension {
+    const char* name;
+    VkBaseOutStructure* features;
+  };
+  const OptionalExtension optional_extensions[] = {
+      {VK_EXT_EXTENDED_DYNAMIC_STATE_2_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&dynamic2)},
+      {VK_EXT_EXTENDED_DYNAMIC_STATE_3_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&dynamic3)},
+      {VK_EXT_LINE_RASTERIZATION_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&lines)},
+      {VK_EXT_PROVOKING_VERTEX_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&provoking)},
+      {VK_EXT_DEPTH_CLIP_CONTROL_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&clip_control)},
+      {VK_EXT_DEPTH_CLIP_ENABLE_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&clip_enable)},
+      {VK_EXT_COLOR_WRITE_ENABLE_EXTENSION_NAME, reinterpret_cast<VkBaseOutStructure*>(&write_enable)},
+  };
+  std::vector<const char*> offered_optional;
+  VkBaseOutStructure* optional_chain = reinterpret_cast<VkBaseOutStructure*>(&enabled13);
+  for (const OptionalExtension& e : optional_extensions) {
+    if (!has_device_extension(physical_device_, e.name)) continue;
+    VkPhysicalDeviceFeatures2 query{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
+    query.pNext = e.features;
+    vkGetPhysicalDeviceFeatures2(physical_device_, &query);  // enabled as offered
+    e.features->pNext = optional_chain;
+    optional_chain = e.features;
+    offered_optional.push_back(e.name);
+  }
   VkPhysicalDeviceFeatures2 enabled{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
-  enabled.pNext = &enabled13;
+  enabled.pNext = optional_chain;
   enabled.features.independentBlend = supported.features.independentBlend;
   enabled.features.multiDrawIndirect = supported.features.multiDrawIndirect;
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
@@ -213,6 +250,7 @@ void GpuContext::create_device() {
 
   std::vector<const char*> extensions(std::begin(required_extensions), std::end(required_extensions));
   for (const std::string& name : options_.device_extensions) extensions.push_back(name.c_str());
+  extensions.insert(extensions.end(), offered_optional.begin(), offered_optional.end());
   // gl_ViewportIndex in a vertex shader compiled for Vulkan 1.1 SPIR-V declares
   // ShaderViewportIndexLayerEXT, which needs this extension (the viewport-index scenes).
   if (has_device_extension(physical_device_, VK_EXT_SHADER_VIEWPORT_INDEX_LAYER_EXTENSION_NAME))

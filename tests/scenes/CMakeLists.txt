@@ -43,6 +43,7 @@ add_library(pom_scenes STATIC
   scenes_depth_stencil.cpp
   scenes_depth_stencil_ops.cpp
   scenes_dynamic.cpp
+  scenes_dynamic_state3.cpp
   scenes_formats.cpp
   scenes_geometry.cpp
   scenes_passes.cpp

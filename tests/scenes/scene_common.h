@@ -153,6 +153,7 @@ std::vector<Scene> blending_scenes();       // scenes_blending.cpp
 std::vector<Scene> texture_scenes();        // scenes_textures.cpp
 std::vector<Scene> command_scenes();        // scenes_commands.cpp
 std::vector<Scene> dynamic_scenes();        // scenes_dynamic.cpp
+std::vector<Scene> dynamic_state3_scenes(); // scenes_dynamic_state3.cpp
 std::vector<Scene> segment_scenes();        // scenes_segments.cpp
 std::vector<Scene> blend_op_scenes();       // scenes_blend_ops.cpp
 std::vector<Scene> depth_stencil_op_scenes();  // scenes_depth_stencil_ops.cpp

@@ -10,7 +10,7 @@ const std::vector<harness::Scene>& all_scenes() {
     for (auto group : {geometry_scenes, depth_stencil_scenes, blending_scenes, texture_scenes, command_scenes,
                        dynamic_scenes, segment_scenes, blend_op_scenes, depth_stencil_op_scenes, format_scenes,
                        rasterization_scenes, pass_scenes, rasterization_state_scenes, shader_output_scenes,
-                       query_scenes}) {
+                       query_scenes, dynamic_state3_scenes}) {
       std::vector<harness::Scene> more = group();
       list.insert(list.end(), more.begin(), more.end());
     }

@@ -11,6 +11,7 @@
 #include "tinted_texture.frag.h"
 
 #include <algorithm>
+#include <cstddef>
 #include <cmath>
 
 namespace pom::scenes {
@@ -358,8 +359,10 @@ SceneOutput render_multi_pass(GpuContext& ctx) {
 }
 
 // A push-descriptor set (uniform buffer + combined image sampler) pushed three times with
-// vkCmdPushDescriptorSetKHR, with different UBO offsets, textures and samplers per draw.
-SceneOutput render_push_descriptor(GpuContext& ctx) {
+// vkCmdPushDescriptorSetKHR, with different UBO offsets, textures and samplers per draw;
+// with `with_template`, by vkCmdPushDescriptorSetWithTemplateKHR from a struct holding both
+// (as zink pushes its uniform buffers).
+SceneOutput render_push_descriptor(GpuContext& ctx, bool with_template) {
   const uint32_t width = 85, height = 65;
   RenderTarget target = create_render_target(ctx, width, height);
   Image textures[2] = {
@@ -399,6 +402,31 @@ SceneOutput render_push_descriptor(GpuContext& ctx) {
                             .render_pass(target.render_pass)
                             .build(ctx);
 
+  // The template's data: both descriptors in one struct, the image info after padding.
+  struct PushData {
+    VkDescriptorBufferInfo tint;
+    uint64_t padding;
+    VkDescriptorImageInfo image;
+  };
+  VkDescriptorUpdateTemplate push_template = VK_NULL_HANDLE;
+  auto push_with_template = reinterpret_cast<PFN_vkCmdPushDescriptorSetWithTemplateKHR>(
+      vkGetDeviceProcAddr(ctx.device(), "vkCmdPushDescriptorSetWithTemplateKHR"));
+  if (with_template) {
+    POM_CHECK(push_with_template != nullptr, "vkCmdPushDescriptorSetWithTemplateKHR not found");
+    const VkDescriptorUpdateTemplateEntry entries[2] = {
+        {0, 0, 1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, offsetof(PushData, tint), sizeof(PushData)},
+        {1, 0, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, offsetof(PushData, image), sizeof(PushData)}};
+    VkDescriptorUpdateTemplateCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_UPDATE_TEMPLATE_CREATE_INFO};
+    info.descriptorUpdateEntryCount = 2;
+    info.pDescriptorUpdateEntries = entries;
+    info.templateType = VK_DESCRIPTOR_UPDATE_TEMPLATE_TYPE_PUSH_DESCRIPTORS_KHR;
+    info.pipelineBindPoint = VK_PIPELINE_BIND_POINT_GRAPHICS;
+    info.pipelineLayout = layout;
+    info.set = 0;
+    POM_CHECK_VK(vkCreateDescriptorUpdateTemplate(ctx.device(), &info, nullptr, &push_template));
+    ctx.defer_destroy([&ctx, push_template] { vkDestroyDescriptorUpdateTemplate(ctx.device(), push_template, nullptr); });
+  }
+
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, target);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
@@ -408,6 +436,12 @@ SceneOutput render_push_descriptor(GpuContext& ctx) {
       const VkDescriptorBufferInfo tint{tint_buffer.buffer, draw * tint_stride, 8 * sizeof(float)};
       const VkDescriptorImageInfo image{samplers[draw % 2], textures[draw == 2 ? 0 : draw].view,
                                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+      if (with_template) {
+        const PushData data{tint, 0, image};
+        push_with_template(cmd, push_template, layout, 0, &data);
+        vkCmdDraw(cmd, 6, 1, 6 * draw, 0);
+        continue;
+      }
       VkWriteDescriptorSet writes[2]{};
       writes[0].sType = writes[1].sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET;
       writes[0].dstBinding = 0;
@@ -499,7 +533,10 @@ std::vector<Scene> texture_scenes() {
       {"multi_pass", "render to an image in pass 1, sample it in pass 2 (same command buffer), mirrored repeat",
        render_multi_pass},
       {"push_descriptor", "vkCmdPushDescriptorSetKHR with a uniform buffer and a combined image sampler",
-       render_push_descriptor},
+       [](GpuContext& ctx) { return render_push_descriptor(ctx, false); }},
+      {"push_descriptor_template", "vkCmdPushDescriptorSetWithTemplateKHR (a uniform buffer and a combined image "
+                                   "sampler in one struct) inside the render pass",
+       [](GpuContext& ctx) { return render_push_descriptor(ctx, true); }},
       {"point_sprites", "1200 size-8 point sprites at the far plane, gl_PointCoord texture, additive blending",
        [](GpuContext& ctx) { return render_point_sprites(ctx, 1200); }},
   };

@@ -1,0 +1,235 @@
+// Scenes for the fixed-function state OpenGL on Vulkan (zink) sets with commands inside
+// its render passes: VK_EXT_extended_dynamic_state3 (polygon mode, depth clamp and clip,
+// blend enable / equation / write mask, logic op, samples, sample mask, alpha to coverage
+// and one, line mode and stipple enable, provoking vertex, depth clip control),
+// VK_EXT_line_rasterization's stipple and VK_EXT_color_write_enable; and the last-vertex
+// provoking mode, which the machine does not draw yet and must fall back (scene_tests.cpp
+// names the reason).
+#include "scene_common.h"
+
+namespace pom::scenes {
+
+namespace {
+
+// The extension commands a scene calls (the loader exports none of them).
+struct DynamicState3Commands {
+  PFN_vkCmdSetPolygonModeEXT polygon_mode = nullptr;
+  PFN_vkCmdSetDepthClampEnableEXT depth_clamp = nullptr;
+  PFN_vkCmdSetDepthClipEnableEXT depth_clip = nullptr;
+  PFN_vkCmdSetDepthClipNegativeOneToOneEXT negative_one_to_one = nullptr;
+  PFN_vkCmdSetColorBlendEnableEXT blend_enable = nullptr;
+  PFN_vkCmdSetColorBlendEquationEXT blend_equation = nullptr;
+  PFN_vkCmdSetColorWriteMaskEXT write_mask = nullptr;
+  PFN_vkCmdSetColorWriteEnableEXT write_enable = nullptr;
+  PFN_vkCmdSetLogicOpEnableEXT logic_op_enable = nullptr;
+  PFN_vkCmdSetLogicOpEXT logic_op = nullptr;
+  PFN_vkCmdSetRasterizationSamplesEXT samples = nullptr;
+  PFN_vkCmdSetSampleMaskEXT sample_mask = nullptr;
+  PFN_vkCmdSetAlphaToCoverageEnableEXT alpha_to_coverage = nullptr;
+  PFN_vkCmdSetAlphaToOneEnableEXT alpha_to_one = nullptr;
+  PFN_vkCmdSetLineRasterizationModeEXT line_mode = nullptr;
+  PFN_vkCmdSetLineStippleEnableEXT line_stipple_enable = nullptr;
+  PFN_vkCmdSetLineStippleEXT line_stipple = nullptr;
+  PFN_vkCmdSetProvokingVertexModeEXT provoking_vertex = nullptr;
+
+  explicit DynamicState3Commands(GpuContext& ctx) {
+    auto get = [&](auto& f, const char* name) {
+      f = reinterpret_cast<std::remove_reference_t<decltype(f)>>(vkGetDeviceProcAddr(ctx.device(), name));
+      if (!f) throw harness::HarnessError(std::string(name) + " not found (extension not offered?)");
+    };
+    get(polygon_mode, "vkCmdSetPolygonModeEXT");
+    get(depth_clamp, "vkCmdSetDepthClampEnableEXT");
+    get(depth_clip, "vkCmdSetDepthClipEnableEXT");
+    get(negative_one_to_one, "vkCmdSetDepthClipNegativeOneToOneEXT");
+    get(blend_enable, "vkCmdSetColorBlendEnableEXT");
+    get(blend_equation, "vkCmdSetColorBlendEquationEXT");
+    get(write_mask, "vkCmdSetColorWriteMaskEXT");
+    get(write_enable, "vkCmdSetColorWriteEnableEXT");
+    get(logic_op_enable, "vkCmdSetLogicOpEnableEXT");
+    get(logic_op, "vkCmdSetLogicOpEXT");
+    get(samples, "vkCmdSetRasterizationSamplesEXT");
+    get(sample_mask, "vkCmdSetSampleMaskEXT");
+    get(alpha_to_coverage, "vkCmdSetAlphaToCoverageEnableEXT");
+    get(alpha_to_one, "vkCmdSetAlphaToOneEnableEXT");
+    get(line_mode, "vkCmdSetLineRasterizationModeEXT");
+    get(line_stipple_enable, "vkCmdSetLineStippleEnableEXT");
+    get(line_stipple, "vkCmdSetLineStippleEXT");
+    get(provoking_vertex, "vkCmdSetProvokingVertexModeEXT");
+  }
+};
+
+// Every state zink sets dynamically, as a pipeline's dynamic states.
+const VkDynamicState kZinkDynamicStates[] = {
+    VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR, VK_DYNAMIC_STATE_POLYGON_MODE_EXT,
+    VK_DYNAMIC_STATE_DEPTH_CLAMP_ENABLE_EXT, VK_DYNAMIC_STATE_DEPTH_CLIP_ENABLE_EXT,
+    VK_DYNAMIC_STATE_DEPTH_CLIP_NEGATIVE_ONE_TO_ONE_EXT, VK_DYNAMIC_STATE_COLOR_BLEND_ENABLE_EXT,
+    VK_DYNAMIC_STATE_COLOR_BLEND_EQUATION_EXT, VK_DYNAMIC_STATE_COLOR_WRITE_MASK_EXT,
+    VK_DYNAMIC_STATE_COLOR_WRITE_ENABLE_EXT, VK_DYNAMIC_STATE_LOGIC_OP_ENABLE_EXT, VK_DYNAMIC_STATE_LOGIC_OP_EXT,
+    VK_DYNAMIC_STATE_RASTERIZATION_SAMPLES_EXT, VK_DYNAMIC_STATE_SAMPLE_MASK_EXT,
+    VK_DYNAMIC_STATE_ALPHA_TO_COVERAGE_ENABLE_EXT, VK_DYNAMIC_STATE_ALPHA_TO_ONE_ENABLE_EXT,
+    VK_DYNAMIC_STATE_LINE_RASTERIZATION_MODE_EXT, VK_DYNAMIC_STATE_LINE_STIPPLE_ENABLE_EXT,
+    VK_DYNAMIC_STATE_LINE_STIPPLE_EXT, VK_DYNAMIC_STATE_PROVOKING_VERTEX_MODE_EXT,
+};
+
+VkPipeline zink_like_pipeline(GpuContext& ctx, VkPipelineLayout layout, const RenderTarget& target) {
+  PipelineBuilder builder = color_vertex_pipeline(ctx, layout, target.width, target.height);
+  builder.depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL);
+  for (VkDynamicState state : kZinkDynamicStates) builder.dynamic_state(state);
+  return builder.render_pass(target.render_pass).build(ctx);
+}
+
+// The values zink sets at the start of a pass, before its first draw: fill, no clamp,
+// clip on, [0, 1] depth, no blending or logic op, RGBA written, one sample, every sample
+// kept, rectangular lines without stipple (the pattern set regardless), first vertex.
+void set_defaults(const DynamicState3Commands& c, VkCommandBuffer cmd, const RenderTarget& target) {
+  set_viewport_and_scissor(cmd, target.width, target.height);
+  c.polygon_mode(cmd, VK_POLYGON_MODE_FILL);
+  c.depth_clamp(cmd, VK_FALSE);
+  c.depth_clip(cmd, VK_TRUE);
+  c.negative_one_to_one(cmd, VK_FALSE);
+  const VkBool32 off = VK_FALSE, on = VK_TRUE;
+  c.blend_enable(cmd, 0, 1, &off);
+  const VkColorBlendEquationEXT replace{VK_BLEND_FACTOR_ONE,  VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD,
+                                        VK_BLEND_FACTOR_ONE,  VK_BLEND_FACTOR_ZERO, VK_BLEND_OP_ADD};
+  c.blend_equation(cmd, 0, 1, &replace);
+  const VkColorComponentFlags rgba = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                                     VK_COLOR_COMPONENT_A_BIT;
+  c.write_mask(cmd, 0, 1, &rgba);
+  c.write_enable(cmd, 1, &on);
+  c.logic_op_enable(cmd, VK_FALSE);
+  c.logic_op(cmd, VK_LOGIC_OP_COPY);
+  c.samples(cmd, VK_SAMPLE_COUNT_1_BIT);
+  const VkSampleMask all = ~0u;
+  c.sample_mask(cmd, VK_SAMPLE_COUNT_1_BIT, &all);
+  c.alpha_to_coverage(cmd, VK_FALSE);
+  c.alpha_to_one(cmd, VK_FALSE);
+  c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
+  c.line_stipple_enable(cmd, VK_FALSE);
+  c.line_stipple(cmd, 2, 0x0f0f);
+  c.provoking_vertex(cmd, VK_PROVOKING_VERTEX_MODE_FIRST_VERTEX_EXT);
+}
+
+// One pipeline with every state of kZinkDynamicStates dynamic, drawn with: fill; lines and
+// points (polygon mode); blending over with a partial write mask; a logic op; depth clamp
+// without depth clip (a rectangle beyond the far plane lands at depth 1); a colour write
+// enable off (nothing lands), then on again.
+SceneOutput render_extended_dynamic_state3(GpuContext& ctx) {
+  const DynamicState3Commands c(ctx);
+  RenderTarget target = create_render_target(ctx, 97, 75, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices = random_triangles(3303, 20, 0.1f, 0.8f, 0.6f);  // 0-59
+  const float yellow[4] = {0.9f, 0.85f, 0.1f, 1.0f};
+  const float blue[4] = {0.1f, 0.2f, 0.95f, 1.0f};
+  add_rectangle(vertices, -0.9f, 0.3f, 0.2f, 0.95f, 1.4f, yellow);   // 60-65: beyond the far plane
+  add_rectangle(vertices, -0.2f, -0.95f, 0.95f, 0.1f, 0.05f, blue);  // 66-71
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = zink_like_pipeline(ctx, layout, target);
+
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    set_defaults(c, cmd, target);
+    vkCmdDraw(cmd, 12, 1, 0, 0);
+
+    c.polygon_mode(cmd, VK_POLYGON_MODE_LINE);
+    vkCmdDraw(cmd, 12, 1, 12, 0);
+    c.polygon_mode(cmd, VK_POLYGON_MODE_POINT);
+    vkCmdDraw(cmd, 6, 1, 24, 0);
+    c.polygon_mode(cmd, VK_POLYGON_MODE_FILL);
+
+    const VkBool32 on = VK_TRUE, off = VK_FALSE;
+    c.blend_enable(cmd, 0, 1, &on);
+    const VkColorBlendEquationEXT over{VK_BLEND_FACTOR_SRC_ALPHA, VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, VK_BLEND_OP_ADD,
+                                       VK_BLEND_FACTOR_ONE,       VK_BLEND_FACTOR_ZERO,                VK_BLEND_OP_ADD};
+    c.blend_equation(cmd, 0, 1, &over);
+    const VkColorComponentFlags red_green_alpha =
+        VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_A_BIT;
+    c.write_mask(cmd, 0, 1, &red_green_alpha);
+    vkCmdDraw(cmd, 12, 1, 30, 0);
+
+    c.blend_enable(cmd, 0, 1, &off);
+    c.logic_op_enable(cmd, VK_TRUE);
+    c.logic_op(cmd, VK_LOGIC_OP_XOR);
+    vkCmdDraw(cmd, 9, 1, 42, 0);
+    c.logic_op_enable(cmd, VK_FALSE);
+    const VkColorComponentFlags rgba = red_green_alpha | VK_COLOR_COMPONENT_B_BIT;
+    c.write_mask(cmd, 0, 1, &rgba);
+
+    c.depth_clamp(cmd, VK_TRUE);
+    c.depth_clip(cmd, VK_FALSE);
+    vkCmdDraw(cmd, 6, 1, 60, 0);
+    c.depth_clamp(cmd, VK_FALSE);
+    c.depth_clip(cmd, VK_TRUE);
+
+    c.write_enable(cmd, 1, &off);
+    vkCmdDraw(cmd, 6, 1, 66, 0);  // lands nowhere: colour writes off, depth not passed yet
+    c.write_enable(cmd, 1, &on);
+    vkCmdDraw(cmd, 9, 1, 51, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// Triangles with the last vertex provoking (which also orders llvmpipe's clipped and
+// clockwise triangles differently): lavapipe draws them; the machine falls back.
+SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
+  const DynamicState3Commands c(ctx);
+  RenderTarget target = create_render_target(ctx, 71, 59, VK_FORMAT_D32_SFLOAT);
+  const std::vector<ColorVertex> vertices = random_triangles(4404, 6, 0.2f, 0.6f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = zink_like_pipeline(ctx, layout, target);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    set_defaults(c, cmd, target);
+    c.provoking_vertex(cmd, VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT);
+    vkCmdDraw(cmd, 18, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+// OpenGL's clip-space depth range [-1, 1] (VK_EXT_depth_clip_control), set dynamically,
+// with triangles crossing both depth planes (z from -1.3 to 1.3, w = 1): the near plane
+// is z = -w and depth is scaled by half the range.
+SceneOutput render_depth_clip_negative_one_to_one(GpuContext& ctx) {
+  const DynamicState3Commands c(ctx);
+  RenderTarget target = create_render_target(ctx, 69, 61, VK_FORMAT_D32_SFLOAT);
+  const std::vector<ColorVertex> vertices = random_triangles(5505, 8, -1.3f, 2.6f, 1.0f);
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  VkPipeline pipeline = zink_like_pipeline(ctx, layout, target);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    set_defaults(c, cmd, target);
+    c.negative_one_to_one(cmd, VK_TRUE);
+    vkCmdDraw(cmd, 24, 1, 0, 0);
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
+}  // namespace
+
+std::vector<Scene> dynamic_state3_scenes() {
+  return {
+      {"extended_dynamic_state3", "VK_EXT_extended_dynamic_state3 as zink sets it: polygon mode, depth clamp/clip, "
+                                  "blend enable/equation/write mask, logic op, colour write enable, samples, sample "
+                                  "mask, alpha to coverage/one, line mode and stipple, provoking vertex",
+       render_extended_dynamic_state3},
+      {"provoking_vertex_last", "VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT set dynamically (falls back)",
+       render_provoking_vertex_last},
+      {"depth_clip_negative_one_to_one", "VK_EXT_depth_clip_control's [-1, 1] clip-space depth set dynamically, both depth planes crossed",
+       render_depth_clip_negative_one_to_one},
+  };
+}
+
+}  // namespace pom::scenes
