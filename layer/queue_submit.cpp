@@ -6,9 +6,11 @@
 // In pomegranate mode a batch whose command buffers hold a render pass the layer renders
 // itself is expanded instead (expansion/submit_expansion.h): its waits are submitted
 // alone, its command buffers run segment by segment synchronously, and its signals (and
-// the fence, for the last batch) are submitted alone after them. Batches with a pNext
-// chain (timeline values, device groups, ...) are never expanded: their structures would
-// have to be split.
+// the fence, for the last batch) are submitted alone after them. A vkQueueSubmit batch's
+// VkTimelineSemaphoreSubmitInfo is split the same way (wait values with the waits, signal
+// values with the signals); batches with any other pNext chain (device groups,
+// performance queries, ...) are never expanded, and their passes are counted as the
+// driver's with that reason.
 //
 // Before anything is handed to the driver, every batch is prepared (parallel/
 // parallel_submit.h): its parallel API commands are resolved, and a batch of parallel
@@ -79,6 +81,8 @@ struct SubmitOps {
   std::function<VkResult(uint32_t, uint32_t, const std::vector<std::vector<VkCommandBuffer>>&,
                          const std::vector<PreparedBatch>&, VkFence)>
       submit;
+  // Whether batch b's driver chain can be split between its waits and its signals.
+  std::function<bool(uint32_t, const void*)> splittable;
   std::function<VkResult(uint32_t)> submit_waits;             // batch b's waits alone (none: no-op)
   std::function<VkResult(uint32_t, VkFence)> submit_signals;  // batch b's signals alone, with `fence`
 };
@@ -155,9 +159,12 @@ VkResult submit(VkQueue queue, const SubmitOps& ops, VkFence fence) {
       expansion::segment_command_buffer(*q.device, *pd, *s, &segmented[b].back());
       expand[b] = expand[b] || segmented[b].back().has_layer_passes;
     }
-    if (expand[b] && prepared[b].driver_pnext) {
-      log_once(LogLevel::warn, "submit-pnext",
-               "a submit batch with a pNext chain: its render passes go to the driver");
+    if (expand[b] && !ops.splittable(b, prepared[b].driver_pnext)) {
+      const char* reason = "a submit batch with a pNext chain the layer cannot split (device group, ...)";
+      log_once(LogLevel::warn, "submit-pnext", "render passes go to the driver: %s", reason);
+      for (const expansion::SegmentedCommandBuffer& cb : segmented[b])
+        for (const expansion::Segment& seg : cb.segments)
+          if (seg.plan) pd->statistics().record_fallback(seg.plan->framebuffer_width, seg.plan->framebuffer_height, reason);
       expand[b] = false;
     }
     any = any || expand[b];
@@ -190,6 +197,15 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const 
                                         submits[b].pCommandBuffers + submits[b].commandBufferCount);
   };
   ops.pnext = [&](uint32_t b) { return submits[b].pNext; };
+  // Timeline values: the whole chain is one VkTimelineSemaphoreSubmitInfo, whose wait and
+  // signal arrays go with the waits and signals submitted alone.
+  auto timeline = [&](uint32_t b) {
+    auto* t = static_cast<const VkTimelineSemaphoreSubmitInfo*>(submits[b].pNext);
+    return t && t->sType == VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO ? t : nullptr;
+  };
+  ops.splittable = [&](uint32_t b, const void* chain) {
+    return !chain || (chain == submits[b].pNext && timeline(b) && !timeline(b)->pNext);
+  };
   ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
                    const std::vector<PreparedBatch>& prepared, VkFence f) {
     std::vector<VkSubmitInfo> infos(submits + first, submits + last);
@@ -206,6 +222,12 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const 
     info.waitSemaphoreCount = submits[b].waitSemaphoreCount;
     info.pWaitSemaphores = submits[b].pWaitSemaphores;
     info.pWaitDstStageMask = submits[b].pWaitDstStageMask;
+    VkTimelineSemaphoreSubmitInfo values{VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO};
+    if (const VkTimelineSemaphoreSubmitInfo* t = timeline(b)) {
+      values.waitSemaphoreValueCount = t->waitSemaphoreValueCount;
+      values.pWaitSemaphoreValues = t->pWaitSemaphoreValues;
+      info.pNext = &values;
+    }
     return device->dispatch.QueueSubmit(queue, 1, &info, VK_NULL_HANDLE);
   };
   ops.submit_signals = [&](uint32_t b, VkFence f) {
@@ -214,6 +236,12 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit(VkQueue queue, uint32_t count, const 
     VkSubmitInfo info{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     info.signalSemaphoreCount = submits[b].signalSemaphoreCount;
     info.pSignalSemaphores = submits[b].pSignalSemaphores;
+    VkTimelineSemaphoreSubmitInfo values{VK_STRUCTURE_TYPE_TIMELINE_SEMAPHORE_SUBMIT_INFO};
+    if (const VkTimelineSemaphoreSubmitInfo* t = timeline(b)) {
+      values.signalSemaphoreValueCount = t->signalSemaphoreValueCount;
+      values.pSignalSemaphoreValues = t->pSignalSemaphoreValues;
+      info.pNext = &values;
+    }
     return device->dispatch.QueueSubmit(queue, 1, &info, f);
   };
   return submit(queue, ops, fence);
@@ -232,6 +260,7 @@ VKAPI_ATTR VkResult VKAPI_CALL QueueSubmit2(VkQueue queue, uint32_t count, const
     return cbs;
   };
   ops.pnext = [&](uint32_t b) { return submits[b].pNext; };
+  ops.splittable = [](uint32_t, const void* chain) { return chain == nullptr; };  // values are in the semaphore infos
   ops.submit = [&](uint32_t first, uint32_t last, const std::vector<std::vector<VkCommandBuffer>>& replayed,
                    const std::vector<PreparedBatch>& prepared, VkFence f) {
     std::vector<VkSubmitInfo2> infos(submits + first, submits + last);

@@ -73,7 +73,8 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   s.front_face = r.front_face == VK_FRONT_FACE_CLOCKWISE ? geometry::FrontFace::clockwise
                                                          : geometry::FrontFace::counter_clockwise;
   s.depth_clip_enable = r.depth_clip;
-  s.depth_zero_to_one = !d.negative_one_to_one;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
+  s.depth_zero_to_one = !d.negative_one_to_one;
+  s.provoking_vertex = r.provoking_vertex_last ? geometry::ProvokingVertex::last : geometry::ProvokingVertex::first;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;

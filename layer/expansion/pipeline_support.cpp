@@ -222,7 +222,6 @@ std::string draw_state_unsupported_reason(const DrawState& s, size_t color_attac
   // (the geometry stage; prepare_render_pass refuses differing depth ranges).
   // lavapipe 22.3 has no depthBounds feature, so nothing native to match.
   if (s.depth_stencil_present && s.depth_stencil.depthBoundsTestEnable) return "the depth bounds test";
-  if (r.provoking_vertex_last) return "the last-vertex provoking mode (VK_EXT_provoking_vertex)";
   std::string reason = line_reason(s);
   if (reason.empty()) reason = multisample_reason(s.multisample);
   if (reason.empty()) reason = blend_reason(s.color_blend, color_attachments);

@@ -52,8 +52,6 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
     return Status::error(
         StatusCode::invalid_argument,
         "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
-  if (state.provoking_vertex != ProvokingVertex::first)
-    return Status::error(StatusCode::unsupported, "last-vertex provoking mode is not implemented");
   if (vertices_per_primitive(draw.topology) == 2) {
     if (state.line_mode != LineMode::rectangular)
       return Status::error(StatusCode::unsupported,
@@ -97,6 +95,7 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   polygon_mode_ = vertices_per_primitive(draw.topology) == 3 ? state.polygon_mode : PolygonMode::fill;
   unfilled_keeps_facing_ = state.unfilled_keeps_facing;
   offset_unfilled_ = polygon_mode_ != PolygonMode::fill && state.depth_bias_enable;
+  provoking_last_ = state.provoking_vertex == ProvokingVertex::last;
 
   const ViewportTransform viewport =
       make_viewport_transform(state.viewport, state.depth_zero_to_one);
@@ -110,6 +109,7 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
     ctx_.interpolation[i] = draw.layout.interpolation[i];
   set_depth_bias(ctx_, state);
   ctx_.line_width = state.line_width;
+  ctx_.provoking_last = provoking_last_;
   clipper_.configure(draw.layout, viewport, state.depth_zero_to_one);
 
   ClipTestSettings clip;
@@ -194,10 +194,10 @@ void GeometryStage::run_assembly(const DrawInput& draw, const Fetch& fetch) {
                      [this](uint32_t id, uint32_t a, uint32_t b) { process_line(id, a, b); });
       break;
     default:
-      assemble_triangles(draw.topology, length, fetch,
-                         [this](uint32_t id, uint32_t a, uint32_t b, uint32_t c) {
-                           process_triangle(id, a, b, c);
-                         });
+      assemble_triangles(
+          draw.topology, length, fetch,
+          [this](uint32_t id, uint32_t a, uint32_t b, uint32_t c) { process_triangle(id, a, b, c); },
+          provoking_last_);
       break;
   }
 }
@@ -244,7 +244,7 @@ bool GeometryStage::draw_module_culls(const float* w0, const float* w1, const fl
 }
 
 void GeometryStage::process_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c) {
-  select_viewport(a);
+  select_viewport(provoking_last_ ? c : a);
   if (polygon_mode_ != PolygonMode::fill) {
     process_unfilled_triangle(prim_id, a, b, c);
     return;
@@ -293,11 +293,13 @@ void GeometryStage::process_clipped_triangle(uint32_t prim_id, uint32_t a, uint3
     ++counters_.culled_clip;
     return;
   }
-  // emit_poly(): the fan (p0, p[i-1], p[i]); flat attributes from the original v0.
+  // emit_poly(): the fan (p0, p[i-1], p[i]), flat attributes from the original v0; with
+  // the last vertex provoking (p[i-1], p[i], p0), flat attributes from the original v2.
+  const float* flat = provoking_last_ ? loaded_[2].varyings() : loaded_[0].varyings();
   for (uint32_t i = 2; i < n; ++i) {
-    const ClipVertex* p0 = polygon[0];
-    const ClipVertex* p1 = polygon[i - 1];
-    const ClipVertex* p2 = polygon[i];
+    const ClipVertex* p0 = provoking_last_ ? polygon[i - 1] : polygon[0];
+    const ClipVertex* p1 = provoking_last_ ? polygon[i] : polygon[i - 1];
+    const ClipVertex* p2 = provoking_last_ ? polygon[0] : polygon[i];
     if (draw_cull_mode_ != CullMode::none &&
         draw_module_culls(p0->window(), p1->window(), p2->window())) {
       ++counters_.culled_draw_cull;
@@ -306,7 +308,7 @@ void GeometryStage::process_clipped_triangle(uint32_t prim_id, uint32_t a, uint3
     const SetupVertex v0{p0->window(), p0->varyings(), p0->id};
     const SetupVertex v1{p1->window(), p1->varyings(), p1->id};
     const SetupVertex v2{p2->window(), p2->varyings(), p2->id};
-    setup_triangle(prim_id, v0, v1, v2, loaded_[0].varyings());
+    setup_triangle(prim_id, v0, v1, v2, flat);
   }
 }
 
@@ -376,7 +378,8 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
     return;
   }
   const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-  emit_unfilled(prim_id, v, point_sizes, det, 7u, v[0].varyings);
+  // The flatshade stage gives every vertex the provoking vertex's flat attributes.
+  emit_unfilled(prim_id, v, point_sizes, det, 7u, provoking_last_ ? v[2].varyings : v[0].varyings);
 }
 
 // The draw module's order for an unfilled triangle that needs clipping: the clipper's
@@ -385,7 +388,9 @@ void GeometryStage::process_unfilled_triangle(uint32_t prim_id, uint32_t a, uint
 // both set. With the first vertex provoking, fan triangle i = (p0, p[i-1], p[i]) has
 // FLAG_0 (edge p0-p1) only when i == 2, FLAG_1 (edge p[i-1]-p[i]) from edges[i-1], and
 // FLAG_2 (edge p[i]-p0) only for the last one, from edges[n-1]; flat attributes come
-// from the original first vertex. `mask` holds the planes to clip against. Points keep
+// from the original first vertex. With the last vertex provoking the fan triangle is
+// (p[i-1], p[i], p0): the same edges under FLAG_2, FLAG_0 and FLAG_1, flat attributes
+// from the original last vertex. `mask` holds the planes to clip against. Points keep
 // their vertices' sizes; one the clipper makes gets the size interpolated between two
 // vertices, which is reproduced only when all three sizes are equal.
 void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t a, uint32_t b, uint32_t c,
@@ -404,11 +409,20 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
   const bool one_size = point_sizes[0] == point_sizes[1] && point_sizes[1] == point_sizes[2];
   // emit_poly (the version whose intersections interpolate from the closer vertex, as
   // the clipper here: it emits null fan triangles too, older ones skipped them).
-  uint32_t header = (edges[0] ? 1u : 0u) | 2u;  // edge_first | edge_middle
-  for (uint32_t i = 2; i < n; ++i, header = 2u) {
+  const uint32_t edge_first = provoking_last_ ? 4u : 1u;
+  const uint32_t edge_middle = provoking_last_ ? 1u : 2u;
+  const uint32_t edge_last = provoking_last_ ? 2u : 4u;
+  const float* flat = provoking_last_ ? loaded_[2].varyings() : loaded_[0].varyings();
+  uint32_t header = (edges[0] ? edge_first : 0u) | edge_middle;
+  for (uint32_t i = 2; i < n; ++i, header = edge_middle) {
     const ClipVertex* p[3] = {polygon[0], polygon[i - 1], polygon[i]};
-    if (!edges[i - 1]) header &= ~2u;
-    if (i == n - 1 && edges[n - 1]) header |= 4u;
+    if (provoking_last_) {
+      p[0] = polygon[i - 1];
+      p[1] = polygon[i];
+      p[2] = polygon[0];
+    }
+    if (!edges[i - 1]) header &= ~edge_middle;
+    if (i == n - 1 && edges[n - 1]) header |= edge_last;
     if (draw_cull_mode_ != CullMode::none && draw_module_culls(p[0]->window(), p[1]->window(), p[2]->window())) {
       ++counters_.culled_draw_cull;
       continue;
@@ -435,7 +449,7 @@ void GeometryStage::process_clipped_unfilled_triangle(uint32_t prim_id, uint32_t
       }
     }
     const float det = window_determinant(v[0].window, v[1].window, v[2].window);
-    emit_unfilled(prim_id, v, sizes, det, edge_mask, loaded_[0].varyings());
+    emit_unfilled(prim_id, v, sizes, det, edge_mask, flat);
   }
 }
 
@@ -483,7 +497,7 @@ void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex* v, const 
 }
 
 void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
-  select_viewport(a);
+  select_viewport(provoking_last_ ? b : a);
   ++counters_.input_primitives;
   if (cull_count_) {
     const uint32_t slots[2] = {a, b};
@@ -510,7 +524,7 @@ void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
     }
     v0 = SetupVertex{ends[0]->window(), ends[0]->varyings(), ends[0]->id};
     v1 = SetupVertex{ends[1]->window(), ends[1]->varyings(), ends[1]->id};
-    flat_override = loaded_[0].varyings();
+    flat_override = loaded_[provoking_last_ ? 1 : 0].varyings();  // do_clip_line's copy_flat
   } else {
     v0 = vertex(a);
     v1 = vertex(b);

@@ -25,7 +25,7 @@
 // only matters for triangles whose float and fixed-point areas disagree in sign.
 //
 // A vertex shader writing gl_ViewportIndex: each primitive takes the viewport, scissor and
-// draw region of its provoking (first) vertex's index, as llvmpipe's setup and the draw
+// draw region of its provoking (first or last) vertex's index, as llvmpipe's setup and the draw
 // module's clipper do; each vertex is transformed to window coordinates by its own index
 // (the draw module transforms per vertex, by the index of the first vertex of each group
 // of three in the vertex buffer: identical when the vertices of a primitive agree, which
@@ -114,6 +114,7 @@ class GeometryStage {
   PolygonMode polygon_mode_ = PolygonMode::fill;
   bool unfilled_keeps_facing_ = false;
   bool offset_unfilled_ = false;  // depth bias on an unfilled draw: the draw module's offset stage
+  bool provoking_last_ = false;   // VK_EXT_provoking_vertex's last-vertex mode (!flatshade_first)
   Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;

@@ -76,7 +76,7 @@ SetupOutcome prepare_line(const SetupContext& ctx, const SetupVertex& v1, const 
   p.v[0] = &v1;
   p.v[1] = &v2;
   p.v[2] = nullptr;
-  p.flat_source = v1.varyings;
+  p.flat_source = ctx.provoking_last ? v2.varyings : v1.varyings;  // try_setup_line's pv
   p.front_facing = true;
   p.twice_area_fixed = quad_twice_area(p.x, p.y);
   p.extent_fixed = uint64_t(int64_t(maxx) - minx) + uint64_t(int64_t(maxy) - miny);

@@ -82,7 +82,7 @@ Status validate_draw_input(const DrawInput& draw) {
 namespace {
 
 template <typename Fetch>
-void collect(const DrawInput& draw, const Fetch& fetch, std::vector<AssembledPrimitive>& out) {
+void collect(const DrawInput& draw, const Fetch& fetch, bool provoking_last, std::vector<AssembledPrimitive>& out) {
   const uint32_t length = assembly_length(draw);
   switch (vertices_per_primitive(draw.topology)) {
     case 1:
@@ -96,10 +96,10 @@ void collect(const DrawInput& draw, const Fetch& fetch, std::vector<AssembledPri
       });
       break;
     case 3:
-      assemble_triangles(draw.topology, length, fetch,
-                         [&](uint32_t id, uint32_t a, uint32_t b, uint32_t c) {
-                           out.push_back({id, {a, b, c}});
-                         });
+      assemble_triangles(
+          draw.topology, length, fetch,
+          [&](uint32_t id, uint32_t a, uint32_t b, uint32_t c) { out.push_back({id, {a, b, c}}); },
+          provoking_last);
       break;
     default:
       break;
@@ -108,9 +108,9 @@ void collect(const DrawInput& draw, const Fetch& fetch, std::vector<AssembledPri
 
 }  // namespace
 
-std::vector<AssembledPrimitive> assemble_all(const DrawInput& draw) {
+std::vector<AssembledPrimitive> assemble_all(const DrawInput& draw, bool provoking_last) {
   std::vector<AssembledPrimitive> out;
-  with_fetch(draw, [&](const auto& fetch) { collect(draw, fetch, out); });
+  with_fetch(draw, [&](const auto& fetch) { collect(draw, fetch, provoking_last, out); });
   return out;
 }
 

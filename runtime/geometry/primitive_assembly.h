@@ -1,9 +1,13 @@
 // Primitive assembly: turns a draw's vertex sequence (0..n-1, or indices of 8, 16 or 32
 // bits, with primitive restart) into points, lines and triangles in API order, with the
-// vertex order llvmpipe gives them (lp_setup_vbuf.c, first vertex provoking):
+// vertex order llvmpipe gives them (lp_setup_vbuf.c; the draw module's decomposition is
+// the same). First vertex provoking:
 //   triangle strip  k even (k, k+1, k+2), k odd (k, k+2, k+1)
 //   triangle fan    (k+1, k+2, 0)        -- the first non-spoke vertex provokes
-//   line strip      (k, k+1)
+// last vertex provoking (`provoking_last`):
+//   triangle strip  k even (k, k+1, k+2), k odd (k+1, k, k+2)
+//   triangle fan    (0, k+1, k+2)        -- the last non-spoke vertex provokes
+//   line strip      (k, k+1) in both
 // Primitive restart ends the current strip / fan / unfinished list primitive; the
 // primitive number (gl_PrimitiveID) keeps counting across restarts.
 //
@@ -70,7 +74,8 @@ void with_index_fetch(const DrawInput& draw, Visit& visit) {
 }
 
 template <typename Fetch, typename Emit>
-void assemble_triangles(Topology topology, uint32_t length, const Fetch& fetch, Emit&& emit) {
+void assemble_triangles(Topology topology, uint32_t length, const Fetch& fetch, Emit&& emit,
+                        bool provoking_last = false) {
   uint32_t prim = 0;
   uint32_t v[3];
   uint32_t have = 0;  // vertices collected since the last restart (capped)
@@ -95,7 +100,9 @@ void assemble_triangles(Topology topology, uint32_t length, const Fetch& fetch, 
         if (have < 2) {
           v[have++] = s;
         } else {
-          if (k & 1)
+          if ((k & 1) && provoking_last)
+            emit(prim++, v[1], v[0], s);
+          else if (k & 1)
             emit(prim++, v[0], s, v[1]);
           else
             emit(prim++, v[0], v[1], s);
@@ -112,7 +119,10 @@ void assemble_triangles(Topology topology, uint32_t length, const Fetch& fetch, 
           v[1] = s;
           have = 2;
         } else {
-          emit(prim++, v[1], s, fan_centre);
+          if (provoking_last)
+            emit(prim++, fan_centre, v[1], s);
+          else
+            emit(prim++, v[1], s, fan_centre);
           v[1] = s;
         }
         break;
@@ -175,11 +185,12 @@ void with_fetch(const DrawInput& draw, Visit&& visit) {
 }
 
 // Convenience for tests and tools: the assembled primitives of a validated draw, each as
-// { primitive id, v0, v1, v2 } (unused vertices are kRestart).
+// { primitive id, v0, v1, v2 } (unused vertices are kRestart), in the order of the given
+// provoking-vertex mode.
 struct AssembledPrimitive {
   uint32_t id;
   uint32_t v[3];
 };
-std::vector<AssembledPrimitive> assemble_all(const DrawInput& draw);
+std::vector<AssembledPrimitive> assemble_all(const DrawInput& draw, bool provoking_last = false);
 
 }  // namespace pom::geometry

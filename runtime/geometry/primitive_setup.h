@@ -32,6 +32,10 @@ struct SetupContext {
   float bias_units = 0, bias_slope = 0, bias_clamp = 0;
 
   float line_width = 1.0f;
+  // VK_EXT_provoking_vertex's last-vertex mode (llvmpipe's !flatshade_first): flat values
+  // from a triangle's v2 and a line's second vertex; a clockwise triangle reordered
+  // (v1, v0, v2) instead of (v0, v2, v1), keeping v2 last.
+  bool provoking_last = false;
 };
 
 // A vertex as setup reads it.

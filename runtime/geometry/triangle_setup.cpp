@@ -49,8 +49,22 @@ SetupOutcome prepare_triangle(const SetupContext& ctx, const SetupVertex& v0, co
   p.v[0] = &v0;
   p.v[1] = &v1;
   p.v[2] = &v2;
-  p.flat_source = v0.varyings;
-  if (!ccw) {
+  p.flat_source = ctx.provoking_last ? v2.varyings : v0.varyings;
+  if (!ccw && ctx.provoking_last) {
+    // rotate_fixed_position_01(): swap v0 and v1 so that v2 keeps provoking.
+    int32_t t = p.x[0];
+    p.x[0] = p.x[1];
+    p.x[1] = t;
+    t = p.y[0];
+    p.y[0] = p.y[1];
+    p.y[1] = t;
+    p.dx01 = wrap_sub(0, p.dx01);
+    p.dy01 = wrap_sub(0, p.dy01);
+    p.dx20 = wrap_sub(p.x[2], p.x[0]);
+    p.dy20 = wrap_sub(p.y[2], p.y[0]);
+    p.v[0] = &v1;
+    p.v[1] = &v0;
+  } else if (!ccw) {
     // rotate_fixed_position_12(): swap v1 and v2 so that v0 keeps provoking.
     int32_t t = p.x[2];
     p.x[2] = p.x[1];

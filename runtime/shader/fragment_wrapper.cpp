@@ -184,6 +184,7 @@ bool generate_fragment_wrapper(const ShaderInterface& iface, const FragmentHelpe
        "#extension GL_KHR_shader_subgroup_basic : require\n"
        "#extension GL_KHR_shader_subgroup_quad : require\n"
        "#extension GL_KHR_shader_subgroup_ballot : require\n"
+    << (iface.vulkan_memory_model ? kVulkanMemoryModelGlsl : "")
     << (options.quad_operations == QuadOperations::subgroup ? "#extension GL_KHR_shader_subgroup_shuffle : require\n" : "")
     << "layout(local_size_x = "
     << kFragmentWrapperLocalSize << ") in;\n"

@@ -311,6 +311,10 @@ RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage,
     }
   }
 
+  for (const Instruction& inst : module.instructions())
+    if (inst.opcode == Op::OpMemoryModel && inst.operands.size() >= 2)
+      iface.vulkan_memory_model = spv::MemoryModel(inst.operands[1]) == spv::MemoryModel::Vulkan;
+
   // The entry point.
   uint32_t entry_function = 0;
   std::set<uint32_t> interface_ids;

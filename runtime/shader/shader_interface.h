@@ -46,6 +46,10 @@ struct InterfaceVariable {
   std::vector<InterfaceLeaf> leaves;
 };
 
+// What a wrapper's GLSL declares to be compiled with the Vulkan memory model.
+inline constexpr const char* kVulkanMemoryModelGlsl =
+    "#extension GL_KHR_memory_scope_semantics : require\n#pragma use_vulkan_memory_model\n";
+
 struct ShaderInterface {
   spv::ExecutionModel stage = spv::ExecutionModel::Max;
   uint32_t spirv_version = 0x00010000;
@@ -55,6 +59,9 @@ struct ShaderInterface {
   bool depth_replacing = false;
   bool origin_lower_left = false;
   bool pixel_center_integer = false;
+  // OpMemoryModel Vulkan (zink's modules): the wrappers are compiled with the same model,
+  // as the linker requires one memory model for all modules.
+  bool vulkan_memory_model = false;
 
   // Helpers for wrapper generation and the layer.
   const InterfaceVariable* find_builtin(spv::BuiltIn builtin, bool is_input, const InterfaceBuiltin** which) const;

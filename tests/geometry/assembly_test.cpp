@@ -17,8 +17,9 @@ using pom::geometry::kRestart;
 using pom::geometry::StatusCode;
 using pom::geometry::Topology;
 
-// Vulkan spec, "Primitive Topologies", provoking vertex first.
-std::vector<AssembledPrimitive> reference(Topology t, const std::vector<uint32_t>& slots) {
+// Vulkan spec, "Primitive Topologies", provoking vertex first (or last: the orders of
+// VK_EXT_provoking_vertex's last-vertex mode, as llvmpipe gives them).
+std::vector<AssembledPrimitive> reference(Topology t, const std::vector<uint32_t>& slots, bool last = false) {
   std::vector<AssembledPrimitive> out;
   uint32_t id = 0;
   std::vector<uint32_t> run;
@@ -39,13 +40,16 @@ std::vector<AssembledPrimitive> reference(Topology t, const std::vector<uint32_t
           out.push_back({id++, {run[i], run[i + 1], run[i + 2]}});
         break;
       case Topology::triangle_strip:
-        // v_i, v_{i+1+i%2}, v_{i+2-i%2}
+        // v_i, v_{i+1+i%2}, v_{i+2-i%2}; last: v_{i+i%2}, v_{i+1-i%2}, v_{i+2}
         for (size_t i = 0; i + 2 < n; ++i)
-          out.push_back({id++, {run[i], run[i + 1 + i % 2], run[i + 2 - i % 2]}});
+          out.push_back(last ? AssembledPrimitive{id++, {run[i + i % 2], run[i + 1 - i % 2], run[i + 2]}}
+                             : AssembledPrimitive{id++, {run[i], run[i + 1 + i % 2], run[i + 2 - i % 2]}});
         break;
       case Topology::triangle_fan:
-        // v_{i+1}, v_{i+2}, v_0
-        for (size_t i = 0; i + 2 < n; ++i) out.push_back({id++, {run[i + 1], run[i + 2], run[0]}});
+        // v_{i+1}, v_{i+2}, v_0; last: v_0, v_{i+1}, v_{i+2}
+        for (size_t i = 0; i + 2 < n; ++i)
+          out.push_back(last ? AssembledPrimitive{id++, {run[0], run[i + 1], run[i + 2]}}
+                             : AssembledPrimitive{id++, {run[i + 1], run[i + 2], run[0]}});
         break;
       default:
         break;
@@ -89,6 +93,19 @@ TEST(PrimitiveAssembly, NonIndexedMatchesTheSpecification) {
     }
 }
 
+TEST(PrimitiveAssembly, LastVertexProvokingMatchesTheSpecification) {
+  for (Topology t : kTopologies)
+    for (uint32_t n : {0u, 1u, 2u, 3u, 4u, 5u, 7u, 17u, 100u}) {
+      DrawInput d;
+      d.topology = t;
+      d.vertex_count = n;
+      std::vector<uint32_t> slots(n);
+      for (uint32_t i = 0; i < n; ++i) slots[i] = i;
+      SCOPED_TRACE(pom::geometry::topology_name(t));
+      expect_same(pom::geometry::assemble_all(d, true), reference(t, slots, true));
+    }
+}
+
 template <typename Index>
 void check_indexed_random(IndexType type, uint32_t seed) {
   std::mt19937 rng(seed);
@@ -123,6 +140,7 @@ void check_indexed_random(IndexType type, uint32_t seed) {
       ASSERT_TRUE(pom::geometry::validate_draw_input(d).ok());
       SCOPED_TRACE(pom::geometry::topology_name(t));
       expect_same(pom::geometry::assemble_all(d), reference(t, slots));
+      expect_same(pom::geometry::assemble_all(d, true), reference(t, slots, true));
     }
 }
 

@@ -202,6 +202,26 @@ TEST(GeometryStage, FlatAttributesAfterClippingComeFromTheProvokingVertex) {
   }
 }
 
+// VK_EXT_provoking_vertex's last-vertex mode: the clipped polygon's fan triangles take the
+// original last vertex's flat values, and (unclipped) a clockwise triangle keeps v2.
+TEST(GeometryStage, FlatAttributesComeFromTheLastVertexInLastVertexMode) {
+  VertexBuffer vb(2);
+  vb.layout.interpolation[1] = rec::kInterpFlat;
+  vb.add(-3, -0.5f, 0.5f, 1);  // outside the left plane
+  vb.add(0.8f, -0.5f, 0.5f, 1);
+  vb.add(0.0f, 0.8f, 0.5f, 1);  // provoking
+  vb.add(-0.5f, -0.5f, 0.5f, 1);  // a clockwise (Vulkan area < 0) triangle inside
+  vb.add(0.0f, 0.5f, 0.5f, 1);
+  vb.add(0.5f, -0.5f, 0.5f, 1);  // provoking
+  for (uint32_t v = 0; v < 6; ++v) vb.varying(v, 1)[0] = 5.0f + float(v);
+  RasterState s = full_state(40, 40);
+  s.provoking_vertex = ProvokingVertex::last;
+  const DrawResult r = run_one_draw(vb.draw(Topology::triangle_list), s, 3);
+  ASSERT_GE(r.walk.packets.size(), 3u);  // the clipped polygon's fan, then the second triangle
+  for (const Packet& p : r.walk.packets)
+    EXPECT_EQ(packet_floats(p)[rec::kPrimWordVaryings + 12], p.primitive_id == 0 ? 7.0f : 10.0f);
+}
+
 TEST(GeometryStage, DrawModuleCullsClippedBackFaces) {
   VertexBuffer vb(1);
   vb.add(-3, -0.5f, 0.5f, 1);  // clockwise (Vulkan area < 0) and clipped
@@ -239,9 +259,6 @@ TEST(GeometryStage, BadAndUnsupportedInputGetClearStatuses) {
   VertexBuffer vb = full_screen_quad();
   const RasterState ok = full_state(16, 16);
   RasterState s = ok;
-  s.provoking_vertex = ProvokingVertex::last;
-  expect_rejected(vb.draw(Topology::triangle_list), s, StatusCode::unsupported, "provoking last");
-  s = ok;
   s.line_mode = LineMode::bresenham;
   expect_rejected(vb.draw(Topology::line_list), s, StatusCode::unsupported, "bresenham");
   s = ok;

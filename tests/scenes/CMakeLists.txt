@@ -5,6 +5,7 @@ pomegranate_compile_shaders(pom_scene_shaders "${CMAKE_CURRENT_BINARY_DIR}/shade
   shaders/centroid_color.frag
   shaders/cube_map.frag
   shaders/facing_color.frag
+  shaders/flat_color.frag
   shaders/discard.frag
   shaders/draw_id_color.vert
   shaders/dual_source.frag

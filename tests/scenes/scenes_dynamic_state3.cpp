@@ -2,10 +2,11 @@
 // its render passes: VK_EXT_extended_dynamic_state3 (polygon mode, depth clamp and clip,
 // blend enable / equation / write mask, logic op, samples, sample mask, alpha to coverage
 // and one, line mode and stipple enable, provoking vertex, depth clip control),
-// VK_EXT_line_rasterization's stipple and VK_EXT_color_write_enable; and the last-vertex
-// provoking mode, which the machine does not draw yet and must fall back (scene_tests.cpp
-// names the reason).
+// VK_EXT_line_rasterization's stipple and VK_EXT_color_write_enable; flat shading with
+// the last vertex provoking.
 #include "scene_common.h"
+
+#include "flat_color.frag.h"
 
 namespace pom::scenes {
 
@@ -172,23 +173,62 @@ SceneOutput render_extended_dynamic_state3(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
-// Triangles with the last vertex provoking (which also orders llvmpipe's clipped and
-// clockwise triangles differently): lavapipe draws them; the machine falls back.
+// Flat shading with the last vertex provoking, set dynamically, every vertex its own
+// colour: triangle lists of both windings (a clockwise one is reordered (v1, v0, v2) by
+// llvmpipe), strips and fans (their own vertex orders), triangles clipped by the view
+// volume (the fan around the polygon's first vertex becomes (p[i-1], p[i], p0)), polygon
+// mode LINE (edges flagged in the other order), line lists and strips (flat from the
+// second vertex, also when clipped); then the same list with the first vertex provoking.
 SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
   const DynamicState3Commands c(ctx);
-  RenderTarget target = create_render_target(ctx, 71, 59, VK_FORMAT_D32_SFLOAT);
-  const std::vector<ColorVertex> vertices = random_triangles(4404, 6, 0.2f, 0.6f, 1.0f);
+  RenderTarget target = create_render_target(ctx, 83, 67, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(4404);
+  for (int i = 0; i < 64; ++i)
+    vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, 0.2f + 0.6f * random.next(),
+                        random.next(), random.next(), random.next(), 1.0f});
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
-  VkPipeline pipeline = zink_like_pipeline(ctx, layout, target);
+  VkShaderModule flat = create_shader(ctx, flat_color_frag_spv);
+  auto pipeline_for = [&](VkPrimitiveTopology topology) {
+    PipelineBuilder builder = color_vertex_pipeline(ctx, layout, target.width, target.height, flat);
+    builder.depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL).topology(topology);
+    for (VkDynamicState state : kZinkDynamicStates) builder.dynamic_state(state);
+    builder.dynamic_state(VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY);
+    return builder.render_pass(target.render_pass).build(ctx);
+  };
+  VkPipeline triangles = pipeline_for(VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+  VkPipeline lines = pipeline_for(VK_PRIMITIVE_TOPOLOGY_LINE_LIST);
   submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
     begin_render_pass(cmd, target);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangles);
     const VkDeviceSize zero = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
     set_defaults(c, cmd, target);
     c.provoking_vertex(cmd, VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
     vkCmdDraw(cmd, 18, 1, 0, 0);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_STRIP);
+    vkCmdDraw(cmd, 10, 1, 18, 0);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_FAN);
+    vkCmdDraw(cmd, 8, 1, 28, 0);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    c.polygon_mode(cmd, VK_POLYGON_MODE_LINE);
+    vkCmdDraw(cmd, 12, 1, 36, 0);
+    c.polygon_mode(cmd, VK_POLYGON_MODE_FILL);
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines);
+    set_defaults(c, cmd, target);
+    c.provoking_vertex(cmd, VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_LIST);
+    vkCmdDraw(cmd, 8, 1, 48, 0);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP);
+    vkCmdDraw(cmd, 8, 1, 56, 0);
+
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangles);
+    set_defaults(c, cmd, target);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST);
+    vkCmdDraw(cmd, 9, 1, 3, 0);  // first vertex provoking again
     vkCmdEndRenderPass(cmd);
   });
   return read_target(ctx, target);
@@ -225,7 +265,8 @@ std::vector<Scene> dynamic_state3_scenes() {
                                   "blend enable/equation/write mask, logic op, colour write enable, samples, sample "
                                   "mask, alpha to coverage/one, line mode and stipple, provoking vertex",
        render_extended_dynamic_state3},
-      {"provoking_vertex_last", "VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT set dynamically (falls back)",
+      {"provoking_vertex_last", "flat shading with VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT set dynamically: lists of both "
+                                "windings, strips, fans, clipped triangles, polygon mode LINE, lines and line strips",
        render_provoking_vertex_last},
       {"depth_clip_negative_one_to_one", "VK_EXT_depth_clip_control's [-1, 1] clip-space depth set dynamically, both depth planes crossed",
        render_depth_clip_negative_one_to_one},
