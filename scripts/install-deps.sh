@@ -10,6 +10,7 @@ packages=(
   glslang-tools glslang-dev spirv-tools spirv-headers
   libglm-dev libgtest-dev libpng-dev nlohmann-json3-dev libxcb1-dev
   xvfb xauth gfxreconstruct imagemagick python3
+  piglit
 )
 
 missing=()

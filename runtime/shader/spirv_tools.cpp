@@ -65,9 +65,24 @@ bool link_spirv(const std::vector<SpirvWords>& modules, SpirvWords* out, std::st
   return true;
 }
 
+// glslang is linked into this library, and so are its process-wide symbol tables: they are
+// released when the library is unloaded. The Vulkan loader unloads a layer at every
+// vkDestroyInstance and loads it again at the next vkCreateInstance, which initializes
+// glslang anew; without FinalizeProcess each instance leaked its tables (12 MB).
+struct GlslangProcess {
+  std::once_flag once;
+  bool initialized = false;
+  ~GlslangProcess() {
+    if (initialized) glslang::FinalizeProcess();
+  }
+};
+
 void initialize_glslang() {
-  static std::once_flag once;
-  std::call_once(once, [] { glslang::InitializeProcess(); });
+  static GlslangProcess process;
+  std::call_once(process.once, [] {
+    glslang::InitializeProcess();
+    process.initialized = true;
+  });
 }
 
 bool compile_glsl_compute(const std::string& source, uint32_t spirv_version, SpirvWords* out, std::string* log) {

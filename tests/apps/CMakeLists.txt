@@ -290,3 +290,14 @@ if(POM_GIT AND POM_GFXRECON_REPLAY)
 else()
   message(WARNING "git or gfxrecon-replay missing: apps.clone_alone not registered")
 endif()
+
+# --- piglit through zink through the layer ---------------------------------------------
+# OpenGL tests nobody here wrote (tools/piglit/ci_tests.txt): each result through the
+# layer must equal the native one; the census of where the passes went is printed.
+find_program(POM_PYTHON3 python3)
+if(POM_PYTHON3)
+  add_test(NAME apps.piglit.ci
+           COMMAND "${POM_PYTHON3}" "${CMAKE_SOURCE_DIR}/tools/piglit/piglit_census.py" --set ci
+                   --build "${CMAKE_BINARY_DIR}" --skip-missing)
+  set_tests_properties(apps.piglit.ci PROPERTIES LABELS apps TIMEOUT 600 SKIP_RETURN_CODE 77)
+endif()
