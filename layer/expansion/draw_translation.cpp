@@ -74,7 +74,12 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
                                                          : geometry::FrontFace::counter_clockwise;
   s.depth_clip_enable = r.depth_clip;
   s.depth_zero_to_one = !d.negative_one_to_one;
-  s.provoking_vertex = r.provoking_vertex_last ? geometry::ProvokingVertex::last : geometry::ProvokingVertex::first;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
+  s.provoking_vertex = r.provoking_vertex_last ? geometry::ProvokingVertex::last : geometry::ProvokingVertex::first;
+  s.line_mode = r.line_mode == VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT ? geometry::LineMode::bresenham
+                : r.line_mode == VK_LINE_RASTERIZATION_MODE_RECTANGULAR_SMOOTH_EXT
+                    ? geometry::LineMode::rectangular_smooth
+                    : geometry::LineMode::rectangular;
+  s.line_stipple_enable = r.line_stipple;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;

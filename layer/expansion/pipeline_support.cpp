@@ -115,13 +115,13 @@ bool draws_lines(const DrawState& s) {
   }
 }
 
-// llvmpipe's lines are rectangular unless a pipeline asks for Bresenham or smooth ones
-// (lvp_pipeline.c: line_rectangular, line_smooth), and stippled in the draw module.
+// llvmpipe's lines are rectangular unless a pipeline asks for Bresenham ones (its
+// non-rectangular setup, which the geometry stage reproduces) or smooth ones (the draw
+// module's antialiased-line stage, not reproduced), and stippled in the draw module.
 std::string line_reason(const DrawState& s) {
   if (!draws_lines(s)) return "";
   const RasterizationState& r = s.rasterization;
-  if (r.line_mode != VK_LINE_RASTERIZATION_MODE_DEFAULT_EXT && r.line_mode != VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT)
-    return "line rasterization mode " + number(r.line_mode) + " (Bresenham or smooth lines)";
+  if (r.line_mode == VK_LINE_RASTERIZATION_MODE_RECTANGULAR_SMOOTH_EXT) return "smooth (antialiased) lines";
   if (r.line_stipple) return "stippled lines";
   return "";
 }

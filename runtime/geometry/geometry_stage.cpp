@@ -52,10 +52,11 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
     return Status::error(
         StatusCode::invalid_argument,
         "geometry config is invalid (limits must be >= 1, stamp size even, 2..16384)");
-  if (vertices_per_primitive(draw.topology) == 2) {
-    if (state.line_mode != LineMode::rectangular)
-      return Status::error(StatusCode::unsupported,
-                           "Bresenham and smooth line rasterization are not implemented");
+  const bool lines = vertices_per_primitive(draw.topology) == 2 ||
+                     (vertices_per_primitive(draw.topology) == 3 && state.polygon_mode == PolygonMode::line);
+  if (lines) {
+    if (state.line_mode == LineMode::rectangular_smooth)
+      return Status::error(StatusCode::unsupported, "smooth line rasterization is not implemented");
     if (state.line_stipple_enable)
       return Status::error(StatusCode::unsupported, "line stipple is not implemented");
   }
@@ -110,6 +111,7 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   set_depth_bias(ctx_, state);
   ctx_.line_width = state.line_width;
   ctx_.provoking_last = provoking_last_;
+  ctx_.rectangular_lines = state.line_mode != LineMode::bresenham;
   clipper_.configure(draw.layout, viewport, state.depth_zero_to_one);
 
   ClipTestSettings clip;

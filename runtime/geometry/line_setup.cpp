@@ -2,6 +2,7 @@
 // this file is compiled with -ffp-contract=off.
 #include <cmath>
 #include <cstring>
+#include <utility>
 
 #include "geometry/fixed_point.h"
 #include "geometry/primitive_setup.h"
@@ -34,6 +35,137 @@ uint64_t quad_twice_area(const int32_t* x, const int32_t* y) {
   return twice >= 0 ? uint64_t(twice) : uint64_t(0) - uint64_t(twice);
 }
 
+inline bool sign_of(float x) { return x >= 0; }
+inline float fracf(float f) { return f - std::floor(f); }
+
+// try_setup_line's non-rectangular branch (the bottom edge rule off, as lavapipe has it):
+// the ends shifted by the diamond-exit rule, the quad one integer width across the major
+// axis. v1, v2 in the line's order; x[], y[] in fixed point.
+void non_rectangular_corners(const SetupContext& ctx, const float* v1, const float* v2, int32_t* x, int32_t* y) {
+  const float dx = v1[0] - v2[0];
+  const float dy = v1[1] - v2[1];
+  const float width = ctx.line_width > 1.0f ? ctx.line_width : 1.0f;
+  const float pixel_offset = ctx.pixel_offset;
+  float x_offset = 0, y_offset = 0, x_offset_end = 0, y_offset_end = 0;
+  const float x1diff = v1[0] - std::floor(v1[0]) - 0.5f;
+  float y1diff = v1[1] - std::floor(v1[1]) - 0.5f;
+  float x2diff = v2[0] - std::floor(v2[0]) - 0.5f;
+  float y2diff = v2[1] - std::floor(v2[1]) - 0.5f;
+  const int32_t fixed_width = util_iround(width) * kFixedOne;
+  bool draw_start, draw_end;
+  if (std::fabs(dx) >= std::fabs(dy)) {
+    const float dydx = dy / dx;  // x-major
+    if (y2diff == -0.5f && dy < 0.0f) y2diff = 0.5f;
+    if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) {
+      draw_start = true;
+    } else if (sign_of(x1diff) == sign_of(-dx)) {
+      draw_start = false;
+    } else if (sign_of(-y1diff) != sign_of(dy)) {
+      draw_start = true;
+    } else {
+      const float yintersect = fracf(v1[1]) + x1diff * dydx;
+      draw_start = yintersect < 1.0f && yintersect > 0.0f;
+    }
+    if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) {
+      draw_end = false;
+    } else if (sign_of(x2diff) != sign_of(-dx)) {
+      draw_end = false;
+    } else if (sign_of(-y2diff) == sign_of(dy)) {
+      draw_end = true;
+    } else {
+      const float yintersect = fracf(v2[1]) + x2diff * dydx;
+      draw_end = yintersect < 1.0f && yintersect > 0.0f;
+    }
+    if (dx < 0.0f) {
+      std::swap(v1, v2);  // v2 is to the right of v1
+      const bool will_draw_start = x1diff <= 0.f;
+      if (will_draw_start != draw_start) {
+        x_offset_end = -x1diff - 0.5f;
+        y_offset_end = x_offset_end * dydx;
+      }
+      const bool will_draw_end = x2diff > 0.f;
+      if (will_draw_end != draw_end) {
+        x_offset = -x2diff - 0.5f;
+        y_offset = x_offset * dydx;
+      }
+    } else {
+      const bool will_draw_start = x1diff > 0.f;
+      if (will_draw_start != draw_start) {
+        x_offset = -x1diff + 0.5f;
+        y_offset = x_offset * dydx;
+      }
+      const bool will_draw_end = x2diff <= 0.f;
+      if (will_draw_end != draw_end) {
+        x_offset_end = -x2diff + 0.5f;
+        y_offset_end = x_offset_end * dydx;
+      }
+    }
+    x[0] = snap_line_coord(v1[0] + x_offset - pixel_offset);
+    x[1] = snap_line_coord(v2[0] + x_offset_end - pixel_offset);
+    x[2] = snap_line_coord(v2[0] + x_offset_end - pixel_offset);
+    x[3] = snap_line_coord(v1[0] + x_offset - pixel_offset);
+    y[0] = wrap_sub(snap_line_coord(v1[1] + y_offset - pixel_offset), fixed_width / 2);
+    y[1] = wrap_sub(snap_line_coord(v2[1] + y_offset_end - pixel_offset), fixed_width / 2);
+    y[2] = wrap_add(snap_line_coord(v2[1] + y_offset_end - pixel_offset), fixed_width / 2);
+    y[3] = wrap_add(snap_line_coord(v1[1] + y_offset - pixel_offset), fixed_width / 2);
+  } else {
+    const float dxdy = dx / dy;  // y-major
+    if (x2diff == -0.5f && dx < 0.0f) x2diff = 0.5f;
+    if (std::fabs(x1diff) + std::fabs(y1diff) < 0.5f) {
+      draw_start = true;
+    } else if (sign_of(-y1diff) == sign_of(dy)) {
+      draw_start = false;
+    } else if (sign_of(x1diff) != sign_of(-dx)) {
+      draw_start = true;
+    } else {
+      const float xintersect = fracf(v1[0]) + y1diff * dxdy;
+      draw_start = xintersect < 1.0f && xintersect > 0.0f;
+    }
+    if (std::fabs(x2diff) + std::fabs(y2diff) < 0.5f) {
+      draw_end = false;
+    } else if (sign_of(-y2diff) != sign_of(dy)) {
+      draw_end = false;
+    } else if (sign_of(x2diff) == sign_of(-dx)) {
+      draw_end = true;
+    } else {
+      const float xintersect = fracf(v2[0]) + y2diff * dxdy;
+      draw_end = xintersect < 1.0f && xintersect >= 0.0f;
+    }
+    if (dy > 0.0f) {
+      std::swap(v1, v2);  // v2 is on top of v1
+      const bool will_draw_start = y1diff > 0.f;
+      const bool will_draw_end = y2diff <= 0.f;
+      if (will_draw_start != draw_start) {
+        y_offset_end = -y1diff + 0.5f;
+        x_offset_end = y_offset_end * dxdy;
+      }
+      if (will_draw_end != draw_end) {
+        y_offset = -y2diff + 0.5f;
+        x_offset = y_offset * dxdy;
+      }
+    } else {
+      const bool will_draw_start = y1diff <= 0.f;
+      const bool will_draw_end = y2diff > 0.f;
+      if (will_draw_start != draw_start) {
+        y_offset = -y1diff - 0.5f;
+        x_offset = y_offset * dxdy;
+      }
+      if (will_draw_end != draw_end) {
+        y_offset_end = -y2diff - 0.5f;
+        x_offset_end = y_offset_end * dxdy;
+      }
+    }
+    x[0] = wrap_sub(snap_line_coord(v1[0] + x_offset - pixel_offset), fixed_width / 2);
+    x[1] = wrap_sub(snap_line_coord(v2[0] + x_offset_end - pixel_offset), fixed_width / 2);
+    x[2] = wrap_add(snap_line_coord(v2[0] + x_offset_end - pixel_offset), fixed_width / 2);
+    x[3] = wrap_add(snap_line_coord(v1[0] + x_offset - pixel_offset), fixed_width / 2);
+    y[0] = snap_line_coord(v1[1] + y_offset - pixel_offset);
+    y[1] = snap_line_coord(v2[1] + y_offset_end - pixel_offset);
+    y[2] = snap_line_coord(v2[1] + y_offset_end - pixel_offset);
+    y[3] = snap_line_coord(v1[1] + y_offset - pixel_offset);
+  }
+}
+
 }  // namespace
 
 SetupOutcome prepare_line(const SetupContext& ctx, const SetupVertex& v1, const SetupVertex& v2,
@@ -45,22 +177,26 @@ SetupOutcome prepare_line(const SetupContext& ctx, const SetupVertex& v1, const 
   const float area = dx * dx + dy * dy;
   if (area == 0) return SetupOutcome::culled_zero_area;
 
-  const float pixel_offset = ctx.pixel_offset;
-  const float scale = (ctx.line_width * 0.5f) / std::sqrt(area);
-  const int32_t tx = snap_line_coord(-dy * scale);
-  const int32_t ty = snap_line_coord(+dx * scale);
-  const int32_t x1 = snap_line_coord(v1.window[0] - pixel_offset);
-  const int32_t x2 = snap_line_coord(v2.window[0] - pixel_offset);
-  const int32_t y1 = snap_line_coord(v1.window[1] - pixel_offset);
-  const int32_t y2 = snap_line_coord(v2.window[1] - pixel_offset);
-  p.x[0] = wrap_sub(x1, tx);
-  p.x[1] = wrap_sub(x2, tx);
-  p.x[2] = wrap_add(x2, tx);
-  p.x[3] = wrap_add(x1, tx);
-  p.y[0] = wrap_sub(y1, ty);
-  p.y[1] = wrap_sub(y2, ty);
-  p.y[2] = wrap_add(y2, ty);
-  p.y[3] = wrap_add(y1, ty);
+  if (!ctx.rectangular_lines) {
+    non_rectangular_corners(ctx, v1.window, v2.window, p.x, p.y);
+  } else {
+    const float pixel_offset = ctx.pixel_offset;
+    const float scale = (ctx.line_width * 0.5f) / std::sqrt(area);
+    const int32_t tx = snap_line_coord(-dy * scale);
+    const int32_t ty = snap_line_coord(+dx * scale);
+    const int32_t x1 = snap_line_coord(v1.window[0] - pixel_offset);
+    const int32_t x2 = snap_line_coord(v2.window[0] - pixel_offset);
+    const int32_t y1 = snap_line_coord(v1.window[1] - pixel_offset);
+    const int32_t y2 = snap_line_coord(v2.window[1] - pixel_offset);
+    p.x[0] = wrap_sub(x1, tx);
+    p.x[1] = wrap_sub(x2, tx);
+    p.x[2] = wrap_add(x2, tx);
+    p.x[3] = wrap_add(x1, tx);
+    p.y[0] = wrap_sub(y1, ty);
+    p.y[1] = wrap_sub(y2, ty);
+    p.y[2] = wrap_add(y2, ty);
+    p.y[3] = wrap_add(y1, ty);
+  }
 
   const int32_t minx = min4(p.x), maxx = max4(p.x), miny = min4(p.y), maxy = max4(p.y);
   PixelRect bbox;
@@ -96,10 +232,22 @@ void write_line_setup(const SetupContext& ctx, const PreparedPrimitive& p, uint3
 
   const float* w1 = p.v[0]->window;
   const float* w2 = p.v[1]->window;
-  // struct lp_line_info of a rectangular line: dx, dy unchanged.
-  const float dx = w1[0] - w2[0];
-  const float dy = w1[1] - w2[1];
+  // struct lp_line_info: dx, dy unchanged for a rectangular line; a non-rectangular one
+  // interpolates along its major axis only ("the preferred wide-lines formula").
+  float dx = w1[0] - w2[0];
+  float dy = w1[1] - w2[1];
   const float oneoverarea = 1.0f / (dx * dx + dy * dy);
+  if (!ctx.rectangular_lines) {
+    if (std::fabs(dx) >= std::fabs(dy)) {
+      const float dydx = dy / dx;
+      dx *= 1.0f + dydx * dydx;
+      dy = 0.0f;
+    } else {
+      const float dxdy = dx / dy;
+      dx = 0.0f;
+      dy *= 1.0f + dxdy * dxdy;
+    }
+  }
   const float x_center = w1[0] - ctx.pixel_offset;
   const float y_center = w1[1] - ctx.pixel_offset;
   // linear_coef() / perspective_coef().

@@ -36,6 +36,9 @@ struct SetupContext {
   // from a triangle's v2 and a line's second vertex; a clockwise triangle reordered
   // (v1, v0, v2) instead of (v0, v2, v1), keeping v2 last.
   bool provoking_last = false;
+  // VK_EXT_line_rasterization: false for Bresenham lines, llvmpipe's non-rectangular line
+  // setup (diamond-exit ends, an integer width across the major axis).
+  bool rectangular_lines = true;
 };
 
 // A vertex as setup reads it.

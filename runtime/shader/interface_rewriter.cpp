@@ -276,6 +276,58 @@ std::vector<ShaderInterface::LeafRef> ShaderInterface::leaves(bool inputs) const
   return out;
 }
 
+namespace {
+
+bool is_layout_decoration(spv::Decoration d) {
+  return d == spv::Decoration::ArrayStride || d == spv::Decoration::MatrixStride || d == spv::Decoration::Offset;
+}
+
+// `type` and the array element, matrix column and struct member types inside it.
+void collect_nested_types(const SpirvModule& module, uint32_t type, std::set<uint32_t>* out) {
+  if (!out->insert(type).second) return;
+  const Instruction* t = module.definition(type);
+  if (!t) return;
+  switch (t->opcode) {
+    case Op::OpTypeArray:
+    case Op::OpTypeRuntimeArray:
+    case Op::OpTypeMatrix: collect_nested_types(module, t->operands[1], out); break;
+    case Op::OpTypeStruct:
+      for (size_t m = 1; m < t->operands.size(); ++m) collect_nested_types(module, t->operands[m], out);
+      break;
+    default: break;
+  }
+}
+
+// The types inside variables of the explicitly laid-out storage classes.
+std::set<uint32_t> layout_types(const SpirvModule& module) {
+  std::set<uint32_t> out;
+  for (const Instruction& inst : module.instructions()) {
+    if (inst.opcode != Op::OpTypePointer) continue;
+    switch (spv::StorageClass(inst.operands[1])) {
+      case spv::StorageClass::Uniform:
+      case spv::StorageClass::StorageBuffer:
+      case spv::StorageClass::PushConstant:
+      case spv::StorageClass::PhysicalStorageBuffer: collect_nested_types(module, inst.operands[2], &out); break;
+      default: break;
+    }
+  }
+  return out;
+}
+
+bool has_layout_decoration(const SpirvModule& module, uint32_t type) {
+  for (const Instruction& inst : module.instructions()) {
+    if (inst.opcode == Op::OpDecorate && inst.operands[0] == type &&
+        is_layout_decoration(spv::Decoration(inst.operands[1])))
+      return true;
+    if (inst.opcode == Op::OpMemberDecorate && inst.operands[0] == type &&
+        is_layout_decoration(spv::Decoration(inst.operands[2])))
+      return true;
+  }
+  return false;
+}
+
+}  // namespace
+
 RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage, const std::string& entry_name) {
   RewriteOutcome outcome;
   ShaderInterface& iface = outcome.interface;
@@ -451,6 +503,21 @@ RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage,
       }
     }
   }
+  // Layout decorations (ArrayStride, MatrixStride, Offset) on the types of interface
+  // variables: the wrapper's GLSL declares the same types without them, and the linker
+  // takes a decorated and an undecorated type for different ones (zink decorates its
+  // ClipDistance array with ArrayStride 4). They mean nothing for Private variables; a type
+  // a laid-out buffer shares keeps them, and its interface variable is refused.
+  std::set<uint32_t> laid_out = layout_types(module);
+  std::set<uint32_t> interface_types;
+  for (const InterfaceVariable& var : iface.variables) {
+    const Instruction* pointer = module.definition(module.definition(var.id)->operands[0]);
+    collect_nested_types(module, pointer->operands[2], &interface_types);
+  }
+  for (uint32_t t : interface_types)
+    if (laid_out.count(t) && has_layout_decoration(module, t))
+      return fail("unsupported: an interface variable whose type a buffer's layout also decorates");
+
   std::vector<Instruction> kept;
   kept.reserve(module.instructions().size());
   for (Instruction& inst : module.instructions()) {
@@ -463,9 +530,11 @@ RewriteOutcome rewrite_interface(SpirvModule& module, spv::ExecutionModel stage,
         drop = io_variables.count(inst.operands[0]) && is_interface_decoration(spv::Decoration(inst.operands[1]));
         drop = drop || (interface_structs.count(inst.operands[0]) &&
                         spv::Decoration(inst.operands[1]) == spv::Decoration::Block);
+        drop = drop || (interface_types.count(inst.operands[0]) && is_layout_decoration(spv::Decoration(inst.operands[1])));
         break;
       case Op::OpMemberDecorate:
         drop = interface_structs.count(inst.operands[0]) && is_interface_decoration(spv::Decoration(inst.operands[2]));
+        drop = drop || (interface_types.count(inst.operands[0]) && is_layout_decoration(spv::Decoration(inst.operands[2])));
         break;
       default: break;
     }

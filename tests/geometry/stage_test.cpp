@@ -259,8 +259,8 @@ TEST(GeometryStage, BadAndUnsupportedInputGetClearStatuses) {
   VertexBuffer vb = full_screen_quad();
   const RasterState ok = full_state(16, 16);
   RasterState s = ok;
-  s.line_mode = LineMode::bresenham;
-  expect_rejected(vb.draw(Topology::line_list), s, StatusCode::unsupported, "bresenham");
+  s.line_mode = LineMode::rectangular_smooth;
+  expect_rejected(vb.draw(Topology::line_list), s, StatusCode::unsupported, "smooth lines");
   s = ok;
   s.line_stipple_enable = true;
   expect_rejected(vb.draw(Topology::line_strip), s, StatusCode::unsupported, "stipple");

@@ -110,8 +110,8 @@ void set_defaults(const DynamicState3Commands& c, VkCommandBuffer cmd, const Ren
   c.provoking_vertex(cmd, VK_PROVOKING_VERTEX_MODE_FIRST_VERTEX_EXT);
 }
 
-// One pipeline with every state of kZinkDynamicStates dynamic, drawn with: fill; lines and
-// points (polygon mode); blending over with a partial write mask; a logic op; depth clamp
+// One pipeline with every state of kZinkDynamicStates dynamic, drawn with: fill; lines
+// (rectangular and Bresenham) and points (polygon mode); blending over with a partial write mask; a logic op; depth clamp
 // without depth clip (a rectangle beyond the far plane lands at depth 1); a colour write
 // enable off (nothing lands), then on again.
 SceneOutput render_extended_dynamic_state3(GpuContext& ctx) {
@@ -136,6 +136,9 @@ SceneOutput render_extended_dynamic_state3(GpuContext& ctx) {
 
     c.polygon_mode(cmd, VK_POLYGON_MODE_LINE);
     vkCmdDraw(cmd, 12, 1, 12, 0);
+    c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT);  // llvmpipe's non-rectangular lines
+    vkCmdDraw(cmd, 12, 1, 0, 0);
+    c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
     c.polygon_mode(cmd, VK_POLYGON_MODE_POINT);
     vkCmdDraw(cmd, 6, 1, 24, 0);
     c.polygon_mode(cmd, VK_POLYGON_MODE_FILL);
@@ -224,6 +227,8 @@ SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
     vkCmdDraw(cmd, 8, 1, 48, 0);
     vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP);
     vkCmdDraw(cmd, 8, 1, 56, 0);
+    c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT);
+    vkCmdDraw(cmd, 16, 1, 48, 0);
 
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, triangles);
     set_defaults(c, cmd, target);
