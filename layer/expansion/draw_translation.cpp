@@ -79,7 +79,9 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
                 : r.line_mode == VK_LINE_RASTERIZATION_MODE_RECTANGULAR_SMOOTH_EXT
                     ? geometry::LineMode::rectangular_smooth
                     : geometry::LineMode::rectangular;
-  s.line_stipple_enable = r.line_stipple;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
+  s.line_stipple_enable = r.line_stipple;
+  s.line_stipple_factor = r.line_stipple_factor;
+  s.line_stipple_pattern = r.line_stipple_pattern;  // VK_EXT_depth_clip_control: near plane -w, z scaled by (f - n) / 2
   s.depth_format = geometry::DepthFormat::none;
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;

@@ -117,12 +117,20 @@ bool draws_lines(const DrawState& s) {
 
 // llvmpipe's lines are rectangular unless a pipeline asks for Bresenham ones (its
 // non-rectangular setup, which the geometry stage reproduces) or smooth ones (the draw
-// module's antialiased-line stage, not reproduced), and stippled in the draw module.
+// module's antialiased-line stage, not reproduced), and stippled in the draw module (as
+// the geometry stage does).
 std::string line_reason(const DrawState& s) {
   if (!draws_lines(s)) return "";
   const RasterizationState& r = s.rasterization;
   if (r.line_mode == VK_LINE_RASTERIZATION_MODE_RECTANGULAR_SMOOTH_EXT) return "smooth (antialiased) lines";
-  if (r.line_stipple) return "stippled lines";
+  // Stippled line lists and strips: the geometry stage's stipple stage (flat varyings
+  // refused there, as it interpolates them); polygon-mode lines are stippled across a
+  // triangle's edges, which it does not do.
+  if (r.line_stipple && s.topology != VK_PRIMITIVE_TOPOLOGY_LINE_LIST && s.topology != VK_PRIMITIVE_TOPOLOGY_LINE_STRIP)
+    return "stippled polygon-mode lines";
+  // A stippled line goes through the draw module's pipeline, whose wide-line stage draws
+  // wide ones as two triangles (draw_pipe_wide_line.c), not reproduced.
+  if (r.line_stipple && r.line_width > 1.0f) return "wide stippled lines";
   return "";
 }
 

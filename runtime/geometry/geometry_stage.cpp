@@ -57,8 +57,15 @@ Status GeometryStage::check_state(const DrawInput& draw, const RasterState& stat
   if (lines) {
     if (state.line_mode == LineMode::rectangular_smooth)
       return Status::error(StatusCode::unsupported, "smooth line rasterization is not implemented");
-    if (state.line_stipple_enable)
-      return Status::error(StatusCode::unsupported, "line stipple is not implemented");
+    if (state.line_stipple_enable && state.polygon_mode == PolygonMode::line &&
+        vertices_per_primitive(draw.topology) == 3)
+      return Status::error(StatusCode::unsupported, "stippled polygon-mode lines are not implemented");
+    if (state.line_stipple_enable && state.line_width > 1.0f)
+      return Status::error(StatusCode::unsupported, "wide stippled lines are not implemented");
+    // The stipple stage interpolates every output of a dash's new ends, flat ones too.
+    for (uint32_t i = 0; state.line_stipple_enable && i < draw.layout.varying_count; ++i)
+      if (draw.layout.interpolation[i] == rec::kInterpFlat)
+        return Status::error(StatusCode::unsupported, "stippled lines with flat varyings are not implemented");
   }
   if (state.framebuffer_width > kMaxFramebuffer || state.framebuffer_height > kMaxFramebuffer)
     return Status::error(StatusCode::out_of_range,
@@ -112,6 +119,10 @@ Status GeometryStage::run_draw(const DrawInput& draw, const RasterState& state,
   ctx_.line_width = state.line_width;
   ctx_.provoking_last = provoking_last_;
   ctx_.rectangular_lines = state.line_mode != LineMode::bresenham;
+  stipple_ = state.line_stipple_enable && vertices_per_primitive(draw.topology) == 2;
+  stipple_factor_ = state.line_stipple_factor ? state.line_stipple_factor : 1;
+  stipple_pattern_ = state.line_stipple_pattern;
+  stipple_counter_ = 0;
   clipper_.configure(draw.layout, viewport, state.depth_zero_to_one);
 
   ClipTestSettings clip;
@@ -193,7 +204,7 @@ void GeometryStage::run_assembly(const DrawInput& draw, const Fetch& fetch) {
       break;
     case 2:
       assemble_lines(draw.topology, length, fetch,
-                     [this](uint32_t id, uint32_t a, uint32_t b) { process_line(id, a, b); });
+                     [this](uint32_t id, uint32_t a, uint32_t b, bool first) { process_line(id, a, b, first); });
       break;
     default:
       assemble_triangles(
@@ -498,7 +509,8 @@ void GeometryStage::emit_unfilled(uint32_t prim_id, const SetupVertex* v, const 
   }
 }
 
-void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
+void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b, bool first_of_strip) {
+  if (first_of_strip) stipple_counter_ = 0;
   select_viewport(provoking_last_ ? b : a);
   ++counters_.input_primitives;
   if (cull_count_) {
@@ -531,6 +543,15 @@ void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
     v0 = vertex(a);
     v1 = vertex(b);
   }
+  if (stipple_) {
+    emit_stippled_line(prim_id, v0, v1);
+    return;
+  }
+  emit_line(prim_id, v0, v1, flat_override);
+}
+
+void GeometryStage::emit_line(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1,
+                              const float* flat_override) {
   PreparedPrimitive p;
   switch (prepare_line(ctx_, v0, v1, &p)) {
     case SetupOutcome::drawn:
@@ -544,6 +565,62 @@ void GeometryStage::process_line(uint32_t prim_id, uint32_t a, uint32_t b) {
   }
   if (flat_override) p.flat_source = flat_override;
   emit(prim_id, p);
+}
+
+// draw_pipe_stipple.c: the line walked one pixel of its length (Euclidean for rectangular
+// lines, the major axis for Bresenham ones) at a time, pixel i
+// on when bit ((counter + i) / factor) & 15 of the pattern is; each run of on pixels
+// becomes a line between the points at t = start / length and end / length (or the
+// line's own end), every attribute interpolated linearly in screen space (its window
+// position, 1/w included, and its outputs); the counter goes on by ceil(length) along a
+// strip.
+void GeometryStage::emit_stippled_line(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1) {
+  const float* p0 = v0.window;
+  const float* p1 = v1.window;
+  float length;
+  if (ctx_.rectangular_lines) {
+    const float dx = p1[0] - p0[0];
+    const float dy = p1[1] - p0[1];
+    length = std::sqrt(dx * dx + dy * dy);
+  } else {
+    const float dx = p0[0] > p1[0] ? p0[0] - p1[0] : p1[0] - p0[0];
+    const float dy = p0[1] > p1[1] ? p0[1] - p1[1] : p1[1] - p0[1];
+    length = dx > dy ? dx : dy;  // MAX2
+  }
+  const int32_t whole = std::isfinite(length) ? int32_t(std::ceil(length)) : 0;
+  const uint32_t words = 4u * ctx_.varying_count;
+  auto interpolate = [&](float t, float* window, float* varyings) {
+    for (int k = 0; k < 4; ++k) window[k] = p0[k] + t * (p1[k] - p0[k]);
+    for (uint32_t k = 0; k < words; ++k) varyings[k] = v0.varyings[k] + t * (v1.varyings[k] - v0.varyings[k]);
+  };
+  auto segment = [&](float t0, float t1) {
+    float w0[4], w1[4];
+    SetupVertex a = v0, b = v1;
+    if (t0 > 0.0f) {
+      interpolate(t0, w0, stipple_varyings_[0].data());
+      a = SetupVertex{w0, stipple_varyings_[0].data(), v0.id};
+    }
+    if (t1 < 1.0f) {
+      interpolate(t1, w1, stipple_varyings_[1].data());
+      b = SetupVertex{w1, stipple_varyings_[1].data(), v1.id};
+    }
+    emit_line(prim_id, a, b, nullptr);
+  };
+  for (auto& v : stipple_varyings_) v.resize(words);
+  float start = 0;
+  bool on = false;
+  for (int32_t i = 0; i < whole; ++i) {
+    const uint32_t bit = ((stipple_counter_ + uint32_t(i)) / stipple_factor_) & 15u;
+    const bool result = ((1u << bit) & stipple_pattern_) != 0;
+    if (result == on) continue;
+    if (on)
+      segment(start / length, float(i) / length);
+    else
+      start = float(i);
+    on = result;
+  }
+  if (on && start < length) segment(start / length, 1.0f);
+  stipple_counter_ += uint32_t(whole);
 }
 
 void GeometryStage::process_point(uint32_t prim_id, uint32_t a) {

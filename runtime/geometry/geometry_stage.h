@@ -86,7 +86,9 @@ class GeometryStage {
   bool all_finite_in_front(uint32_t slot) const;
   void emit_unfilled(uint32_t prim_id, const SetupVertex* v, const float point_sizes[3], float det,
                      uint32_t edge_mask, const float* flat_source);
-  void process_line(uint32_t prim_id, uint32_t a, uint32_t b);
+  void process_line(uint32_t prim_id, uint32_t a, uint32_t b, bool first_of_strip);
+  void emit_line(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1, const float* flat_override);
+  void emit_stippled_line(uint32_t prim_id, const SetupVertex& v0, const SetupVertex& v1);
   void process_point(uint32_t prim_id, uint32_t a);
   bool cull_distance_rejects(const uint32_t* slots, uint32_t count) const;
   bool draw_module_culls(const float* w0, const float* w1, const float* w2) const;
@@ -115,6 +117,11 @@ class GeometryStage {
   bool unfilled_keeps_facing_ = false;
   bool offset_unfilled_ = false;  // depth bias on an unfilled draw: the draw module's offset stage
   bool provoking_last_ = false;   // VK_EXT_provoking_vertex's last-vertex mode (!flatshade_first)
+  // Line stipple (the draw module's stipple stage): the pattern's position along a strip.
+  bool stipple_ = false;
+  uint32_t stipple_factor_ = 1, stipple_counter_ = 0;
+  uint16_t stipple_pattern_ = 0xffff;
+  std::vector<float> stipple_varyings_[2];  // a dash's new ends
   Status deferred_status_;  // found during assembly (the pass must go to the driver)
   SetupContext ctx_;
   std::vector<TransformedVertex> transformed_;

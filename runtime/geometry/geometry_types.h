@@ -71,6 +71,8 @@ struct RasterState {
   float line_width = 1.0f;
   LineMode line_mode = LineMode::rectangular;
   bool line_stipple_enable = false;
+  uint32_t line_stipple_factor = 1;  // Vulkan's (1-256), not the draw module's factor - 1
+  uint16_t line_stipple_pattern = 0xffff;
 
   Viewport viewport;
   // Scissor (offset and extent, as Vulkan gives it) and the framebuffer size lavapipe

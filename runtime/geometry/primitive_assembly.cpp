@@ -91,7 +91,7 @@ void collect(const DrawInput& draw, const Fetch& fetch, bool provoking_last, std
       });
       break;
     case 2:
-      assemble_lines(draw.topology, length, fetch, [&](uint32_t id, uint32_t a, uint32_t b) {
+      assemble_lines(draw.topology, length, fetch, [&](uint32_t id, uint32_t a, uint32_t b, bool) {
         out.push_back({id, {a, b, kRestart}});
       });
       break;

@@ -132,11 +132,14 @@ void assemble_triangles(Topology topology, uint32_t length, const Fetch& fetch, 
   }
 }
 
+// emit(id, a, b, first): `first` for a line that starts the stipple pattern anew (every
+// line of a list, the first of each strip: the draw module's DRAW_PIPE_RESET_STIPPLE).
 template <typename Fetch, typename Emit>
 void assemble_lines(Topology topology, uint32_t length, const Fetch& fetch, Emit&& emit) {
   uint32_t prim = 0;
   uint32_t previous = 0;
   bool have = false;
+  bool first = true;
   for (uint32_t i = 0; i < length; ++i) {
     const uint32_t s = fetch(i);
     if (s == kRestart) {
@@ -146,9 +149,11 @@ void assemble_lines(Topology topology, uint32_t length, const Fetch& fetch, Emit
     if (!have) {
       previous = s;
       have = true;
+      first = true;
       continue;
     }
-    emit(prim++, previous, s);
+    emit(prim++, previous, s, first);
+    first = false;
     if (topology == Topology::line_strip)
       previous = s;
     else

@@ -263,7 +263,8 @@ TEST(GeometryStage, BadAndUnsupportedInputGetClearStatuses) {
   expect_rejected(vb.draw(Topology::line_list), s, StatusCode::unsupported, "smooth lines");
   s = ok;
   s.line_stipple_enable = true;
-  expect_rejected(vb.draw(Topology::line_strip), s, StatusCode::unsupported, "stipple");
+  s.line_width = 2.0f;
+  expect_rejected(vb.draw(Topology::line_strip), s, StatusCode::unsupported, "wide stipple");
   expect_rejected(vb.draw(Topology::triangle_list_with_adjacency), ok, StatusCode::unsupported,
                   "adjacency");
   expect_rejected(vb.draw(Topology::patch_list), ok, StatusCode::unsupported, "patches");

@@ -227,6 +227,7 @@ void GpuContext::create_device() {
   enabled.features.multiDrawIndirect = supported.features.multiDrawIndirect;
   enabled.features.drawIndirectFirstInstance = supported.features.drawIndirectFirstInstance;
   enabled.features.fillModeNonSolid = supported.features.fillModeNonSolid;
+  enabled.features.wideLines = supported.features.wideLines;  // the line-stipple scene's wide strip
   enabled.features.depthClamp = supported.features.depthClamp;
   enabled.features.depthBiasClamp = supported.features.depthBiasClamp;  // the polygon-mode bias scenes
   enabled.features.occlusionQueryPrecise = supported.features.occlusionQueryPrecise;

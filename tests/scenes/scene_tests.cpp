@@ -30,6 +30,7 @@ const std::map<std::string, std::string> kExpectedFallbacks = {
     {"occlusion_query_across_pass", "a query begun before the render pass is active in it"},
     {"biased_sample_mixed_samplers", "a biased 2D sample while the device has samplers with and without anisotropy"},
     {"format_b8g8r8a8_alone", "which llvmpipe may draw on its linear path"},
+    {"line_stipple_wide", "wide stippled lines"},
 };
 
 // Scenes whose colours the machine can match only to 1 LSB in pomegranate mode on some

@@ -239,6 +239,68 @@ SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
   return read_target(ctx, target);
 }
 
+// Stippled lines (VK_EXT_line_rasterization, set dynamically as zink does for
+// GL_LINE_STIPPLE): line lists (the pattern restarts at every line) and strips (it runs on
+// along the strip, across a restart too), factors 1 to 3, rectangular and Bresenham, lines
+// clipped by the view volume, every vertex its own colour (each dash's ends interpolated in
+// screen space); with `wide`, a wide stippled strip too (the draw module's wide-line stage:
+// the pass falls back).
+SceneOutput render_line_stipple(GpuContext& ctx, bool wide) {
+  const DynamicState3Commands c(ctx);
+  RenderTarget target = create_render_target(ctx, 91, 73, VK_FORMAT_D32_SFLOAT);
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(6606);
+  for (int i = 0; i < 48; ++i)
+    vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, 0.2f + 0.6f * random.next(),
+                        random.next(), random.next(), random.next(), 1.0f});
+  Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
+  const std::vector<uint16_t> strip_indices = {24, 25, 26, 27, 28, 0xFFFF, 29, 30, 31, 32};
+  Buffer index_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, strip_indices);
+  VkPipelineLayout layout = create_pipeline_layout(ctx, {});
+  PipelineBuilder builder = color_vertex_pipeline(ctx, layout, target.width, target.height);
+  builder.depth(true, true, VK_COMPARE_OP_LESS_OR_EQUAL).topology(VK_PRIMITIVE_TOPOLOGY_LINE_LIST);
+  for (VkDynamicState state : kZinkDynamicStates) builder.dynamic_state(state);
+  builder.dynamic_state(VK_DYNAMIC_STATE_PRIMITIVE_TOPOLOGY).dynamic_state(VK_DYNAMIC_STATE_PRIMITIVE_RESTART_ENABLE);
+  builder.dynamic_state(VK_DYNAMIC_STATE_LINE_WIDTH);
+  VkPipeline pipeline = builder.render_pass(target.render_pass).build(ctx);
+  submit_one_shot(ctx, [&](VkCommandBuffer cmd) {
+    begin_render_pass(cmd, target);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer.buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, index_buffer.buffer, 0, VK_INDEX_TYPE_UINT16);
+    set_defaults(c, cmd, target);
+    vkCmdSetLineWidth(cmd, 1.0f);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_FALSE);
+    c.line_stipple_enable(cmd, VK_TRUE);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_LIST);
+    c.line_stipple(cmd, 1, 0x0f0f);
+    vkCmdDraw(cmd, 12, 1, 0, 0);
+    c.line_stipple(cmd, 3, 0xa5c3);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP);
+    vkCmdDraw(cmd, 12, 1, 12, 0);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_TRUE);
+    c.line_stipple(cmd, 2, 0x33f1);
+    vkCmdDrawIndexed(cmd, uint32_t(strip_indices.size()), 1, 0, 0, 0);
+    vkCmdSetPrimitiveRestartEnable(cmd, VK_FALSE);
+    c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_BRESENHAM_EXT);
+    c.line_stipple(cmd, 2, 0x00ff);
+    vkCmdDraw(cmd, 10, 1, 33, 0);
+    vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_LIST);
+    c.line_stipple(cmd, 1, 0x5555);
+    vkCmdDraw(cmd, 4, 1, 43, 0);
+    if (wide) {
+      c.line_mode(cmd, VK_LINE_RASTERIZATION_MODE_RECTANGULAR_EXT);
+      vkCmdSetLineWidth(cmd, 3.0f);
+      vkCmdSetPrimitiveTopology(cmd, VK_PRIMITIVE_TOPOLOGY_LINE_STRIP);
+      c.line_stipple(cmd, 2, 0x0ff0);
+      vkCmdDraw(cmd, 8, 1, 0, 0);
+    }
+    vkCmdEndRenderPass(cmd);
+  });
+  return read_target(ctx, target);
+}
+
 // OpenGL's clip-space depth range [-1, 1] (VK_EXT_depth_clip_control), set dynamically,
 // with triangles crossing both depth planes (z from -1.3 to 1.3, w = 1): the near plane
 // is z = -w and depth is scaled by half the range.
@@ -273,6 +335,11 @@ std::vector<Scene> dynamic_state3_scenes() {
       {"provoking_vertex_last", "flat shading with VK_PROVOKING_VERTEX_MODE_LAST_VERTEX_EXT set dynamically: lists of both "
                                 "windings, strips, fans, clipped triangles, polygon mode LINE, lines and line strips",
        render_provoking_vertex_last},
+      {"line_stipple", "stippled line lists and strips (with a restart), factors 1-3, rectangular and Bresenham, "
+                       "clipped, set dynamically",
+       [](GpuContext& ctx) { return render_line_stipple(ctx, false); }},
+      {"line_stipple_wide", "the same and a stippled line of width 3 (falls back)",
+       [](GpuContext& ctx) { return render_line_stipple(ctx, true); }},
       {"depth_clip_negative_one_to_one", "VK_EXT_depth_clip_control's [-1, 1] clip-space depth set dynamically, both depth planes crossed",
        render_depth_clip_negative_one_to_one},
   };
