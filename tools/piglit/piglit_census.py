@@ -159,7 +159,8 @@ def main():
             driver += on_driver
             for by, reason in passes:
                 if by != "layer":
-                    census[reason or "no reason given"] += 1
+                    # SPIR-V ids (%344) differ from shader to shader: one line per kind of reason.
+                    census[re.sub(r"%\d+", "%N", reason.strip()) or "no reason given"] += 1
             same = native_result == layer_result
             records.append({"test": test, "native": native_result, "layer": layer_result,
                             "machine_passes": on_machine, "driver_passes": on_driver})
