@@ -86,7 +86,8 @@ geometry::RasterState raster_state_of(const RenderPassPlan& plan, const PlannedD
   if (plan.depth_attachment) {
     const VkFormat f = plan.depth_attachment->format;
     s.depth_format = f == VK_FORMAT_D16_UNORM           ? geometry::DepthFormat::unorm16
-                     : f == VK_FORMAT_D24_UNORM_S8_UINT ? geometry::DepthFormat::unorm24
+                     : f == VK_FORMAT_D24_UNORM_S8_UINT || f == VK_FORMAT_X8_D24_UNORM_PACK32
+                         ? geometry::DepthFormat::unorm24
                      : f == VK_FORMAT_S8_UINT           ? geometry::DepthFormat::none
                                                         : geometry::DepthFormat::float32;
   }

@@ -1,7 +1,7 @@
 // Attachments of a render pass or of dynamic rendering, resolved to image subresources
 // (plan_attachments.h). The limits here are those of the executor: 0 to 8 colour
 // attachments of the fragment machine's formats (machine/fragment_state.h), a
-// depth/stencil attachment (D16, D32, D24S8, D32S8, S8; required without colour
+// depth/stencil attachment (D16, D32, D24S8, X8_D24, D32S8, S8; required without colour
 // attachments), one sample, one layer, one subpass, nothing resolved, read as input or
 // preserved; not llvmpipe's linear-path framebuffer (a lone B8G8R8A8 UNORM target).
 #include "expansion/plan_attachments.h"
@@ -45,7 +45,7 @@ bool supported_color_format(VkFormat f) {
 
 bool supported_depth_format(VkFormat f) {
   return f == VK_FORMAT_D16_UNORM || f == VK_FORMAT_D32_SFLOAT || f == VK_FORMAT_D24_UNORM_S8_UINT ||
-         f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_S8_UINT;
+         f == VK_FORMAT_X8_D24_UNORM_PACK32 || f == VK_FORMAT_D32_SFLOAT_S8_UINT || f == VK_FORMAT_S8_UINT;
 }
 
 // The aspects a depth/stencil attachment of format `f` has.
@@ -84,7 +84,7 @@ std::string check_color_format(VkFormat f) {
 }
 
 std::string check_depth_format(VkFormat f) {
-  if (!supported_depth_format(f)) return "depth/stencil attachment format " + number(f) + " (only D16, D32, D24S8, D32S8, S8)";
+  if (!supported_depth_format(f)) return "depth/stencil attachment format " + number(f) + " (only D16, D32, D24S8, X8_D24, D32S8, S8)";
   return "";
 }
 

@@ -105,6 +105,7 @@ bool framebuffer_layout(const FramebufferFormats& formats, FramebufferLayout* la
     case VK_FORMAT_D16_UNORM: l.depth_format = rec::kDepthFormatD16; break;
     case VK_FORMAT_D32_SFLOAT: l.depth_format = rec::kDepthFormatD32F; break;
     case VK_FORMAT_D24_UNORM_S8_UINT: l.depth_format = rec::kDepthFormatD24; l.stencil = true; break;
+    case VK_FORMAT_X8_D24_UNORM_PACK32: l.depth_format = rec::kDepthFormatD24; break;  // zink's GL depth
     case VK_FORMAT_D32_SFLOAT_S8_UINT: l.depth_format = rec::kDepthFormatD32F; l.stencil = true; break;
     case VK_FORMAT_S8_UINT: l.stencil = true; break;
     default:

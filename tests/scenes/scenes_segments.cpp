@@ -229,6 +229,8 @@ std::vector<Scene> segment_scenes() {
        [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D32_SFLOAT); }},
       {"depth_bias_d16", "constant and slope depth bias on D16_UNORM",
        [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_D16_UNORM); }},
+      {"depth_bias_x8_d24", "constant and slope depth bias on X8_D24_UNORM_PACK32 (zink's OpenGL depth buffer)",
+       [](GpuContext& ctx) { return render_depth_bias(ctx, VK_FORMAT_X8_D24_UNORM_PACK32); }},
   };
 }
 
