@@ -64,7 +64,7 @@ target_link_libraries(pom_layer_core PUBLIC pom_runtime pom_machine pom_shader p
 set_target_properties(pom_layer_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 add_library(VkLayer_pomegranate MODULE layer_main.cpp)
-target_link_libraries(VkLayer_pomegranate PRIVATE pom_layer_core)
+target_link_libraries(VkLayer_pomegranate PRIVATE pom_layer_core ${CMAKE_DL_LIBS})
 set_target_properties(VkLayer_pomegranate PROPERTIES
   CXX_VISIBILITY_PRESET hidden
   VISIBILITY_INLINES_HIDDEN ON
