@@ -15,7 +15,7 @@ namespace {
 // harness, the fuzzer, an application that recreates its instance) pthread keys run out
 // and every shader compile fails. The library marks itself RTLD_NODELETE on its first
 // load instead, so it stays for the process: glslang is initialized once, and the
-// settings are read once per process, as docs/end-to-end.md says.
+// settings are read once per process, as the README says.
 void stay_loaded() {
   static bool pinned = false;
   if (pinned) return;
