@@ -27,7 +27,11 @@ bool is_interface_decoration(spv::Decoration d) {
     case spv::Decoration::Stream:
     case spv::Decoration::Block:
     case spv::Decoration::PerPrimitiveNV:
-    case spv::Decoration::PerVertexKHR: return true;
+    case spv::Decoration::PerVertexKHR:
+    // mediump (GLSL ES) interface variables: the wrapper declares the globals without it,
+    // and the linker takes the mismatch for an error; lavapipe computes them in 32 bits
+    // either way (it lowers no mediump to 16 bits).
+    case spv::Decoration::RelaxedPrecision: return true;
     default: return false;
   }
 }

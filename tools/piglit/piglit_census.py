@@ -12,6 +12,7 @@ frequent first. Sets:
   glsl-1.10  every spec/glsl-1.10/execution shader test
   glsl-1.20  every spec/glsl-1.20/execution shader test
   all-glsl   both of those
+  glsl-es-1.00, glsl-es-3.00  the OpenGL ES ones (shader_runner_gles2 / _gles3; mediump)
 or --tests FILE (one path per line, relative to piglit's tests/ folder) or paths after --.
 """
 
@@ -35,7 +36,19 @@ SETS = {
     "glsl-1.10": ["spec/glsl-1.10/execution"],
     "glsl-1.20": ["spec/glsl-1.20/execution"],
     "all-glsl": ["spec/glsl-1.10/execution", "spec/glsl-1.20/execution"],
+    "glsl-es-1.00": ["spec/glsl-es-1.00/execution"],
+    "glsl-es-3.00": ["spec/glsl-es-3.00/execution"],
 }
+
+
+def runner_for(piglit, test):
+    """shader_runner, or its OpenGL ES builds for the GLSL ES tests."""
+    name = "shader_runner"
+    if "glsl-es-1.00" in test:
+        name = "shader_runner_gles2"
+    elif "glsl-es-3." in test:
+        name = "shader_runner_gles3"
+    return os.path.join(piglit, "bin", name)
 RESULT = re.compile(r'PIGLIT: \{"result": "(\w+)"')
 HERE = os.path.dirname(os.path.abspath(__file__))
 
@@ -150,8 +163,9 @@ def main():
                 fail("test %s not found" % path)
             stats = os.path.join(scratch, "stats%d.json" % i)
             layer_env["POMEGRANATE_STATS"] = stats
-            native_result, _ = run_one(runner, path, native_env, args.timeout)
-            layer_result, layer_output = run_one(runner, path, layer_env, args.timeout)
+            test_runner = runner_for(args.piglit, test)
+            native_result, _ = run_one(test_runner, path, native_env, args.timeout)
+            layer_result, layer_output = run_one(test_runner, path, layer_env, args.timeout)
             passes = passes_of(stats)
             on_machine = sum(1 for by, _ in passes if by == "layer")
             on_driver = len(passes) - on_machine
