@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 #include <vector>
 
 #include "geometry/primitive_assembly.h"
@@ -80,30 +81,19 @@ const Topology kTopologies[] = {Topology::point_list,     Topology::line_list,
                                 Topology::line_strip,     Topology::triangle_list,
                                 Topology::triangle_strip, Topology::triangle_fan};
 
+// Both provoking-vertex modes (the last-vertex orders of VK_EXT_provoking_vertex).
 TEST(PrimitiveAssembly, NonIndexedMatchesTheSpecification) {
-  for (Topology t : kTopologies)
-    for (uint32_t n : {0u, 1u, 2u, 3u, 4u, 5u, 7u, 17u, 100u}) {
-      DrawInput d;
-      d.topology = t;
-      d.vertex_count = n;
-      std::vector<uint32_t> slots(n);
-      for (uint32_t i = 0; i < n; ++i) slots[i] = i;
-      SCOPED_TRACE(pom::geometry::topology_name(t));
-      expect_same(pom::geometry::assemble_all(d), reference(t, slots));
-    }
-}
-
-TEST(PrimitiveAssembly, LastVertexProvokingMatchesTheSpecification) {
-  for (Topology t : kTopologies)
-    for (uint32_t n : {0u, 1u, 2u, 3u, 4u, 5u, 7u, 17u, 100u}) {
-      DrawInput d;
-      d.topology = t;
-      d.vertex_count = n;
-      std::vector<uint32_t> slots(n);
-      for (uint32_t i = 0; i < n; ++i) slots[i] = i;
-      SCOPED_TRACE(pom::geometry::topology_name(t));
-      expect_same(pom::geometry::assemble_all(d, true), reference(t, slots, true));
-    }
+  for (bool last : {false, true})
+    for (Topology t : kTopologies)
+      for (uint32_t n : {0u, 1u, 2u, 3u, 4u, 5u, 7u, 17u, 100u}) {
+        DrawInput d;
+        d.topology = t;
+        d.vertex_count = n;
+        std::vector<uint32_t> slots(n);
+        for (uint32_t i = 0; i < n; ++i) slots[i] = i;
+        SCOPED_TRACE(std::string(pom::geometry::topology_name(t)) + (last ? ", last vertex provoking" : ""));
+        expect_same(pom::geometry::assemble_all(d, last), reference(t, slots, last));
+      }
 }
 
 template <typename Index>

@@ -79,6 +79,17 @@ VkPipeline zink_like_pipeline(GpuContext& ctx, VkPipelineLayout layout, const Re
   return builder.render_pass(target.render_pass).build(ctx);
 }
 
+// `count` vertices at random positions (some outside the view volume), depth 0.2-0.8,
+// each its own colour, so that which vertex a value came from shows.
+std::vector<ColorVertex> vertices_of_their_own_colour(uint32_t seed, int count) {
+  std::vector<ColorVertex> vertices;
+  SceneRandom random(seed);
+  for (int i = 0; i < count; ++i)
+    vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, 0.2f + 0.6f * random.next(),
+                        random.next(), random.next(), random.next(), 1.0f});
+  return vertices;
+}
+
 // The values zink sets at the start of a pass, before its first draw: fill, no clamp,
 // clip on, [0, 1] depth, no blending or logic op, RGBA written, one sample, every sample
 // kept, rectangular lines without stipple (the pattern set regardless), first vertex.
@@ -185,11 +196,7 @@ SceneOutput render_extended_dynamic_state3(GpuContext& ctx) {
 SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
   const DynamicState3Commands c(ctx);
   RenderTarget target = create_render_target(ctx, 83, 67, VK_FORMAT_D32_SFLOAT);
-  std::vector<ColorVertex> vertices;
-  SceneRandom random(4404);
-  for (int i = 0; i < 64; ++i)
-    vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, 0.2f + 0.6f * random.next(),
-                        random.next(), random.next(), random.next(), 1.0f});
+  const std::vector<ColorVertex> vertices = vertices_of_their_own_colour(4404, 64);
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   VkPipelineLayout layout = create_pipeline_layout(ctx, {});
   VkShaderModule flat = create_shader(ctx, flat_color_frag_spv);
@@ -248,11 +255,7 @@ SceneOutput render_provoking_vertex_last(GpuContext& ctx) {
 SceneOutput render_line_stipple(GpuContext& ctx, bool wide) {
   const DynamicState3Commands c(ctx);
   RenderTarget target = create_render_target(ctx, 91, 73, VK_FORMAT_D32_SFLOAT);
-  std::vector<ColorVertex> vertices;
-  SceneRandom random(6606);
-  for (int i = 0; i < 48; ++i)
-    vertices.push_back({random.next() * 2.4f - 1.2f, random.next() * 2.4f - 1.2f, 0.2f + 0.6f * random.next(),
-                        random.next(), random.next(), random.next(), 1.0f});
+  const std::vector<ColorVertex> vertices = vertices_of_their_own_colour(6606, 48);
   Buffer vertex_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, vertices);
   const std::vector<uint16_t> strip_indices = {24, 25, 26, 27, 28, 0xFFFF, 29, 30, 31, 32};
   Buffer index_buffer = create_buffer_from(ctx, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, strip_indices);
