@@ -164,14 +164,15 @@ VKAPI_ATTR void VKAPI_CALL capture_CmdPushDescriptorSetWithTemplateKHR(
   DeviceState* device = find_device(dispatch_key(commandBuffer));
   size_t size = 0;
   bool known = false;
-  DescriptorTemplateState tmpl;
+  const CmdPushDescriptorSetKHR* as_writes = nullptr;
   if (device) {
+    // Decoded under the lock from the tracked entry itself, not from a copy of its entries.
     std::shared_lock<std::shared_mutex> lock(device->template_mutex);
     auto it = device->templates.find(descriptorUpdateTemplate);
     if (it != device->templates.end()) {
       known = true;
-      tmpl = it->second;
-      size = template_data_size(tmpl);
+      size = template_data_size(it->second);
+      as_writes = template_push_as_writes(*rec, it->second, layout, set, pData);
     }
   }
   if (!known) {
@@ -186,7 +187,7 @@ VKAPI_ATTR void VKAPI_CALL capture_CmdPushDescriptorSetWithTemplateKHR(
   c->layout = layout;
   c->set = set;
   c->pData = rec->arena().copy_bytes(pData, size);
-  c->as_writes = template_push_as_writes(*rec, tmpl, layout, set, pData);
+  c->as_writes = as_writes;
   rec->commit(c);
 }
 
